@@ -1,0 +1,28 @@
+# Clearance workbench: registration only. Commands are imported when the
+# workbench is first activated, so FreeCAD starts as fast as without it.
+# FreeCAD runs this file with exec(): names imported at its top level are not
+# visible inside the methods, so each method imports what it uses.
+import FreeCADGui
+
+
+class ClearanceWorkbench(FreeCADGui.Workbench):
+    MenuText = "Clearance"
+    ToolTip = "Certified minimum distance and clearance between faces and solids"
+
+    def __init__(self):
+        import importlib.util
+        import os
+        spec = importlib.util.find_spec("clearance")
+        addon = os.path.dirname(list(spec.submodule_search_locations)[0]) if spec else ""
+        self.__class__.Icon = os.path.join(addon, "Resources", "icons", "Clearance.svg")
+
+    def Initialize(self):
+        from clearance import commands
+        self.appendToolbar("Clearance", commands.TOOLBAR)
+        self.appendMenu("Clearance", commands.MENU)
+
+    def GetClassName(self):
+        return "Gui::PythonWorkbench"
+
+
+FreeCADGui.addWorkbench(ClearanceWorkbench())

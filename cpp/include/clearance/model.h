@@ -1,0 +1,57 @@
+// The Model: a B-rep reduced to plain data the compute layer can use without
+// OCCT: every face an exact NURBS surface in double precision with its trims as
+// UV polylines, and the ids FreeCAD shows (FaceN, EdgeN).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "clearance/nurbs.h"
+#include "clearance/param_map.h"
+
+namespace clearance {
+
+// A closed loop in the face's NURBS parameter space (our (s, t), not the
+// original face's (u, v)), built from the pcurves of one wire.
+struct TrimLoop {
+  std::vector<Vec2> points;  // closed: the last point joins the first
+  bool outer = false;        // the face's outer wire (others are holes)
+  double deviation = 0.0;    // max measured distance polyline <-> exact pcurve, in (s, t)
+};
+
+// One use of an edge by a face: the edge as a curve on the face.
+struct EdgeUse {
+  int edge_id = 0;              // 1-based index in TopExp::MapShapes(shape, EDGE): "EdgeN"
+  bool seam = false;            // a seam edge is used twice by its face
+  bool degenerate = false;      // collapses to a point in 3D (sphere pole, cone apex)
+  std::vector<double> t;        // edge parameter at each sample, as Edge.valueAt(t) takes it
+  std::vector<Vec2> st;         // the pcurve at those parameters, in our (s, t)
+  double deviation = 0.0;       // max measured distance polyline <-> exact pcurve, in (s, t)
+};
+
+struct Face {
+  int id = 0;                   // 1-based index in TopExp::MapShapes(shape, FACE): "FaceN"
+  std::string surface_type;     // the original surface: Plane, Cylinder, BSpline, ...
+  NurbsSurface surface;         // exact NURBS over our parameters (s, t)
+  ParamMap param_map;           // our (s, t) <-> the original face's (u, v)
+  std::vector<TrimLoop> loops;  // outer loop first, then holes
+  std::vector<EdgeUse> edges;
+  bool reversed = false;        // face orientation is opposite to the surface normal
+  double conversion_deviation = 0.0;  // max measured |NURBS(s,t) - original(u(s), v(t))|
+};
+
+// A face the adapter could not convert: reported, never silently dropped.
+struct FaceIssue {
+  int id = 0;
+  std::string reason;
+};
+
+struct Model {
+  std::vector<Face> faces;
+  std::vector<FaceIssue> failed;
+  int face_count = 0;           // faces in the input shape (converted + failed)
+  int edge_count = 0;
+  double size = 0.0;            // diagonal of the shape's bounding box: the scale for relative tolerances
+};
+
+}  // namespace clearance

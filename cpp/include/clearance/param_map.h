@@ -1,0 +1,42 @@
+// The map between our NURBS parameters (s, t) and the original face's (u, v).
+//
+// Converting a face to NURBS keeps the parametrization of B-spline, Bezier and
+// planar faces, but a circular direction (cylinder, cone, sphere, torus,
+// revolution, extruded circle or ellipse) becomes rational quadratic arcs whose
+// parameter is not the angle. Every such conversion is separable, u depends on
+// s alone and v on t alone, and per knot span it is either affine or the
+// half-angle law of a rational quadratic arc:
+//   u = m_u + 2 atan(((s - m_s) / h_s) tan(h_u / 2))
+// (m the span's centre, h its half length). Results are reported in the
+// original (u, v), as FreeCAD's Face.valueAt(u, v) takes them.
+#pragma once
+
+#include <vector>
+
+#include "clearance/vec.h"
+
+namespace clearance {
+
+enum class ParamLaw { affine, half_angle };
+
+struct ParamSpan {
+  double s0 = 0, s1 = 0;  // our parameter range
+  double u0 = 0, u1 = 0;  // the original parameter range it maps onto
+  ParamLaw law = ParamLaw::affine;
+};
+
+// One direction's map: spans sorted by s, contiguous. Empty means identity.
+struct ParamMap1D {
+  std::vector<ParamSpan> spans;
+  double to_original(double s) const;
+  double from_original(double u) const;
+};
+
+struct ParamMap {
+  ParamMap1D u, v;
+  bool exact = true;  // false when no law reproduced the original surface (see conversion_deviation)
+  Vec2 to_original(Vec2 st) const { return {u.to_original(st.x), v.to_original(st.y)}; }
+  Vec2 from_original(Vec2 uv) const { return {u.from_original(uv.x), v.from_original(uv.y)}; }
+};
+
+}  // namespace clearance

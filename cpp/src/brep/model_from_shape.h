@@ -1,0 +1,20 @@
+// The brep adapter's entry: a TopoDS_Shape becomes a Model (clearance/model.h).
+#pragma once
+
+#include <TopoDS_Shape.hxx>
+
+#include "clearance/model.h"
+
+namespace clearance::brep {
+
+// Relative tolerances, times the model size: the map counts as exact below
+// kMapTolerance; trim polylines follow the pcurves to kTrimTolerance of the
+// face's (s, t) domain diagonal.
+constexpr double kMapTolerance = 1e-10;
+constexpr double kTrimTolerance = 1e-5;
+
+// Throws InputError for a null shape or one without faces. Faces that cannot be
+// converted are listed in Model::failed with the reason.
+Model model_from_shape(const TopoDS_Shape& shape);
+
+}  // namespace clearance::brep

@@ -1,0 +1,39 @@
+#include <cmath>
+#include <limits>
+
+#include "clearance/trims.h"
+
+namespace clearance {
+
+bool inside_trims(const Face& face, Vec2 p) {
+  if (face.loops.empty()) return true;
+  bool inside = false;
+  for (const TrimLoop& loop : face.loops) {
+    const auto& q = loop.points;
+    for (size_t i = 0, j = q.size() - 1; i < q.size(); j = i++) {
+      // Crossing of the ray towards +s; half-open in t so shared vertices count once.
+      if ((q[i].y > p.y) != (q[j].y > p.y)) {
+        const double x = q[j].x + (p.y - q[j].y) * (q[i].x - q[j].x) / (q[i].y - q[j].y);
+        if (p.x < x) inside = !inside;
+      }
+    }
+  }
+  return inside;
+}
+
+double distance_to_trims(const Face& face, Vec2 p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const TrimLoop& loop : face.loops) {
+    const auto& q = loop.points;
+    for (size_t i = 0, j = q.size() - 1; i < q.size(); j = i++) {
+      const double dx = q[i].x - q[j].x, dy = q[i].y - q[j].y;
+      const double len2 = dx * dx + dy * dy;
+      double f = len2 > 0 ? ((p.x - q[j].x) * dx + (p.y - q[j].y) * dy) / len2 : 0.0;
+      f = std::fmin(1.0, std::fmax(0.0, f));
+      best = std::fmin(best, std::hypot(p.x - q[j].x - f * dx, p.y - q[j].y - f * dy));
+    }
+  }
+  return best;
+}
+
+}  // namespace clearance

@@ -1,0 +1,129 @@
+// Per-span bounds of the second partial derivatives (DESIGN.md 3.2).
+//
+// Derivatives of the homogeneous surface P(u,v) are B-splines whose control
+// points are differences of the net (Piegl & Tiller eq. 3.8); on one span they
+// lie in the convex hull of the few control points that act there. For a
+// rational S = P / w the quotient rule gives
+//   S_u  = (P_u - w_u S) / w
+//   S_uu = (P_uu - 2 w_u S_u - w_uu S) / w
+//   S_uv = (P_uv - w_u S_v - w_v S_u - w_uv S) / w
+// and each term is bounded by the derivative nets of P and w, with w >= the
+// smallest weight on the span. S is taken relative to the span's centre point
+// (P shifted by w * c) so that |S| is the span's radius, not its distance from
+// the origin: that keeps the bound tight far from the origin.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "clearance/nurbs.h"
+
+namespace clearance {
+
+namespace {
+
+using Net = std::vector<std::vector<Vec4>>;  // local window [i][j]
+
+// One derivative step of a local net along u (dir 0) or v (dir 1):
+// Q'_i = (deg - d + 1) (Q_{i+1} - Q_i) / (U[g + deg + 1] - U[g + d]), g the global index.
+Net differentiate(const Net& Q, int dir, const std::vector<double>& U, int degree, int first,
+                  int order) {
+  const int ni = int(Q.size()), nj = int(Q[0].size());
+  const int n = dir == 0 ? ni - 1 : nj - 1;
+  Net R(dir == 0 ? n : ni, std::vector<Vec4>(dir == 0 ? nj : n));
+  for (int a = 0; a < n; ++a) {
+    const int g = first + a;
+    const double span = U[g + degree + 1] - U[g + order];
+    const double f = span > 0 ? (degree - order + 1) / span : 0.0;  // empty span: basis is zero
+    for (int b = 0; b < (dir == 0 ? nj : ni); ++b) {
+      const Vec4& q1 = dir == 0 ? Q[a + 1][b] : Q[b][a + 1];
+      const Vec4& q0 = dir == 0 ? Q[a][b] : Q[b][a];
+      Vec4& r = dir == 0 ? R[a][b] : R[b][a];
+      r = {f * (q1.x - q0.x), f * (q1.y - q0.y), f * (q1.z - q0.z), f * (q1.w - q0.w)};
+    }
+  }
+  return R;
+}
+
+struct NetBound {
+  Vec3 axis;         // per-coordinate max |.| of the spatial part
+  double norm = 0;   // max Euclidean norm of the spatial part
+  double w = 0;      // max |.| of the weight part
+};
+
+NetBound bound(const Net& Q) {
+  NetBound b;
+  for (const auto& row : Q)
+    for (const Vec4& q : row) {
+      b.axis = max(b.axis, abs(q.xyz()));
+      b.norm = std::max(b.norm, norm(q.xyz()));
+      b.w = std::max(b.w, std::fabs(q.w));
+    }
+  return b;
+}
+
+// Net of the d_u-th u-derivative and d_v-th v-derivative; empty bound when a
+// derivative order exceeds the degree (the derivative vanishes).
+NetBound derivative_bound(const Net& W, const NurbsSurface& s, int fu, int fv, int du, int dv) {
+  if (du > s.degree_u || dv > s.degree_v) return {};
+  Net Q = W;
+  for (int d = 1; d <= du; ++d) Q = differentiate(Q, 0, s.knots_u, s.degree_u, fu, d);
+  for (int d = 1; d <= dv; ++d) Q = differentiate(Q, 1, s.knots_v, s.degree_v, fv, d);
+  return bound(Q);
+}
+
+}  // namespace
+
+std::vector<SpanBounds> second_derivative_bounds(const NurbsSurface& s) {
+  const int p = s.degree_u, q = s.degree_v;
+  for (const Vec4& P : s.poles)
+    if (!(P.w > 0)) throw std::invalid_argument("NURBS surface has a non-positive weight");
+  std::vector<SpanBounds> out;
+  for (int k = p; k < s.count_u; ++k) {
+    if (!(s.knots_u[k] < s.knots_u[k + 1])) continue;
+    for (int l = q; l < s.count_v; ++l) {
+      if (!(s.knots_v[l] < s.knots_v[l + 1])) continue;
+      SpanBounds b;
+      b.u0 = s.knots_u[k]; b.u1 = s.knots_u[k + 1];
+      b.v0 = s.knots_v[l]; b.v1 = s.knots_v[l + 1];
+      const Vec3 c = evaluate(s, 0.5 * (b.u0 + b.u1), 0.5 * (b.v0 + b.v1));
+
+      // The span's window of control points, shifted so that S is relative to c.
+      const int fu = k - p, fv = l - q;
+      Net W(p + 1, std::vector<Vec4>(q + 1));
+      double wmin = INFINITY;
+      Vec3 s_axis;
+      double s_norm = 0;
+      for (int i = 0; i <= p; ++i)
+        for (int j = 0; j <= q; ++j) {
+          const Vec4& P = s.pole(fu + i, fv + j);
+          W[i][j] = {P.x - P.w * c.x, P.y - P.w * c.y, P.z - P.w * c.z, P.w};
+          const Vec3 rel = (1.0 / P.w) * W[i][j].xyz();  // S - c is a convex combination of these
+          s_axis = max(s_axis, abs(rel));
+          s_norm = std::max(s_norm, norm(rel));
+          wmin = std::min(wmin, P.w);
+        }
+      const NetBound Pu = derivative_bound(W, s, fu, fv, 1, 0);
+      const NetBound Pv = derivative_bound(W, s, fu, fv, 0, 1);
+      const NetBound Puu = derivative_bound(W, s, fu, fv, 2, 0);
+      const NetBound Puv = derivative_bound(W, s, fu, fv, 1, 1);
+      const NetBound Pvv = derivative_bound(W, s, fu, fv, 0, 2);
+
+      const double iw = 1.0 / wmin;
+      // First derivatives, then second, in both norms (same formula, other magnitudes).
+      const double su_n = iw * (Pu.norm + Pu.w * s_norm);
+      const double sv_n = iw * (Pv.norm + Pv.w * s_norm);
+      const Vec3 su_a = iw * (Pu.axis + Pu.w * s_axis);
+      const Vec3 sv_a = iw * (Pv.axis + Pv.w * s_axis);
+      b.norm_uu = iw * (Puu.norm + 2 * Pu.w * su_n + Puu.w * s_norm);
+      b.norm_uv = iw * (Puv.norm + Pu.w * sv_n + Pv.w * su_n + Puv.w * s_norm);
+      b.norm_vv = iw * (Pvv.norm + 2 * Pv.w * sv_n + Pvv.w * s_norm);
+      b.axis_uu = iw * (Puu.axis + (2 * Pu.w) * su_a + Puu.w * s_axis);
+      b.axis_uv = iw * (Puv.axis + Pu.w * sv_a + Pv.w * su_a + Puv.w * s_axis);
+      b.axis_vv = iw * (Pvv.axis + (2 * Pv.w) * sv_a + Pvv.w * s_axis);
+      out.push_back(b);
+    }
+  }
+  return out;
+}
+
+}  // namespace clearance

@@ -1,0 +1,27 @@
+// Test models: generated shapes covering every surface type the adapter
+// converts, the bundled files in tests/data, and ../shared/models when present.
+#pragma once
+
+#include <TopoDS_Shape.hxx>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "clearance/nurbs.h"
+
+namespace clearance::test {
+
+struct NamedShape {
+  std::string name;
+  TopoDS_Shape shape;
+};
+
+std::vector<NamedShape> generated_shapes();
+std::vector<std::string> bundled_model_files();   // tests/data
+std::vector<std::string> shared_model_files();    // ../shared/models, empty when absent
+
+// A random clamped NURBS surface: degrees 1..max_degree, random interior knot
+// multiplicities, weights in [0.1, 10] when rational.
+NurbsSurface random_surface(std::mt19937& rng, int max_degree, bool rational);
+
+}  // namespace clearance::test

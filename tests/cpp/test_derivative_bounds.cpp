@@ -1,0 +1,71 @@
+// Per-span second-derivative bounds hold against dense sampling of the exact
+// derivatives, in both norms, on random rational and polynomial surfaces.
+#include <gtest/gtest.h>
+
+#include "clearance/nurbs.h"
+#include "models.h"
+
+namespace clearance::test {
+
+namespace {
+void check_bounds(const NurbsSurface& s, int samples, int& checked) {
+  for (const SpanBounds& b : second_derivative_bounds(s)) {
+    for (int i = 0; i <= samples; ++i)
+      for (int j = 0; j <= samples; ++j) {
+        // Stay inside the open span: at its ends the one-sided derivative of the neighbour applies.
+        const double u = b.u0 + (b.u1 - b.u0) * (0.001 + 0.998 * i / samples);
+        const double v = b.v0 + (b.v1 - b.v0) * (0.001 + 0.998 * j / samples);
+        const SurfaceDerivatives d = evaluate_derivatives(s, u, v);
+        auto slack = [](double x) { return 1e-9 * (1.0 + x); };
+        ASSERT_LE(norm(d.duu), b.norm_uu + slack(b.norm_uu));
+        ASSERT_LE(norm(d.duv), b.norm_uv + slack(b.norm_uv));
+        ASSERT_LE(norm(d.dvv), b.norm_vv + slack(b.norm_vv));
+        const Vec3 a = abs(d.duu), c = abs(d.duv), e = abs(d.dvv);
+        ASSERT_LE(a.x, b.axis_uu.x + slack(b.axis_uu.x)); ASSERT_LE(a.y, b.axis_uu.y + slack(b.axis_uu.y));
+        ASSERT_LE(a.z, b.axis_uu.z + slack(b.axis_uu.z));
+        ASSERT_LE(c.x, b.axis_uv.x + slack(b.axis_uv.x)); ASSERT_LE(c.y, b.axis_uv.y + slack(b.axis_uv.y));
+        ASSERT_LE(c.z, b.axis_uv.z + slack(b.axis_uv.z));
+        ASSERT_LE(e.x, b.axis_vv.x + slack(b.axis_vv.x)); ASSERT_LE(e.y, b.axis_vv.y + slack(b.axis_vv.y));
+        ASSERT_LE(e.z, b.axis_vv.z + slack(b.axis_vv.z));
+        ++checked;
+      }
+  }
+}
+}  // namespace
+
+TEST(DerivativeBounds, HoldOnRandomSurfaces) {
+  std::mt19937 rng(11);
+  int checked = 0;
+  for (int n = 0; n < 400; ++n) check_bounds(random_surface(rng, 7, n % 2 == 0), 12, checked);
+  EXPECT_GT(checked, 100000);
+}
+
+TEST(DerivativeBounds, ExactForAQuadraticPolynomial) {
+  // z = u^2 + 3uv - v^2 as a degree 2x2 Bezier patch: second derivatives are constant.
+  NurbsSurface s;
+  s.degree_u = s.degree_v = 2;
+  s.count_u = s.count_v = 3;
+  s.knots_u = s.knots_v = {0, 0, 0, 1, 1, 1};
+  // Bezier net of f(u,v) = u^2 + 3uv - v^2 on [0,1]^2 (coefficients by blossoming).
+  const double z[3][3] = {{0, 0, -1}, {0, 0.75, 0.5}, {1, 2.5, 3}};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) s.poles.push_back({i / 2.0, j / 2.0, z[i][j], 1.0});
+  const auto b = second_derivative_bounds(s);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_NEAR(b[0].axis_uu.z, 2.0, 1e-12);
+  EXPECT_NEAR(b[0].axis_uv.z, 3.0, 1e-12);
+  EXPECT_NEAR(b[0].axis_vv.z, 2.0, 1e-12);
+  EXPECT_NEAR(b[0].norm_uv, 3.0, 1e-12);
+  EXPECT_NEAR(b[0].axis_uu.x, 0.0, 1e-12);
+  const SurfaceDerivatives d = evaluate_derivatives(s, 0.3, 0.6);
+  EXPECT_NEAR(d.p.z, 0.09 + 0.54 - 0.36, 1e-12);
+}
+
+TEST(DerivativeBounds, RejectNonPositiveWeights) {
+  std::mt19937 rng(5);
+  NurbsSurface s = random_surface(rng, 3, true);
+  s.poles[2].w = 0.0;
+  EXPECT_THROW(second_derivative_bounds(s), std::invalid_argument);
+}
+
+}  // namespace clearance::test

@@ -1,0 +1,55 @@
+// Bad input gets a clear InputError, never a crash.
+#include <BRep_Builder.hxx>
+#include <TopoDS_Compound.hxx>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <functional>
+
+#include "brep/model_from_shape.h"
+#include "brep/read_shape.h"
+#include "clearance/errors.h"
+
+namespace clearance::test {
+
+namespace {
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no InputError";
+}
+}  // namespace
+
+TEST(InputErrors, MissingFile) {
+  EXPECT_NE(message_of([] { brep::read_shape_file("/no/such/file.step"); }).find("cannot open /no/such/file.step"),
+            std::string::npos);
+}
+
+TEST(InputErrors, GarbageFiles) {
+  const std::string dir = ::testing::TempDir();
+  for (const char* ext : {"step", "iges", "brep"}) {
+    const std::string path = dir + "/garbage." + ext;
+    std::ofstream(path) << "this is not a CAD file\n";
+    const std::string msg = message_of([&] { brep::read_shape_file(path); });
+    EXPECT_NE(msg.find("cannot read"), std::string::npos) << ext << ": " << msg;
+  }
+  const std::string path = dir + "/model.xyz";
+  std::ofstream(path) << "1 2 3\n";
+  EXPECT_NE(message_of([&] { brep::read_shape_file(path); }).find("unknown extension"), std::string::npos);
+}
+
+TEST(InputErrors, BadBrepString) {
+  EXPECT_NE(message_of([] { brep::read_brep_string("garbage"); }).find("not a valid BREP string"), std::string::npos);
+}
+
+TEST(InputErrors, EmptyShapes) {
+  EXPECT_NE(message_of([] { brep::model_from_shape(TopoDS_Shape()); }).find("empty"), std::string::npos);
+  TopoDS_Compound c;
+  BRep_Builder().MakeCompound(c);
+  EXPECT_NE(message_of([&] { brep::model_from_shape(c); }).find("no faces"), std::string::npos);
+}
+
+}  // namespace clearance::test

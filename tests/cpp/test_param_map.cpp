@@ -1,0 +1,44 @@
+// The half-angle law reproduces a rational quadratic arc's angle, and both
+// laws invert exactly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "clearance/nurbs.h"
+#include "clearance/param_map.h"
+
+namespace clearance::test {
+
+TEST(ParamMap, HalfAngleLawIsTheArcAngle) {
+  // A unit circle arc from -a to a as a rational quadratic (weights 1, cos a, 1),
+  // embedded as a degree 2x1 surface with knots [-a, a] in s.
+  const double a = 1.1;
+  NurbsSurface s;
+  s.degree_u = 2; s.degree_v = 1; s.count_u = 3; s.count_v = 2;
+  s.knots_u = {-a, -a, -a, a, a, a};
+  s.knots_v = {0, 0, 1, 1};
+  const double w = std::cos(a);
+  const Vec3 P[3] = {{std::cos(a), -std::sin(a), 0}, {1 / std::cos(a), 0, 0}, {std::cos(a), std::sin(a), 0}};
+  const double W[3] = {1, w, 1};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 2; ++j) s.poles.push_back({W[i] * P[i].x, W[i] * P[i].y, W[i] * j, W[i]});
+  s.rational = true;
+  ParamMap1D map{{{-a, a, -a, a, ParamLaw::half_angle}}};
+  for (int k = 0; k <= 20; ++k) {
+    const double t = -a + 2 * a * k / 20;
+    const Vec3 p = evaluate(s, t, 0.5);
+    EXPECT_NEAR(std::atan2(p.y, p.x), map.to_original(t), 1e-14);
+    EXPECT_NEAR(map.from_original(map.to_original(t)), t, 1e-13);
+  }
+}
+
+TEST(ParamMap, SpansAreLocatedAndInverted) {
+  ParamMap1D map{{{0, 1, 0, 2, ParamLaw::affine}, {1, 3, 2, 2.5, ParamLaw::half_angle}, {3, 4, 2.5, 4, ParamLaw::affine}}};
+  for (double s = 0; s <= 4; s += 0.125) EXPECT_NEAR(map.from_original(map.to_original(s)), s, 1e-13) << s;
+  EXPECT_NEAR(map.to_original(1.0), 2.0, 1e-14);  // breakpoints map onto breakpoints
+  EXPECT_NEAR(map.to_original(3.0), 2.5, 1e-14);
+  EXPECT_NEAR(map.to_original(0.5), 1.0, 1e-14);
+  EXPECT_EQ(ParamMap1D{}.to_original(0.37), 0.37);  // empty map: identity
+}
+
+}  // namespace clearance::test

@@ -1,0 +1,108 @@
+"""The Python API headless: import, describe() on the bundled models and on
+Part shapes, and clear exceptions for bad input. Runs under freecadcmd and
+under /usr/bin/python3 (where FreeCAD is imported from /usr/lib/freecad/lib)."""
+
+import glob
+import os
+import tempfile
+import unittest
+
+import FreeCAD  # noqa: F401  (before Part: importing Part first can crash the interpreter)
+import Part
+
+import clearance
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+# tests/data in a checkout; clearance_tests/data when installed with the addon.
+DATA = os.environ.get("CLEARANCE_TEST_DATA") or next(
+    (d for d in (os.path.join(HERE, "data"), os.path.join(HERE, "..", "data")) if os.path.isdir(d)), "")
+MODELS = sorted(p for p in glob.glob(os.path.join(DATA, "*"))
+                if os.path.splitext(p)[1].lower() in (".step", ".stp", ".iges", ".igs", ".brep"))
+
+
+class ImportTest(unittest.TestCase):
+    def test_version_and_devices(self):
+        self.assertRegex(clearance.__version__, r"^\d+\.\d+\.\d+$")
+        found, notice = clearance.devices()
+        self.assertEqual(found[-1]["platform"], "CPU backend")
+        if len(found) == 1:
+            self.assertTrue(notice, "no OpenCL device and no reason given")
+
+
+class DescribeTest(unittest.TestCase):
+    def test_bundled_models_match_part(self):
+        self.assertGreaterEqual(len(MODELS), 3, f"bundled models missing in {DATA}")
+        for path in MODELS:
+            with self.subTest(model=os.path.basename(path)):
+                summary = clearance.describe(path)
+                shape = Part.read(path)
+                self.assertEqual(summary["face_count"], len(shape.Faces))
+                self.assertEqual(summary["edge_count"], len(shape.Edges))
+                self.assertEqual(summary["failed"], [])
+                self.assertEqual([f["name"] for f in summary["faces"]],
+                                 [f"Face{i + 1}" for i in range(len(shape.Faces))])
+                self.assertLess(summary["max_deviation"], 1e-9 * summary["size"])
+                # The same shape through a BREP string gives the same faces
+                # (deviations differ in the last bits: the string rounds coordinates).
+                structure = lambda faces: [{k: v for k, v in f.items() if "deviation" not in k} for f in faces]
+                self.assertEqual(structure(clearance.describe(shape)["faces"]), structure(summary["faces"]))
+
+    def test_surface_types_degrees_and_trims(self):
+        cyl = Part.makeCylinder(5, 10)
+        s = clearance.describe(cyl)
+        types = sorted(f["surface_type"] for f in s["faces"])
+        self.assertEqual(types, ["Cylinder", "Plane", "Plane"])
+        side = next(f for f in s["faces"] if f["surface_type"] == "Cylinder")
+        self.assertTrue(side["rational"])            # circles are rational quadratic arcs
+        self.assertEqual(side["degree"][0], 2)
+        self.assertFalse(side["parametrization_kept"])
+        self.assertEqual(side["trim_loops"], 1)
+        plate = Part.makeBox(40, 30, 5).cut(Part.makeCylinder(4, 20, FreeCAD.Vector(20, 15, -5)))
+        top = [f for f in clearance.describe(plate)["faces"] if f["surface_type"] == "Plane" and f["holes"] == 1]
+        self.assertEqual(len(top), 2)                # top and bottom faces have the hole
+
+    def test_document_object_with_placement(self):
+        doc = FreeCAD.newDocument("ClearanceDescribe")
+        try:
+            box = doc.addObject("Part::Box", "Box")
+            box.Placement.Base = FreeCAD.Vector(1000, 0, 0)
+            doc.recompute()
+            s = clearance.describe(box)
+            self.assertEqual(s["face_count"], 6)
+            self.assertGreater(s["size"], 17.0)      # diagonal of the 10 mm box, wherever it is
+        finally:
+            FreeCAD.closeDocument(doc.Name)
+
+
+class BadInputTest(unittest.TestCase):
+    def test_not_a_shape(self):
+        with self.assertRaisesRegex(TypeError, "expected a Part.Shape"):
+            clearance.describe(42)
+
+    def test_empty_shape(self):
+        with self.assertRaisesRegex(clearance.InputError, "empty"):
+            clearance.describe(Part.Shape())
+        with self.assertRaisesRegex(clearance.InputError, "no faces"):
+            clearance.describe(Part.Compound([]))
+        self.assertTrue(issubclass(clearance.InputError, ValueError))
+
+    def test_missing_file(self):
+        with self.assertRaisesRegex(FileNotFoundError, "no such file"):
+            clearance.describe("/no/such/model.step")
+
+    def test_unreadable_files(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            for ext in ("step", "iges", "brep"):
+                path = os.path.join(tmp, "garbage." + ext)
+                with open(path, "w") as f:
+                    f.write("not a CAD file\n")
+                with self.assertRaisesRegex(clearance.InputError, "cannot read"):
+                    clearance.describe(path)
+            path = os.path.join(tmp, "model.txt")
+            open(path, "w").close()
+            with self.assertRaisesRegex(clearance.InputError, "unknown extension"):
+                clearance.describe(path)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Every test suite: C++ (CTest), Python under freecadcmd and /usr/bin/python3,
+# and the GUI under Xvfb. Installs what is missing and builds first.
+# Ends with one line "total: N passed, M failed"; exits non-zero on any failure.
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+
+ensure_packages
+build
+install_addon
+
+ARTIFACTS=$BUILD/test-artifacts
+rm -rf "$ARTIFACTS"
+mkdir -p "$ARTIFACTS"
+passed=0
+failed=0
+suite_failed=()
+
+# Adds the counts from a suite's closing line 'LABEL: N passed, M failed'.
+count() {
+  local line=$1 name=$2
+  local p f
+  p=$(sed -n 's/.* \([0-9]\+\) passed.*/\1/p' <<<"$line" | tail -1)
+  f=$(sed -n 's/.* \([0-9]\+\) failed.*/\1/p' <<<"$line" | tail -1)
+  if [ -z "$p" ]; then
+    echo "!! $name printed no result line"
+    failed=$((failed + 1)); suite_failed+=("$name"); return
+  fi
+  passed=$((passed + p)); failed=$((failed + ${f:-0}))
+  [ "${f:-0}" -eq 0 ] || suite_failed+=("$name")
+}
+
+step "C++ tests (CTest)"
+set +e
+ctest --test-dir "$BUILD" --output-on-failure -j "$(nproc)" 2>&1 | tee "$ARTIFACTS/ctest.log"
+set -e
+line=$(grep -E "tests passed, [0-9]+ tests failed out of [0-9]+" "$ARTIFACTS/ctest.log" | tail -1 || true)
+if [ -n "$line" ]; then
+  total=$(sed -E 's/.*out of ([0-9]+).*/\1/' <<<"$line")
+  bad=$(sed -E 's/.* ([0-9]+) tests failed.*/\1/' <<<"$line")
+  count "c++: $((total - bad)) passed, $bad failed" "c++"
+else
+  count "" "c++"
+fi
+
+# Python suites run from a scratch folder so that nothing in the checkout shadows the installed package.
+step "Python tests under freecadcmd"
+set +e
+(cd "$ARTIFACTS" && CLEARANCE_SUITE_LABEL=freecadcmd CLEARANCE_TEST_DATA="$ROOT/tests/data" \
+  timeout 600 freecadcmd "$ROOT/tests/python/run.py") 2>&1 | tee "$ARTIFACTS/python-freecadcmd.log"
+count "$(grep -E '^freecadcmd: ' "$ARTIFACTS/python-freecadcmd.log" | tail -1)" "python (freecadcmd)"
+
+step "Python tests under /usr/bin/python3"
+(cd "$ARTIFACTS" && CLEARANCE_SUITE_LABEL=python3 CLEARANCE_TEST_DATA="$ROOT/tests/data" \
+  timeout 600 "$PYTHON" "$ROOT/tests/python/run.py") 2>&1 | tee "$ARTIFACTS/python3.log"
+count "$(grep -E '^python3: ' "$ARTIFACTS/python3.log" | tail -1)" "python (/usr/bin/python3)"
+
+step "GUI tests under Xvfb"
+(cd "$ARTIFACTS" && QTWEBENGINE_DISABLE_SANDBOX=1 CLEARANCE_GUI_OUT="$ARTIFACTS" \
+  timeout 300 xvfb-run -a -s "-screen 0 1280x1024x24" freecad "$ROOT/tests/gui/test_workbench.py") \
+  > "$ARTIFACTS/gui.log" 2>&1
+set -e
+if [ -f "$ARTIFACTS/gui-result.txt" ]; then cat "$ARTIFACTS/gui-result.txt"; else tail -20 "$ARTIFACTS/gui.log"; fi
+count "$(grep -E '^gui: ' "$ARTIFACTS/gui-result.txt" 2>/dev/null | tail -1)" "gui"
+echo "screenshots: $ARTIFACTS/gui-workbench.png $ARTIFACTS/gui-view.png"
+
+echo
+if [ ${#suite_failed[@]} -gt 0 ]; then echo "failing suites: ${suite_failed[*]}"; fi
+echo "total: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]

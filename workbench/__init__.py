@@ -1,0 +1,15 @@
+"""Clearance: certified minimum distance and clearance between trimmed NURBS
+faces and solids, for FreeCAD.
+
+    import clearance
+    clearance.describe(shape)      # per-face NURBS summary of a shape or file
+    clearance.devices()            # compute devices found
+
+Works in FreeCAD's GUI console, in freecadcmd scripts, and in /usr/bin/python3
+(after sys.path.append('/usr/lib/freecad/lib') when passing Part shapes).
+"""
+
+from .api import InputError, describe, devices, version
+
+__version__ = version()
+__all__ = ["InputError", "describe", "devices", "version", "__version__"]

@@ -1,0 +1,50 @@
+"""About: the library version and the compute devices this process found."""
+
+import FreeCAD
+import FreeCADGui
+
+from .. import resources
+
+
+def QT_TRANSLATE_NOOP(context, text):
+    return text
+
+
+def about_text():
+    """The About text, also printed to the report view."""
+    import clearance
+    found, notice = clearance.devices()
+    lines = [f"Clearance {clearance.version()}",
+             "Certified minimum distance and clearance between trimmed NURBS faces and solids.",
+             "",
+             "Compute devices:"]
+    for d in found:
+        extra = f" ({d['version']})" if d["version"] else ""
+        lines.append(f"  {d['platform']}: {d['name']} [{d['type']}]{extra}")
+    if notice:
+        lines.append(f"  note: {notice}")
+    return "\n".join(lines)
+
+
+class AboutCommand:
+    def GetResources(self):
+        return {"Pixmap": resources.icon("Clearance_About"),
+                "MenuText": QT_TRANSLATE_NOOP("Clearance_About", "About Clearance"),
+                "ToolTip": QT_TRANSLATE_NOOP("Clearance_About",
+                                             "Library version and the compute devices found")}
+
+    def IsActive(self):
+        return True
+
+    def Activated(self):
+        try:
+            text = about_text()
+        except Exception as exc:  # never take FreeCAD down with us
+            text = f"Clearance could not load its library: {exc}"
+            FreeCAD.Console.PrintError(text + "\n")
+        FreeCAD.Console.PrintMessage(text + "\n")
+        from PySide import QtGui
+        QtGui.QMessageBox.information(FreeCADGui.getMainWindow(), "About Clearance", text)
+
+
+FreeCADGui.addCommand("Clearance_About", AboutCommand())
