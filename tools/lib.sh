@@ -3,7 +3,7 @@ set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD=${CLEARANCE_BUILD_DIR:-$ROOT/build}
-MOD_DIR=${CLEARANCE_MOD_DIR:-$HOME/.local/share/FreeCAD/Mod/Clearance}
+MOD_DIR=$HOME/.local/share/FreeCAD/Mod/Clearance   # where FreeCAD loads user addons from
 PYTHON=/usr/bin/python3   # FreeCAD's interpreter; the PATH's python3 may be another one
 
 # Every Debian package the build, the tests and the job use.
