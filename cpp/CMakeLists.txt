@@ -8,13 +8,42 @@ add_library(clearance_core STATIC
   src/nurbs/derivative_bounds.cpp
   src/model/param_map.cpp
   src/model/trim_loops.cpp
-  src/compute/devices.cpp)
-target_include_directories(clearance_core PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include
-                           PRIVATE src)
+  src/compute/devices.cpp
+  src/compute/select.cpp
+  src/compute/cpu/cpu_backend.cpp
+  src/query/grid_plan.cpp
+  src/query/body_layout.cpp
+  src/query/voxel_occupancy.cpp
+  src/query/prepare.cpp)
+target_include_directories(clearance_core PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include src kernels)
+
+# Kernels: the shared element headers in dependency order, then the .cl files,
+# embedded as one string (cmake/EmbedKernels.cmake).
+set(KERNEL_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/prelude.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/nurbs_eval.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/box_distance.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/cell_bounds.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/trim_classify.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/hierarchy.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/voxels.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/grid.cl
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/cells.cl
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/hierarchy.cl
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/distances.cl
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/voxels.cl)
+set(KERNEL_CPP ${CMAKE_CURRENT_BINARY_DIR}/kernel_source.cpp)
+string(REPLACE ";" "," KERNEL_SOURCE_LIST "${KERNEL_SOURCES}")  # a ';' would split the shell command
+add_custom_command(OUTPUT ${KERNEL_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${KERNEL_CPP} "-DSOURCES=${KERNEL_SOURCE_LIST}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedKernels.cmake
+  DEPENDS ${KERNEL_SOURCES} ${PROJECT_SOURCE_DIR}/cmake/EmbedKernels.cmake
+  COMMENT "Embedding OpenCL kernels" VERBATIM)
+
 find_package(OpenCL)
 if(OpenCL_FOUND)
-  target_link_libraries(clearance_core PRIVATE OpenCL::OpenCL)
-  target_compile_definitions(clearance_core PRIVATE CLEARANCE_HAVE_OPENCL=1 CL_TARGET_OPENCL_VERSION=120)
+  target_sources(clearance_core PRIVATE src/compute/opencl/opencl_backend.cpp src/compute/opencl/cl_errors.cpp ${KERNEL_CPP})
+  target_link_libraries(clearance_core PUBLIC OpenCL::OpenCL)
+  target_compile_definitions(clearance_core PUBLIC CLEARANCE_HAVE_OPENCL=1 CL_TARGET_OPENCL_VERSION=120)
 endif()
 find_package(Threads REQUIRED)
 target_link_libraries(clearance_core PUBLIC Threads::Threads)

@@ -11,4 +11,10 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A compute device failed or cannot be used; the message names the OpenCL
+// call that failed, or the device and what it lacks.
+struct DeviceError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace clearance

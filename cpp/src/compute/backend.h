@@ -1,0 +1,55 @@
+// A compute device: every parallel primitive of the pipeline (DESIGN.md 2-4),
+// with the same inputs and outputs on the OpenCL and the CPU backend.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "compute/body_tables.h"
+
+namespace clearance::compute {
+
+// A body's static arrays held where the backend computes (device memory for
+// OpenCL), so that a placement change uploads 12 numbers, not the grid.
+struct Resident {
+  virtual ~Resident() = default;
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual std::string name() const = 0;
+
+  // Preparation (once per body).
+  virtual void grid_points(const BodyTables& t, std::vector<double>& points, std::vector<float>& normals) = 0;
+  virtual void classify_cells(const BodyTables& t, std::vector<uint8_t>& classes) = 0;
+  virtual void leaf_cells(const BodyTables& t, const std::vector<double>& points, const std::vector<uint8_t>& classes,
+                          std::vector<float>& k, std::vector<Box>& nodes) = 0;
+  virtual void build_parents(const BodyTables& t, std::vector<Box>& nodes) = 0;
+  virtual void voxel_ranges(const std::vector<Box>& boxes, const std::vector<int>& index, const VoxelGrid& grid,
+                            std::vector<int>& ranges) = 0;
+
+  // Motion: leaf boxes from the moved grid points, then the parents.
+  virtual std::unique_ptr<Resident> make_resident(const BodyTables& t, const std::vector<double>& points,
+                                                  const std::vector<uint8_t>& classes,
+                                                  const std::vector<float>& k) = 0;
+  virtual void refit(const BodyTables& t, Resident& r, const Motion& m, std::vector<Box>& nodes) = 0;
+
+  // Queries over candidate lists.
+  virtual void box_pairs_minmax(const std::vector<Box>& a, const std::vector<Box>& b, const std::vector<int>& pairs,
+                                std::vector<MinMax>& out) = 0;
+  virtual void point_boxes_minmax(const Box& point, const std::vector<Box>& boxes, const std::vector<int>& index,
+                                  std::vector<MinMax>& out) = 0;
+  virtual void expand_pairs(const std::vector<int>& children_a, const std::vector<int>& children_b,
+                            const std::vector<int>& pairs, std::vector<int>& out) = 0;
+  virtual MinMax min_reduce(const std::vector<MinMax>& in) = 0;  // min of the mins, min of the maxes
+  // Pairs whose min <= cutoff, in input order.
+  virtual void compact_below(const std::vector<MinMax>& mm, const std::vector<int>& pairs, float cutoff,
+                             std::vector<int>& out) = 0;
+};
+
+// The CPU backend: C++ threads over the kernels' element functions.
+std::shared_ptr<Backend> make_cpu_backend();
+
+}  // namespace clearance::compute

@@ -1,0 +1,127 @@
+// The CPU backend: each primitive is a parallel loop over the element function
+// its OpenCL kernel calls (cpp/kernels/shared/), so both compute the same thing.
+#include <cmath>
+
+#include "compute/backend.h"
+#include "compute/cpu/parallel.h"
+
+namespace clearance::compute {
+
+namespace {
+
+struct CpuResident : Resident {
+  const std::vector<double>* points;
+  const std::vector<uint8_t>* classes;
+  const std::vector<float>* k;
+};
+
+class CpuBackend : public Backend {
+ public:
+  std::string name() const override { return "CPU backend"; }
+
+  void grid_points(const BodyTables& t, std::vector<double>& points, std::vector<float>& normals) override {
+    points.assign(3 * size_t(t.npoints), 0.0);
+    normals.assign(3 * size_t(t.npoints), 0.0f);
+    parallel_for(t.npoints, [&](int g) {
+      grid_point_at(t.faces.data(), int(t.faces.size()), t.grid_first.data(), t.knots.data(), t.poles.data(),
+                    t.lines.data(), points.data(), normals.data(), g);
+    });
+  }
+
+  void classify_cells(const BodyTables& t, std::vector<uint8_t>& classes) override {
+    classes.assign(t.ncells, 0);
+    parallel_for(t.ncells, [&](int c) {
+      classes[c] = uint8_t(classify_cell_at(t.faces.data(), int(t.faces.size()), t.cell_first.data(), t.lines.data(),
+                                            t.segs.data(), c));
+    });
+  }
+
+  void leaf_cells(const BodyTables& t, const std::vector<double>& points, const std::vector<uint8_t>& classes,
+                  std::vector<float>& k, std::vector<Box>& nodes) override {
+    k.assign(4 * size_t(t.ncells), 0.0f);
+    nodes.assign(t.nnodes, empty_box());
+    parallel_for(t.ncells, [&](int c) {
+      leaf_cell_at(t.faces.data(), int(t.faces.size()), t.cell_first.data(), t.lines.data(), t.span_bounds.data(),
+                   points.data(), classes.data(), k.data(), nodes.data(), c);
+    });
+  }
+
+  void build_parents(const BodyTables& t, std::vector<Box>& nodes) override {
+    for (size_t L = 0; L < t.links.size(); ++L) {
+      const auto& first = t.parent_first[L];
+      parallel_for(first.back(), [&](int g) {
+        build_parent_at(t.links[L].data(), int(t.links[L].size()), first.data(), nodes.data(), g);
+      });
+    }
+  }
+
+  void voxel_ranges(const std::vector<Box>& boxes, const std::vector<int>& index, const VoxelGrid& grid,
+                    std::vector<int>& ranges) override {
+    ranges.assign(6 * index.size(), 0);
+    parallel_for(int(index.size()), [&](int i) { voxel_range_of(boxes[index[i]], grid, ranges.data() + 6 * i); });
+  }
+
+  std::unique_ptr<Resident> make_resident(const BodyTables&, const std::vector<double>& points,
+                                          const std::vector<uint8_t>& classes, const std::vector<float>& k) override {
+    auto r = std::make_unique<CpuResident>();
+    r->points = &points;
+    r->classes = &classes;
+    r->k = &k;
+    return r;
+  }
+
+  void refit(const BodyTables& t, Resident& res, const Motion& m, std::vector<Box>& nodes) override {
+    auto& r = static_cast<CpuResident&>(res);
+    nodes.resize(t.nnodes);
+    parallel_for(t.ncells, [&](int c) {
+      refit_cell_at(t.faces.data(), int(t.faces.size()), t.cell_first.data(), r.points->data(), r.classes->data(),
+                    r.k->data(), m.data(), nodes.data(), c);
+    });
+    build_parents(t, nodes);
+  }
+
+  void box_pairs_minmax(const std::vector<Box>& a, const std::vector<Box>& b, const std::vector<int>& pairs,
+                        std::vector<MinMax>& out) override {
+    const int n = int(pairs.size() / 2);
+    out.resize(n);
+    parallel_for(n, [&](int i) { out[i] = box_box_minmax(a[pairs[2 * i]], b[pairs[2 * i + 1]]); });
+  }
+
+  void point_boxes_minmax(const Box& point, const std::vector<Box>& boxes, const std::vector<int>& index,
+                          std::vector<MinMax>& out) override {
+    out.resize(index.size());
+    parallel_for(int(index.size()), [&](int i) { out[i] = point_box_minmax(point, boxes[index[i]]); });
+  }
+
+  void expand_pairs(const std::vector<int>& ca, const std::vector<int>& cb, const std::vector<int>& pairs,
+                    std::vector<int>& out) override {
+    const int n = int(pairs.size() / 2);
+    out.resize(32 * size_t(n));
+    parallel_for(n, [&](int i) { expand_pair_at(ca.data(), cb.data(), pairs.data(), out.data(), i); });
+  }
+
+  MinMax min_reduce(const std::vector<MinMax>& in) override {
+    MinMax m{INFINITY, INFINITY};
+    for (const MinMax& x : in) {
+      m.min = std::fmin(m.min, x.min);
+      m.max = std::fmin(m.max, x.max);
+    }
+    return m;
+  }
+
+  void compact_below(const std::vector<MinMax>& mm, const std::vector<int>& pairs, float cutoff,
+                     std::vector<int>& out) override {
+    out.clear();
+    for (size_t i = 0; i < mm.size(); ++i)
+      if (mm[i].min <= cutoff) {
+        out.push_back(pairs[2 * i]);
+        out.push_back(pairs[2 * i + 1]);
+      }
+  }
+};
+
+}  // namespace
+
+std::shared_ptr<Backend> make_cpu_backend() { return std::make_shared<CpuBackend>(); }
+
+}  // namespace clearance::compute

@@ -1,0 +1,295 @@
+#include "compute/opencl/opencl_backend.h"
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <mutex>
+
+#include "compute/opencl/cl_handle.h"
+
+namespace clearance::compute {
+
+extern const char* const kKernelSource;
+
+namespace {
+
+constexpr size_t kLocalSize = 64;  // one launch shape for every kernel: PoCL specialises per shape
+
+std::string device_info(cl_device_id d, cl_device_info what) {
+  size_t n = 0;
+  check(clGetDeviceInfo(d, what, 0, nullptr, &n), "clGetDeviceInfo");
+  std::string s(n, '\0');
+  check(clGetDeviceInfo(d, what, n, s.data(), nullptr), "clGetDeviceInfo");
+  if (!s.empty() && s.back() == '\0') s.pop_back();
+  return s;
+}
+
+std::string platform_name(cl_platform_id p) {
+  size_t n = 0;
+  check(clGetPlatformInfo(p, CL_PLATFORM_NAME, 0, nullptr, &n), "clGetPlatformInfo");
+  std::string s(n, '\0');
+  check(clGetPlatformInfo(p, CL_PLATFORM_NAME, n, s.data(), nullptr), "clGetPlatformInfo");
+  if (!s.empty() && s.back() == '\0') s.pop_back();
+  return s;
+}
+
+struct LocalBytes {
+  size_t bytes;
+};
+
+class OpenClBackend;
+
+struct ClResident : Resident {
+  ClMem faces, cell_first, points, classes, k, nodes, motion;
+  std::vector<ClMem> links, parent_first;
+};
+
+class OpenClBackend : public Backend {
+ public:
+  OpenClBackend(cl_platform_id platform, cl_device_id device) : device_(device) {
+    name_ = platform_name(platform) + ": " + device_info(device, CL_DEVICE_NAME);
+    if (device_info(device, CL_DEVICE_EXTENSIONS).find("cl_khr_fp64") == std::string::npos)
+      throw DeviceError("OpenCL device " + name_ + " lacks double precision (cl_khr_fp64)");
+    cl_int err;
+    cl_context_properties props[] = {CL_CONTEXT_PLATFORM, cl_context_properties(platform), 0};
+    ctx_ = ClContext(clCreateContext(props, 1, &device, nullptr, nullptr, &err));
+    check(err, "clCreateContext");
+    queue_ = ClQueue(clCreateCommandQueue(ctx_.get(), device, 0, &err));
+    check(err, "clCreateCommandQueue");
+    const char* src = kKernelSource;
+    program_ = ClProgram(clCreateProgramWithSource(ctx_.get(), 1, &src, nullptr, &err));
+    check(err, "clCreateProgramWithSource");
+    err = clBuildProgram(program_.get(), 1, &device, "-cl-std=CL1.2", nullptr, nullptr);
+    if (err != CL_SUCCESS) {
+      size_t n = 0;
+      clGetProgramBuildInfo(program_.get(), device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &n);
+      std::string log(n, '\0');
+      clGetProgramBuildInfo(program_.get(), device, CL_PROGRAM_BUILD_LOG, n, log.data(), nullptr);
+      throw DeviceError("OpenCL: clBuildProgram failed on " + name_ + ": " + cl_error_name(err) + "\n" + log);
+    }
+  }
+
+  std::string name() const override { return name_; }
+
+  void grid_points(const BodyTables& t, std::vector<double>& points, std::vector<float>& normals) override {
+    ClMem faces = upload(t.faces), first = upload(t.grid_first), knots = upload(t.knots), poles = upload(t.poles),
+          lines = upload(t.lines);
+    ClMem p = alloc(3 * sizeof(double) * t.npoints), n = alloc(3 * sizeof(float) * t.npoints);
+    run("grid_points", t.npoints, faces, int(t.faces.size()), first, knots, poles, lines, p, n, t.npoints);
+    read(p, points, 3 * size_t(t.npoints));
+    read(n, normals, 3 * size_t(t.npoints));
+  }
+
+  void classify_cells(const BodyTables& t, std::vector<uint8_t>& classes) override {
+    ClMem faces = upload(t.faces), first = upload(t.cell_first), lines = upload(t.lines), segs = upload(t.segs);
+    ClMem out = alloc(t.ncells);
+    run("classify_cells", t.ncells, faces, int(t.faces.size()), first, lines, segs, out, t.ncells);
+    read(out, classes, t.ncells);
+  }
+
+  void leaf_cells(const BodyTables& t, const std::vector<double>& points, const std::vector<uint8_t>& classes,
+                  std::vector<float>& k, std::vector<Box>& nodes) override {
+    ClMem faces = upload(t.faces), first = upload(t.cell_first), lines = upload(t.lines),
+          spans = upload(t.span_bounds), p = upload(points), cls = upload(classes);
+    ClMem kk = alloc(4 * sizeof(float) * t.ncells);
+    ClMem nn = upload(std::vector<Box>(t.nnodes, empty_box()));
+    run("leaf_cells", t.ncells, faces, int(t.faces.size()), first, lines, spans, p, cls, kk, nn, t.ncells);
+    read(kk, k, 4 * size_t(t.ncells));
+    read(nn, nodes, t.nnodes);
+  }
+
+  void build_parents(const BodyTables& t, std::vector<Box>& nodes) override {
+    ClMem nn = upload(nodes);
+    std::vector<ClMem> links, firsts;
+    parents_on_device(t, nn, links, firsts);
+    read(nn, nodes, t.nnodes);
+  }
+
+  void voxel_ranges(const std::vector<Box>& boxes, const std::vector<int>& index, const VoxelGrid& grid,
+                    std::vector<int>& ranges) override {
+    ClMem b = upload(boxes), idx = upload(index), out = alloc(6 * sizeof(int) * index.size());
+    run("voxel_ranges", index.size(), b, idx, grid, out, int(index.size()));
+    read(out, ranges, 6 * index.size());
+  }
+
+  std::unique_ptr<Resident> make_resident(const BodyTables& t, const std::vector<double>& points,
+                                          const std::vector<uint8_t>& classes, const std::vector<float>& k) override {
+    auto r = std::make_unique<ClResident>();
+    r->faces = upload(t.faces);
+    r->cell_first = upload(t.cell_first);
+    r->points = upload(points);
+    r->classes = upload(classes);
+    r->k = upload(k);
+    r->nodes = upload(std::vector<Box>(t.nnodes, empty_box()));
+    r->motion = alloc(12 * sizeof(double));
+    for (size_t L = 0; L < t.links.size(); ++L) {
+      r->links.push_back(upload(t.links[L]));
+      r->parent_first.push_back(upload(t.parent_first[L]));
+    }
+    return r;
+  }
+
+  void refit(const BodyTables& t, Resident& res, const Motion& m, std::vector<Box>& nodes) override {
+    auto& r = static_cast<ClResident&>(res);
+    check(clEnqueueWriteBuffer(queue_.get(), r.motion.get(), CL_TRUE, 0, sizeof(double) * 12, m.data(), 0, nullptr,
+                               nullptr),
+          "clEnqueueWriteBuffer(motion)");
+    run("refit_cells", t.ncells, r.faces, int(t.faces.size()), r.cell_first, r.points, r.classes, r.k, r.motion,
+        r.nodes, t.ncells);
+    for (size_t L = 0; L < t.links.size(); ++L)
+      run("build_parents", t.parent_first[L].back(), r.links[L], int(t.links[L].size()), r.parent_first[L], r.nodes,
+          t.parent_first[L].back());
+    read(r.nodes, nodes, t.nnodes);
+  }
+
+  void box_pairs_minmax(const std::vector<Box>& a, const std::vector<Box>& b, const std::vector<int>& pairs,
+                        std::vector<MinMax>& out) override {
+    const size_t n = pairs.size() / 2;
+    ClMem ba = upload(a), bb = upload(b), p = upload(pairs), o = alloc(sizeof(MinMax) * n);
+    run("box_pairs_minmax", n, ba, bb, p, o, int(n));
+    read(o, out, n);
+  }
+
+  void point_boxes_minmax(const Box& point, const std::vector<Box>& boxes, const std::vector<int>& index,
+                          std::vector<MinMax>& out) override {
+    ClMem b = upload(boxes), idx = upload(index), o = alloc(sizeof(MinMax) * index.size());
+    run("point_boxes_minmax", index.size(), point, b, idx, o, int(index.size()));
+    read(o, out, index.size());
+  }
+
+  void expand_pairs(const std::vector<int>& ca, const std::vector<int>& cb, const std::vector<int>& pairs,
+                    std::vector<int>& out) override {
+    const size_t n = pairs.size() / 2;
+    ClMem a = upload(ca), b = upload(cb), p = upload(pairs), o = alloc(32 * sizeof(int) * n);
+    run("expand_pairs", n, a, b, p, o, int(n));
+    read(o, out, 32 * n);
+  }
+
+  MinMax min_reduce(const std::vector<MinMax>& in) override {
+    const size_t groups = std::clamp<size_t>((in.size() + kLocalSize - 1) / kLocalSize, 1, 64);
+    ClMem i = upload(in), partial = alloc(sizeof(MinMax) * groups);
+    run_sized("min_reduce", groups * kLocalSize, i, int(in.size()), partial, LocalBytes{sizeof(MinMax) * kLocalSize});
+    std::vector<MinMax> part;
+    read(partial, part, groups);
+    MinMax m{INFINITY, INFINITY};
+    for (const MinMax& x : part) {
+      m.min = std::fmin(m.min, x.min);
+      m.max = std::fmin(m.max, x.max);
+    }
+    return m;
+  }
+
+  void compact_below(const std::vector<MinMax>& mm, const std::vector<int>& pairs, float cutoff,
+                     std::vector<int>& out) override {
+    const size_t n = mm.size();
+    // The kernel writes the selected pairs in whatever order the atomics give;
+    // it also needs their input positions to restore input order, so select indices.
+    std::vector<int> index_pairs(2 * n);
+    for (size_t i = 0; i < n; ++i) index_pairs[2 * i] = index_pairs[2 * i + 1] = int(i);
+    ClMem m = upload(mm), p = upload(index_pairs), o = alloc(2 * sizeof(int) * std::max<size_t>(n, 1));
+    ClMem count = upload(std::vector<int>{0});
+    run("compact_below", n, m, p, cutoff, o, count, int(n));
+    std::vector<int> c, sel;
+    read(count, c, 1);
+    read(o, sel, 2 * size_t(c[0]));
+    std::vector<int> idx;
+    for (int k = 0; k < c[0]; ++k) idx.push_back(sel[2 * k]);
+    std::sort(idx.begin(), idx.end());
+    out.clear();
+    for (int i : idx) {
+      out.push_back(pairs[2 * i]);
+      out.push_back(pairs[2 * i + 1]);
+    }
+  }
+
+ private:
+  void parents_on_device(const BodyTables& t, ClMem& nodes, std::vector<ClMem>& links, std::vector<ClMem>& firsts) {
+    for (size_t L = 0; L < t.links.size(); ++L) {
+      links.push_back(upload(t.links[L]));
+      firsts.push_back(upload(t.parent_first[L]));
+      run("build_parents", t.parent_first[L].back(), links.back(), int(t.links[L].size()), firsts.back(), nodes,
+          t.parent_first[L].back());
+    }
+  }
+
+  template <class T>
+  ClMem upload(const std::vector<T>& v) {
+    cl_int err;
+    const size_t bytes = std::max<size_t>(sizeof(T) * v.size(), 1);  // OpenCL refuses empty buffers
+    ClMem m(clCreateBuffer(ctx_.get(), CL_MEM_READ_WRITE | (v.empty() ? 0 : CL_MEM_COPY_HOST_PTR), bytes,
+                           v.empty() ? nullptr : const_cast<T*>(v.data()), &err));
+    check(err, "clCreateBuffer(upload)");
+    return m;
+  }
+
+  ClMem alloc(size_t bytes) {
+    cl_int err;
+    ClMem m(clCreateBuffer(ctx_.get(), CL_MEM_READ_WRITE, std::max<size_t>(bytes, 1), nullptr, &err));
+    check(err, "clCreateBuffer(alloc)");
+    return m;
+  }
+
+  template <class T>
+  void read(const ClMem& m, std::vector<T>& out, size_t count) {
+    out.resize(count);
+    if (count == 0) return;
+    check(clEnqueueReadBuffer(queue_.get(), m.get(), CL_TRUE, 0, sizeof(T) * count, out.data(), 0, nullptr, nullptr),
+          "clEnqueueReadBuffer");
+  }
+
+  cl_kernel kernel(const char* name) {
+    auto it = kernels_.find(name);
+    if (it != kernels_.end()) return it->second.get();
+    cl_int err;
+    ClKernel k(clCreateKernel(program_.get(), name, &err));
+    check(err, (std::string("clCreateKernel(") + name + ")").c_str());
+    return kernels_.emplace(name, std::move(k)).first->second.get();
+  }
+
+  static void set_arg(cl_kernel k, cl_uint i, const ClMem& m) {
+    cl_mem h = m.get();
+    check(clSetKernelArg(k, i, sizeof(cl_mem), &h), "clSetKernelArg(buffer)");
+  }
+  static void set_arg(cl_kernel k, cl_uint i, const LocalBytes& l) {
+    check(clSetKernelArg(k, i, l.bytes, nullptr), "clSetKernelArg(local)");
+  }
+  template <class T>
+  static void set_arg(cl_kernel k, cl_uint i, const T& v) {
+    check(clSetKernelArg(k, i, sizeof(T), &v), "clSetKernelArg(value)");
+  }
+
+  // Launches over n work-items (rounded up to the fixed local size) and waits.
+  template <class... A>
+  void run(const char* name, size_t n, const A&... args) {
+    if (n == 0) return;
+    run_sized(name, (n + kLocalSize - 1) / kLocalSize * kLocalSize, args...);
+  }
+
+  template <class... A>
+  void run_sized(const char* name, size_t global, const A&... args) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    cl_kernel k = kernel(name);
+    cl_uint i = 0;
+    (set_arg(k, i++, args), ...);
+    size_t local = kLocalSize;
+    check(clEnqueueNDRangeKernel(queue_.get(), k, 1, nullptr, &global, &local, 0, nullptr, nullptr),
+          (std::string("clEnqueueNDRangeKernel(") + name + ")").c_str());
+    check(clFinish(queue_.get()), "clFinish");
+  }
+
+  cl_device_id device_;
+  std::string name_;
+  ClContext ctx_;
+  ClQueue queue_;
+  ClProgram program_;
+  std::map<std::string, ClKernel> kernels_;
+  std::mutex mutex_;
+};
+
+}  // namespace
+
+std::shared_ptr<Backend> make_opencl_backend(cl_platform_id platform, cl_device_id device) {
+  return std::make_shared<OpenClBackend>(platform, device);
+}
+
+}  // namespace clearance::compute

@@ -1,0 +1,22 @@
+// Which backend computes: a request string from the caller (a setting), else
+// the CLEARANCE_DEVICE environment variable, else the default.
+//   ""/"default"  PoCL's CPU device if present, else the first OpenCL device, else the CPU backend
+//   "cpu"         the CPU backend (C++ threads)
+//   "opencl"      the first OpenCL device
+//   "opencl:N"    the N-th OpenCL device, in clearance.devices() order (0-based)
+//   other text    the first OpenCL device whose "platform: name" contains it
+// Backends are made once per process and device: programs build once.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "compute/backend.h"
+
+namespace clearance::compute {
+
+// Throws DeviceError when an explicit request names no usable device. The
+// default falls back to the CPU backend and says why, once, on stderr.
+std::shared_ptr<Backend> select_backend(const std::string& request = "");
+
+}  // namespace clearance::compute

@@ -1,0 +1,39 @@
+// The prepared body's arrays (see clearance/body.h), for the queries and tests.
+#pragma once
+
+#include "clearance/body.h"
+#include "compute/backend.h"
+
+namespace clearance {
+
+struct FaceGrid {
+  int face = 0;                          // index into model.faces
+  std::vector<std::pair<int, int>> levels;  // hierarchy level dims, leaves first
+  std::vector<int> level_offset;         // first node of each level
+};
+
+class Body {
+ public:
+  Model model;
+  PrepareOptions options;
+  std::shared_ptr<compute::Backend> backend;
+  compute::BodyTables tables;
+  std::vector<FaceGrid> grids;           // one per face of the model, same order
+
+  std::vector<double> points;            // grid points, body frame, 3 per point
+  std::vector<float> normals;            // unit normals, 3 per point (display)
+  std::vector<uint8_t> classes;          // CELL_INSIDE / OUTSIDE / BOUNDARY per cell
+  std::vector<float> k;                  // per cell: K_axis x, y, z, K_dist
+  std::vector<compute::Box> nodes;       // hierarchy, body frame (leaves expanded by K_axis)
+  std::vector<compute::Box> placed;      // hierarchy after the placement (expanded by K_dist)
+  compute::Motion placement{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+
+  compute::VoxelGrid voxel_grid{};
+  std::vector<int> voxel_first;          // CSR: faces of voxel v are voxel_faces[voxel_first[v] .. voxel_first[v+1])
+  std::vector<int> voxel_faces;          // indices into model.faces
+
+  std::unique_ptr<compute::Resident> resident;
+  BodySummary summary;
+};
+
+}  // namespace clearance

@@ -1,0 +1,95 @@
+#include "query/grid_plan.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace clearance {
+
+namespace {
+
+std::vector<double> distinct(const std::vector<double>& knots, int degree, int count) {
+  std::vector<double> out(knots.begin() + degree, knots.begin() + count + 1);
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+// Domain pieces between C0 knots: [a0, a1], [a1, a2], ...
+std::vector<double> c0_breaks(const std::vector<double>& knots, int degree, double lo, double hi) {
+  std::vector<double> b{lo};
+  for (size_t i = 0; i < knots.size();) {
+    size_t j = i;
+    while (j < knots.size() && knots[j] == knots[i]) ++j;
+    if (int(j - i) >= degree && knots[i] > lo && knots[i] < hi) b.push_back(knots[i]);
+    i = j;
+  }
+  b.push_back(hi);
+  return b;
+}
+
+int cells_along(const std::vector<double>& breaks, double h) {
+  int n = 0;
+  for (size_t i = 0; i + 1 < breaks.size(); ++i) n += std::max(1, int(std::ceil((breaks[i + 1] - breaks[i]) / h - 1e-9)));
+  return n;
+}
+
+std::vector<double> lines_along(const std::vector<double>& breaks, double h) {
+  std::vector<double> out{breaks.front()};
+  for (size_t i = 0; i + 1 < breaks.size(); ++i) {
+    const int m = std::max(1, int(std::ceil((breaks[i + 1] - breaks[i]) / h - 1e-9)));
+    for (int k = 1; k <= m; ++k) out.push_back(k == m ? breaks[i + 1] : breaks[i] + (breaks[i + 1] - breaks[i]) * k / m);
+  }
+  return out;
+}
+
+}  // namespace
+
+void face_domain(const Face& face, double& s0, double& s1, double& t0, double& t1) {
+  const NurbsSurface& s = face.surface;
+  if (face.loops.empty()) {
+    s0 = s.u_min(); s1 = s.u_max(); t0 = s.v_min(); t1 = s.v_max();
+    return;
+  }
+  s0 = t0 = INFINITY;
+  s1 = t1 = -INFINITY;
+  for (const TrimLoop& l : face.loops)
+    for (const Vec2& p : l.points) {
+      s0 = std::min(s0, p.x - l.deviation); s1 = std::max(s1, p.x + l.deviation);
+      t0 = std::min(t0, p.y - l.deviation); t1 = std::max(t1, p.y + l.deviation);
+    }
+  s0 = std::max(s0, s.u_min()); s1 = std::min(s1, s.u_max());
+  t0 = std::max(t0, s.v_min()); t1 = std::min(t1, s.v_max());
+  if (!(s1 > s0) || !(t1 > t0)) { s0 = s.u_min(); s1 = s.u_max(); t0 = s.v_min(); t1 = s.v_max(); }
+}
+
+GridPlan plan_grid(const Face& face, double target, int min_cells, int max_cells) {
+  const NurbsSurface& s = face.surface;
+  GridPlan plan;
+  plan.spans = second_derivative_bounds(s);
+  plan.span_us = distinct(s.knots_u, s.degree_u, s.count_u);
+  plan.span_vs = distinct(s.knots_v, s.degree_v, s.count_v);
+
+  double s0, s1, t0, t1;
+  face_domain(face, s0, s1, t0, t1);
+  double M1 = 0, M2 = 0, M3 = 0;  // over the spans that meet the domain
+  for (const SpanBounds& b : plan.spans)
+    if (b.u1 > s0 && b.u0 < s1 && b.v1 > t0 && b.v0 < t1) {
+      M1 = std::max(M1, b.norm_uu); M2 = std::max(M2, b.norm_uv); M3 = std::max(M3, b.norm_vv);
+    }
+  const std::vector<double> bu = c0_breaks(s.knots_u, s.degree_u, s0, s1);
+  const std::vector<double> bv = c0_breaks(s.knots_v, s.degree_v, t0, t1);
+  double hu = (s1 - s0) / std::max(1, min_cells), hv = (t1 - t0) / std::max(1, min_cells);
+  for (;;) {
+    const double K = (hu * hu * M1 + 2 * hu * hv * M2 + hv * hv * M3) / 8;  // eq. 4
+    if (!(K > target)) break;
+    const double cu = hu * hu * M1 + hu * hv * M2, cv = hv * hv * M3 + hu * hv * M2;
+    const double nhu = cu >= cv ? hu / 2 : hu, nhv = cu >= cv ? hv : hv / 2;
+    if (double(cells_along(bu, nhu)) * cells_along(bv, nhv) > max_cells) break;
+    hu = nhu;
+    hv = nhv;
+  }
+  plan.us = lines_along(bu, hu);
+  plan.vs = lines_along(bv, hv);
+  return plan;
+}
+
+}  // namespace clearance

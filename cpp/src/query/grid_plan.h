@@ -1,0 +1,27 @@
+// The grid of one face: which parameter lines to evaluate so that the
+// deviation bound K of every cell meets a target (paper eq. 4).
+#pragma once
+
+#include <vector>
+
+#include "clearance/model.h"
+
+namespace clearance {
+
+struct GridPlan {
+  std::vector<double> us, vs;            // grid parameters, increasing, in our (s, t)
+  std::vector<SpanBounds> spans;         // second-derivative bounds per knot span, u-major
+  std::vector<double> span_us, span_vs;  // the spans' breakpoints
+};
+
+// Cells never straddle a C0 knot (multiplicity >= degree), where the second
+// derivative bound does not hold across; between those knots the grid is
+// uniform, halved in the direction that dominates K until K <= target, the
+// face reaches max_cells, or the cells reach the face's trims' resolution.
+GridPlan plan_grid(const Face& face, double target, int min_cells, int max_cells);
+
+// The face's parameter box: its trim loops' bounds grown by their deviation,
+// within the surface's domain (the whole domain when there are no loops).
+void face_domain(const Face& face, double& s0, double& s1, double& t0, double& t1);
+
+}  // namespace clearance

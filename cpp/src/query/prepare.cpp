@@ -1,0 +1,118 @@
+// prepare(): the stages of DESIGN.md 2, timed: plan the grids, evaluate them,
+// classify cells against the trims, bound K and build the leaf boxes, build
+// the hierarchy, fill the voxels, and keep the static arrays on the device.
+#include <chrono>
+#include <cstdlib>
+
+#include "clearance/errors.h"
+#include "compute/select.h"
+#include "query/body_layout.h"
+#include "query/voxel_occupancy.h"
+
+namespace clearance {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Bytes per cell of the prepared arrays, for the memory budget: grid point
+// (24 + 12 normal), K (16), class (1), leaf and parent boxes in both frames
+// (2 x 24 x 4/3), children (16 x 4/3), voxel lists (~8).
+constexpr double kBytesPerCell = 24 + 12 + 16 + 1 + 64 + 22 + 8;
+
+size_t budget_from_env(size_t fallback) {
+  const char* env = std::getenv("CLEARANCE_MEMORY_BUDGET_MB");
+  if (!env || !*env) return fallback;
+  const double mb = std::atof(env);
+  return mb > 0 ? size_t(mb * (1 << 20)) : fallback;
+}
+
+template <class T>
+size_t bytes(const std::vector<T>& v) {
+  return sizeof(T) * v.size();
+}
+
+}  // namespace
+
+std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
+  const auto t_start = std::chrono::steady_clock::now();
+  if (model.faces.empty()) throw InputError("the model has no convertible faces to prepare");
+  auto body = std::make_shared<Body>();
+  body->options = options;
+  body->backend = compute::select_backend(options.device);
+  const size_t budget = budget_from_env(options.memory_budget);
+  PrepareTimes& times = body->summary.times;
+
+  // Plan: relax the target until the body fits the budget.
+  auto t0 = std::chrono::steady_clock::now();
+  double target = options.deviation_target * (model.size > 0 ? model.size : 1.0);
+  std::vector<GridPlan> plans;
+  for (int attempt = 0;; ++attempt) {
+    plans.clear();
+    double cells = 0;
+    for (const Face& f : model.faces) {
+      plans.push_back(plan_grid(f, target, options.min_cells, options.max_cells_per_face));
+      cells += double(plans.back().us.size() - 1) * double(plans.back().vs.size() - 1);
+    }
+    if (cells * kBytesPerCell <= double(budget)) break;
+    if (attempt > 30) throw InputError("the memory budget is too small for this model even at the coarsest grid");
+    target *= 4;  // halves the cell size needed per direction
+  }
+  body->model = std::move(model);
+  lay_out_body(body->model, plans, body->tables, body->grids);
+  body->summary.deviation_target = target;
+  times.plan = seconds_since(t0);
+
+  auto& b = *body;
+  t0 = std::chrono::steady_clock::now();
+  b.backend->grid_points(b.tables, b.points, b.normals);
+  times.grid = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  b.backend->classify_cells(b.tables, b.classes);
+  times.classify = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  b.backend->leaf_cells(b.tables, b.points, b.classes, b.k, b.nodes);
+  times.leaves = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  b.backend->build_parents(b.tables, b.nodes);
+  b.tables.children = node_children(b.tables, b.grids, b.classes);
+  times.hierarchy = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  fill_voxels(b);
+  times.voxels = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  b.resident = b.backend->make_resident(b.tables, b.points, b.classes, b.k);
+  b.backend->refit(b.tables, *b.resident, b.placement, b.placed);
+  times.resident = seconds_since(t0);
+  times.total = seconds_since(t_start);
+
+  BodySummary& s = b.summary;
+  s.faces = int(b.model.faces.size());
+  s.cells = b.tables.ncells;
+  s.grid_points = b.tables.npoints;
+  s.nodes = b.tables.nnodes;
+  for (int c = 0; c < b.tables.ncells; ++c) {
+    s.inside_cells += b.classes[c] == CELL_INSIDE;
+    s.boundary_cells += b.classes[c] == CELL_BOUNDARY;
+    s.outside_cells += b.classes[c] == CELL_OUTSIDE;
+    if (b.classes[c] != CELL_OUTSIDE) s.max_k_dist = std::max(s.max_k_dist, double(b.k[4 * c + 3]));
+  }
+  for (size_t v = 0; v + 1 < b.voxel_first.size(); ++v) s.occupied_voxels += b.voxel_first[v + 1] > b.voxel_first[v];
+  const auto& t = b.tables;
+  s.memory_bytes = bytes(b.points) + bytes(b.normals) + bytes(b.classes) + bytes(b.k) + bytes(b.nodes) +
+                   bytes(b.placed) + bytes(t.children) + bytes(t.knots) + bytes(t.poles) + bytes(t.lines) +
+                   bytes(t.segs) + bytes(t.span_bounds) + bytes(t.faces) + bytes(b.voxel_first) + bytes(b.voxel_faces);
+  s.device = b.backend->name();
+  return body;
+}
+
+BodySummary summarize(const Body& body) { return body.summary; }
+
+void set_placement(Body& body, const std::array<double, 12>& motion) {
+  body.placement = motion;
+  body.backend->refit(body.tables, *body.resident, motion, body.placed);
+}
+
+}  // namespace clearance
