@@ -8,7 +8,11 @@ add_executable(clearance_tests
   test_param_map.cpp
   test_brep_conversion.cpp
   test_input_errors.cpp
-  test_devices.cpp)
+  test_devices.cpp
+  test_compute_primitives.cpp
+  test_enclosure.cpp
+  test_cell_trims.cpp
+  test_no_opencl.cpp)
 target_link_libraries(clearance_tests PRIVATE clearance_brep GTest::gtest_main
   TKPrim TKBO TKFillet TKOffset)
 # Bundled models always; ../shared/models only when it sits beside the checkout.
@@ -18,3 +22,11 @@ target_compile_definitions(clearance_tests PRIVATE
 
 include(GoogleTest)
 gtest_discover_tests(clearance_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+
+# The same library with no OpenCL platform at all: the ICD loader looks in an empty folder.
+set(NO_ICD_DIR ${CMAKE_CURRENT_BINARY_DIR}/no-opencl-vendors)
+file(MAKE_DIRECTORY ${NO_ICD_DIR})
+add_test(NAME no_opencl
+  COMMAND clearance_tests --gtest_filter=NoOpenCL.*:ComputePrimitives.*:Enclosure.GeneratedAndBundledModels:Enclosure.ThousandRandomFaces:CellTrims.GeneratedAndBundledModels)
+set_tests_properties(no_opencl PROPERTIES TIMEOUT 1200
+  ENVIRONMENT "OCL_ICD_VENDORS=${NO_ICD_DIR};CLEARANCE_EXPECT_NO_OPENCL=1;CLEARANCE_DEVICE=")

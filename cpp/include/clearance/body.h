@@ -21,6 +21,9 @@ struct PrepareOptions {
   // Memory the prepared arrays may take; the target is relaxed (4x per step)
   // until the body fits. CLEARANCE_MEMORY_BUDGET_MB overrides the default.
   std::size_t memory_budget = std::size_t(256) << 20;
+  // Largest cell across, relative to the model size: flat faces (K = 0) still
+  // get leaves fine enough to prune and to cull their trims.
+  double max_cell_extent = 1.0 / 16;
   int min_cells = 4;             // per direction and face, so that every face has a hierarchy to prune
   int max_cells_per_face = 1 << 18;
   int voxels = 40;               // per axis (paper sec. 5.4)

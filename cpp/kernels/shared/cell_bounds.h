@@ -43,13 +43,23 @@ FN void cell_deviation(FaceTable f, GLOBAL const double* lines, GLOBAL const flo
   out[3] = round_up((du * du * M[9] + 2.0 * du * dv * M[10] + dv * dv * M[11]) * 0.125 * (1.0 + 1e-12));
 }
 
-/* Box of the cell's four grid points expanded by e[0..2], rounded outward.
- * Non-finite input gives the everything box, never a box that misses the surface. */
-FN Box corner_box(const double* p00, const double* p10, const double* p01, const double* p11, const float* e) {
+/* Relative rounding of the grid points and of a motion applied to them. */
+#define POINT_ROUNDING 1.0e-13
+
+/* Box of the cell's four grid points expanded by e[0..2] plus `margin` (the
+ * evaluation's rounding) and POINT_ROUNDING of the coordinates, rounded outward:
+ * the surface between the grid points, evaluated in double, stays inside even
+ * where the box is flat (a plane). Non-finite input gives the everything box,
+ * never a box that misses the surface. */
+FN Box corner_box(const double* p00, const double* p10, const double* p01, const double* p11, const float* e,
+                  float margin) {
   Box b;
   for (int k = 0; k < 3; ++k) {
-    double lo = fmin(fmin(p00[k], p10[k]), fmin(p01[k], p11[k])) - (double)e[k];
-    double hi = fmax(fmax(p00[k], p10[k]), fmax(p01[k], p11[k])) + (double)e[k];
+    double lo = fmin(fmin(p00[k], p10[k]), fmin(p01[k], p11[k]));
+    double hi = fmax(fmax(p00[k], p10[k]), fmax(p01[k], p11[k]));
+    double grow = (double)e[k] + (double)margin + POINT_ROUNDING * fmax(fabs(lo), fabs(hi));
+    lo -= grow;
+    hi += grow;
     /* fmin and fmax drop a NaN operand, so test every input */
     if (!(isfinite(p00[k]) && isfinite(p10[k]) && isfinite(p01[k]) && isfinite(p11[k]) && isfinite(lo) && isfinite(hi))) {
       lo = -INFINITY;
@@ -100,7 +110,7 @@ FN void leaf_cell_at(GLOBAL const FaceTable* faces, int nfaces, GLOBAL const int
   for (int q = 0; q < 4; ++q) k[4 * c + q] = K[q];
   double p00[3], p10[3], p01[3], p11[3];
   cell_corners(f, points, li, p00, p10, p01, p11);
-  nodes[f.node + li] = classes[c] == CELL_OUTSIDE ? empty_box() : corner_box(p00, p10, p01, p11, K);
+  nodes[f.node + li] = classes[c] == CELL_OUTSIDE ? empty_box() : corner_box(p00, p10, p01, p11, K, f.eval_margin);
 }
 
 /* Element c of refit_cells: moved corners, expanded by K_dist (rotation invariant). */
@@ -118,6 +128,6 @@ FN void refit_cell_at(GLOBAL const FaceTable* faces, int nfaces, GLOBAL const in
   apply_motion(motion, p11, q11);
   float kd = k[4 * c + 3];
   float e[3] = {kd, kd, kd};
-  nodes[f.node + li] = corner_box(q00, q10, q01, q11, e);
+  nodes[f.node + li] = corner_box(q00, q10, q01, q11, e, f.eval_margin);
 }
 #endif

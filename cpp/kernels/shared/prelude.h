@@ -51,6 +51,7 @@ typedef struct {
   int span_lines_u, span_lines_v;   /* offsets into lines[]: span_nu + 1, span_nv + 1 breakpoints */
   int segs, nsegs;            /* offset into segs[] (4 doubles each: s0 t0 s1 t1), count */
   float trim_band;            /* max trim polyline deviation: the classification's safety band */
+  float eval_margin;          /* rounding of a double evaluation, from the poles' magnitude */
   int has_trims;              /* 0: the whole rectangle is the face */
 } FaceTable;
 

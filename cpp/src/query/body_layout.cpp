@@ -23,7 +23,12 @@ void lay_out_body(const Model& model, const std::vector<GridPlan>& plans, comput
     f.knots_v = int(t.knots.size());
     t.knots.insert(t.knots.end(), s.knots_v.begin(), s.knots_v.end());
     f.poles = int(t.poles.size() / 4);
-    for (const Vec4& P : s.poles) t.poles.insert(t.poles.end(), {P.x, P.y, P.z, P.w});
+    double reach = 0;  // largest control point coordinate: the scale of the evaluation's rounding
+    for (const Vec4& P : s.poles) {
+      t.poles.insert(t.poles.end(), {P.x, P.y, P.z, P.w});
+      reach = std::max({reach, std::fabs(P.x / P.w), std::fabs(P.y / P.w), std::fabs(P.z / P.w)});
+    }
+    f.eval_margin = compute::round_up(64 * (s.degree_u + s.degree_v + 2) * 1.2e-16 * reach);
     f.nu = int(plan.us.size()) - 1;
     f.nv = int(plan.vs.size()) - 1;
     f.lines_u = int(t.lines.size());

@@ -61,7 +61,24 @@ void face_domain(const Face& face, double& s0, double& s1, double& t0, double& t
   if (!(s1 > s0) || !(t1 > t0)) { s0 = s.u_min(); s1 = s.u_max(); t0 = s.v_min(); t1 = s.v_max(); }
 }
 
-GridPlan plan_grid(const Face& face, double target, int min_cells, int max_cells) {
+// Longest control polygon row along u (dir 0) or v: at least the length of the
+// surface's iso-curves for polynomial faces, an estimate for rational ones.
+double polygon_length(const NurbsSurface& s, int dir) {
+  double best = 0;
+  const int rows = dir == 0 ? s.count_v : s.count_u, n = dir == 0 ? s.count_u : s.count_v;
+  for (int r = 0; r < rows; ++r) {
+    double len = 0;
+    for (int k = 0; k + 1 < n; ++k) {
+      const Vec4& a = dir == 0 ? s.pole(k, r) : s.pole(r, k);
+      const Vec4& b = dir == 0 ? s.pole(k + 1, r) : s.pole(r, k + 1);
+      len += norm((1.0 / a.w) * a.xyz() - (1.0 / b.w) * b.xyz());
+    }
+    best = std::max(best, len);
+  }
+  return best;
+}
+
+GridPlan plan_grid(const Face& face, double target, double max_extent, int min_cells, int max_cells) {
   const NurbsSurface& s = face.surface;
   GridPlan plan;
   plan.spans = second_derivative_bounds(s);
@@ -78,6 +95,15 @@ GridPlan plan_grid(const Face& face, double target, int min_cells, int max_cells
   const std::vector<double> bu = c0_breaks(s.knots_u, s.degree_u, s0, s1);
   const std::vector<double> bv = c0_breaks(s.knots_v, s.degree_v, t0, t1);
   double hu = (s1 - s0) / std::max(1, min_cells), hv = (t1 - t0) / std::max(1, min_cells);
+  const double lu = polygon_length(s, 0) * (s1 - s0) / (s.u_max() - s.u_min());
+  const double lv = polygon_length(s, 1) * (t1 - t0) / (s.v_max() - s.v_min());
+  if (max_extent > 0) {
+    if (lu > max_extent) hu = std::min(hu, (s1 - s0) * max_extent / lu);
+    if (lv > max_extent) hv = std::min(hv, (t1 - t0) * max_extent / lv);
+  }
+  while (double(cells_along(bu, hu)) * cells_along(bv, hv) > max_cells) {  // the extent rule yields to the cap
+    if ((s1 - s0) / hu > (t1 - t0) / hv) hu *= 2; else hv *= 2;
+  }
   for (;;) {
     const double K = (hu * hu * M1 + 2 * hu * hv * M2 + hv * hv * M3) / 8;  // eq. 4
     if (!(K > target)) break;

@@ -16,9 +16,11 @@ struct GridPlan {
 
 // Cells never straddle a C0 knot (multiplicity >= degree), where the second
 // derivative bound does not hold across; between those knots the grid is
-// uniform, halved in the direction that dominates K until K <= target, the
-// face reaches max_cells, or the cells reach the face's trims' resolution.
-GridPlan plan_grid(const Face& face, double target, int min_cells, int max_cells);
+// uniform, halved in the direction that dominates K until K <= target or the
+// face reaches max_cells. Cells are also kept under `max_extent` across (the
+// control polygon's length estimates it), so that flat faces, where K is 0,
+// still get leaves small enough to prune and to cull their trims.
+GridPlan plan_grid(const Face& face, double target, double max_extent, int min_cells, int max_cells);
 
 // The face's parameter box: its trim loops' bounds grown by their deviation,
 // within the surface's domain (the whole domain when there are no loops).

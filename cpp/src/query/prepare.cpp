@@ -47,18 +47,20 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
 
   // Plan: relax the target until the body fits the budget.
   auto t0 = std::chrono::steady_clock::now();
-  double target = options.deviation_target * (model.size > 0 ? model.size : 1.0);
+  const double scale = model.size > 0 ? model.size : 1.0;
+  double target = options.deviation_target * scale, extent = options.max_cell_extent * scale;
   std::vector<GridPlan> plans;
   for (int attempt = 0;; ++attempt) {
     plans.clear();
     double cells = 0;
     for (const Face& f : model.faces) {
-      plans.push_back(plan_grid(f, target, options.min_cells, options.max_cells_per_face));
+      plans.push_back(plan_grid(f, target, extent, options.min_cells, options.max_cells_per_face));
       cells += double(plans.back().us.size() - 1) * double(plans.back().vs.size() - 1);
     }
     if (cells * kBytesPerCell <= double(budget)) break;
     if (attempt > 30) throw InputError("the memory budget is too small for this model even at the coarsest grid");
     target *= 4;  // halves the cell size needed per direction
+    extent *= 2;
   }
   body->model = std::move(model);
   lay_out_body(body->model, plans, body->tables, body->grids);

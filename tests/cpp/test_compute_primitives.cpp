@@ -1,0 +1,303 @@
+// Every compute primitive: the OpenCL result equals the CPU backend's, and both
+// match a double-precision reference written here, independently of the
+// kernels (float boxes must contain the double boxes).
+#include <algorithm>
+#include <limits>
+#include <set>
+
+#include "compute_util.h"
+
+namespace clearance::test {
+
+namespace {
+
+using compute::Box;
+using compute::MinMax;
+
+// Within a few float ulps (float results of two compilers, one may contract to FMA).
+bool near_float(float a, float b, int ulps = 2) {
+  if (a == b) return true;
+  if (!std::isfinite(a) || !std::isfinite(b)) return false;
+  return std::fabs(a - b) <= ulps * std::numeric_limits<float>::epsilon() * std::max(std::fabs(a), std::fabs(b));
+}
+
+// Boxes of two backends: coordinates within a few ulps, or within 1e-12 of the
+// model size near zero (where the double inputs' last bits move the float far).
+int differing_boxes(const std::vector<Box>& a, const std::vector<Box>& b, double size) {
+  int bad = a.size() == b.size() ? 0 : 1;
+  auto same = [&](float x, float y) { return near_float(x, y) || std::fabs(double(x) - y) <= 1e-12 * size; };
+  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    for (int k = 0; k < 3; ++k) bad += !same(a[i].lo[k], b[i].lo[k]) || !same(a[i].hi[k], b[i].hi[k]);
+  return bad;
+}
+
+// Reference K of a cell: the per-span bounds' maxima over the spans the open cell meets, eq. 4 in double.
+void reference_k(const std::vector<SpanBounds>& spans, double u0, double u1, double v0, double v1, double out[4]) {
+  double M[12] = {0};
+  for (const SpanBounds& s : spans) {
+    if (!(s.u1 > u0 && s.u0 < u1 && s.v1 > v0 && s.v0 < v1)) continue;
+    const double v[12] = {s.axis_uu.x, s.axis_uu.y, s.axis_uu.z, s.axis_uv.x, s.axis_uv.y, s.axis_uv.z,
+                          s.axis_vv.x, s.axis_vv.y, s.axis_vv.z, s.norm_uu,   s.norm_uv,   s.norm_vv};
+    for (int q = 0; q < 12; ++q) M[q] = std::max(M[q], v[q]);
+  }
+  const double du = u1 - u0, dv = v1 - v0;
+  for (int q = 0; q < 3; ++q) out[q] = (du * du * M[q] + 2 * du * dv * M[3 + q] + dv * dv * M[6 + q]) / 8;
+  out[3] = (du * du * M[9] + 2 * du * dv * M[10] + dv * dv * M[11]) / 8;
+}
+
+// The prepared arrays of one model must agree across backends and with the references.
+void check_model(const std::string& name, const Model& model, PrepareOptions options = {}) {
+  SCOPED_TRACE(name);
+  const auto devices = available_devices();
+  std::vector<std::shared_ptr<Body>> bodies;
+  for (const std::string& d : devices) bodies.push_back(prepare_on(model, d, options));
+  const Body& b = *bodies[0];
+  const double size = model.size > 0 ? model.size : 1.0;
+
+  // Grid points against the evaluator of the model layer; normals are unit or zero.
+  for (size_t fi = 0; fi < b.model.faces.size(); ++fi) {
+    const auto& f = b.tables.faces[fi];
+    for (int i = 0; i <= f.nu; ++i)
+      for (int j = 0; j <= f.nv; ++j) {
+        const int g = f.grid + i * (f.nv + 1) + j;
+        const Vec3 ref = evaluate(b.model.faces[fi].surface, b.tables.lines[f.lines_u + i], b.tables.lines[f.lines_v + j]);
+        const Vec3 got{b.points[3 * g], b.points[3 * g + 1], b.points[3 * g + 2]};
+        ASSERT_LE(norm(got - ref), 1e-12 * size) << "grid point " << g;
+        const double len = std::hypot(b.normals[3 * g], b.normals[3 * g + 1], b.normals[3 * g + 2]);
+        ASSERT_TRUE(len == 0 || std::fabs(len - 1) < 1e-5);
+      }
+  }
+  // K against the reference, rounded up; leaf boxes contain the double corner box grown by K_axis.
+  for (size_t fi = 0; fi < b.model.faces.size(); ++fi) {
+    const auto& f = b.tables.faces[fi];
+    const auto spans = second_derivative_bounds(b.model.faces[fi].surface);
+    for (int i = 0; i < f.nu; ++i)
+      for (int j = 0; j < f.nv; ++j) {
+        const int c = f.cell + i * f.nv + j;
+        double u0, u1, v0, v1, K[4];
+        cell_range(b, int(fi), i, j, u0, u1, v0, v1);
+        reference_k(spans, u0, u1, v0, v1, K);
+        for (int q = 0; q < 4; ++q) {
+          ASSERT_GE(double(b.k[4 * c + q]), K[q]) << "K rounded down, cell " << c;
+          ASSERT_LE(double(b.k[4 * c + q]), K[q] * (1 + 1e-6) + 1e-30) << "K too loose, cell " << c;
+        }
+        if (b.classes[c] == CELL_OUTSIDE) {
+          ASSERT_TRUE(compute::box_is_empty(b.nodes[f.node + i * f.nv + j]));
+          continue;
+        }
+        const Box& box = b.nodes[f.node + i * f.nv + j];
+        for (int di = 0; di < 2; ++di)
+          for (int dj = 0; dj < 2; ++dj) {
+            const int g = f.grid + (i + di) * (f.nv + 1) + j + dj;
+            for (int k = 0; k < 3; ++k) {
+              ASSERT_LE(double(box.lo[k]), b.points[3 * g + k] - K[k]);
+              ASSERT_GE(double(box.hi[k]), b.points[3 * g + k] + K[k]);
+            }
+          }
+      }
+  }
+  // Hierarchy: each parent is exactly the union of its children; children lists skip empty nodes.
+  for (const FaceGrid& g : b.grids)
+    for (size_t L = 1; L < g.levels.size(); ++L) {
+      const auto [cnu, cnv] = g.levels[L - 1];
+      const auto [pnu, pnv] = g.levels[L];
+      for (int i = 0; i < pnu; ++i)
+        for (int j = 0; j < pnv; ++j) {
+          Box u = compute::empty_box();
+          std::set<int> kept;
+          for (int a = 0; a < 2; ++a)
+            for (int c = 0; c < 2; ++c)
+              if (2 * i + a < cnu && 2 * j + c < cnv) {
+                const int child = g.level_offset[L - 1] + (2 * i + a) * cnv + 2 * j + c;
+                u = compute::box_union(u, b.nodes[child]);
+                if (!compute::box_is_empty(b.nodes[child])) kept.insert(child);
+              }
+          const int parent = g.level_offset[L] + i * pnv + j;
+          for (int k = 0; k < 3; ++k) ASSERT_TRUE(b.nodes[parent].lo[k] == u.lo[k] && b.nodes[parent].hi[k] == u.hi[k]);
+          std::set<int> listed;
+          for (int k = 0; k < 4; ++k)
+            if (b.tables.children[4 * parent + k] >= 0) listed.insert(b.tables.children[4 * parent + k]);
+          ASSERT_EQ(listed, kept);
+        }
+    }
+  // Backends agree: classes and voxel lists exactly, floats within ulps, points to rounding.
+  for (size_t d = 1; d < bodies.size(); ++d) {
+    const Body& o = *bodies[d];
+    SCOPED_TRACE(o.backend->name());
+    EXPECT_EQ(o.classes, b.classes);
+    ASSERT_EQ(o.points.size(), b.points.size());
+    for (size_t i = 0; i < b.points.size(); ++i) ASSERT_NEAR(o.points[i], b.points[i], 1e-13 * size);
+    ASSERT_EQ(o.k.size(), b.k.size());
+    for (size_t i = 0; i < b.k.size(); ++i) ASSERT_TRUE(near_float(o.k[i], b.k[i])) << i;
+    EXPECT_EQ(differing_boxes(o.nodes, b.nodes, size), 0);
+    EXPECT_EQ(differing_boxes(o.placed, b.placed, size), 0);
+    EXPECT_EQ(o.voxel_first, b.voxel_first);
+    EXPECT_EQ(o.voxel_faces, b.voxel_faces);
+    // Refit after a motion, on the device-resident arrays.
+    std::mt19937 rng(99);
+    for (int m = 0; m < 3; ++m) {
+      const compute::Motion motion = random_motion(rng, size);
+      auto x = bodies[0], y = bodies[d];
+      set_placement(*x, motion);
+      set_placement(*y, motion);
+      EXPECT_EQ(differing_boxes(x->placed, y->placed, size), 0) << "motion " << m;
+    }
+  }
+}
+
+std::vector<Box> random_boxes(std::mt19937& rng, int n, double scale) {
+  std::uniform_real_distribution<double> c(-scale, scale), h(0, scale / 10);
+  std::vector<Box> out(n);
+  for (Box& b : out)
+    for (int k = 0; k < 3; ++k) {
+      const double m = c(rng), e = h(rng);
+      b.lo[k] = float(m - e);
+      b.hi[k] = float(m + e);
+    }
+  return out;
+}
+
+// eq. 13-20 in double, in the paper's centre form.
+void reference_minmax(const Box& a, const Box& b, double& mn, double& mx) {
+  double s = 0, t = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double ca = 0.5 * (double(a.lo[k]) + a.hi[k]), ha = 0.5 * (double(a.hi[k]) - a.lo[k]);
+    const double cb = 0.5 * (double(b.lo[k]) + b.hi[k]), hb = 0.5 * (double(b.hi[k]) - b.lo[k]);
+    const double d = std::fabs(ca - cb);
+    s += std::pow(std::max(d - ha - hb, 0.0), 2);
+    t += std::pow(d + ha + hb, 2);
+  }
+  mn = std::sqrt(s);
+  mx = std::sqrt(t);
+}
+
+}  // namespace
+
+TEST(ComputePrimitives, PreparedArraysOnGeneratedAndBundledModels) {
+  for (const auto& [name, model] : test_models(false)) check_model(name, model);
+}
+
+// Random rational faces have loose derivative bounds: cap their grids to keep the test short.
+PrepareOptions small_grids() {
+  PrepareOptions o;
+  o.max_cells_per_face = 1024;
+  return o;
+}
+
+TEST(ComputePrimitives, PreparedArraysOnRandomFaces) { check_model("random", random_model(60, 17, 5), small_grids()); }
+
+TEST(ComputePrimitives, BoxPairAndPointBoxDistances) {
+  std::mt19937 rng(5);
+  for (double scale : {1e-3, 1.0, 1e3}) {
+    const auto a = random_boxes(rng, 3000, scale), b = random_boxes(rng, 3000, scale);
+    std::vector<int> pairs;
+    for (int i = 0; i < 20000; ++i) pairs.insert(pairs.end(), {int(rng() % a.size()), int(rng() % b.size())});
+    std::vector<std::vector<MinMax>> results;
+    for (const std::string& d : available_devices()) {
+      std::vector<MinMax> out;
+      compute::select_backend(d)->box_pairs_minmax(a, b, pairs, out);
+      results.push_back(out);
+    }
+    for (size_t i = 0; i < pairs.size() / 2; ++i) {
+      double mn, mx;
+      reference_minmax(a[pairs[2 * i]], b[pairs[2 * i + 1]], mn, mx);
+      for (const auto& r : results) {
+        ASSERT_LE(double(r[i].min), mn) << "min above the exact value";
+        ASSERT_GE(double(r[i].max), mx) << "max below the exact value";
+        ASSERT_GE(double(r[i].min), mn * (1 - 1e-6) - 1e-30);
+        ASSERT_LE(double(r[i].max), mx * (1 + 1e-6));
+      }
+      for (size_t d = 1; d < results.size(); ++d)
+        ASSERT_TRUE(near_float(results[d][i].min, results[0][i].min) && near_float(results[d][i].max, results[0][i].max));
+    }
+    // A point as the degenerate box of its rounded coordinates.
+    const Vec3 q{0.3 * scale, -0.2 * scale, 0.1 * scale};
+    Box p;
+    for (int k = 0; k < 3; ++k) {
+      const double x = k == 0 ? q.x : k == 1 ? q.y : q.z;
+      p.lo[k] = compute::round_down(x);
+      p.hi[k] = compute::round_up(x);
+    }
+    std::vector<int> index;
+    for (int i = 0; i < int(b.size()); ++i) index.push_back(i);
+    std::vector<std::vector<MinMax>> pr;
+    for (const std::string& d : available_devices()) {
+      std::vector<MinMax> out;
+      compute::select_backend(d)->point_boxes_minmax(p, b, index, out);
+      pr.push_back(out);
+    }
+    for (size_t i = 0; i < b.size(); ++i) {
+      double s = 0, t = 0;  // eq. 5-12 in double for the exact point
+      const double x[3] = {q.x, q.y, q.z};
+      for (int k = 0; k < 3; ++k) {
+        const double c = 0.5 * (double(b[i].lo[k]) + b[i].hi[k]), h = 0.5 * (double(b[i].hi[k]) - b[i].lo[k]);
+        const double dc = std::fabs(x[k] - c);
+        s += std::pow(std::max(dc - h, 0.0), 2);
+        t += std::pow(dc + h, 2);
+      }
+      for (const auto& r : pr) {
+        ASSERT_LE(double(r[i].min), std::sqrt(s));
+        ASSERT_GE(double(r[i].max), std::sqrt(t));
+      }
+      for (size_t d = 1; d < pr.size(); ++d) ASSERT_TRUE(near_float(pr[d][i].min, pr[0][i].min));
+    }
+  }
+}
+
+TEST(ComputePrimitives, ExpandReduceCompact) {
+  const Model model = random_model(8, 3, 4);
+  const auto body = prepare_on(model, "cpu", small_grids());
+  const auto& ch = body->tables.children;
+  // Pairs of random nodes of the same body, leaves and inner nodes alike.
+  std::mt19937 rng(8);
+  std::vector<int> pairs;
+  for (int i = 0; i < 5000; ++i) pairs.insert(pairs.end(), {int(rng() % body->tables.nnodes), int(rng() % body->tables.nnodes)});
+  std::vector<std::vector<int>> expanded;
+  for (const std::string& d : available_devices()) {
+    std::vector<int> out;
+    compute::select_backend(d)->expand_pairs(ch, ch, pairs, out);
+    expanded.push_back(out);
+  }
+  for (size_t i = 0; i < pairs.size() / 2; ++i) {
+    auto kids = [&](int n) {
+      std::set<int> s;
+      for (int k = 0; k < 4; ++k)
+        if (ch[4 * n + k] >= 0) s.insert(ch[4 * n + k]);
+      if (s.empty()) s.insert(n);  // a leaf stands for itself
+      return s;
+    };
+    std::set<std::pair<int, int>> want, got;
+    for (int x : kids(pairs[2 * i]))
+      for (int y : kids(pairs[2 * i + 1])) want.insert({x, y});
+    for (int s = 0; s < 16; ++s) {
+      const int x = expanded[0][32 * i + 2 * s], y = expanded[0][32 * i + 2 * s + 1];
+      if (x >= 0) got.insert({x, y});
+    }
+    ASSERT_EQ(got, want);
+  }
+  for (size_t d = 1; d < expanded.size(); ++d) EXPECT_EQ(expanded[d], expanded[0]);
+
+  std::vector<MinMax> mm(77777);
+  std::uniform_real_distribution<float> r(0, 100);
+  for (MinMax& m : mm) { m.min = r(rng); m.max = m.min + r(rng); }
+  std::vector<int> ip;
+  for (int i = 0; i < int(mm.size()); ++i) ip.insert(ip.end(), {i, 2 * i});
+  MinMax ref{INFINITY, INFINITY};
+  std::vector<int> want;
+  for (size_t i = 0; i < mm.size(); ++i) {
+    ref.min = std::min(ref.min, mm[i].min);
+    ref.max = std::min(ref.max, mm[i].max);
+    if (mm[i].min <= 3.5f) want.insert(want.end(), {ip[2 * i], ip[2 * i + 1]});
+  }
+  for (const std::string& d : available_devices()) {
+    auto be = compute::select_backend(d);
+    const MinMax got = be->min_reduce(mm);
+    EXPECT_EQ(got.min, ref.min) << d;
+    EXPECT_EQ(got.max, ref.max) << d;
+    std::vector<int> out;
+    be->compact_below(mm, ip, 3.5f, out);
+    EXPECT_EQ(out, want) << d;
+  }
+}
+
+}  // namespace clearance::test

@@ -1,0 +1,125 @@
+// Enclosure, zero violations: dense samples of the exact surface (25 per cell)
+// lie inside their cell's leaf box and within K_dist of the cell's two
+// triangles, and inside the refit box after random rigid motions; every sample
+// lies in an occupied voxel that lists its face. Over the generated and bundled
+// models, 1000 random NURBS faces, and ../shared/models when present.
+#include "compute_util.h"
+
+namespace clearance::test {
+
+namespace {
+
+struct Counts {
+  long samples = 0, box = 0, triangle = 0, voxel = 0, moved = 0;
+};
+
+constexpr double kLocal[5] = {0.0, 0.23, 0.5, 0.77, 1.0};
+
+// The cell's piecewise-linear interpolant at local (a, b): triangles (p00, p10, p11) and (p00, p11, p01).
+Vec3 interpolant(const Vec3& p00, const Vec3& p10, const Vec3& p01, const Vec3& p11, double a, double b) {
+  return a >= b ? p00 + a * (p10 - p00) + b * (p11 - p10) : p00 + b * (p01 - p00) + a * (p11 - p01);
+}
+
+Counts check_body(Body& body, int motions, unsigned seed) {
+  Counts n;
+  const auto& t = body.tables;
+  const double slack = 1e-12 * (body.model.size > 0 ? body.model.size : 1.0);
+  std::vector<Vec3> samples;
+  std::vector<int> sample_node;
+  auto grid = [&](const compute::FaceTable& f, int i, int j) {
+    const double* q = body.points.data() + 3 * (f.grid + i * (f.nv + 1) + j);
+    return Vec3{q[0], q[1], q[2]};
+  };
+  for (size_t fi = 0; fi < t.faces.size(); ++fi) {
+    const auto& f = t.faces[fi];
+    const NurbsSurface& s = body.model.faces[fi].surface;
+    for (int i = 0; i < f.nu; ++i)
+      for (int j = 0; j < f.nv; ++j) {
+        const int c = f.cell + i * f.nv + j, node = f.node + i * f.nv + j;
+        if (body.classes[c] == CELL_OUTSIDE) continue;
+        double u0, u1, v0, v1;
+        cell_range(body, int(fi), i, j, u0, u1, v0, v1);
+        const Vec3 p00 = grid(f, i, j), p10 = grid(f, i + 1, j), p01 = grid(f, i, j + 1), p11 = grid(f, i + 1, j + 1);
+        for (double a : kLocal)
+          for (double b : kLocal) {
+            const Vec3 p = evaluate(s, u0 + a * (u1 - u0), v0 + b * (v1 - v0));
+            ++n.samples;
+            if (!contains(body.nodes[node], p)) ++n.box;
+            if (norm(p - interpolant(p00, p10, p01, p11, a, b)) > body.k[4 * c + 3] + slack) ++n.triangle;
+            // The voxel of the point, with the same slack the occupancy used.
+            const auto& g = body.voxel_grid;
+            bool listed = false;
+            int v[3];
+            const double x[3] = {p.x, p.y, p.z};
+            // The grid spans the union of the leaf boxes; a point on its far face maps to index dims.
+            for (int k = 0; k < 3; ++k) v[k] = std::min(g.dims[k] - 1, int(std::floor((x[k] - g.origin[k]) / g.size[k])));
+            if (v[0] >= 0 && v[1] >= 0 && v[2] >= 0 && v[0] < g.dims[0] && v[1] < g.dims[1] && v[2] < g.dims[2]) {
+              const int id = (v[0] * g.dims[1] + v[1]) * g.dims[2] + v[2];
+              for (int q = body.voxel_first[id]; q < body.voxel_first[id + 1]; ++q) listed |= body.voxel_faces[q] == int(fi);
+            }
+            if (!listed) ++n.voxel;
+            samples.push_back(p);
+            sample_node.push_back(node);
+          }
+      }
+  }
+  std::mt19937 rng(seed);
+  for (int m = 0; m < motions; ++m) {
+    const compute::Motion motion = random_motion(rng, 2 * body.model.size);
+    set_placement(body, motion);
+    for (size_t i = 0; i < samples.size(); ++i)
+      if (!contains(body.placed[sample_node[i]], moved(motion, samples[i]))) ++n.moved;
+  }
+  return n;
+}
+
+void expect_no_violations(const std::string& name, const Counts& n) {
+  EXPECT_GT(n.samples, 0) << name;
+  EXPECT_EQ(n.box, 0) << name << ": samples outside their leaf box";
+  EXPECT_EQ(n.triangle, 0) << name << ": samples farther than K_dist from their cell's triangles";
+  EXPECT_EQ(n.voxel, 0) << name << ": samples in a voxel that does not list their face";
+  EXPECT_EQ(n.moved, 0) << name << ": moved samples outside their refit box";
+}
+
+}  // namespace
+
+TEST(Enclosure, GeneratedAndBundledModels) {
+  long total = 0;
+  for (const auto& [name, model] : test_models(false)) {
+    for (const std::string& device : available_devices()) {
+      auto body = prepare_on(model, device);
+      const Counts n = check_body(*body, 20, 1);
+      expect_no_violations(name + " on " + device, n);
+      total += n.samples;
+    }
+  }
+  std::printf("  %ld samples, 20 motions each\n", total);
+}
+
+TEST(Enclosure, ThousandRandomFaces) {
+  PrepareOptions o;
+  o.max_cells_per_face = 64;
+  o.min_cells = 2;
+  for (const std::string& device : available_devices()) {
+    auto body = prepare_on(random_model(1000, 2026), device, o);
+    ASSERT_EQ(body->model.faces.size(), 1000u);
+    const Counts n = check_body(*body, 20, 2);
+    expect_no_violations("random faces on " + device, n);
+    std::printf("  %s: %ld samples over %d cells, 20 motions\n", device.c_str(), n.samples, body->tables.ncells);
+  }
+}
+
+// Needs ../shared/models beside the checkout; skipped without it.
+TEST(Enclosure, SharedModels) {
+  const auto files = shared_model_files();
+  if (files.empty()) GTEST_SKIP() << "../shared/models not present";
+  for (const std::string& path : files) {
+    auto body = prepare_on(brep::model_from_shape(brep::read_shape_file(path)), "cpu");
+    const Counts n = check_body(*body, 20, 3);
+    expect_no_violations(path, n);
+    std::printf("  %-60s %8ld samples, %6d cells\n", path.substr(path.find("models/") + 7).c_str(), n.samples,
+                body->tables.ncells);
+  }
+}
+
+}  // namespace clearance::test
