@@ -1,9 +1,9 @@
 """The Python API: thin functions over the compiled core."""
 
-from .core import InputError, _core
+from .core import DeviceError, InputError, _core
 from .shapes import to_source
 
-__all__ = ["InputError", "describe", "devices", "version"]
+__all__ = ["DeviceError", "InputError", "describe", "devices", "prepare", "version"]
 
 
 def version():
@@ -32,3 +32,22 @@ def devices():
     of dicts with platform, name, type, version), and why no OpenCL device is
     listed when there is none."""
     return _core.devices()
+
+
+def prepare(shape, device=None, deviation_target=None, memory_budget_mb=None):
+    """A prepared body: each face evaluated on a grid fine enough that its
+    surface deviation bound K meets `deviation_target` (relative to the model
+    size, default 1e-3), with trim classes, the AABB hierarchy and voxels, on
+    the compute device. Reuse it across queries; moving it costs a refit.
+
+    `device`: "cpu", "opencl", "opencl:N" or part of a device name (see
+    devices()); default: $CLEARANCE_DEVICE, else PoCL, else the CPU backend.
+    `memory_budget_mb`: the most the prepared arrays may take (default 256, or
+    $CLEARANCE_MEMORY_BUDGET_MB); the grids coarsen to fit.
+    `body.summary` gives faces, cells, boundary cells, memory and stage times.
+    """
+    kind, value = to_source(shape)
+    options = {"device": device, "deviation_target": deviation_target, "memory_budget_mb": memory_budget_mb}
+    if kind == "file":
+        return _core.prepare_file(value, options)
+    return _core.prepare_brep(value, options)

@@ -9,3 +9,4 @@ except ImportError as exc:  # pragma: no cover - only on a broken install
         "and install it") from exc
 
 InputError = _core.InputError
+DeviceError = _core.DeviceError

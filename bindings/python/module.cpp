@@ -5,9 +5,11 @@
 
 #include "brep/model_from_shape.h"
 #include "brep/read_shape.h"
+#include "clearance/body.h"
 #include "clearance/devices.h"
 #include "clearance/errors.h"
 #include "clearance/version.h"
+#include "query/body.h"
 
 namespace py = pybind11;
 using namespace clearance;
@@ -57,12 +59,58 @@ py::dict model_summary(const Model& m) {
   return d;
 }
 
+PrepareOptions options_from(const py::dict& d) {
+  PrepareOptions o;
+  if (d.contains("device") && !d["device"].is_none()) o.device = d["device"].cast<std::string>();
+  if (d.contains("deviation_target") && !d["deviation_target"].is_none()) o.deviation_target = d["deviation_target"].cast<double>();
+  if (d.contains("memory_budget_mb") && !d["memory_budget_mb"].is_none())
+    o.memory_budget = size_t(d["memory_budget_mb"].cast<double>() * (1 << 20));
+  if (d.contains("voxels") && !d["voxels"].is_none()) o.voxels = d["voxels"].cast<int>();
+  return o;
+}
+
+py::dict body_summary(const BodySummary& s) {
+  py::dict t;
+  t["plan"] = s.times.plan; t["grid"] = s.times.grid; t["classify"] = s.times.classify;
+  t["leaves"] = s.times.leaves; t["hierarchy"] = s.times.hierarchy; t["voxels"] = s.times.voxels;
+  t["resident"] = s.times.resident; t["total"] = s.times.total;
+  py::dict d;
+  d["faces"] = s.faces; d["cells"] = s.cells; d["inside_cells"] = s.inside_cells;
+  d["boundary_cells"] = s.boundary_cells; d["outside_cells"] = s.outside_cells; d["nodes"] = s.nodes;
+  d["grid_points"] = s.grid_points; d["occupied_voxels"] = s.occupied_voxels; d["memory_bytes"] = s.memory_bytes;
+  d["deviation_target"] = s.deviation_target; d["max_k_dist"] = s.max_k_dist; d["device"] = s.device;
+  d["times"] = t;
+  return d;
+}
+
+std::shared_ptr<Body> prepare_model(Model m, const py::dict& options) {
+  const PrepareOptions o = options_from(options);
+  py::gil_scoped_release release;  // preparation runs without holding Python up
+  return prepare(std::move(m), o);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "Clearance core: B-rep to trimmed NURBS, certified distance queries.";
   m.attr("__version__") = kVersion;
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<DeviceError>(m, "DeviceError", PyExc_RuntimeError);
+
+  py::class_<Body, std::shared_ptr<Body>>(m, "Body", "A prepared body: grids, bounds, hierarchy and voxels on a compute device.")
+      .def_property_readonly("summary", [](const Body& b) { return body_summary(summarize(b)); })
+      .def("set_placement", [](Body& b, const std::array<double, 12>& motion) { set_placement(b, motion); },
+           py::arg("motion"), "Refits the boxes for x' = R x + t: R row-major (9 numbers), then t (3).")
+      .def("__repr__", [](const Body& b) {
+        const BodySummary& s = b.summary;
+        return "<clearance.Body " + std::to_string(s.faces) + " faces, " + std::to_string(s.cells) + " cells (" +
+               std::to_string(s.boundary_cells) + " boundary), " + std::to_string(s.memory_bytes >> 10) + " KiB on " +
+               s.device + ">";
+      });
+  m.def("prepare_brep", [](const std::string& brep, const py::dict& o) { return prepare_model(brep::model_from_shape(brep::read_brep_string(brep)), o); },
+        py::arg("brep"), py::arg("options") = py::dict());
+  m.def("prepare_file", [](const std::string& path, const py::dict& o) { return prepare_model(brep::model_from_shape(brep::read_shape_file(path)), o); },
+        py::arg("path"), py::arg("options") = py::dict());
 
   m.def("describe_brep", [](const std::string& brep) { return model_summary(brep::model_from_shape(brep::read_brep_string(brep))); },
         py::arg("brep"), "Per-face summary of a shape given as a BREP string.");

@@ -74,6 +74,42 @@ class DescribeTest(unittest.TestCase):
             FreeCAD.closeDocument(doc.Name)
 
 
+class PrepareTest(unittest.TestCase):
+    def test_prepare_summary(self):
+        plate = Part.makeBox(40, 30, 5).cut(Part.makeCylinder(8, 20, FreeCAD.Vector(20, 15, -5)))
+        for device in ("cpu", None):
+            body = clearance.prepare(plate, device=device)
+            s = body.summary
+            self.assertEqual(s["faces"], len(plate.Faces))
+            self.assertEqual(s["cells"], s["inside_cells"] + s["boundary_cells"] + s["outside_cells"])
+            self.assertGreater(s["outside_cells"], 0)        # cells inside the hole are culled
+            self.assertGreater(s["boundary_cells"], 0)
+            self.assertGreater(s["memory_bytes"], 0)
+            self.assertGreater(s["times"]["total"], 0)
+            self.assertIn("faces", repr(body))
+        self.assertEqual(clearance.prepare(plate, device="cpu").summary["device"], "CPU backend")
+
+    def test_prepare_target_and_budget(self):
+        cyl = Part.makeCylinder(5, 10)
+        coarse = clearance.prepare(cyl, device="cpu", deviation_target=1e-2).summary
+        fine = clearance.prepare(cyl, device="cpu", deviation_target=1e-4).summary
+        self.assertGreater(fine["cells"], coarse["cells"])
+        self.assertLessEqual(fine["max_k_dist"], fine["deviation_target"] * 1.0001)
+        small = clearance.prepare(cyl, device="cpu", deviation_target=1e-4, memory_budget_mb=0.5).summary
+        self.assertLess(small["cells"], fine["cells"])       # the grid coarsened to fit the budget
+        self.assertLessEqual(small["memory_bytes"], 0.5 * 2 ** 20 * 1.5)
+
+    def test_placement_refit(self):
+        body = clearance.prepare(Part.makeBox(1, 1, 1), device="cpu")
+        body.set_placement([1, 0, 0, 0, 1, 0, 0, 0, 1, 5, 0, 0])
+        with self.assertRaises(TypeError):
+            body.set_placement([1, 2, 3])
+
+    def test_unknown_device(self):
+        with self.assertRaisesRegex(clearance.DeviceError, "no OpenCL device matches"):
+            clearance.prepare(Part.makeBox(1, 1, 1), device="no-such-device")
+
+
 class BadInputTest(unittest.TestCase):
     def test_not_a_shape(self):
         with self.assertRaisesRegex(TypeError, "expected a Part.Shape"):

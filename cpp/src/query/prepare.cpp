@@ -2,6 +2,7 @@
 // classify cells against the trims, bound K and build the leaf boxes, build
 // the hierarchy, fill the voxels, and keep the static arrays on the device.
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 
 #include "clearance/errors.h"
@@ -57,7 +58,9 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
       plans.push_back(plan_grid(f, target, extent, options.min_cells, options.max_cells_per_face));
       cells += double(plans.back().us.size() - 1) * double(plans.back().vs.size() - 1);
     }
-    if (cells * kBytesPerCell <= double(budget)) break;
+    // The voxel index is a fixed cost: one int per voxel.
+    const double fixed = 4.0 * std::pow(double(std::max(1, options.voxels)), 3);
+    if (cells * kBytesPerCell + fixed <= double(budget)) break;
     if (attempt > 30) throw InputError("the memory budget is too small for this model even at the coarsest grid");
     target *= 4;  // halves the cell size needed per direction
     extent *= 2;

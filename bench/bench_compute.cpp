@@ -1,0 +1,154 @@
+// Compute-layer benchmark: preparation time per stage for the models in
+// tests/data and ../shared/models, refit time, and box-pair min/max
+// throughput on each backend against the measured arithmetic peak.
+// Usage: clearance_bench [--repeats N] [--models-only | --pairs-only]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "brep/model_from_shape.h"
+#include "brep/read_shape.h"
+#include "compute/select.h"
+#include "query/body.h"
+
+namespace clearance::bench {
+double measure_peak_flops();
+}
+
+using namespace clearance;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Operations of one box pair in box_box_minmax: per axis 4 subtractions, 4
+// max, 2 multiply-adds (counted 2 each); then 2 sqrt and 2 scalings.
+constexpr double kFlopsPerPair = 3 * (4 + 4 + 4) + 2 + 2;
+
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+std::vector<std::string> model_files() {
+  std::vector<std::string> out;
+  for (const char* dir : {CLEARANCE_SHARED_MODELS, CLEARANCE_TEST_DATA}) {
+    if (!fs::is_directory(dir)) continue;
+    std::vector<std::string> here;
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+      std::string ext = e.path().extension().string();
+      std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+      if (ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs" || ext == ".brep") here.push_back(e.path().string());
+    }
+    std::sort(here.begin(), here.end());
+    out.insert(out.end(), here.begin(), here.end());
+    if (!out.empty()) break;  // the shared models include the bundled ones
+  }
+  return out;
+}
+
+std::vector<std::string> devices() {
+  std::vector<std::string> out{"cpu"};
+  try {
+    compute::select_backend("opencl");
+    out.push_back("opencl");
+  } catch (const std::exception& e) {
+    std::printf("(no OpenCL device: %s)\n", e.what());
+  }
+  return out;
+}
+
+void bench_models(int repeats) {
+  std::printf("\nPreparation, median of %d (seconds per stage; refit = one placement change, warm)\n", repeats);
+  std::printf("%-34s %-7s %6s %8s %7s %7s %7s %7s %7s %7s %7s %8s %7s\n", "model", "device", "faces", "cells", "plan", "grid",
+              "trims", "leaves", "hier", "voxels", "total", "refit", "MiB");
+  for (const std::string& path : model_files()) {
+    const Model model = brep::model_from_shape(brep::read_shape_file(path));
+    const std::string name = fs::path(path).parent_path().filename().string() + "/" + fs::path(path).filename().string();
+    for (const std::string& d : devices()) {
+      std::vector<double> plan, grid, cls, leaves, hier, vox, total, refit;
+      BodySummary s;
+      for (int r = 0; r < repeats; ++r) {
+        PrepareOptions o;
+        o.device = d;
+        auto body = prepare(model, o);
+        s = body->summary;
+        plan.push_back(s.times.plan); grid.push_back(s.times.grid); cls.push_back(s.times.classify);
+        leaves.push_back(s.times.leaves); hier.push_back(s.times.hierarchy); vox.push_back(s.times.voxels);
+        total.push_back(s.times.total);
+        compute::Motion m{0, -1, 0, 1, 0, 0, 0, 0, 1, 10, 20, 30};
+        set_placement(*body, m);  // warm the refit kernels
+        const double t0 = now();
+        set_placement(*body, m);
+        refit.push_back(now() - t0);
+      }
+      std::printf("%-34s %-7s %6d %8d %7.4f %7.4f %7.4f %7.4f %7.4f %7.4f %7.4f %8.5f %7.1f\n", name.c_str(), d.c_str(),
+                  s.faces, s.cells, median(plan), median(grid), median(cls), median(leaves), median(hier), median(vox),
+                  median(total), median(refit), s.memory_bytes / 1048576.0);
+    }
+  }
+}
+
+void bench_pairs(int repeats) {
+  const double peak = bench::measure_peak_flops();
+  std::printf("\nArithmetic peak (measured, FMA loop, all threads, float): %.1f GFLOP/s\n", peak / 1e9);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> c(-100, 100), h(0, 5);
+  const int nboxes = 1 << 16, npairs = 1 << 22;
+  std::vector<compute::Box> a(nboxes), b(nboxes);
+  for (auto* v : {&a, &b})
+    for (auto& x : *v)
+      for (int k = 0; k < 3; ++k) {
+        const float m = c(rng), e = h(rng);
+        x.lo[k] = m - e;
+        x.hi[k] = m + e;
+      }
+  std::vector<int> pairs(2 * size_t(npairs));
+  for (auto& p : pairs) p = int(rng() % nboxes);
+  std::printf("Box-pair min/max (eq. 13-20), %d pairs per call, median of %d calls, host arrays in and out\n", npairs, repeats);
+  std::printf("%-70s %14s %10s %9s\n", "device", "pairs/s", "GFLOP/s", "of peak");
+  for (const std::string& d : devices()) {
+    auto be = compute::select_backend(d);
+    std::vector<compute::MinMax> out;
+    be->box_pairs_minmax(a, b, pairs, out);  // warm
+    std::vector<double> t;
+    for (int r = 0; r < repeats; ++r) {
+      const double t0 = now();
+      be->box_pairs_minmax(a, b, pairs, out);
+      t.push_back(now() - t0);
+    }
+    const double rate = npairs / median(t);
+    std::printf("%-70s %14.3e %10.2f %8.1f%%\n", be->name().c_str(), rate, rate * kFlopsPerPair / 1e9,
+                100 * rate * kFlopsPerPair / peak);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeats = 5;
+  bool models = true, pairs = true;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--models-only")) pairs = false;
+    else if (!std::strcmp(argv[i], "--pairs-only")) models = false;
+    else {
+      std::fprintf(stderr, "usage: clearance_bench [--repeats N] [--models-only | --pairs-only]\n");
+      return 2;
+    }
+  }
+  try {
+    if (pairs) bench_pairs(repeats);
+    if (models) bench_models(repeats);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "clearance_bench: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
