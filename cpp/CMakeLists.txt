@@ -14,7 +14,11 @@ add_library(clearance_core STATIC
   src/query/grid_plan.cpp
   src/query/body_layout.cpp
   src/query/voxel_occupancy.cpp
-  src/query/prepare.cpp)
+  src/query/prepare.cpp
+  src/query/triangle_distance.cpp
+  src/query/patch.cpp
+  src/query/newton.cpp
+  src/query/distance.cpp)
 target_include_directories(clearance_core PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include src kernels)
 
 # Kernels: the shared element headers in dependency order, then the .cl files,

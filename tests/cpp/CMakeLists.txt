@@ -12,9 +12,10 @@ add_executable(clearance_tests
   test_compute_primitives.cpp
   test_enclosure.cpp
   test_cell_trims.cpp
-  test_no_opencl.cpp)
+  test_no_opencl.cpp
+  test_distance.cpp)
 target_link_libraries(clearance_tests PRIVATE clearance_brep GTest::gtest_main
-  TKPrim TKBO TKFillet TKOffset)
+  TKPrim TKBO TKFillet TKOffset TKBool)
 # Bundled models always; ../shared/models only when it sits beside the checkout.
 target_compile_definitions(clearance_tests PRIVATE
   CLEARANCE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"

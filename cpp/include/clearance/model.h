@@ -3,6 +3,7 @@
 // UV polylines, and the ids FreeCAD shows (FaceN, EdgeN).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@ namespace clearance {
 // original face's (u, v)), built from the pcurves of one wire.
 struct TrimLoop {
   std::vector<Vec2> points;  // closed: the last point joins the first
+  std::vector<uint8_t> exact;  // per segment (i, i+1 mod n): 1 where it lies on the exact pcurve (a straight pcurve)
   bool outer = false;        // the face's outer wire (others are holes)
   double deviation = 0.0;    // max measured distance polyline <-> exact pcurve, in (s, t)
 };

@@ -1,6 +1,8 @@
 // Point classification against a face's trim loops, in our (s, t) space.
 #pragma once
 
+#include <cmath>
+
 #include "clearance/model.h"
 
 namespace clearance {
@@ -11,5 +13,17 @@ bool inside_trims(const Face& face, Vec2 st);
 
 // Distance from st to the nearest trim polyline segment (infinity without loops).
 double distance_to_trims(const Face& face, Vec2 st);
+
+// Within eps of a trim segment that lies on its exact pcurve (a straight
+// pcurve: rectangle sides, lines of cylinders and cones, poles): such a point is
+// on the face's boundary, hence on the face.
+bool on_exact_trim(const Face& face, Vec2 st, double eps);
+
+// On the face: inside the trims, or on an exact part of their boundary.
+inline bool on_face(const Face& face, Vec2 st) {
+  const NurbsSurface& s = face.surface;
+  const double eps = 1e-12 * (std::fabs(s.u_max() - s.u_min()) + std::fabs(s.v_max() - s.v_min()));
+  return inside_trims(face, st) || on_exact_trim(face, st, eps);
+}
 
 }  // namespace clearance

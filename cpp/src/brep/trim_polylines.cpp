@@ -95,6 +95,7 @@ void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge
     const TopoDS_Wire wire = TopoDS::Wire(wx.Current());
     // Oriented polylines of the wire's edges, in the direction the wire runs.
     std::vector<std::vector<Vec2>> pieces;
+    std::vector<uint8_t> piece_exact;  // the piece's polyline is its pcurve (straight in (s, t))
     TrimLoop loop;
     loop.outer = wire.IsSame(outer);
     for (const TopoDS_Edge& edge : wire_edges(wire, face)) {
@@ -102,6 +103,7 @@ void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge
       std::vector<Vec2> piece = e.st;
       if (edge.Orientation() == TopAbs_REVERSED) std::reverse(piece.begin(), piece.end());
       loop.deviation = std::max(loop.deviation, e.deviation);
+      piece_exact.push_back(e.deviation <= 1e-14 * std::max(1.0, std::fabs(piece.front().x) + std::fabs(piece.front().y)));
       pieces.push_back(std::move(piece));
       out.edges.push_back(std::move(e));
     }
@@ -111,6 +113,7 @@ void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge
     size_t cur = 0;
     used[0] = true;
     loop.points = pieces[0];
+    loop.exact.assign(pieces[0].size() - 1, piece_exact[0]);
     for (size_t n = 1; n < pieces.size(); ++n) {
       const Vec2 end = loop.points.back();
       size_t best = 0;
@@ -126,10 +129,16 @@ void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge
       std::vector<Vec2>& piece = pieces[cur];
       if (flip) std::reverse(piece.begin(), piece.end());
       loop.deviation = std::max(loop.deviation, best_d);
+      loop.exact.push_back(best_d == 0 ? piece_exact[cur] : 0);  // the joint to this piece
       loop.points.insert(loop.points.end(), piece.begin() + 1, piece.end());
+      loop.exact.insert(loop.exact.end(), piece.size() - 2, piece_exact[cur]);
     }
     loop.deviation = std::max(loop.deviation, dist(loop.points.back(), loop.points.front()));
-    if (loop.points.size() > 1 && dist(loop.points.back(), loop.points.front()) == 0) loop.points.pop_back();
+    if (loop.points.size() > 1 && dist(loop.points.back(), loop.points.front()) == 0) {
+      loop.points.pop_back();  // the closing segment is then the last piece's last one
+    } else {
+      loop.exact.push_back(0);  // a gap closed by a straight segment: not on the face's edge
+    }
     if (loop.outer) out.loops.insert(out.loops.begin(), std::move(loop));
     else out.loops.push_back(std::move(loop));
   }

@@ -21,6 +21,24 @@ bool inside_trims(const Face& face, Vec2 p) {
   return inside;
 }
 
+namespace {
+double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  double f = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
+  f = std::fmin(1.0, std::fmax(0.0, f));
+  return std::hypot(p.x - a.x - f * dx, p.y - a.y - f * dy);
+}
+}  // namespace
+
+bool on_exact_trim(const Face& face, Vec2 p, double eps) {
+  for (const TrimLoop& loop : face.loops) {
+    const auto& q = loop.points;
+    for (size_t i = 0; i < q.size(); ++i)
+      if (i < loop.exact.size() && loop.exact[i] && segment_distance(p, q[i], q[(i + 1) % q.size()]) <= eps) return true;
+  }
+  return false;
+}
+
 double distance_to_trims(const Face& face, Vec2 p) {
   double best = std::numeric_limits<double>::infinity();
   for (const TrimLoop& loop : face.loops) {

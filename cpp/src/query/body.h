@@ -28,6 +28,10 @@ class Body {
   std::vector<compute::Box> placed;      // hierarchy after the placement (expanded by K_dist)
   compute::Motion placement{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
 
+  // A grid point inside the trims under each node (index into points), or -1:
+  // real surface points that give the traversal upper bounds from its first level.
+  std::vector<int> node_rep;
+
   compute::VoxelGrid voxel_grid{};
   std::vector<int> voxel_first;          // CSR: faces of voxel v are voxel_faces[voxel_first[v] .. voxel_first[v+1])
   std::vector<int> voxel_faces;          // indices into model.faces

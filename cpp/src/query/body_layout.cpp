@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "clearance/trims.h"
+
 namespace clearance {
 
 using compute::FaceTable;
@@ -117,6 +119,31 @@ std::vector<int> node_children(const compute::BodyTables& t, const std::vector<F
     }
   }
   return children;
+}
+
+std::vector<int> node_representatives(const Model& model, const compute::BodyTables& t,
+                                      const std::vector<FaceGrid>& grids, const std::vector<uint8_t>& classes) {
+  std::vector<int> rep(t.nnodes, -1);
+  for (size_t fi = 0; fi < grids.size(); ++fi) {
+    const FaceTable& f = t.faces[fi];
+    const FaceGrid& g = grids[fi];
+    for (int i = 0; i < f.nu; ++i)
+      for (int j = 0; j < f.nv; ++j) {
+        const int c = f.cell + i * f.nv + j;
+        if (classes[c] == CELL_OUTSIDE) continue;
+        for (int k = 0; k < 4 && rep[f.node + i * f.nv + j] < 0; ++k) {
+          const int ci = i + k / 2, cj = j + k % 2;
+          const Vec2 st{t.lines[f.lines_u + ci], t.lines[f.lines_v + cj]};
+          if (classes[c] == CELL_INSIDE || inside_trims(model.faces[fi], st))
+            rep[f.node + i * f.nv + j] = f.grid + ci * (f.nv + 1) + cj;
+        }
+      }
+    for (size_t L = 1; L < g.levels.size(); ++L)
+      for (int n = g.level_offset[L]; n < g.level_offset[L] + g.levels[L].first * g.levels[L].second; ++n)
+        for (int k = 0; k < 4 && rep[n] < 0; ++k)
+          if (t.children[4 * size_t(n) + k] >= 0) rep[n] = rep[t.children[4 * size_t(n) + k]];
+  }
+  return rep;
 }
 
 }  // namespace clearance

@@ -17,4 +17,10 @@ void lay_out_body(const Model& model, const std::vector<GridPlan>& plans, comput
 std::vector<int> node_children(const compute::BodyTables& t, const std::vector<FaceGrid>& grids,
                                const std::vector<uint8_t>& classes);
 
+// node_rep of every node: for a leaf, a corner of its cell inside the face's trims
+// (any corner of an inside cell, a tested corner of a boundary cell); for a parent,
+// its first child's. -1 where the subtree has none.
+std::vector<int> node_representatives(const Model& model, const compute::BodyTables& t,
+                                      const std::vector<FaceGrid>& grids, const std::vector<uint8_t>& classes);
+
 }  // namespace clearance

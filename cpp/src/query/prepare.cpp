@@ -83,6 +83,7 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
   t0 = std::chrono::steady_clock::now();
   b.backend->build_parents(b.tables, b.nodes);
   b.tables.children = node_children(b.tables, b.grids, b.classes);
+  b.node_rep = node_representatives(b.model, b.tables, b.grids, b.classes);
   times.hierarchy = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   fill_voxels(b);

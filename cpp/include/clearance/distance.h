@@ -1,0 +1,54 @@
+// Certified minimum distance between prepared bodies, or from a point to one
+// (paper sec. 3.1, 5.1-5.4; DESIGN.md 3.4-3.5): lower <= true minimum <= upper,
+// where upper is the distance between the two returned witness points,
+// evaluated on the exact surfaces and inside their trims.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "clearance/body.h"
+
+namespace clearance {
+
+struct DistanceRequest {
+  double tolerance = -1;              // absolute; < 0: relative_tolerance times the size of both bodies' box
+  double relative_tolerance = 1e-6;
+  int max_refinements = 48;           // subdivision rounds of the certified refinement
+  long max_pairs = 2'000'000;         // candidate pairs kept at once (memory cap)
+};
+
+struct Witness {
+  int face = -1;                      // index into the body's model.faces; -1 for a query point
+  int face_id = 0;                    // FaceN of the input shape; 0 for a query point
+  Vec3 point;                         // global coordinates (after the placement)
+  Vec2 st;                            // our NURBS parameters
+  Vec2 uv;                            // the original face's parameters, as Face.valueAt(u, v) takes them
+};
+
+struct DistanceStats {
+  std::vector<long> pairs_per_level;  // hierarchy traversal, root pairs first (paper Fig. 12)
+  long leaf_pairs = 0;                // leaf pairs entering the refinement
+  long candidate_face_pairs = 0;      // face pairs after the voxel stage
+  int refinements = 0;
+  double t_voxels = 0, t_traverse = 0, t_refine = 0, t_polish = 0, t_total = 0;  // seconds
+  std::string device;
+};
+
+struct DistanceResult {
+  double lower = 0, upper = 0;        // certified: lower <= minimum distance <= upper
+  Witness w1, w2;                     // |w1.point - w2.point| == upper
+  double tolerance = 0;               // the absolute tolerance asked for
+  bool tolerance_reached = false;     // upper - lower <= tolerance
+  std::string stop_reason;            // "tolerance met", "refinement cap", "pair cap", ...
+  double theorem1_bound = 0;          // the paper's |d - d*| < K at the leaf resolution (Theorem 1)
+  double theorem2_bound = 0;          // closest-point radius sqrt(4 K d + K^2) (Theorem 2)
+  DistanceStats stats;
+};
+
+// Both bodies at their current placements (set_placement). Throws InputError
+// when a body has no face that survives its trims.
+DistanceResult distance(const Body& a, const Body& b, const DistanceRequest& request = {});
+DistanceResult distance(const Vec3& point, const Body& b, const DistanceRequest& request = {});
+
+}  // namespace clearance

@@ -1,0 +1,355 @@
+// Certified distance (paper sec. 3.1 and 5.1-5.4, DESIGN.md 3.4-3.5):
+//  1. traversal: breadth-first over both hierarchies at once, one frontier for
+//     all face pairs, one box-pair launch per level; pairs whose box distance
+//     exceeds the best upper bound are dropped (stream compaction), the rest
+//     expand to their 4x4 children pairs;
+//  2. refinement: surviving leaf pairs become patch pairs with certified lower
+//     bounds (triangle distance minus both K); patches are quartered (K / 4)
+//     and pruned until upper - lower <= tolerance;
+//  3. upper bounds come only from real surface points inside the trims (grid
+//     points, patch corners, Newton-polished pairs), so `upper` is the distance
+//     of the two witnesses.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <unordered_map>
+
+#include "clearance/distance.h"
+#include "clearance/errors.h"
+#include "clearance/trims.h"
+#include "query/body.h"
+#include "query/newton.h"
+#include "query/patch.h"
+
+namespace clearance {
+
+namespace {
+
+using compute::Box;
+using compute::MinMax;
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// One side of a query: a prepared body, or a query point standing in as a
+// one-node body whose only leaf is the point.
+struct Side {
+  const Body* body = nullptr;
+  Vec3 point;
+  std::vector<Box> point_box;       // the point's outward-rounded box
+  std::vector<int> point_children{-1, -1, -1, -1};
+
+  const std::vector<Box>& boxes() const { return body ? body->placed : point_box; }
+  const std::vector<int>& children() const { return body ? body->tables.children : point_children; }
+  std::vector<int> roots() const {
+    if (!body) return {0};
+    std::vector<int> r;
+    for (const FaceGrid& g : body->grids)
+      if (!compute::box_is_empty(body->placed[g.level_offset.back()])) r.push_back(g.level_offset.back());
+    return r;
+  }
+  // A real point under node n inside the trims, or false.
+  bool rep(int n, Vec3& out, int& face, Vec2& st) const {
+    if (!body) { out = point; face = -1; return true; }
+    const int g = body->node_rep[n];
+    if (g < 0) return false;
+    const Vec3 p{body->points[3 * g], body->points[3 * g + 1], body->points[3 * g + 2]};
+    const auto& m = body->placement;
+    out = {m[0] * p.x + m[1] * p.y + m[2] * p.z + m[9], m[3] * p.x + m[4] * p.y + m[5] * p.z + m[10],
+           m[6] * p.x + m[7] * p.y + m[8] * p.z + m[11]};
+    face = face_of_grid_point(g);
+    const auto& f = body->tables.faces[face];
+    const int li = g - f.grid;
+    st = {body->tables.lines[f.lines_u + li / (f.nv + 1)], body->tables.lines[f.lines_v + li % (f.nv + 1)]};
+    return true;
+  }
+  int face_of_grid_point(int g) const {
+    const auto& gf = body->tables.grid_first;
+    return int(std::upper_bound(gf.begin(), gf.end(), g) - gf.begin()) - 1;
+  }
+  int face_of_node(int n) const {
+    int lo = 0, hi = int(body->grids.size()) - 1;
+    while (lo < hi) {
+      const int mid = (lo + hi + 1) / 2;
+      if (body->tables.faces[mid].node <= n) lo = mid; else hi = mid - 1;
+    }
+    return lo;
+  }
+  // The patch of a leaf node.
+  Patch leaf_patch(int n) const {
+    Patch p;
+    if (!body) {
+      p.corner = {point, point, point, point};
+      p.inside = true;
+      return p;
+    }
+    p.face = face_of_node(n);
+    const auto& f = body->tables.faces[p.face];
+    const int li = n - f.node, i = li / f.nv, j = li % f.nv, c = f.cell + li;
+    const auto& L = body->tables.lines;
+    p.s0 = L[f.lines_u + i]; p.s1 = L[f.lines_u + i + 1]; p.t0 = L[f.lines_v + j]; p.t1 = L[f.lines_v + j + 1];
+    const auto& m = body->placement;
+    auto grid = [&](int a, int b) {
+      const double* q = body->points.data() + 3 * (f.grid + (i + a) * (f.nv + 1) + j + b);
+      return Vec3{m[0] * q[0] + m[1] * q[1] + m[2] * q[2] + m[9], m[3] * q[0] + m[4] * q[1] + m[5] * q[2] + m[10],
+                  m[6] * q[0] + m[7] * q[1] + m[8] * q[2] + m[11]};
+    };
+    p.corner = {grid(0, 0), grid(1, 0), grid(0, 1), grid(1, 1)};
+    p.k = body->k[4 * c + 3] * (1 + 1e-7);  // float K, and the motion's rounding on top
+    p.inside = body->classes[c] == CELL_INSIDE;
+    return p;
+  }
+  bool corner_inside(const Patch& p, int k) const {
+    if (!body || p.inside) return true;
+    const Vec2 st{k % 2 ? p.s1 : p.s0, k / 2 ? p.t1 : p.t0};
+    return on_face(body->model.faces[p.face], st);
+  }
+};
+
+struct Best {
+  double d = INFINITY;
+  Witness a, b;
+  double k = 0;  // deviation bound of the leaf pair that produced it (Theorem 1)
+};
+
+Witness make_witness(const Side& s, int face, Vec2 st, Vec3 point) {
+  Witness w;
+  w.face = face;
+  w.point = point;
+  w.st = st;
+  if (s.body && face >= 0) {
+    w.face_id = s.body->model.faces[face].id;
+    w.uv = s.body->model.faces[face].param_map.to_original(st);
+  }
+  return w;
+}
+
+void offer(Best& best, double d, const Witness& a, const Witness& b, double k) {
+  if (d < best.d) { best.d = d; best.a = a; best.b = b; best.k = k; }
+}
+
+double scene_size(const Side& a, const Side& b) {
+  Box all = compute::empty_box();
+  for (const Side* s : {&a, &b})
+    for (int r : s->roots()) all = compute::box_union(all, s->boxes()[r]);
+  if (compute::box_is_empty(all)) return 1.0;
+  const double dx = all.hi[0] - all.lo[0], dy = all.hi[1] - all.lo[1], dz = all.hi[2] - all.lo[2];
+  return std::max(std::sqrt(dx * dx + dy * dy + dz * dz), 1e-300);
+}
+
+DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
+  const auto t_start = Clock::now();
+  const Body* any = A.body ? A.body : B.body;
+  compute::Backend& backend = *any->backend;
+  DistanceResult res;
+  res.stats.device = backend.name();
+  const double size = scene_size(A, B);
+  res.tolerance = req.tolerance >= 0 ? req.tolerance : req.relative_tolerance * size;
+  const double margin = 1e-13 * size;  // rounding of the double geometry behind each lower bound
+  Best best;
+
+  // 1. Traversal.
+  auto t0 = Clock::now();
+  std::vector<int> frontier, leaf_pairs;
+  const auto ra = A.roots(), rb = B.roots();
+  if (ra.empty() || rb.empty()) throw InputError("a body has no face left inside its trims");
+  for (int x : ra)
+    for (int y : rb) frontier.insert(frontier.end(), {x, y});
+  res.stats.candidate_face_pairs = long(ra.size() * rb.size());
+  std::vector<MinMax> mm;
+  std::vector<int> kept, expanded;
+  while (!frontier.empty()) {
+    res.stats.pairs_per_level.push_back(long(frontier.size() / 2));
+    backend.box_pairs_minmax(A.boxes(), B.boxes(), frontier, mm);
+    // Upper bounds from real points under the most promising pairs.
+    std::vector<int> order(mm.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = int(i);
+    const size_t probe = std::min<size_t>(order.size(), 64);
+    std::partial_sort(order.begin(), order.begin() + probe, order.end(),
+                      [&](int x, int y) { return mm[x].min < mm[y].min; });
+    for (size_t q = 0; q < probe; ++q) {
+      Vec3 pa, pb;
+      int fa, fb;
+      Vec2 sa, sb;
+      const int i = order[q];
+      if (A.rep(frontier[2 * i], pa, fa, sa) && B.rep(frontier[2 * i + 1], pb, fb, sb))
+        offer(best, norm(pa - pb), make_witness(A, fa, sa, pa), make_witness(B, fb, sb, pb), 0);
+    }
+    backend.compact_below(mm, frontier, compute::round_up(best.d), kept);
+    frontier.clear();
+    std::vector<int> inner;
+    for (size_t i = 0; i < kept.size(); i += 2) {
+      const bool la = A.children()[4 * kept[i]] < 0, lb = B.children()[4 * kept[i + 1]] < 0;
+      if (la && lb) leaf_pairs.insert(leaf_pairs.end(), {kept[i], kept[i + 1]});
+      else inner.insert(inner.end(), {kept[i], kept[i + 1]});
+    }
+    if (inner.empty()) break;
+    backend.expand_pairs(A.children(), B.children(), inner, expanded);
+    for (size_t i = 0; i < expanded.size(); i += 2)
+      if (expanded[i] >= 0) frontier.insert(frontier.end(), {expanded[i], expanded[i + 1]});
+    if (long(frontier.size() / 2) > req.max_pairs) {
+      res.stop_reason = "pair cap in the traversal";
+      break;
+    }
+  }
+  res.stats.t_traverse = since(t0);
+  res.stats.leaf_pairs = long(leaf_pairs.size() / 2);
+
+  // 2. Refinement of patch pairs.
+  t0 = Clock::now();
+  std::vector<Patch> pa, pb;  // patches of each side
+  std::unordered_map<int, int> leaf_a, leaf_b;
+  struct Pair {
+    int a, b;
+    double lower;
+  };
+  std::vector<Pair> pairs;
+  auto patch_of = [](const Side& s, int node, std::vector<Patch>& store, std::unordered_map<int, int>& seen) {
+    auto it = seen.find(node);
+    if (it != seen.end()) return it->second;
+    store.push_back(s.leaf_patch(node));
+    return seen[node] = int(store.size()) - 1;
+  };
+  auto offer_corners = [&](const Pair& p) {
+    const Patch &x = pa[p.a], &y = pb[p.b];
+    for (int i = 0; i < 4; ++i) {
+      if (!A.corner_inside(x, i)) continue;
+      for (int j = 0; j < 4; ++j) {
+        if (!B.corner_inside(y, j)) continue;
+        const double d = norm(x.corner[i] - y.corner[j]);
+        if (d < best.d)
+          offer(best, d, make_witness(A, x.face, {i % 2 ? x.s1 : x.s0, i / 2 ? x.t1 : x.t0}, x.corner[i]),
+                make_witness(B, y.face, {j % 2 ? y.s1 : y.s0, j / 2 ? y.t1 : y.t0}, y.corner[j]), x.k + y.k);
+      }
+    }
+  };
+  for (size_t i = 0; i < leaf_pairs.size(); i += 2) {
+    Pair p{patch_of(A, leaf_pairs[i], pa, leaf_a), patch_of(B, leaf_pairs[i + 1], pb, leaf_b), 0};
+    p.lower = patch_lower_bound(pa[p.a], pb[p.b], margin);
+    pairs.push_back(p);
+    offer_corners(p);
+  }
+  double theorem_k = 0;  // K of the best leaf pair at the prepared resolution
+  {
+    double low = INFINITY;
+    for (const Pair& p : pairs)
+      if (p.lower < low) { low = p.lower; theorem_k = pa[p.a].k + pb[p.b].k; }
+  }
+
+  auto polish = [&](const Pair& p) {
+    const auto t1 = Clock::now();
+    const Patch &x = pa[p.a], &y = pb[p.b];
+    PolishPoint qa{A.body, x.face, {0.5 * (x.s0 + x.s1), 0.5 * (x.t0 + x.t1)}, A.point};
+    PolishPoint qb{B.body, y.face, {0.5 * (y.s0 + y.s1), 0.5 * (y.t0 + y.t1)}, B.point};
+    const double d = polish_pair(qa, qb);
+    const bool ok_a = !A.body || on_face(A.body->model.faces[qa.face], qa.st);
+    const bool ok_b = !B.body || on_face(B.body->model.faces[qb.face], qb.st);
+    if (ok_a && ok_b) offer(best, d, make_witness(A, qa.face, qa.st, qa.point), make_witness(B, qb.face, qb.st, qb.point), x.k + y.k);
+    res.stats.t_polish += since(t1);
+  };
+
+  double lower = 0;
+  for (int round = 0;; ++round) {
+    // Prune, and the certified lower bound: pruned pairs lie above `upper` already.
+    std::vector<Pair> live;
+    lower = best.d;
+    for (const Pair& p : pairs)
+      if (p.lower <= best.d) { live.push_back(p); lower = std::min(lower, p.lower); }
+    pairs.swap(live);
+    if (best.d - lower <= res.tolerance) { res.stop_reason = "tolerance met"; break; }
+    if (!res.stop_reason.empty()) break;
+    if (round >= req.max_refinements) { res.stop_reason = "refinement cap"; break; }
+    // Only pairs whose lower bound is more than the tolerance below `upper` need
+    // refining; the others already bound the minimum well enough and stay as they are.
+    const double settle = best.d - res.tolerance;
+    std::vector<int> open;
+    for (size_t i = 0; i < pairs.size(); ++i)
+      if (pairs[i].lower < settle) open.push_back(int(i));
+    // Polish the most promising pairs from their centres.
+    const size_t np = std::min<size_t>(open.size(), 8);
+    std::partial_sort(open.begin(), open.begin() + np, open.end(),
+                      [&](int x, int y) { return pairs[x].lower < pairs[y].lower; });
+    for (size_t q = 0; q < np; ++q) polish(pairs[open[q]]);
+    // Quarter the larger patch of every open pair (each patch at most once per round).
+    std::unordered_map<int, std::pair<int, int>> split_a, split_b;  // patch -> (first child, count)
+    auto split = [&](const Side& s, int idx, std::vector<Patch>& store, std::unordered_map<int, std::pair<int, int>>& done) {
+      auto it = done.find(idx);
+      if (it != done.end()) return it->second;
+      Patch q[4];
+      const int n = split_patch(*s.body, store[idx], q);
+      const int first = int(store.size());
+      for (int i = 0; i < n; ++i) store.push_back(q[i]);
+      return done[idx] = {first, n};
+    };
+    auto extent = [](const Patch& p) {
+      double e = 0;
+      for (const Vec3& c : p.corner) e = std::max(e, norm(c - p.corner[0]));
+      return e + p.k;
+    };
+    std::vector<Pair> next;
+    std::vector<char> is_open(pairs.size(), 0);
+    for (int i : open) is_open[i] = 1;
+    for (size_t i = 0; i < pairs.size(); ++i)
+      if (!is_open[i]) next.push_back(pairs[i]);
+    const size_t settled = next.size();
+    for (int i : open) {
+      const Pair& p = pairs[i];
+      const bool side_a = A.body && (!B.body || extent(pa[p.a]) >= extent(pb[p.b]));
+      if (side_a) {
+        const auto [first, n] = split(A, p.a, pa, split_a);
+        for (int k = 0; k < n; ++k) next.push_back({first + k, p.b, 0});
+      } else {
+        const auto [first, n] = split(B, p.b, pb, split_b);
+        for (int k = 0; k < n; ++k) next.push_back({p.a, first + k, 0});
+      }
+    }
+    for (size_t i = settled; i < next.size(); ++i) {
+      Pair& p = next[i];
+      p.lower = patch_lower_bound(pa[p.a], pb[p.b], margin);
+      offer_corners(p);
+    }
+    pairs.swap(next);
+    ++res.stats.refinements;
+    if (long(pairs.size()) > req.max_pairs) res.stop_reason = "pair cap in the refinement";
+  }
+  if (!pairs.empty()) {  // a last polish of the best pair
+    auto it = std::min_element(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.lower < y.lower; });
+    polish(*it);
+    if (best.d - lower <= res.tolerance) res.stop_reason = "tolerance met";
+  }
+  res.stats.t_refine = since(t0) - res.stats.t_polish;
+
+  res.lower = std::min(lower, best.d);
+  res.upper = best.d;
+  res.w1 = best.a;
+  res.w2 = best.b;
+  res.tolerance_reached = res.upper - res.lower <= res.tolerance;
+  res.theorem1_bound = theorem_k;
+  res.theorem2_bound = std::sqrt(4 * theorem_k * res.upper + theorem_k * theorem_k);
+  res.stats.t_total = since(t_start);
+  return res;
+}
+
+}  // namespace
+
+DistanceResult distance(const Body& a, const Body& b, const DistanceRequest& request) {
+  Side A, B;
+  A.body = &a;
+  B.body = &b;
+  return run(A, B, request);
+}
+
+DistanceResult distance(const Vec3& point, const Body& b, const DistanceRequest& request) {
+  if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z))
+    throw InputError("the query point has a NaN or infinite coordinate");
+  Side A, B;
+  A.point = point;
+  Box p;
+  const double x[3] = {point.x, point.y, point.z};
+  for (int k = 0; k < 3; ++k) { p.lo[k] = compute::round_down(x[k]); p.hi[k] = compute::round_up(x[k]); }
+  A.point_box = {p};
+  B.body = &b;
+  return run(A, B, request);
+}
+
+}  // namespace clearance

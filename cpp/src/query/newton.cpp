@@ -1,0 +1,101 @@
+#include "query/newton.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "query/grid_plan.h"
+
+namespace clearance {
+
+namespace {
+
+struct Eval {
+  Vec3 p, du, dv;
+};
+
+Vec3 rotate(const compute::Motion& m, const Vec3& v) {
+  return {m[0] * v.x + m[1] * v.y + m[2] * v.z, m[3] * v.x + m[4] * v.y + m[5] * v.z, m[6] * v.x + m[7] * v.y + m[8] * v.z};
+}
+
+Eval eval(const PolishPoint& q) {
+  if (!q.body) return {q.point, {}, {}};
+  const SurfaceDerivatives d = evaluate_derivatives(q.body->model.faces[q.face].surface, q.st.x, q.st.y);
+  const auto& m = q.body->placement;
+  return {rotate(m, d.p) + Vec3{m[9], m[10], m[11]}, rotate(m, d.du), rotate(m, d.dv)};
+}
+
+void clamp_to_face(PolishPoint& q) {
+  if (!q.body) return;
+  double s0, s1, t0, t1;
+  face_domain(q.body->model.faces[q.face], s0, s1, t0, t1);
+  q.st = {std::clamp(q.st.x, s0, s1), std::clamp(q.st.y, t0, t1)};
+}
+
+// Solves the n x n system A x = b (n <= 4) by Gaussian elimination with pivoting.
+bool solve(int n, double A[4][4], double b[4], double x[4]) {
+  for (int c = 0; c < n; ++c) {
+    int p = c;
+    for (int r = c + 1; r < n; ++r)
+      if (std::fabs(A[r][c]) > std::fabs(A[p][c])) p = r;
+    if (!(std::fabs(A[p][c]) > 1e-300)) return false;
+    std::swap(A[p], A[c]);
+    std::swap(b[p], b[c]);
+    for (int r = c + 1; r < n; ++r) {
+      const double f = A[r][c] / A[c][c];
+      for (int k = c; k < n; ++k) A[r][k] -= f * A[c][k];
+      b[r] -= f * b[c];
+    }
+  }
+  for (int r = n - 1; r >= 0; --r) {
+    double s = b[r];
+    for (int k = r + 1; k < n; ++k) s -= A[r][k] * x[k];
+    x[r] = s / A[r][r];
+  }
+  return true;
+}
+
+}  // namespace
+
+double polish_pair(PolishPoint& a, PolishPoint& b, int iterations) {
+  Eval ea = eval(a), eb = eval(b);
+  double f = dot(ea.p - eb.p, ea.p - eb.p), lambda = 1e-9;
+  for (int it = 0; it < iterations; ++it) {
+    // Unknowns: (s_a, t_a) when a is a surface, (s_b, t_b) when b is.
+    Vec3 J[4];
+    int n = 0;
+    if (a.body) { J[n++] = ea.du; J[n++] = ea.dv; }
+    if (b.body) { J[n++] = -1.0 * eb.du; J[n++] = -1.0 * eb.dv; }
+    if (n == 0) break;
+    const Vec3 r = ea.p - eb.p;
+    double A[4][4], g[4], x[4];
+    double scale = 0;
+    for (int i = 0; i < n; ++i) scale = std::max(scale, dot(J[i], J[i]));
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) A[i][j] = dot(J[i], J[j]);
+      A[i][i] += lambda * (scale > 0 ? scale : 1.0);
+      g[i] = -dot(J[i], r);
+    }
+    if (!solve(n, A, g, x)) break;
+    PolishPoint na = a, nb = b;
+    int k = 0;
+    if (a.body) { na.st = {a.st.x + x[0], a.st.y + x[1]}; k = 2; clamp_to_face(na); }
+    if (b.body) { nb.st = {b.st.x + x[k], b.st.y + x[k + 1]}; clamp_to_face(nb); }
+    const Eval fa = eval(na), fb = eval(nb);
+    const double nf = dot(fa.p - fb.p, fa.p - fb.p);
+    if (nf < f) {
+      a = na; b = nb; ea = fa; eb = fb;
+      const double gain = f - nf;
+      f = nf;
+      lambda = std::max(lambda * 0.3, 1e-12);
+      if (gain <= 1e-30 + 1e-24 * f) break;
+    } else {
+      lambda *= 10;
+      if (lambda > 1e6) break;
+    }
+  }
+  a.point = ea.p;
+  b.point = eb.p;
+  return std::sqrt(f);
+}
+
+}  // namespace clearance

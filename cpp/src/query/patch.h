@@ -1,0 +1,33 @@
+// A patch: a piece of one face between four evaluated corner points, with its
+// surface deviation bound K (Filip, Euclidean), in world coordinates; or a
+// query point (face -1, K = 0). The certified refinement works on patch pairs.
+#pragma once
+
+#include <array>
+
+#include "clearance/vec.h"
+#include "query/body.h"
+
+namespace clearance {
+
+struct Patch {
+  int face = -1;                 // index into the body's model.faces, -1 for a query point
+  double s0 = 0, s1 = 0, t0 = 0, t1 = 0;
+  std::array<Vec3, 4> corner;    // (s0,t0), (s1,t0), (s0,t1), (s1,t1), placed
+  double k = 0;                  // |S - L| <= k on the patch (L: its two triangles)
+  bool inside = false;           // the whole patch lies inside the face's trims
+};
+
+// The placed point of body b's face fi at (s, t), in body then world frame.
+Vec3 placed_point(const Body& b, int fi, double s, double t);
+
+// Certified lower bound of the distance between the surfaces of two patches:
+// max(distance of their enlarged corner boxes, triangle distance - kA - kB, 0),
+// less a rounding margin.
+double patch_lower_bound(const Patch& a, const Patch& b, double margin);
+
+// The four quarters of a face patch, each with K / 4 (eq. 4: K scales with the
+// cell size squared); quarters culled by the trims are left out.
+int split_patch(const Body& body, const Patch& p, Patch out[4]);
+
+}  // namespace clearance

@@ -1,0 +1,179 @@
+// Certified distance against oracles: closed forms (spheres, planes, the
+// centre of a sphere), dense sampling of the exact surfaces (lower <= sampled
+// minimum), OCCT evaluation of the witnesses at the returned (u, v), and
+// BRepExtrema_DistShapeShape (our upper <= its distance + tolerance).
+#include <BRepBuilderAPI_Transform.hxx>
+#include <BRepClass_FaceClassifier.hxx>
+#include <BRepExtrema_DistShapeShape.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRep_Tool.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+
+#include "clearance/distance.h"
+#include "clearance/trims.h"
+#include "query/patch.h"
+#include "compute_util.h"
+
+namespace clearance::test {
+
+namespace {
+
+gp_Trsf to_trsf(const compute::Motion& m) {
+  gp_Trsf t;
+  t.SetValues(m[0], m[1], m[2], m[9], m[3], m[4], m[5], m[10], m[6], m[7], m[8], m[11]);
+  return t;
+}
+
+struct Placed {
+  TopoDS_Shape shape;          // the OCCT shape at its placement
+  std::shared_ptr<Body> body;  // prepared, placed
+};
+
+Placed place(const TopoDS_Shape& s, const compute::Motion& m, const std::string& device = "") {
+  Placed p;
+  p.body = prepare_on(brep::model_from_shape(s), device);
+  set_placement(*p.body, m);
+  p.shape = BRepBuilderAPI_Transform(s, to_trsf(m), true).Shape();
+  return p;
+}
+
+const compute::Motion kIdentity{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+
+compute::Motion translation(double x, double y, double z) { return {1, 0, 0, 0, 1, 0, 0, 0, 1, x, y, z}; }
+
+// The witness evaluated by OCCT on the original face at the returned (u, v), placed.
+gp_Pnt occt_point(const Placed& p, const Witness& w) {
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(p.shape, TopAbs_FACE, faces);
+  const TopoDS_Face f = TopoDS::Face(faces(w.face_id));
+  return BRep_Tool::Surface(f)->Value(w.uv.x, w.uv.y);
+}
+
+bool occt_inside(const Placed& p, const Witness& w) {
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(p.shape, TopAbs_FACE, faces);
+  const TopAbs_State s = BRepClass_FaceClassifier(TopoDS::Face(faces(w.face_id)), gp_Pnt2d(w.uv.x, w.uv.y), 1e-6).State();
+  return s == TopAbs_IN || s == TopAbs_ON;
+}
+
+double dist(const Vec3& a, const gp_Pnt& b) { return std::hypot(a.x - b.X(), a.y - b.Y(), a.z - b.Z()); }
+
+// Every certificate check that does not need a closed form.
+void check_result(const std::string& name, const DistanceResult& r, const Placed* a, const Placed& b) {
+  SCOPED_TRACE(name);
+  EXPECT_LE(r.lower, r.upper);
+  EXPECT_TRUE(r.tolerance_reached) << r.stop_reason << " gap " << r.upper - r.lower << " tol " << r.tolerance;
+  EXPECT_LE(r.upper - r.lower, r.tolerance * (1 + 1e-9));
+  EXPECT_NEAR(norm(r.w1.point - r.w2.point), r.upper, 1e-12 * (1 + r.upper));
+  // The witnesses lie on the original faces at the returned (u, v), inside them.
+  const double scale = 1e-9 * (1 + b.body->model.size);
+  EXPECT_LE(dist(r.w2.point, occt_point(b, r.w2)), scale);
+  EXPECT_TRUE(occt_inside(b, r.w2));
+  if (a) {
+    EXPECT_LE(dist(r.w1.point, occt_point(*a, r.w1)), scale);
+    EXPECT_TRUE(occt_inside(*a, r.w1));
+    BRepExtrema_DistShapeShape ext(a->shape, b.shape);
+    ASSERT_TRUE(ext.IsDone());
+    EXPECT_LE(r.upper, ext.Value() + r.tolerance) << "above BRepExtrema";
+    if (r.upper < ext.Value() - r.tolerance)
+      std::printf("  %s: ours %.9g below BRepExtrema %.9g\n", name.c_str(), r.upper, ext.Value());
+  }
+}
+
+}  // namespace
+
+TEST(Distance, TwoSpheres) {
+  const TopoDS_Shape s1 = BRepPrimAPI_MakeSphere(gp_Pnt(0, 0, 0), 5).Shape();
+  const TopoDS_Shape s2 = BRepPrimAPI_MakeSphere(gp_Pnt(0, 0, 0), 3).Shape();
+  for (const std::string& device : available_devices()) {
+    const Placed a = place(s1, kIdentity, device), b = place(s2, translation(7, 6, -2), device);
+    const DistanceResult r = distance(*a.body, *b.body);
+    const double exact = std::sqrt(49.0 + 36 + 4) - 8;
+    EXPECT_LE(r.lower, exact + 1e-12);
+    EXPECT_GE(r.upper, exact - 1e-12);
+    check_result("spheres on " + device, r, &a, b);
+  }
+}
+
+TEST(Distance, ParallelPlanes) {
+  const TopoDS_Shape box = BRepPrimAPI_MakeBox(10, 10, 10).Shape();
+  const Placed a = place(box, kIdentity), b = place(box, translation(3, 4, 10.25));
+  const DistanceResult r = distance(*a.body, *b.body);
+  EXPECT_LE(r.lower, 0.25);
+  EXPECT_GE(r.upper, 0.25 - 1e-12);
+  check_result("stacked boxes", r, &a, b);
+}
+
+TEST(Distance, PointToSphere) {
+  const Placed s = place(BRepPrimAPI_MakeSphere(gp_Pnt(1, 2, 3), 4).Shape(), kIdentity);
+  struct Case { Vec3 p; double d; const char* what; };
+  const Case cases[] = {{{1, 2, 30}, 23, "far"}, {{1, 2, 7.5}, 0.5, "near"}, {{1, 2, 3}, 4, "centre: every point is closest"},
+                        {{1 + 4 / std::sqrt(3.0), 2 + 4 / std::sqrt(3.0), 3 + 4 / std::sqrt(3.0)}, 0, "on the surface"}};
+  for (const Case& c : cases) {
+    // At the centre every surface point is a minimum: refining the whole sphere to
+    // 1e-6 would take millions of patches, so that case asks for 1e-4.
+    DistanceRequest req;
+    if (c.d == 4) req.relative_tolerance = 1e-4;
+    const DistanceResult r = distance(c.p, *s.body, req);
+    EXPECT_LE(r.lower, c.d + 1e-12) << c.what;
+    EXPECT_GE(r.upper, c.d - 1e-12) << c.what;
+    check_result(c.what, r, nullptr, s);
+    EXPECT_EQ(r.w1.face, -1);
+  }
+}
+
+TEST(Distance, PointToCylinderAxis) {
+  const Placed s = place(BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 2, 10).Shape(), kIdentity);
+  const DistanceResult r = distance(Vec3{0, 0, 5}, *s.body);  // on the axis: a circle of minima
+  EXPECT_LE(r.lower, 2.0 + 1e-12);
+  EXPECT_GE(r.upper, 2.0 - 1e-12);
+  check_result("cylinder axis", r, nullptr, s);
+}
+
+TEST(Distance, FreeformPairsAgainstDenseSampling) {
+  // Generated freeform faces against each other at several placements.
+  const auto shapes = generated_shapes();
+  std::vector<TopoDS_Shape> picks;
+  for (const auto& s : shapes)
+    if (s.name == "bspline" || s.name == "bspline_rational_part" || s.name == "bezier_rational" || s.name == "revolution" ||
+        s.name == "filleted_block")
+      picks.push_back(s.shape);
+  std::mt19937 rng(4);
+  int cases = 0;
+  for (size_t i = 0; i < picks.size(); ++i)
+    for (size_t j = 0; j < picks.size(); ++j) {
+      const compute::Motion m = random_motion(rng, 60);
+      const Placed a = place(picks[i], kIdentity), b = place(picks[j], m);
+      const DistanceResult r = distance(*a.body, *b.body);
+      check_result("freeform " + std::to_string(i) + "-" + std::to_string(j), r, &a, b);
+      // Dense sampling of both bodies' exact surfaces: an upper bound of the true minimum.
+      double sampled = INFINITY;
+      std::vector<Vec3> pb;
+      for (size_t fi = 0; fi < b.body->model.faces.size(); ++fi)
+        for (int u = 0; u <= 40; ++u)
+          for (int v = 0; v <= 40; ++v) {
+            const auto& s = b.body->model.faces[fi].surface;
+            const Vec2 st{s.u_min() + (s.u_max() - s.u_min()) * u / 40, s.v_min() + (s.v_max() - s.v_min()) * v / 40};
+            if (inside_trims(b.body->model.faces[fi], st)) pb.push_back(placed_point(*b.body, int(fi), st.x, st.y));
+          }
+      for (size_t fi = 0; fi < a.body->model.faces.size(); ++fi)
+        for (int u = 0; u <= 40; ++u)
+          for (int v = 0; v <= 40; ++v) {
+            const auto& s = a.body->model.faces[fi].surface;
+            const Vec2 st{s.u_min() + (s.u_max() - s.u_min()) * u / 40, s.v_min() + (s.v_max() - s.v_min()) * v / 40};
+            if (!inside_trims(a.body->model.faces[fi], st)) continue;
+            const Vec3 p = placed_point(*a.body, int(fi), st.x, st.y);
+            for (const Vec3& q : pb) sampled = std::min(sampled, norm(p - q));
+          }
+      EXPECT_LE(r.lower, sampled + 1e-12) << "lower above a sampled distance";
+      ++cases;
+    }
+  EXPECT_EQ(cases, 25);
+}
+
+}  // namespace clearance::test
