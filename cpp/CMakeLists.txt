@@ -57,8 +57,9 @@ add_library(clearance_brep STATIC
   src/brep/read_shape.cpp
   src/brep/surface_to_nurbs.cpp
   src/brep/trim_polylines.cpp
-  src/brep/model_from_shape.cpp)
+  src/brep/model_from_shape.cpp
+  src/brep/classify.cpp)
 target_include_directories(clearance_brep PUBLIC include src ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(clearance_brep PUBLIC clearance_core
   TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKShHealing
-  TKXSBase TKSTEP TKIGES)
+  TKXSBase TKSTEP TKIGES TKBO TKBool)

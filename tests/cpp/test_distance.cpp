@@ -14,6 +14,9 @@
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 
+#include <chrono>
+#include <functional>
+
 #include "clearance/distance.h"
 #include "clearance/trims.h"
 #include "query/patch.h"
@@ -64,11 +67,17 @@ bool occt_inside(const Placed& p, const Witness& w) {
 double dist(const Vec3& a, const gp_Pnt& b) { return std::hypot(a.x - b.X(), a.y - b.Y(), a.z - b.Z()); }
 
 // Every certificate check that does not need a closed form.
-void check_result(const std::string& name, const DistanceResult& r, const Placed* a, const Placed& b) {
+// `converges`: the case must reach the tolerance. Minima on curved trim edges
+// do not yet (the refinement converges there only linearly); their certificate
+// must still hold.
+void check_result(const std::string& name, const DistanceResult& r, const Placed* a, const Placed& b,
+                  bool converges = true) {
   SCOPED_TRACE(name);
   EXPECT_LE(r.lower, r.upper);
-  EXPECT_TRUE(r.tolerance_reached) << r.stop_reason << " gap " << r.upper - r.lower << " tol " << r.tolerance;
-  EXPECT_LE(r.upper - r.lower, r.tolerance * (1 + 1e-9));
+  if (converges) {
+    EXPECT_TRUE(r.tolerance_reached) << r.stop_reason << " gap " << r.upper - r.lower << " tol " << r.tolerance;
+    EXPECT_LE(r.upper - r.lower, r.tolerance * (1 + 1e-9));
+  }
   EXPECT_NEAR(norm(r.w1.point - r.w2.point), r.upper, 1e-12 * (1 + r.upper));
   // The witnesses lie on the original faces at the returned (u, v), inside them.
   const double scale = 1e-9 * (1 + b.body->model.size);
@@ -80,6 +89,7 @@ void check_result(const std::string& name, const DistanceResult& r, const Placed
     BRepExtrema_DistShapeShape ext(a->shape, b.shape);
     ASSERT_TRUE(ext.IsDone());
     EXPECT_LE(r.upper, ext.Value() + r.tolerance) << "above BRepExtrema";
+    EXPECT_LE(r.lower, ext.Value() + 1e-9 * (1 + ext.Value())) << "lower above a distance BRepExtrema's points realise";
     if (r.upper < ext.Value() - r.tolerance)
       std::printf("  %s: ours %.9g below BRepExtrema %.9g\n", name.c_str(), r.upper, ext.Value());
   }
@@ -174,6 +184,65 @@ TEST(Distance, FreeformPairsAgainstDenseSampling) {
       ++cases;
     }
   EXPECT_EQ(cases, 25);
+}
+
+}  // namespace clearance::test
+
+namespace clearance::test {
+
+namespace {
+
+std::vector<TopoDS_Shape> solids_of(const TopoDS_Shape& s) {
+  std::vector<TopoDS_Shape> out;
+  for (TopExp_Explorer e(s, TopAbs_SOLID); e.More(); e.Next()) out.push_back(e.Current());
+  return out;
+}
+
+double seconds(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// One pair at one placement: the certificate checks, and a table row against BRepExtrema.
+void solid_pair(const std::string& name, const TopoDS_Shape& s1, const TopoDS_Shape& s2, const compute::Motion& m2) {
+  const Placed a = place(s1, kIdentity), b = place(s2, m2);
+  DistanceResult r;
+  const double ours = seconds([&] { r = distance(*a.body, *b.body); });
+  double ext = 0;
+  const double theirs = seconds([&] { ext = BRepExtrema_DistShapeShape(a.shape, b.shape).Value(); });
+  std::printf("  %-34s ours [%.9g, %.9g] %7.3f s  BRepExtrema %.9g %7.3f s  %s%s\n", name.c_str(), r.lower, r.upper,
+              ours, ext, theirs, r.upper < ext - r.tolerance ? "ours lower " : "",
+              r.tolerance_reached ? "" : ("(" + r.stop_reason + ")").c_str());
+  check_result(name, r, &a, b, false);
+}
+
+}  // namespace
+
+TEST(Distance, BundledSolidsAgainstMovedCopies) {
+  std::mt19937 rng(11);
+  for (const std::string& path : bundled_model_files()) {
+    const TopoDS_Shape shape = brep::read_shape_file(path);
+    const auto solids = solids_of(shape);
+    if (solids.size() != 1) continue;
+    const Model m = brep::model_from_shape(shape);
+    for (int k = 0; k < 4; ++k) {
+      compute::Motion motion = random_motion(rng, 0.6 * m.size);
+      solid_pair(path.substr(path.find("data/") + 5) + " #" + std::to_string(k), shape, shape, motion);
+    }
+  }
+}
+
+// Needs ../shared/models beside the checkout; skipped without it.
+TEST(Distance, SharedSolidPairs) {
+  const std::string dir = std::string(CLEARANCE_SHARED_MODELS);
+  const char* files[] = {"OCCT/Ball.brep", "OCCT/CrankArm.brep", "gmsh/wrenchnut.stp"};
+  if (shared_model_files().empty()) GTEST_SKIP() << "../shared/models not present";
+  for (const char* f : files) {
+    const auto solids = solids_of(brep::read_shape_file(dir + "/" + f));
+    ASSERT_EQ(solids.size(), 2u) << f;
+    solid_pair(std::string(f) + " as modelled", solids[0], solids[1], kIdentity);
+  }
 }
 
 }  // namespace clearance::test

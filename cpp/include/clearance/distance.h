@@ -14,8 +14,8 @@ namespace clearance {
 struct DistanceRequest {
   double tolerance = -1;              // absolute; < 0: relative_tolerance times the size of both bodies' box
   double relative_tolerance = 1e-6;
-  int max_refinements = 48;           // subdivision rounds of the certified refinement
-  long max_pairs = 2'000'000;         // candidate pairs kept at once (memory cap)
+  int max_refinements = 40;           // rounds of the certified refinement (each quarters every open pair)
+  long max_pairs = 1'000'000;         // candidate pairs kept at once (memory cap)
 };
 
 struct Witness {
@@ -30,7 +30,7 @@ struct DistanceStats {
   std::vector<long> pairs_per_level;  // hierarchy traversal, root pairs first (paper Fig. 12)
   long leaf_pairs = 0;                // leaf pairs entering the refinement
   long candidate_face_pairs = 0;      // face pairs after the voxel stage
-  int refinements = 0;
+  int refinements = 0;                // rounds of the refinement
   double t_voxels = 0, t_traverse = 0, t_refine = 0, t_polish = 0, t_total = 0;  // seconds
   std::string device;
 };

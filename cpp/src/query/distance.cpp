@@ -96,13 +96,20 @@ struct Side {
     };
     p.corner = {grid(0, 0), grid(1, 0), grid(0, 1), grid(1, 1)};
     p.k = body->k[4 * c + 3] * (1 + 1e-7);  // float K, and the motion's rounding on top
+    p.k_axis = (1 + 1e-7) * Vec3{body->k[4 * c], body->k[4 * c + 1], body->k[4 * c + 2]};
+    p.frame = &body->placement;
     p.inside = body->classes[c] == CELL_INSIDE;
     return p;
   }
-  bool corner_inside(const Patch& p, int k) const {
-    if (!body || p.inside) return true;
-    const Vec2 st{k % 2 ? p.s1 : p.s0, k / 2 ? p.t1 : p.t0};
-    return on_face(body->model.faces[p.face], st);
+  // Bit k set: corner k of the patch is on the face. Computed once per patch.
+  int corners_on_face(Patch& p) const {
+    if (p.corners_on_face >= 0) return p.corners_on_face;
+    int bits = 0;
+    for (int k = 0; k < 4; ++k) {
+      const Vec2 st{k % 2 ? p.s1 : p.s0, k / 2 ? p.t1 : p.t0};
+      if (!body || p.inside || on_face(body->model.faces[p.face], st)) bits |= 1 << k;
+    }
+    return p.corners_on_face = bits;
   }
 };
 
@@ -158,22 +165,33 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   res.stats.candidate_face_pairs = long(ra.size() * rb.size());
   std::vector<MinMax> mm;
   std::vector<int> kept, expanded;
+  double traversal_floor = INFINITY;  // lower bound of pairs the traversal had to give up
   while (!frontier.empty()) {
     res.stats.pairs_per_level.push_back(long(frontier.size() / 2));
     backend.box_pairs_minmax(A.boxes(), B.boxes(), frontier, mm);
-    // Upper bounds from real points under the most promising pairs.
-    std::vector<int> order(mm.size());
-    for (size_t i = 0; i < order.size(); ++i) order[i] = int(i);
-    const size_t probe = std::min<size_t>(order.size(), 64);
-    std::partial_sort(order.begin(), order.begin() + probe, order.end(),
-                      [&](int x, int y) { return mm[x].min < mm[y].min; });
-    for (size_t q = 0; q < probe; ++q) {
-      Vec3 pa, pb;
-      int fa, fb;
-      Vec2 sa, sb;
-      const int i = order[q];
-      if (A.rep(frontier[2 * i], pa, fa, sa) && B.rep(frontier[2 * i + 1], pb, fb, sb))
-        offer(best, norm(pa - pb), make_witness(A, fa, sa, pa), make_witness(B, fb, sb, pb), 0);
+    // Upper bounds from real points under every pair: a few flops each, and a
+    // good upper bound early is what lets the boxes prune.
+    {
+      double d_best = best.d;
+      long at = -1;
+      for (size_t i = 0; i < mm.size(); ++i) {
+        if (!(mm[i].min < d_best)) continue;
+        Vec3 qa, qb;
+        int fa, fb;
+        Vec2 sa, sb;
+        if (A.rep(frontier[2 * i], qa, fa, sa) && B.rep(frontier[2 * i + 1], qb, fb, sb) && norm(qa - qb) < d_best) {
+          d_best = norm(qa - qb);
+          at = long(i);
+        }
+      }
+      if (at >= 0) {
+        Vec3 qa, qb;
+        int fa, fb;
+        Vec2 sa, sb;
+        A.rep(frontier[2 * at], qa, fa, sa);
+        B.rep(frontier[2 * at + 1], qb, fb, sb);
+        offer(best, norm(qa - qb), make_witness(A, fa, sa, qa), make_witness(B, fb, sb, qb), 0);
+      }
     }
     backend.compact_below(mm, frontier, compute::round_up(best.d), kept);
     frontier.clear();
@@ -188,7 +206,10 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     for (size_t i = 0; i < expanded.size(); i += 2)
       if (expanded[i] >= 0) frontier.insert(frontier.end(), {expanded[i], expanded[i + 1]});
     if (long(frontier.size() / 2) > req.max_pairs) {
+      // Dropping the frontier would drop candidates: its box distances bound the result from below.
       res.stop_reason = "pair cap in the traversal";
+      backend.box_pairs_minmax(A.boxes(), B.boxes(), frontier, mm);
+      for (const MinMax& x : mm) traversal_floor = std::min(traversal_floor, double(x.min));
       break;
     }
   }
@@ -211,11 +232,13 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     return seen[node] = int(store.size()) - 1;
   };
   auto offer_corners = [&](const Pair& p) {
-    const Patch &x = pa[p.a], &y = pb[p.b];
+    if (p.lower > best.d) return;  // no corner pair can beat the best
+    Patch &x = pa[p.a], &y = pb[p.b];
+    const int ca = A.corners_on_face(x), cb = B.corners_on_face(y);
     for (int i = 0; i < 4; ++i) {
-      if (!A.corner_inside(x, i)) continue;
+      if (!(ca >> i & 1)) continue;
       for (int j = 0; j < 4; ++j) {
-        if (!B.corner_inside(y, j)) continue;
+        if (!(cb >> j & 1)) continue;
         const double d = norm(x.corner[i] - y.corner[j]);
         if (d < best.d)
           offer(best, d, make_witness(A, x.face, {i % 2 ? x.s1 : x.s0, i / 2 ? x.t1 : x.t0}, x.corner[i]),
@@ -236,14 +259,41 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       if (p.lower < low) { low = p.lower; theorem_k = pa[p.a].k + pb[p.b].k; }
   }
 
+  // The trim polyline vertex nearest to st: a sample of the exact pcurve, so on the face.
+  auto nearest_vertex = [](const Face& f, Vec2 st) {
+    Vec2 best_v = st;
+    double d = INFINITY;
+    for (const TrimLoop& l : f.loops)
+      for (const Vec2& v : l.points) {
+        const double e = std::hypot(v.x - st.x, v.y - st.y);
+        if (e < d) { d = e; best_v = v; }
+      }
+    return best_v;
+  };
   auto polish = [&](const Pair& p) {
     const auto t1 = Clock::now();
     const Patch &x = pa[p.a], &y = pb[p.b];
     PolishPoint qa{A.body, x.face, {0.5 * (x.s0 + x.s1), 0.5 * (x.t0 + x.t1)}, A.point};
     PolishPoint qb{B.body, y.face, {0.5 * (y.s0 + y.s1), 0.5 * (y.t0 + y.t1)}, B.point};
-    const double d = polish_pair(qa, qb);
-    const bool ok_a = !A.body || on_face(A.body->model.faces[qa.face], qa.st);
-    const bool ok_b = !B.body || on_face(B.body->model.faces[qb.face], qb.st);
+    double d = polish_pair(qa, qb);
+    bool ok_a = !A.body || on_face(A.body->model.faces[qa.face], qa.st);
+    bool ok_b = !B.body || on_face(B.body->model.faces[qb.face], qb.st);
+    // A point that left its face's trims goes to the nearest trim vertex (a point of
+    // the face's edge); the other side is then polished against it.
+    for (int pass = 0; pass < 2 && !(ok_a && ok_b); ++pass) {
+      const bool fix_a = !ok_a;
+      PolishPoint& off = fix_a ? qa : qb;
+      PolishPoint& other = fix_a ? qb : qa;
+      const Side& side = fix_a ? A : B;
+      const Side& other_side = fix_a ? B : A;
+      off.st = nearest_vertex(side.body->model.faces[off.face], off.st);
+      off.point = placed_point(*side.body, off.face, off.st.x, off.st.y);
+      PolishPoint fixed{nullptr, off.face, off.st, off.point};
+      d = polish_pair(fixed, other);
+      const bool other_ok = !other_side.body || on_face(other_side.body->model.faces[other.face], other.st);
+      ok_a = fix_a ? true : other_ok;
+      ok_b = fix_a ? other_ok : true;
+    }
     if (ok_a && ok_b) offer(best, d, make_witness(A, qa.face, qa.st, qa.point), make_witness(B, qb.face, qb.st, qb.point), x.k + y.k);
     res.stats.t_polish += since(t1);
   };
@@ -319,7 +369,8 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   }
   res.stats.t_refine = since(t0) - res.stats.t_polish;
 
-  res.lower = std::min(lower, best.d);
+  res.lower = std::min({lower, best.d, traversal_floor});
+  if (traversal_floor < INFINITY) res.stop_reason = "pair cap in the traversal";
   res.upper = best.d;
   res.w1 = best.a;
   res.w2 = best.b;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "query/triangle_distance.h"
 
@@ -27,6 +28,30 @@ void box_of(const Patch& p, Vec3& lo, Vec3& hi) {
 }
 }  // namespace
 
+// Projections of both patches on direction n (unit): the patch lies within its
+// corners' hull grown by K_axis along its body's axes; the gap between the two
+// intervals bounds the distance from below (separating axis).
+double projected_gap(const Patch& a, const Patch& b, const Vec3& n) {
+  auto interval = [&](const Patch& p, double& lo, double& hi) {
+    lo = INFINITY;
+    hi = -INFINITY;
+    for (const Vec3& c : p.corner) { lo = std::min(lo, dot(n, c)); hi = std::max(hi, dot(n, c)); }
+    double r = p.k;  // without a frame (a point): k is 0
+    if (p.frame) {
+      const auto& m = *p.frame;  // world direction of body axis j is column j of R
+      r = std::fabs(n.x * m[0] + n.y * m[3] + n.z * m[6]) * p.k_axis.x +
+          std::fabs(n.x * m[1] + n.y * m[4] + n.z * m[7]) * p.k_axis.y +
+          std::fabs(n.x * m[2] + n.y * m[5] + n.z * m[8]) * p.k_axis.z;
+    }
+    lo -= r;
+    hi += r;
+  };
+  double alo, ahi, blo, bhi;
+  interval(a, alo, ahi);
+  interval(b, blo, bhi);
+  return std::max({0.0, alo - bhi, blo - ahi});
+}
+
 double patch_lower_bound(const Patch& a, const Patch& b, double margin) {
   Vec3 alo, ahi, blo, bhi;
   box_of(a, alo, ahi);
@@ -40,7 +65,18 @@ double patch_lower_bound(const Patch& a, const Patch& b, double margin) {
   double tri = INFINITY;
   for (const auto& x : ta)
     for (const auto& y : tb) tri = std::min(tri, triangle_triangle_distance(x, y));
-  return std::max(0.0, std::max(box, tri - a.k - b.k) - margin);
+  double best = std::max(box, tri - a.k - b.k);
+  // Separating axes: both bodies' frames (flat faces stay flat there) and the centres' direction.
+  Vec3 ca, cb;
+  for (int i = 0; i < 4; ++i) { ca += 0.25 * a.corner[i]; cb += 0.25 * b.corner[i]; }
+  std::vector<Vec3> axes;
+  for (const compute::Motion* m : {a.frame, b.frame})
+    if (m)
+      for (int j = 0; j < 3; ++j) axes.push_back({(*m)[j], (*m)[3 + j], (*m)[6 + j]});
+  const Vec3 d = cb - ca;
+  if (norm(d) > 0) axes.push_back((1.0 / norm(d)) * d);
+  for (const Vec3& n : axes) best = std::max(best, projected_gap(a, b, n));
+  return std::max(0.0, best - margin);
 }
 
 int split_patch(const Body& body, const Patch& p, Patch out[4]) {
@@ -63,6 +99,8 @@ int split_patch(const Body& body, const Patch& p, Patch out[4]) {
       q.s0 = ss[a]; q.s1 = ss[a + 1]; q.t0 = ts[b]; q.t1 = ts[b + 1];
       q.corner = {g[a][b], g[a + 1][b], g[a][b + 1], g[a + 1][b + 1]};
       q.k = p.k * 0.25;
+      q.k_axis = 0.25 * p.k_axis;
+      q.frame = p.frame;
       q.inside = p.inside;
       if (!q.inside) {
         const int cls = compute::classify_cell(f, body.tables.segs.data(), q.s0, q.s1, q.t0, q.t1);

@@ -15,7 +15,10 @@ struct Patch {
   double s0 = 0, s1 = 0, t0 = 0, t1 = 0;
   std::array<Vec3, 4> corner;    // (s0,t0), (s1,t0), (s0,t1), (s1,t1), placed
   double k = 0;                  // |S - L| <= k on the patch (L: its two triangles)
+  Vec3 k_axis;                   // the same per axis of the body's frame (eq. 1-3): 0 across a flat face
+  const compute::Motion* frame = nullptr;  // the body's placement: its rotation gives those axes in the world
   bool inside = false;           // the whole patch lies inside the face's trims
+  int corners_on_face = -1;      // bit k: corner k is on the face (inside or on an exact trim); -1 not yet known
 };
 
 // The placed point of body b's face fi at (s, t), in body then world frame.

@@ -1,0 +1,33 @@
+// Classification of a body pair from its certified distance (DESIGN.md 3.6):
+// clear, contact (touching within tolerance, no volume overlap), interference
+// (volumes overlap; volume on request), containment (one solid inside the
+// other without surface contact). Needs the OCCT shapes: solids are tested
+// with BRepClass3d and Boolean common, which the NURBS model does not hold.
+#pragma once
+
+#include <TopoDS_Shape.hxx>
+#include <memory>
+#include <string>
+
+#include "clearance/distance.h"
+
+namespace clearance::brep {
+
+// A shape with its prepared body: what a query needs for its distance and its class.
+struct PreparedShape {
+  TopoDS_Shape shape;             // as read, without the body's placement
+  std::shared_ptr<Body> body;
+};
+
+struct Classification {
+  std::string status;             // "clear", "contact", "interference", "containment"
+  double overlap_volume = -1;     // when asked and both are solids; -1 otherwise
+};
+
+// `a` may be null for a point query (then only clear / contact).
+Classification classify(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume);
+
+// The placed OCCT shape (the body's placement applied).
+TopoDS_Shape placed_shape(const PreparedShape& p);
+
+}  // namespace clearance::brep
