@@ -1,13 +1,26 @@
 #!/usr/bin/env bash
-# The main job: install what is missing, build, install the workbench, and run
-# it on the bundled models (and on ../shared/models when it is there).
+# The main job: install what is missing, build, install the workbench and the
+# clearance-check command, run a clearance analysis of a demo assembly, and
+# describe the bundled models (and ../shared/models when it is there).
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 ensure_packages
 build
 install_addon
 
-step "Clearance on the bundled models"
+step "Clearance analysis of the demo assembly (tools/make_demo_assembly.py)"
+"$PYTHON" "$ROOT/tools/make_demo_assembly.py" "$BUILD/demo/assembly.FCStd"
+set +e
+clearance-check "$BUILD/demo/assembly.FCStd"
+code=$?
+set -e
+case $code in
+  0) echo "every pair meets the minimum clearance" ;;
+  1) echo "(exit 1: a pair interferes or is below the minimum clearance; the demo has one on purpose: the rod through the block)" ;;
+  *) echo "clearance-check failed (exit $code)"; exit "$code" ;;
+esac
+
+step "What Clearance makes of the bundled models"
 "$PYTHON" "$ROOT/tools/describe_models.py" --faces "$ROOT"/tests/data/*.{stp,STEP,iges}
 if [ -d "$ROOT/../shared/models" ]; then
   step "Conversion accuracy on ../shared/models"

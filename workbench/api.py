@@ -1,9 +1,15 @@
 """The Python API: thin functions over the compiled core."""
 
-from .core import DeviceError, InputError, _core
-from .shapes import to_source
+import hashlib
 
-__all__ = ["DeviceError", "InputError", "describe", "devices", "prepare", "version"]
+from .core import DeviceError, InputError, _core
+from .result import Result
+from .shapes import as_point, placement_motion, to_source
+
+__all__ = ["DeviceError", "InputError", "Result", "describe", "devices", "distance", "prepare", "version"]
+
+_CACHE = {}          # (shape digest, device, side) -> prepared body: a moved part costs a refit only
+_CACHE_SIZE = 32
 
 
 def version():
@@ -51,3 +57,48 @@ def prepare(shape, device=None, deviation_target=None, memory_budget_mb=None):
     if kind == "file":
         return _core.prepare_file(value, options)
     return _core.prepare_brep(value, options)
+
+
+def _prepared(obj, device, side):
+    """A prepared body for obj (a prepared body itself, or anything prepare() takes), cached."""
+    if isinstance(obj, _core.Body):
+        return obj
+    kind, value = to_source(obj)
+    digest = hashlib.sha1(value.encode()).hexdigest() if kind == "brep" else value
+    key = (kind, digest, device, side)
+    body = _CACHE.get(key)
+    if body is None:
+        options = {"device": device}
+        body = _core.prepare_file(value, options) if kind == "file" else _core.prepare_brep(value, options)
+        if len(_CACHE) >= _CACHE_SIZE:
+            _CACHE.pop(next(iter(_CACHE)))
+        _CACHE[key] = body
+    return body
+
+
+def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, placement2=None, device=None,
+             overlap_volume=False):
+    """Certified minimum distance between a and b.
+
+    a, b: Part.Shape, document objects with a Shape, STEP/IGES/BREP paths,
+    prepared bodies (prepare()), or points (FreeCAD.Vector or 3-tuples; not both).
+    tolerance: absolute; default relative_tolerance (1e-6) times the diagonal of
+    both bodies' box. placement1/2 (FreeCAD.Placement) move a/b on top of their
+    own placement without re-preparing them. overlap_volume: compute the common
+    volume of interfering solids. Returns a Result.
+    """
+    request = {"tolerance": tolerance, "relative_tolerance": relative_tolerance}
+    pa, pb = as_point(a), as_point(b)
+    if pa is not None and pb is not None:
+        raise TypeError("clearance.distance: at least one of a, b must be a shape")
+    if pa is not None or pb is not None:
+        point, other, placement = (pa, b, placement2) if pa is not None else (pb, a, placement1)
+        body = _prepared(other, device, "b")
+        body.set_placement(placement_motion(placement))
+        return Result(_core.distance_point(point, body, request), swap=pa is None)
+    ba, bb = _prepared(a, device, "a"), _prepared(b, device, "b")
+    if ba is bb:
+        raise ValueError("clearance.distance: a and b are the same prepared body; prepare the second one separately")
+    ba.set_placement(placement_motion(placement1))
+    bb.set_placement(placement_motion(placement2))
+    return Result(_core.distance(ba, bb, request, overlap_volume))

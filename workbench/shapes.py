@@ -40,3 +40,27 @@ def to_source(obj, what="shape"):
     raise TypeError(
         f"clearance: expected a Part.Shape, a document object with a Shape, or the path "
         f"of a STEP/IGES/BREP file as {what}; got {type(obj).__name__}")
+
+
+def as_point(obj):
+    """(x, y, z) floats when obj is a point (FreeCAD.Vector or a 3-sequence of numbers), else None."""
+    if hasattr(obj, "x") and hasattr(obj, "y") and hasattr(obj, "z") and not hasattr(obj, "TypeId") \
+            and not hasattr(obj, "exportBrepToString"):
+        p = (float(obj.x), float(obj.y), float(obj.z))
+    elif isinstance(obj, (tuple, list)) and len(obj) == 3 and all(isinstance(v, (int, float)) for v in obj):
+        p = tuple(float(v) for v in obj)
+    else:
+        return None
+    if any(v != v or v in (float("inf"), float("-inf")) for v in p):
+        raise InputError(f"clearance: the point {p} has a NaN or infinite coordinate")
+    return p
+
+
+def placement_motion(placement):
+    """A FreeCAD.Placement (or Matrix) as the 12 numbers of x' = R x + t."""
+    if placement is None:
+        return [1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0]
+    m = placement.toMatrix() if hasattr(placement, "toMatrix") else placement
+    if not hasattr(m, "A11"):
+        raise TypeError(f"clearance: expected a FreeCAD.Placement, got {type(placement).__name__}")
+    return [m.A11, m.A12, m.A13, m.A21, m.A22, m.A23, m.A31, m.A32, m.A33, m.A14, m.A24, m.A34]

@@ -3,7 +3,12 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <pybind11/stl.h>
+#include <TopExp_Explorer.hxx>
+
+#include "brep/classify.h"
 #include "brep/model_from_shape.h"
+#include "clearance/distance.h"
 #include "brep/read_shape.h"
 #include "clearance/body.h"
 #include "clearance/devices.h"
@@ -83,10 +88,49 @@ py::dict body_summary(const BodySummary& s) {
   return d;
 }
 
-std::shared_ptr<Body> prepare_model(Model m, const py::dict& options) {
+using brep::PreparedShape;
+
+std::shared_ptr<PreparedShape> prepare_shape(const TopoDS_Shape& shape, const py::dict& options) {
   const PrepareOptions o = options_from(options);
+  auto p = std::make_shared<PreparedShape>();
+  p->shape = shape;
   py::gil_scoped_release release;  // preparation runs without holding Python up
-  return prepare(std::move(m), o);
+  p->body = prepare(brep::model_from_shape(shape), o);
+  return p;
+}
+
+DistanceRequest request_from(const py::dict& d) {
+  DistanceRequest r;
+  if (d.contains("tolerance") && !d["tolerance"].is_none()) r.tolerance = d["tolerance"].cast<double>();
+  if (d.contains("relative_tolerance") && !d["relative_tolerance"].is_none())
+    r.relative_tolerance = d["relative_tolerance"].cast<double>();
+  return r;
+}
+
+py::tuple vec(const Vec3& v) { return py::make_tuple(v.x, v.y, v.z); }
+
+py::dict result_dict(const DistanceResult& r, const brep::Classification& c) {
+  py::dict st;
+  st["pairs_per_level"] = r.stats.pairs_per_level;
+  st["leaf_pairs"] = r.stats.leaf_pairs;
+  st["candidate_face_pairs"] = r.stats.candidate_face_pairs;
+  st["refinement_rounds"] = r.stats.refinements;
+  st["time_traverse"] = r.stats.t_traverse;
+  st["time_refine"] = r.stats.t_refine;
+  st["time_polish"] = r.stats.t_polish;
+  st["time_total"] = r.stats.t_total;
+  st["device"] = r.stats.device;
+  py::dict d;
+  d["lower"] = r.lower; d["upper"] = r.upper; d["tolerance"] = r.tolerance;
+  d["tolerance_reached"] = r.tolerance_reached; d["stop_reason"] = r.stop_reason;
+  d["theorem1_bound"] = r.theorem1_bound; d["theorem2_bound"] = r.theorem2_bound;
+  d["point1"] = vec(r.w1.point); d["point2"] = vec(r.w2.point);
+  d["face1"] = r.w1.face_id; d["face2"] = r.w2.face_id;
+  d["uv1"] = py::make_tuple(r.w1.uv.x, r.w1.uv.y); d["uv2"] = py::make_tuple(r.w2.uv.x, r.w2.uv.y);
+  d["status"] = c.status;
+  d["overlap_volume"] = c.overlap_volume >= 0 ? py::cast(c.overlap_volume) : py::none();
+  d["stats"] = st;
+  return d;
 }
 
 }  // namespace
@@ -97,20 +141,50 @@ PYBIND11_MODULE(_core, m) {
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
   py::register_exception<DeviceError>(m, "DeviceError", PyExc_RuntimeError);
 
-  py::class_<Body, std::shared_ptr<Body>>(m, "Body", "A prepared body: grids, bounds, hierarchy and voxels on a compute device.")
-      .def_property_readonly("summary", [](const Body& b) { return body_summary(summarize(b)); })
-      .def("set_placement", [](Body& b, const std::array<double, 12>& motion) { set_placement(b, motion); },
+  py::class_<PreparedShape, std::shared_ptr<PreparedShape>>(m, "Body", "A prepared body: grids, bounds, hierarchy and voxels on a compute device.")
+      .def_property_readonly("summary", [](const PreparedShape& p) { return body_summary(summarize(*p.body)); })
+      .def("set_placement", [](PreparedShape& p, const std::array<double, 12>& motion) { set_placement(*p.body, motion); },
            py::arg("motion"), "Refits the boxes for x' = R x + t: R row-major (9 numbers), then t (3).")
-      .def("__repr__", [](const Body& b) {
-        const BodySummary& s = b.summary;
+      .def("__repr__", [](const PreparedShape& p) {
+        const BodySummary& s = p.body->summary;
         return "<clearance.Body " + std::to_string(s.faces) + " faces, " + std::to_string(s.cells) + " cells (" +
                std::to_string(s.boundary_cells) + " boundary), " + std::to_string(s.memory_bytes >> 10) + " KiB on " +
                s.device + ">";
       });
-  m.def("prepare_brep", [](const std::string& brep, const py::dict& o) { return prepare_model(brep::model_from_shape(brep::read_brep_string(brep)), o); },
+  m.def("prepare_brep", [](const std::string& brep, const py::dict& o) { return prepare_shape(brep::read_brep_string(brep), o); },
         py::arg("brep"), py::arg("options") = py::dict());
-  m.def("prepare_file", [](const std::string& path, const py::dict& o) { return prepare_model(brep::model_from_shape(brep::read_shape_file(path)), o); },
+  m.def("prepare_file", [](const std::string& path, const py::dict& o) { return prepare_shape(brep::read_shape_file(path), o); },
         py::arg("path"), py::arg("options") = py::dict());
+  m.def("solid_count_file", [](const std::string& path) {
+        int n = 0;
+        for (TopExp_Explorer e(brep::read_shape_file(path), TopAbs_SOLID); e.More(); e.Next()) ++n;
+        return n;
+      }, py::arg("path"));
+  m.def("prepare_solids_file", [](const std::string& path, const py::dict& o) {
+        std::vector<std::shared_ptr<PreparedShape>> out;
+        for (TopExp_Explorer e(brep::read_shape_file(path), TopAbs_SOLID); e.More(); e.Next()) out.push_back(prepare_shape(e.Current(), o));
+        return out;
+      }, py::arg("path"), py::arg("options") = py::dict(), "One prepared body per solid of the file.");
+  m.def("distance", [](const std::shared_ptr<PreparedShape>& a, const std::shared_ptr<PreparedShape>& b, const py::dict& req, bool volume) {
+        DistanceResult r;
+        brep::Classification c;
+        {
+          py::gil_scoped_release release;
+          r = distance(*a->body, *b->body, request_from(req));
+          c = brep::classify(a.get(), *b, r, volume);
+        }
+        return result_dict(r, c);
+      }, py::arg("a"), py::arg("b"), py::arg("request") = py::dict(), py::arg("overlap_volume") = false);
+  m.def("distance_point", [](const std::array<double, 3>& p, const std::shared_ptr<PreparedShape>& b, const py::dict& req) {
+        DistanceResult r;
+        brep::Classification c;
+        {
+          py::gil_scoped_release release;
+          r = distance(Vec3{p[0], p[1], p[2]}, *b->body, request_from(req));
+          c = brep::classify(nullptr, *b, r, false);
+        }
+        return result_dict(r, c);
+      }, py::arg("point"), py::arg("b"), py::arg("request") = py::dict());
 
   m.def("describe_brep", [](const std::string& brep) { return model_summary(brep::model_from_shape(brep::read_brep_string(brep))); },
         py::arg("brep"), "Per-face summary of a shape given as a BREP string.");

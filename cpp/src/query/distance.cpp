@@ -29,6 +29,9 @@ using compute::Box;
 using compute::MinMax;
 using Clock = std::chrono::steady_clock;
 
+// Traversal pairs are 16 bytes with their min/max: the traversal may hold more of them than the refinement.
+constexpr long kTraversalPairFactor = 8;
+
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // One side of a query: a prepared body, or a query point standing in as a
@@ -205,7 +208,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     backend.expand_pairs(A.children(), B.children(), inner, expanded);
     for (size_t i = 0; i < expanded.size(); i += 2)
       if (expanded[i] >= 0) frontier.insert(frontier.end(), {expanded[i], expanded[i + 1]});
-    if (long(frontier.size() / 2) > req.max_pairs) {
+    if (long(frontier.size() / 2) > kTraversalPairFactor * req.max_pairs) {
       // Dropping the frontier would drop candidates: its box distances bound the result from below.
       res.stop_reason = "pair cap in the traversal";
       backend.box_pairs_minmax(A.boxes(), B.boxes(), frontier, mm);

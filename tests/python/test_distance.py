@@ -1,0 +1,155 @@
+"""clearance.distance and clearance-check, headless: every argument kind,
+classification, placements, the JSON schema, exit codes and bad input."""
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import FreeCAD
+import Part
+
+import clearance
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def check(test, r, exact):
+    test.assertLessEqual(r.lower, exact + 1e-9)
+    test.assertGreaterEqual(r.upper, exact - 1e-9)
+    test.assertAlmostEqual((r.point1 - r.point2).Length, r.upper, delta=1e-9 * (1 + r.upper))
+
+
+class DistanceTest(unittest.TestCase):
+    def test_shapes_points_objects_and_files(self):
+        box = Part.makeBox(10, 10, 10)
+        ball = Part.makeSphere(3, FreeCAD.Vector(20, 5, 5))
+        r = clearance.distance(box, ball)
+        check(self, r, 7.0)
+        self.assertTrue(r.tolerance_reached, r.stop_reason)
+        self.assertEqual(r.status, "clear")
+        self.assertEqual((r.element1, r.element2), ("Face2", "Face1"))
+        # The witness lies on the named face at the returned (u, v).
+        self.assertLess((box.Faces[1].valueAt(*r.uv1) - r.point1).Length, 1e-9)
+        self.assertLess((ball.Faces[0].valueAt(*r.uv2) - r.point2).Length, 1e-9)
+        check(self, clearance.distance(FreeCAD.Vector(5, 5, 30), box), 20.0)
+        rp = clearance.distance(box, (5, 5, -3))
+        check(self, rp, 3.0)
+        self.assertIsNone(rp.element2)
+        doc = FreeCAD.newDocument("ClearanceDistance")
+        try:
+            b = doc.addObject("Part::Box", "Box")
+            b.Placement.Base = FreeCAD.Vector(0, 0, 15)
+            doc.recompute()
+            check(self, clearance.distance(box, b), 5.0)
+        finally:
+            FreeCAD.closeDocument(doc.Name)
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "ball.brep")
+            ball.exportBrep(path)
+            check(self, clearance.distance(box, path), 7.0)
+
+    def test_placements_and_prepared_bodies(self):
+        box, ball = Part.makeBox(10, 10, 10), Part.makeSphere(3, FreeCAD.Vector(20, 5, 5))
+        moved = FreeCAD.Placement(FreeCAD.Vector(-5, 0, 0), FreeCAD.Rotation())
+        check(self, clearance.distance(box, ball, placement2=moved), 2.0)
+        a, b = clearance.prepare(box), clearance.prepare(ball)
+        for dx in (0, -2, -4):
+            p = FreeCAD.Placement(FreeCAD.Vector(dx, 0, 0), FreeCAD.Rotation())
+            check(self, clearance.distance(a, b, placement2=p), 7.0 + dx)
+        turned = FreeCAD.Placement(FreeCAD.Vector(0, 0, 0), FreeCAD.Rotation(FreeCAD.Vector(0, 0, 1), 90))
+        r = clearance.distance(a, b, placement2=turned)  # the ball goes to (-5, 20, 5)
+        check(self, r, 125 ** 0.5 - 3.0)             # nearest box point (0, 10, 5)
+        self.assertIn("time_total", r.stats)
+        self.assertGreater(len(r.stats["pairs_per_level"]), 0)
+        self.assertIn("device", r.stats)
+
+    def test_classification(self):
+        box = Part.makeBox(10, 10, 10)
+        self.assertEqual(clearance.distance(box, Part.makeBox(5, 5, 5, FreeCAD.Vector(10, 0, 0))).status, "contact")
+        r = clearance.distance(box, Part.makeBox(5, 5, 5, FreeCAD.Vector(8, 8, 8)), overlap_volume=True)
+        self.assertEqual(r.status, "interference")
+        self.assertAlmostEqual(r.overlap_volume, 8.0, places=6)
+        # A cutter crossing the part with no vertex of either inside the other.
+        bar = Part.makeBox(30, 2, 2, FreeCAD.Vector(-10, 4, 4))
+        self.assertEqual(clearance.distance(box, bar).status, "interference")
+        r = clearance.distance(box, Part.makeSphere(2, FreeCAD.Vector(3, 3, 3)), relative_tolerance=1e-4)
+        self.assertEqual(r.status, "containment")
+        self.assertGreater(r.lower, 0)
+
+    def test_bad_input_kinds(self):
+        box = Part.makeBox(1, 1, 1)
+        with self.assertRaises(FileNotFoundError):
+            clearance.distance(box, "/no/such/file.step")
+        with self.assertRaisesRegex(TypeError, "expected a Part.Shape"):
+            clearance.distance(box, 42)
+        with self.assertRaisesRegex(TypeError, "at least one"):
+            clearance.distance((0, 0, 0), (1, 1, 1))
+        with self.assertRaisesRegex(clearance.InputError, "NaN"):
+            clearance.distance(box, (float("nan"), 0, 0))
+        with self.assertRaisesRegex(clearance.InputError, "empty"):
+            clearance.distance(box, Part.Shape())
+        with self.assertRaisesRegex(TypeError, "Placement"):
+            clearance.distance(box, (5, 5, 5), placement1="up")
+
+
+class CheckCommandTest(unittest.TestCase):
+    def run_check(self, *args):
+        p = subprocess.run([sys.executable if os.path.basename(sys.executable).startswith("python") else "/usr/bin/python3",
+                            "-m", "clearance.cli", *args], capture_output=True, text=True, timeout=600)
+        return p.returncode, p.stdout, p.stderr
+
+    def test_files_exit_codes_and_json(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            a, b = os.path.join(tmp, "a.brep"), os.path.join(tmp, "b.step")
+            Part.makeBox(10, 10, 10).exportBrep(a)
+            Part.makeBox(5, 5, 5, FreeCAD.Vector(13, 0, 0)).exportStep(b)
+            code, out, err = self.run_check(a, b)
+            self.assertEqual(code, 0, err)
+            self.assertIn("clear", out)
+            code, out, _ = self.run_check(a, b, "--min-clearance", "5")
+            self.assertEqual(code, 1)
+            self.assertIn("FAIL", out)
+            code, out, _ = self.run_check(a, b, "--json", "--absolute-tolerance", "1e-7")
+            self.assertEqual(code, 0)
+            data = json.loads(out)
+            pair = data["pairs"][0]
+            for key in ("a", "b", "ok", "distance", "lower", "upper", "status", "point1", "point2", "element1",
+                        "element2", "uv1", "uv2", "tolerance", "tolerance_reached", "stop_reason", "stats"):
+                self.assertIn(key, pair)
+            self.assertAlmostEqual(pair["distance"], 3.0, delta=1e-6)
+            self.assertLessEqual(pair["upper"] - pair["lower"], 1e-7 * 1.000001)
+            self.assertEqual(data["failed"], 0)
+
+    def test_fcstd_assembly_and_errors(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            doc = FreeCAD.newDocument("ClearanceCheck")
+            base = doc.addObject("Part::Box", "Base")
+            pin = doc.addObject("Part::Cylinder", "Pin")
+            pin.Radius, pin.Height = 2, 20
+            pin.Placement.Base = FreeCAD.Vector(5, 5, 5)  # crosses the base
+            ball = doc.addObject("Part::Sphere", "Ball")
+            ball.Placement.Base = FreeCAD.Vector(30, 5, 5)
+            doc.recompute()
+            path = os.path.join(tmp, "assembly.FCStd")
+            doc.saveAs(path)
+            FreeCAD.closeDocument(doc.Name)
+            code, out, err = self.run_check(path)
+            self.assertEqual(code, 1, err)                 # the pin interferes with the base
+            self.assertIn("interference", out)
+            self.assertIn("3 pairs", out)
+            bad = os.path.join(tmp, "bad.step")
+            with open(bad, "w") as f:
+                f.write("garbage\n")
+            code, _, err = self.run_check(bad, bad)
+            self.assertEqual(code, 2)
+            self.assertIn("cannot read", err)
+            code, _, err = self.run_check(os.path.join(tmp, "missing.step"), bad)
+            self.assertEqual(code, 2)
+            self.assertIn("no such file", err)
+
+
+if __name__ == "__main__":
+    unittest.main()

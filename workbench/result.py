@@ -1,0 +1,61 @@
+"""The result of a distance query: a certified interval and its witnesses."""
+
+
+def _vector(t):
+    try:
+        import FreeCAD
+        return FreeCAD.Vector(*t)
+    except ImportError:  # plain python3 without FreeCAD on sys.path
+        return tuple(t)
+
+
+class Result:
+    """lower <= true minimum distance <= upper; `distance` is `upper`, the
+    distance between the witnesses `point1` and `point2` (global coordinates),
+    which lie on `element1` / `element2` ("FaceN", or None for a query point)
+    at the original faces' parameters `uv1` / `uv2`.
+
+    `status`: "clear", "contact", "interference" or "containment".
+    `tolerance_reached`, `stop_reason`: whether upper - lower met the tolerance.
+    `theorem1_bound`, `theorem2_bound`: the paper's distance bound K and closest
+    point radius sqrt(4 K d + K^2) at the prepared resolution.
+    `stats`: time per stage, pairs per hierarchy level, candidate face pairs, device.
+    """
+
+    def __init__(self, d, swap=False):
+        if swap:  # the query ran as (b, a)
+            d = dict(d)
+            for x, y in (("point1", "point2"), ("face1", "face2"), ("uv1", "uv2")):
+                d[x], d[y] = d[y], d[x]
+        self.lower = d["lower"]
+        self.upper = d["upper"]
+        self.distance = d["upper"]
+        self.tolerance = d["tolerance"]
+        self.point1 = _vector(d["point1"])
+        self.point2 = _vector(d["point2"])
+        self.element1 = f"Face{d['face1']}" if d["face1"] else None
+        self.element2 = f"Face{d['face2']}" if d["face2"] else None
+        self.uv1 = tuple(d["uv1"]) if d["face1"] else None
+        self.uv2 = tuple(d["uv2"]) if d["face2"] else None
+        self.status = d["status"]
+        self.overlap_volume = d["overlap_volume"]
+        self.tolerance_reached = d["tolerance_reached"]
+        self.stop_reason = d["stop_reason"]
+        self.theorem1_bound = d["theorem1_bound"]
+        self.theorem2_bound = d["theorem2_bound"]
+        self.stats = d["stats"]
+
+    def as_dict(self):
+        """Plain data (for JSON)."""
+        return {"distance": self.distance, "lower": self.lower, "upper": self.upper, "tolerance": self.tolerance,
+                "tolerance_reached": self.tolerance_reached, "stop_reason": self.stop_reason, "status": self.status,
+                "point1": list(self.point1), "point2": list(self.point2),
+                "element1": self.element1, "element2": self.element2,
+                "uv1": list(self.uv1) if self.uv1 else None, "uv2": list(self.uv2) if self.uv2 else None,
+                "overlap_volume": self.overlap_volume,
+                "theorem1_bound": self.theorem1_bound, "theorem2_bound": self.theorem2_bound, "stats": self.stats}
+
+    def __repr__(self):
+        reach = "" if self.tolerance_reached else f", {self.stop_reason}"
+        return (f"<clearance.Result {self.status}: {self.distance:.9g} in [{self.lower:.9g}, {self.upper:.9g}]"
+                f"{reach}; {self.element1} - {self.element2}>")
