@@ -67,6 +67,7 @@ class OpenClBackend : public Backend {
       clGetProgramBuildInfo(program_.get(), device, CL_PROGRAM_BUILD_LOG, n, log.data(), nullptr);
       throw DeviceError("OpenCL: clBuildProgram failed on " + name_ + ": " + cl_error_name(err) + "\n" + log);
     }
+    warm();
   }
 
   std::string name() const override { return name_; }
@@ -203,6 +204,27 @@ class OpenClBackend : public Backend {
   }
 
  private:
+  // The first launch of a kernel makes PoCL specialise it (0.1-0.2 s each): do
+  // that once here, with zero work-items to do, in the one launch shape used.
+  void warm() {
+    ClMem d = alloc(256);
+    const int zero = 0;
+    const float f = 0.0f;
+    const Box box = empty_box();
+    const VoxelGrid grid{};
+    run_sized("grid_points", kLocalSize, d, zero, d, d, d, d, d, d, zero);
+    run_sized("classify_cells", kLocalSize, d, zero, d, d, d, d, zero);
+    run_sized("leaf_cells", kLocalSize, d, zero, d, d, d, d, d, d, d, zero);
+    run_sized("refit_cells", kLocalSize, d, zero, d, d, d, d, d, d, zero);
+    run_sized("build_parents", kLocalSize, d, zero, d, d, zero);
+    run_sized("box_pairs_minmax", kLocalSize, d, d, d, d, zero);
+    run_sized("point_boxes_minmax", kLocalSize, box, d, d, d, zero);
+    run_sized("expand_pairs", kLocalSize, d, d, d, d, zero);
+    run_sized("min_reduce", kLocalSize, d, zero, d, LocalBytes{sizeof(MinMax) * kLocalSize});
+    run_sized("compact_below", kLocalSize, d, d, f, d, d, zero);
+    run_sized("voxel_ranges", kLocalSize, d, d, grid, d, zero);
+  }
+
   void parents_on_device(const BodyTables& t, ClMem& nodes, std::vector<ClMem>& links, std::vector<ClMem>& firsts) {
     for (size_t L = 0; L < t.links.size(); ++L) {
       links.push_back(upload(t.links[L]));
