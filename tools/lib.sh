@@ -55,12 +55,14 @@ install_addon() {
   site=$("$PYTHON" -m site --user-site)
   mkdir -p "$site"
   echo "$MOD_DIR" > "$site/clearance.pth"
-  # The headless command, on PATH.
-  cat > /usr/local/bin/clearance-check <<SH
+  # The headless command, on PATH (root: /usr/local/bin; others: ~/.local/bin).
+  local bin=/usr/local/bin
+  [ -w "$bin" ] || { bin=$HOME/.local/bin; mkdir -p "$bin"; }
+  cat > "$bin/clearance-check" <<SH
 #!/bin/sh
 # Installed by Clearance's tools/lib.sh: the headless clearance check.
 exec $PYTHON -m clearance.cli "\$@"
 SH
-  chmod +x /usr/local/bin/clearance-check
-  echo "installed; /usr/bin/python3 sees it through $site/clearance.pth; clearance-check is in /usr/local/bin"
+  chmod +x "$bin/clearance-check"
+  echo "installed; /usr/bin/python3 sees it through $site/clearance.pth; clearance-check is in $bin"
 }
