@@ -11,7 +11,7 @@ install_addon
 step "Clearance analysis of the demo assembly (tools/make_demo_assembly.py)"
 "$PYTHON" "$ROOT/tools/make_demo_assembly.py" "$BUILD/demo/assembly.FCStd"
 set +e
-clearance-check "$BUILD/demo/assembly.FCStd"
+"$PYTHON" -m clearance.cli "$BUILD/demo/assembly.FCStd"   # what clearance-check runs
 code=$?
 set -e
 case $code in
