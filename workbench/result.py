@@ -12,8 +12,10 @@ def _vector(t):
 class Result:
     """lower <= true minimum distance <= upper; `distance` is `upper`, the
     distance between the witnesses `point1` and `point2` (global coordinates),
-    which lie on `element1` / `element2` ("FaceN", or None for a query point)
-    at the original faces' parameters `uv1` / `uv2`.
+    which lie on `element1` / `element2` ("FaceN", "EdgeN" when the witness is a point of
+    that edge, or None for a query point): `uv1` / `uv2` are the parameters on
+    the original face `face1` / `face2` (Face.valueAt(u, v)), `t1` / `t2` the
+    edge parameter (Edge.valueAt(t)) for an edge.
 
     `status`: "clear", "contact", "interference" or "containment".
     `tolerance_reached`, `stop_reason`: whether upper - lower met the tolerance.
@@ -25,7 +27,7 @@ class Result:
     def __init__(self, d, swap=False):
         if swap:  # the query ran as (b, a)
             d = dict(d)
-            for x, y in (("point1", "point2"), ("face1", "face2"), ("uv1", "uv2")):
+            for x, y in (("point1", "point2"), ("face1", "face2"), ("uv1", "uv2"), ("edge1", "edge2"), ("t1", "t2")):
                 d[x], d[y] = d[y], d[x]
         self.lower = d["lower"]
         self.upper = d["upper"]
@@ -33,10 +35,14 @@ class Result:
         self.tolerance = d["tolerance"]
         self.point1 = _vector(d["point1"])
         self.point2 = _vector(d["point2"])
-        self.element1 = f"Face{d['face1']}" if d["face1"] else None
-        self.element2 = f"Face{d['face2']}" if d["face2"] else None
-        self.uv1 = tuple(d["uv1"]) if d["face1"] else None
+        self.element1 = f"Edge{d['edge1']}" if d["edge1"] else f"Face{d['face1']}" if d["face1"] else None
+        self.element2 = f"Edge{d['edge2']}" if d["edge2"] else f"Face{d['face2']}" if d["face2"] else None
+        self.face1 = f"Face{d['face1']}" if d["face1"] else None   # the face the witness lies on
+        self.face2 = f"Face{d['face2']}" if d["face2"] else None
+        self.uv1 = tuple(d["uv1"]) if d["face1"] else None         # as face1's valueAt(u, v) takes them
         self.uv2 = tuple(d["uv2"]) if d["face2"] else None
+        self.t1 = d["t1"] if d["edge1"] else None                  # as element1's valueAt(t) takes it, on an edge
+        self.t2 = d["t2"] if d["edge2"] else None
         self.status = d["status"]
         self.overlap_volume = d["overlap_volume"]
         self.tolerance_reached = d["tolerance_reached"]
@@ -50,7 +56,8 @@ class Result:
         return {"distance": self.distance, "lower": self.lower, "upper": self.upper, "tolerance": self.tolerance,
                 "tolerance_reached": self.tolerance_reached, "stop_reason": self.stop_reason, "status": self.status,
                 "point1": list(self.point1), "point2": list(self.point2),
-                "element1": self.element1, "element2": self.element2,
+                "element1": self.element1, "element2": self.element2, "face1": self.face1, "face2": self.face2,
+                "t1": self.t1, "t2": self.t2,
                 "uv1": list(self.uv1) if self.uv1 else None, "uv2": list(self.uv2) if self.uv2 else None,
                 "overlap_volume": self.overlap_volume,
                 "theorem1_bound": self.theorem1_bound, "theorem2_bound": self.theorem2_bound, "stats": self.stats}

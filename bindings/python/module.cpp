@@ -126,6 +126,8 @@ py::dict result_dict(const DistanceResult& r, const brep::Classification& c) {
   d["theorem1_bound"] = r.theorem1_bound; d["theorem2_bound"] = r.theorem2_bound;
   d["point1"] = vec(r.w1.point); d["point2"] = vec(r.w2.point);
   d["face1"] = r.w1.face_id; d["face2"] = r.w2.face_id;
+  d["edge1"] = r.w1.edge_id; d["edge2"] = r.w2.edge_id;
+  d["t1"] = r.w1.t; d["t2"] = r.w2.t;
   d["uv1"] = py::make_tuple(r.w1.uv.x, r.w1.uv.y); d["uv2"] = py::make_tuple(r.w2.uv.x, r.w2.uv.y);
   d["status"] = c.status;
   d["overlap_volume"] = c.overlap_volume >= 0 ? py::cast(c.overlap_volume) : py::none();

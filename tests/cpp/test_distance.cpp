@@ -2,6 +2,7 @@
 // centre of a sphere), dense sampling of the exact surfaces (lower <= sampled
 // minimum), OCCT evaluation of the witnesses at the returned (u, v), and
 // BRepExtrema_DistShapeShape (our upper <= its distance + tolerance).
+#include <BRepAdaptor_Curve.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepClass_FaceClassifier.hxx>
 #include <BRepExtrema_DistShapeShape.hxx>
@@ -66,6 +67,15 @@ bool occt_inside(const Placed& p, const Witness& w) {
 
 double dist(const Vec3& a, const gp_Pnt& b) { return std::hypot(a.x - b.X(), a.y - b.Y(), a.z - b.Z()); }
 
+// A witness that names an edge lies on it at the returned t.
+void expect_on_edge(const Placed& p, const Witness& w) {
+  if (!w.edge_id) return;
+  TopTools_IndexedMapOfShape edges;
+  TopExp::MapShapes(p.shape, TopAbs_EDGE, edges);
+  const gp_Pnt q = BRepAdaptor_Curve(TopoDS::Edge(edges(w.edge_id))).Value(w.t);
+  EXPECT_LE(dist(w.point, q), 1e-7 * (1 + p.body->model.size)) << "Edge" << w.edge_id;
+}
+
 // Every certificate check that does not need a closed form.
 // `converges`: the case must reach the tolerance. Minima on curved trim edges
 // do not yet (the refinement converges there only linearly); their certificate
@@ -83,9 +93,11 @@ void check_result(const std::string& name, const DistanceResult& r, const Placed
   const double scale = 1e-9 * (1 + b.body->model.size);
   EXPECT_LE(dist(r.w2.point, occt_point(b, r.w2)), scale);
   EXPECT_TRUE(occt_inside(b, r.w2));
+  expect_on_edge(b, r.w2);
   if (a) {
     EXPECT_LE(dist(r.w1.point, occt_point(*a, r.w1)), scale);
     EXPECT_TRUE(occt_inside(*a, r.w1));
+    expect_on_edge(*a, r.w1);
     BRepExtrema_DistShapeShape ext(a->shape, b.shape);
     ASSERT_TRUE(ext.IsDone());
     EXPECT_LE(r.upper, ext.Value() + r.tolerance) << "above BRepExtrema";

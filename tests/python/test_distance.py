@@ -16,10 +16,17 @@ import clearance
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-def check(test, r, exact):
+def check(test, r, exact, shapes=()):
     test.assertLessEqual(r.lower, exact + 1e-9)
     test.assertGreaterEqual(r.upper, exact - 1e-9)
     test.assertAlmostEqual((r.point1 - r.point2).Length, r.upper, delta=1e-9 * (1 + r.upper))
+    # Every named element holds its witness at the returned parameters.
+    for shape, element, face, uv, t, point in zip(shapes, (r.element1, r.element2), (r.face1, r.face2),
+                                                  (r.uv1, r.uv2), (r.t1, r.t2), (r.point1, r.point2)):
+        if face:
+            test.assertLess((shape.getElement(face).valueAt(*uv) - point).Length, 1e-7)
+        if element and element.startswith("Edge"):
+            test.assertLess((shape.getElement(element).valueAt(t) - point).Length, 1e-7)
 
 
 class DistanceTest(unittest.TestCase):
@@ -65,6 +72,14 @@ class DistanceTest(unittest.TestCase):
         self.assertIn("time_total", r.stats)
         self.assertGreater(len(r.stats["pairs_per_level"]), 0)
         self.assertIn("device", r.stats)
+
+    def test_minimum_on_a_curved_edge(self):
+        # A tilted disc's rim is closest to the plate below: the witness is a point of the rim.
+        plate = Part.makeBox(40, 40, 2, FreeCAD.Vector(-20, -20, -2))
+        disc = Part.makeCylinder(5, 1, FreeCAD.Vector(0, 0, 3), FreeCAD.Vector(0.3, 0, 1))
+        r = clearance.distance(plate, disc)
+        exact = 3 - 5 * (0.09 / 1.09) ** 0.5  # lowest point of the bottom rim above the plate's top z = 0
+        check(self, r, exact, (plate, disc))
 
     def test_classification(self):
         box = Part.makeBox(10, 10, 10)

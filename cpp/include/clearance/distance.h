@@ -24,6 +24,8 @@ struct Witness {
   Vec3 point;                         // global coordinates (after the placement)
   Vec2 st;                            // our NURBS parameters
   Vec2 uv;                            // the original face's parameters, as Face.valueAt(u, v) takes them
+  int edge_id = 0;                    // EdgeN when the witness is a point of that edge of the face, else 0
+  double t = 0;                       // its edge parameter, as Edge.valueAt(t) takes it
 };
 
 struct DistanceStats {

@@ -262,16 +262,15 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       if (p.lower < low) { low = p.lower; theorem_k = pa[p.a].k + pb[p.b].k; }
   }
 
-  // The trim polyline vertex nearest to st: a sample of the exact pcurve, so on the face.
-  auto nearest_vertex = [](const Face& f, Vec2 st) {
-    Vec2 best_v = st;
+  // Moves q to the edge sample nearest to it: a point of the exact pcurve, so of the
+  // face's edge, whose edge and parameter the witness then names.
+  auto snap_to_edge = [](const Face& f, PolishPoint& q) {
     double d = INFINITY;
-    for (const TrimLoop& l : f.loops)
-      for (const Vec2& v : l.points) {
-        const double e = std::hypot(v.x - st.x, v.y - st.y);
-        if (e < d) { d = e; best_v = v; }
+    for (const EdgeUse& e : f.edges)
+      for (size_t k = 0; k < e.st.size(); ++k) {
+        const double x = std::hypot(e.st[k].x - q.st.x, e.st[k].y - q.st.y);
+        if (x < d) { d = x; q.edge_id = e.edge_id; q.t = e.t[k]; q.st = e.st[k]; }
       }
-    return best_v;
   };
   auto polish = [&](const Pair& p) {
     const auto t1 = Clock::now();
@@ -289,15 +288,21 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       PolishPoint& other = fix_a ? qb : qa;
       const Side& side = fix_a ? A : B;
       const Side& other_side = fix_a ? B : A;
-      off.st = nearest_vertex(side.body->model.faces[off.face], off.st);
+      snap_to_edge(side.body->model.faces[off.face], off);
       off.point = placed_point(*side.body, off.face, off.st.x, off.st.y);
       PolishPoint fixed{nullptr, off.face, off.st, off.point};
       d = polish_pair(fixed, other);
+      other.edge_id = 0;  // polished: no longer on an edge sample
       const bool other_ok = !other_side.body || on_face(other_side.body->model.faces[other.face], other.st);
       ok_a = fix_a ? true : other_ok;
       ok_b = fix_a ? other_ok : true;
     }
-    if (ok_a && ok_b) offer(best, d, make_witness(A, qa.face, qa.st, qa.point), make_witness(B, qb.face, qb.st, qb.point), x.k + y.k);
+    if (ok_a && ok_b) {
+      Witness wa = make_witness(A, qa.face, qa.st, qa.point), wb = make_witness(B, qb.face, qb.st, qb.point);
+      wa.edge_id = qa.edge_id; wa.t = qa.t;
+      wb.edge_id = qb.edge_id; wb.t = qb.t;
+      offer(best, d, wa, wb, x.k + y.k);
+    }
     res.stats.t_polish += since(t1);
   };
 

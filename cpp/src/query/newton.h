@@ -13,6 +13,8 @@ struct PolishPoint {
   int face = -1;
   Vec2 st;
   Vec3 point;                  // placed
+  int edge_id = 0;             // set while the point sits on a sample of that edge (EdgeUse), else 0
+  double t = 0;
 };
 
 // Improves a and b in place; returns their distance.
