@@ -49,6 +49,16 @@ class Backend {
                              std::vector<int>& out) = 0;
 };
 
+// The minimum of the mins and the minimum of the maxes (the host's share of min_reduce).
+inline MinMax fold_min(const std::vector<MinMax>& in) {
+  MinMax m{INFINITY, INFINITY};
+  for (const MinMax& x : in) {
+    m.min = std::fmin(m.min, x.min);
+    m.max = std::fmin(m.max, x.max);
+  }
+  return m;
+}
+
 // The CPU backend: C++ threads over the kernels' element functions.
 std::shared_ptr<Backend> make_cpu_backend();
 

@@ -100,14 +100,7 @@ class CpuBackend : public Backend {
     parallel_for(n, [&](int i) { expand_pair_at(ca.data(), cb.data(), pairs.data(), out.data(), i); });
   }
 
-  MinMax min_reduce(const std::vector<MinMax>& in) override {
-    MinMax m{INFINITY, INFINITY};
-    for (const MinMax& x : in) {
-      m.min = std::fmin(m.min, x.min);
-      m.max = std::fmin(m.max, x.max);
-    }
-    return m;
-  }
+  MinMax min_reduce(const std::vector<MinMax>& in) override { return fold_min(in); }
 
   void compact_below(const std::vector<MinMax>& mm, const std::vector<int>& pairs, float cutoff,
                      std::vector<int>& out) override {

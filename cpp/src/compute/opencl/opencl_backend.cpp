@@ -172,12 +172,7 @@ class OpenClBackend : public Backend {
     run_sized("min_reduce", groups * kLocalSize, i, int(in.size()), partial, LocalBytes{sizeof(MinMax) * kLocalSize});
     std::vector<MinMax> part;
     read(partial, part, groups);
-    MinMax m{INFINITY, INFINITY};
-    for (const MinMax& x : part) {
-      m.min = std::fmin(m.min, x.min);
-      m.max = std::fmin(m.max, x.max);
-    }
-    return m;
+    return fold_min(part);
   }
 
   void compact_below(const std::vector<MinMax>& mm, const std::vector<int>& pairs, float cutoff,
