@@ -18,6 +18,7 @@ add_library(clearance_core STATIC
   src/query/triangle_distance.cpp
   src/query/patch.cpp
   src/query/newton.cpp
+  src/query/voxel_pairing.cpp
   src/query/distance.cpp)
 target_include_directories(clearance_core PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include src kernels)
 

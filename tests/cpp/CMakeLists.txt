@@ -13,7 +13,8 @@ add_executable(clearance_tests
   test_enclosure.cpp
   test_cell_trims.cpp
   test_no_opencl.cpp
-  test_distance.cpp)
+  test_distance.cpp
+  test_voxel_pairing.cpp)
 target_link_libraries(clearance_tests PRIVATE clearance_brep GTest::gtest_main
   TKPrim TKBO TKFillet TKOffset TKBool)
 # Bundled models always; ../shared/models only when it sits beside the checkout.

@@ -20,6 +20,7 @@
 #include "query/body.h"
 #include "query/newton.h"
 #include "query/patch.h"
+#include "query/voxel_pairing.h"
 
 namespace clearance {
 
@@ -31,6 +32,9 @@ using Clock = std::chrono::steady_clock;
 
 // Traversal pairs are 16 bytes with their min/max: the traversal may hold more of them than the refinement.
 constexpr long kTraversalPairFactor = 8;
+// Beyond this many voxel pairs the voxel stage stops pruning (all face pairs go on):
+// the hierarchy prunes those faster than more voxel levels would.
+constexpr long kVoxelPairCap = 1 << 18;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -163,9 +167,27 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   std::vector<int> frontier, leaf_pairs;
   const auto ra = A.roots(), rb = B.roots();
   if (ra.empty() || rb.empty()) throw InputError("a body has no face left inside its trims");
-  for (int x : ra)
-    for (int y : rb) frontier.insert(frontier.end(), {x, y});
-  res.stats.candidate_face_pairs = long(ra.size() * rb.size());
+  if (A.body && B.body) {
+    // Voxel pairing first (sec. 5.4), pruned against the best distance of the faces' real points.
+    const auto tv = Clock::now();
+    for (int x : ra)
+      for (int y : rb) {
+        Vec3 qa, qb;
+        int fa, fb;
+        Vec2 sa, sb;
+        if (A.rep(x, qa, fa, sa) && B.rep(y, qb, fb, sb) && norm(qa - qb) < best.d)
+          offer(best, norm(qa - qb), make_witness(A, fa, sa, qa), make_witness(B, fb, sb, qb), 0);
+      }
+    for (const auto& [fa, fb] : candidate_face_pairs(*A.body, *B.body, best.d, kVoxelPairCap)) {
+      const int x = A.body->grids[fa].level_offset.back(), y = B.body->grids[fb].level_offset.back();
+      if (!compute::box_is_empty(A.boxes()[x]) && !compute::box_is_empty(B.boxes()[y])) frontier.insert(frontier.end(), {x, y});
+    }
+    res.stats.t_voxels = since(tv);
+  } else {
+    for (int x : ra)
+      for (int y : rb) frontier.insert(frontier.end(), {x, y});
+  }
+  res.stats.candidate_face_pairs = long(frontier.size() / 2);
   std::vector<MinMax> mm;
   std::vector<int> kept, expanded;
   double traversal_floor = INFINITY;  // lower bound of pairs the traversal had to give up
@@ -216,7 +238,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       break;
     }
   }
-  res.stats.t_traverse = since(t0);
+  res.stats.t_traverse = since(t0) - res.stats.t_voxels;
   res.stats.leaf_pairs = long(leaf_pairs.size() / 2);
 
   // 2. Refinement of patch pairs.
