@@ -46,7 +46,7 @@ add_custom_command(OUTPUT ${KERNEL_CPP}
 
 find_package(OpenCL)
 if(OpenCL_FOUND)
-  target_sources(clearance_core PRIVATE src/compute/opencl/opencl_backend.cpp src/compute/opencl/cl_errors.cpp ${KERNEL_CPP})
+  target_sources(clearance_core PRIVATE src/compute/opencl/opencl_backend.cpp src/compute/opencl/cl_errors.cpp src/compute/opencl/cl_devices.cpp ${KERNEL_CPP})
   target_link_libraries(clearance_core PUBLIC OpenCL::OpenCL)
   target_compile_definitions(clearance_core PUBLIC CLEARANCE_HAVE_OPENCL=1 CL_TARGET_OPENCL_VERSION=120)
 endif()

@@ -10,6 +10,7 @@
 
 #ifdef CLEARANCE_HAVE_OPENCL
 #include "compute/opencl/cl_handle.h"
+#include "compute/opencl/cl_devices.h"
 #include "compute/opencl/opencl_backend.h"
 #endif
 
@@ -17,45 +18,17 @@ namespace clearance::compute {
 
 namespace {
 
-struct Candidate {
-  std::string label;  // "platform: device"
-#ifdef CLEARANCE_HAVE_OPENCL
-  cl_platform_id platform;
-  cl_device_id device;
-#endif
+#ifndef CLEARANCE_HAVE_OPENCL
+struct ClDevice {  // stands in for the OpenCL enumeration in a build without OpenCL
+  std::string label() const { return {}; }
 };
-
-std::vector<Candidate> opencl_devices(std::string& why_none) {
-  std::vector<Candidate> out;
-#ifdef CLEARANCE_HAVE_OPENCL
-  cl_uint np = 0;
-  if (clGetPlatformIDs(0, nullptr, &np) != CL_SUCCESS || np == 0) {
-    why_none = "no OpenCL platform found";
-    return out;
-  }
-  std::vector<cl_platform_id> ps(np);
-  clGetPlatformIDs(np, ps.data(), nullptr);
-  for (cl_platform_id p : ps) {
-    char pname[256] = {0};
-    clGetPlatformInfo(p, CL_PLATFORM_NAME, sizeof pname - 1, pname, nullptr);
-    cl_uint nd = 0;
-    if (clGetDeviceIDs(p, CL_DEVICE_TYPE_ALL, 0, nullptr, &nd) != CL_SUCCESS || nd == 0) continue;
-    std::vector<cl_device_id> ds(nd);
-    clGetDeviceIDs(p, CL_DEVICE_TYPE_ALL, nd, ds.data(), nullptr);
-    for (cl_device_id d : ds) {
-      char dname[256] = {0};
-      clGetDeviceInfo(d, CL_DEVICE_NAME, sizeof dname - 1, dname, nullptr);
-      out.push_back({std::string(pname) + ": " + dname, p, d});
-    }
-  }
-  if (out.empty()) why_none = "OpenCL platforms found, but no device";
-#else
+std::vector<ClDevice> cl_devices(std::string& why_none) {
   why_none = "built without OpenCL";
-#endif
-  return out;
+  return {};
 }
+#endif
 
-std::shared_ptr<Backend> make(const Candidate& c) {
+std::shared_ptr<Backend> make(const ClDevice& c) {
 #ifdef CLEARANCE_HAVE_OPENCL
   return make_opencl_backend(c.platform, c.device);
 #else
@@ -85,11 +58,11 @@ std::shared_ptr<Backend> select_backend(const std::string& asked) {
     backend = make_cpu_backend();
   } else {
     std::string why;
-    const std::vector<Candidate> devices = opencl_devices(why);
-    const Candidate* pick = nullptr;
+    const std::vector<ClDevice> devices = cl_devices(why);
+    const ClDevice* pick = nullptr;
     if (request.empty()) {
-      for (const Candidate& c : devices)
-        if (!pick && c.label.find("Portable Computing Language") != std::string::npos) pick = &c;
+      for (const ClDevice& c : devices)
+        if (!pick && c.label().find("Portable Computing Language") != std::string::npos) pick = &c;
       if (!pick && !devices.empty()) pick = &devices.front();
     } else if (request == "opencl") {
       if (!devices.empty()) pick = &devices.front();
@@ -97,12 +70,12 @@ std::shared_ptr<Backend> select_backend(const std::string& asked) {
       const size_t n = std::strtoul(request.c_str() + 7, nullptr, 10);
       if (n < devices.size()) pick = &devices[n];
     } else {
-      for (const Candidate& c : devices)
-        if (!pick && c.label.find(request) != std::string::npos) pick = &c;
+      for (const ClDevice& c : devices)
+        if (!pick && c.label().find(request) != std::string::npos) pick = &c;
     }
     if (!request.empty() && !pick) {
       std::string known = why.empty() ? "" : " (" + why + ")";
-      for (const Candidate& c : devices) known += "\n  " + c.label;
+      for (const ClDevice& c : devices) known += "\n  " + c.label();
       throw DeviceError("no OpenCL device matches '" + request + "'; devices:" + (known.empty() ? " none" : known) +
                         "\n  or 'cpu' for the CPU backend");
     }

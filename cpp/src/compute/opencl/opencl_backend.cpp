@@ -5,6 +5,7 @@
 #include <map>
 #include <mutex>
 
+#include "compute/opencl/cl_devices.h"
 #include "compute/opencl/cl_handle.h"
 
 namespace clearance::compute {
@@ -14,24 +15,6 @@ extern const char* const kKernelSource;
 namespace {
 
 constexpr size_t kLocalSize = 64;  // one launch shape for every kernel: PoCL specialises per shape
-
-std::string device_info(cl_device_id d, cl_device_info what) {
-  size_t n = 0;
-  check(clGetDeviceInfo(d, what, 0, nullptr, &n), "clGetDeviceInfo");
-  std::string s(n, '\0');
-  check(clGetDeviceInfo(d, what, n, s.data(), nullptr), "clGetDeviceInfo");
-  if (!s.empty() && s.back() == '\0') s.pop_back();
-  return s;
-}
-
-std::string platform_name(cl_platform_id p) {
-  size_t n = 0;
-  check(clGetPlatformInfo(p, CL_PLATFORM_NAME, 0, nullptr, &n), "clGetPlatformInfo");
-  std::string s(n, '\0');
-  check(clGetPlatformInfo(p, CL_PLATFORM_NAME, n, s.data(), nullptr), "clGetPlatformInfo");
-  if (!s.empty() && s.back() == '\0') s.pop_back();
-  return s;
-}
 
 struct LocalBytes {
   size_t bytes;
@@ -47,8 +30,8 @@ struct ClResident : Resident {
 class OpenClBackend : public Backend {
  public:
   OpenClBackend(cl_platform_id platform, cl_device_id device) : device_(device) {
-    name_ = platform_name(platform) + ": " + device_info(device, CL_DEVICE_NAME);
-    if (device_info(device, CL_DEVICE_EXTENSIONS).find("cl_khr_fp64") == std::string::npos)
+    name_ = cl_platform_string(platform, CL_PLATFORM_NAME) + ": " + cl_device_string(device, CL_DEVICE_NAME);
+    if (cl_device_string(device, CL_DEVICE_EXTENSIONS).find("cl_khr_fp64") == std::string::npos)
       throw DeviceError("OpenCL device " + name_ + " lacks double precision (cl_khr_fp64)");
     cl_int err;
     cl_context_properties props[] = {CL_CONTEXT_PLATFORM, cl_context_properties(platform), 0};
