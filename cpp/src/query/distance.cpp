@@ -123,7 +123,6 @@ struct Side {
 struct Best {
   double d = INFINITY;
   Witness a, b;
-  double k = 0;  // deviation bound of the leaf pair that produced it (Theorem 1)
 };
 
 Witness make_witness(const Side& s, int face, Vec2 st, Vec3 point) {
@@ -138,8 +137,8 @@ Witness make_witness(const Side& s, int face, Vec2 st, Vec3 point) {
   return w;
 }
 
-void offer(Best& best, double d, const Witness& a, const Witness& b, double k) {
-  if (d < best.d) { best.d = d; best.a = a; best.b = b; best.k = k; }
+void offer(Best& best, double d, const Witness& a, const Witness& b) {
+  if (d < best.d) { best.d = d; best.a = a; best.b = b; }
 }
 
 double scene_size(const Side& a, const Side& b) {
@@ -162,6 +161,28 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   const double margin = 1e-13 * size;  // rounding of the double geometry behind each lower bound
   Best best;
 
+  // Upper bounds from the real points under node pairs (pairs[2i], pairs[2i+1]):
+  // a few flops each, and a good upper bound early is what lets the boxes prune.
+  // With box distances `mm`, pairs that cannot beat the best are skipped.
+  auto offer_reps = [&](const std::vector<int>& pairs, const std::vector<MinMax>* mm) {
+    double d_best = best.d;
+    long at = -1;
+    Vec3 qa, qb;
+    int fa, fb;
+    Vec2 sa, sb;
+    for (size_t i = 0; i < pairs.size() / 2; ++i) {
+      if (mm && !((*mm)[i].min < d_best)) continue;
+      if (A.rep(pairs[2 * i], qa, fa, sa) && B.rep(pairs[2 * i + 1], qb, fb, sb) && norm(qa - qb) < d_best) {
+        d_best = norm(qa - qb);
+        at = long(i);
+      }
+    }
+    if (at < 0) return;
+    A.rep(pairs[2 * at], qa, fa, sa);
+    B.rep(pairs[2 * at + 1], qb, fb, sb);
+    offer(best, d_best, make_witness(A, fa, sa, qa), make_witness(B, fb, sb, qb));
+  };
+
   // 1. Traversal.
   auto t0 = Clock::now();
   std::vector<int> frontier, leaf_pairs;
@@ -170,14 +191,10 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   if (A.body && B.body) {
     // Voxel pairing first (sec. 5.4), pruned against the best distance of the faces' real points.
     const auto tv = Clock::now();
+    std::vector<int> roots;
     for (int x : ra)
-      for (int y : rb) {
-        Vec3 qa, qb;
-        int fa, fb;
-        Vec2 sa, sb;
-        if (A.rep(x, qa, fa, sa) && B.rep(y, qb, fb, sb) && norm(qa - qb) < best.d)
-          offer(best, norm(qa - qb), make_witness(A, fa, sa, qa), make_witness(B, fb, sb, qb), 0);
-      }
+      for (int y : rb) roots.insert(roots.end(), {x, y});
+    offer_reps(roots, nullptr);
     for (const auto& [fa, fb] : candidate_face_pairs(*A.body, *B.body, best.d, kVoxelPairCap)) {
       const int x = A.body->grids[fa].level_offset.back(), y = B.body->grids[fb].level_offset.back();
       if (!compute::box_is_empty(A.boxes()[x]) && !compute::box_is_empty(B.boxes()[y])) frontier.insert(frontier.end(), {x, y});
@@ -194,30 +211,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   while (!frontier.empty()) {
     res.stats.pairs_per_level.push_back(long(frontier.size() / 2));
     backend.box_pairs_minmax(A.boxes(), B.boxes(), frontier, mm);
-    // Upper bounds from real points under every pair: a few flops each, and a
-    // good upper bound early is what lets the boxes prune.
-    {
-      double d_best = best.d;
-      long at = -1;
-      for (size_t i = 0; i < mm.size(); ++i) {
-        if (!(mm[i].min < d_best)) continue;
-        Vec3 qa, qb;
-        int fa, fb;
-        Vec2 sa, sb;
-        if (A.rep(frontier[2 * i], qa, fa, sa) && B.rep(frontier[2 * i + 1], qb, fb, sb) && norm(qa - qb) < d_best) {
-          d_best = norm(qa - qb);
-          at = long(i);
-        }
-      }
-      if (at >= 0) {
-        Vec3 qa, qb;
-        int fa, fb;
-        Vec2 sa, sb;
-        A.rep(frontier[2 * at], qa, fa, sa);
-        B.rep(frontier[2 * at + 1], qb, fb, sb);
-        offer(best, norm(qa - qb), make_witness(A, fa, sa, qa), make_witness(B, fb, sb, qb), 0);
-      }
-    }
+    offer_reps(frontier, &mm);
     backend.compact_below(mm, frontier, compute::round_up(best.d), kept);
     frontier.clear();
     std::vector<int> inner;
@@ -267,7 +261,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
         const double d = norm(x.corner[i] - y.corner[j]);
         if (d < best.d)
           offer(best, d, make_witness(A, x.face, {i % 2 ? x.s1 : x.s0, i / 2 ? x.t1 : x.t0}, x.corner[i]),
-                make_witness(B, y.face, {j % 2 ? y.s1 : y.s0, j / 2 ? y.t1 : y.t0}, y.corner[j]), x.k + y.k);
+                make_witness(B, y.face, {j % 2 ? y.s1 : y.s0, j / 2 ? y.t1 : y.t0}, y.corner[j]));
       }
     }
   };
@@ -323,7 +317,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       Witness wa = make_witness(A, qa.face, qa.st, qa.point), wb = make_witness(B, qb.face, qb.st, qb.point);
       wa.edge_id = qa.edge_id; wa.t = qa.t;
       wb.edge_id = qb.edge_id; wb.t = qb.t;
-      offer(best, d, wa, wb, x.k + y.k);
+      offer(best, d, wa, wb);
     }
     res.stats.t_polish += since(t1);
   };
