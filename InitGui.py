@@ -18,11 +18,29 @@ class ClearanceWorkbench(FreeCADGui.Workbench):
 
     def Initialize(self):
         from clearance import commands
+        from clearance.gui import live
         self.appendToolbar("Clearance", commands.TOOLBAR)
         self.appendMenu("Clearance", commands.MENU)
+        live.start()  # Clearance objects follow moving parts from now on
 
     def GetClassName(self):
         return "Gui::PythonWorkbench"
 
 
+class ClearancePreferences:
+    """Preferences > Clearance; the page itself loads when the dialog opens."""
+
+    def __init__(self, parent=None):
+        from clearance.gui.preferences_page import PreferencesPage
+        self.page = PreferencesPage(parent)
+        self.form = self.page.form
+
+    def loadSettings(self):
+        self.page.loadSettings()
+
+    def saveSettings(self):
+        self.page.saveSettings()
+
+
 FreeCADGui.addWorkbench(ClearanceWorkbench())
+FreeCADGui.addPreferencePage(ClearancePreferences, "Clearance")

@@ -6,6 +6,8 @@ faces and solids, for FreeCAD.
     clearance.devices()            # compute devices found
     body = clearance.prepare(shape)  # grids, bounds, hierarchy on a device; body.summary
     r = clearance.distance(a, b)   # certified [r.lower, r.upper], witnesses, status
+    fp = clearance.make_clearance(obj1, (obj2, ['Face3']))  # a Clearance object in the document
+    results = clearance.analyze(doc.Objects, minimum_clearance=0.5)   # every pair, sorted
 
 Works in FreeCAD's GUI console, in freecadcmd scripts, and in /usr/bin/python3
 (after sys.path.append('/usr/lib/freecad/lib') when passing Part shapes).
@@ -15,4 +17,31 @@ from .api import DeviceError, InputError, Result, describe, devices, distance, p
 
 __version__ = version()
 __all__ = ["DeviceError", "InputError", "Result", "describe", "devices", "distance", "prepare", "version",
-           "__version__"]
+           "make_clearance", "analyze", "export_csv", "export_json", "__version__"]
+
+
+# The document-level API needs FreeCAD: imported on first use, so that plain
+# python3 can `import clearance` without FreeCAD on its path.
+def make_clearance(a, b, minimum_clearance=0.0, tolerance=None, name="Clearance", group=None):
+    from .feature import make_clearance as make
+    return make(a, b, minimum_clearance=minimum_clearance, tolerance=tolerance, name=name, group=group)
+
+
+def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), **options):
+    from .analysis import analyze as run
+    return run(objects, against=against, minimum_clearance=minimum_clearance, exclude=exclude, **options)
+
+
+def export_csv(results, path):
+    from .analysis import export_csv as write
+    write(results, path)
+
+
+def export_json(results, path):
+    from .analysis import export_json as write
+    write(results, path)
+
+
+make_clearance.__doc__ = "A Clearance object measuring a against b; see clearance.feature.make_clearance."
+analyze.__doc__ = "Certified clearance of every pair; see clearance.analysis.analyze."
+

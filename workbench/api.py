@@ -77,7 +77,7 @@ def _prepared(obj, device, side):
 
 
 def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, placement2=None, device=None,
-             overlap_volume=False):
+             overlap_volume=False, time_limit=None, cancel=None):
     """Certified minimum distance between a and b.
 
     a, b: Part.Shape, document objects with a Shape, STEP/IGES/BREP paths,
@@ -85,9 +85,13 @@ def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, pla
     tolerance: absolute; default relative_tolerance (1e-6) times the diagonal of
     both bodies' box. placement1/2 (FreeCAD.Placement) move a/b on top of their
     own placement without re-preparing them. overlap_volume: compute the common
-    volume of interfering solids. Returns a Result.
+    volume of interfering solids. time_limit (seconds) and cancel (a callable
+    returning True to stop, polled between refinement rounds) end the query
+    early: the interval is still certified, tolerance_reached is False and
+    stop_reason says "time limit" or "cancelled". Returns a Result.
     """
-    request = {"tolerance": tolerance, "relative_tolerance": relative_tolerance}
+    request = {"tolerance": tolerance, "relative_tolerance": relative_tolerance, "time_limit": time_limit,
+               "cancel": cancel}
     pa, pb = as_point(a), as_point(b)
     if pa is not None and pb is not None:
         raise TypeError("clearance.distance: at least one of a, b must be a shape")

@@ -24,19 +24,9 @@ def _bodies_from_fcstd(path, device):
     from . import api
     doc = FreeCAD.openDocument(path)
     try:
-        out = []
-        for obj in doc.Objects:
-            shape = getattr(obj, "Shape", None)
-            if shape is None or shape.isNull() or not shape.Solids:
-                continue
-            # Parts of other features (a Cut's tool, a Body's features) are not parts of the assembly.
-            if any(not p.isDerivedFrom("App::DocumentObjectGroup") and not p.isDerivedFrom("App::Part")
-                   and not p.isDerivedFrom("App::Origin") for p in obj.InList):
-                continue
-            if obj.isDerivedFrom("App::Part") or obj.isDerivedFrom("PartDesign::Feature"):
-                continue
-            out.append((obj.Label, api._core.prepare_brep(Part.getShape(obj).exportBrepToString(), {"device": device})))
-        return out
+        from .analysis import parts
+        return [(obj.Label, api._core.prepare_brep(Part.getShape(obj).exportBrepToString(), {"device": device}))
+                for obj in parts(doc) if Part.getShape(obj).Solids]
     finally:
         FreeCAD.closeDocument(doc.Name)
 
@@ -68,6 +58,7 @@ def main(argv=None):
 
     try:
         from . import api
+        from .settings import passes
         if len(args.files) > 2:
             raise api.InputError("give two files, one file with several solids, or one FCStd document")
         for f in args.files:
@@ -82,7 +73,7 @@ def main(argv=None):
             for j in range(i + 1, len(bodies)):
                 t0 = time.perf_counter()
                 r = api.Result(api._core.distance(bodies[i][1], bodies[j][1], request, False))
-                ok = r.status in ("clear", "contact") and r.lower >= args.min_clearance
+                ok = passes(r.status, r.lower, args.min_clearance)
                 rows.append({"a": bodies[i][0], "b": bodies[j][0], "ok": ok, "seconds": time.perf_counter() - t0,
                              **r.as_dict()})
     except (OSError, ValueError, RuntimeError) as exc:

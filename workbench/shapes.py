@@ -64,3 +64,49 @@ def placement_motion(placement):
     if not hasattr(m, "A11"):
         raise TypeError(f"clearance: expected a FreeCAD.Placement, got {type(placement).__name__}")
     return [m.A11, m.A12, m.A13, m.A21, m.A22, m.A23, m.A31, m.A32, m.A33, m.A14, m.A24, m.A34]
+
+
+def _sub_shape(obj, sub):
+    """obj's shape (or its element `sub`) in global coordinates: placements of
+    the App::Part containers above obj included."""
+    import Part
+    if sub:
+        return Part.getShape(obj, sub, needSubElement=True)
+    shape = Part.getShape(obj)  # with obj's own placement only
+    parent = obj.getParentGeoFeatureGroup() if hasattr(obj, "getParentGeoFeatureGroup") else None
+    outer = None
+    while parent is not None:
+        outer = parent.Placement if outer is None else parent.Placement.multiply(outer)
+        parent = parent.getParentGeoFeatureGroup()
+    if outer is not None:
+        shape.Placement = outer.multiply(shape.Placement)
+    return shape
+
+
+def placed_input(obj, subs=()):
+    """What a document object (or its sub-elements, e.g. ['Face3']) measures, as
+    ('shape', local shape, placement) with global = placement * local, or
+    ('point', (x, y, z)) for a single vertex. Container placements (App::Part,
+    App::Link) are applied: subs may be paths such as 'Part.Box.Face3' from the
+    top-level object. The placement is split off so that moving the object
+    leaves the local shape, and so its prepared body, unchanged."""
+    import FreeCAD
+    import Part
+    label = getattr(obj, "Label", "?")
+    subs = [s for s in (subs or ()) if s]
+    if len(subs) == 1 and subs[0].split(".")[-1].startswith("Vertex"):
+        vertex = _sub_shape(obj, subs[0])
+        if vertex.isNull() or not vertex.Vertexes:
+            raise InputError(f"clearance: '{label}' has no {subs[0]}")
+        p = vertex.Vertexes[0].Point
+        return "point", (p.x, p.y, p.z)
+    parts = [_sub_shape(obj, s) for s in subs] if subs else [_sub_shape(obj, "")]
+    for s, name in zip(parts, subs or [""]):
+        if s.isNull():
+            raise InputError(f"clearance: '{label}' has no shape{' ' + name if name else ''}")
+    if len(parts) == 1:
+        shape = parts[0]
+        placement = shape.Placement
+        shape.Placement = FreeCAD.Placement()
+        return "shape", shape, placement
+    return "shape", Part.makeCompound(parts), FreeCAD.Placement()

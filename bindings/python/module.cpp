@@ -104,6 +104,16 @@ DistanceRequest request_from(const py::dict& d) {
   if (d.contains("tolerance") && !d["tolerance"].is_none()) r.tolerance = d["tolerance"].cast<double>();
   if (d.contains("relative_tolerance") && !d["relative_tolerance"].is_none())
     r.relative_tolerance = d["relative_tolerance"].cast<double>();
+  if (d.contains("time_limit") && !d["time_limit"].is_none()) r.time_limit = d["time_limit"].cast<double>();
+  if (d.contains("max_pairs") && !d["max_pairs"].is_none()) r.max_pairs = d["max_pairs"].cast<long>();
+  if (d.contains("cancel") && !d["cancel"].is_none()) {
+    // Called between rounds with the GIL released around the query: take it back for the call.
+    py::function f = d["cancel"].cast<py::function>();
+    r.cancelled = [f]() {
+      py::gil_scoped_acquire gil;
+      return f().cast<bool>();
+    };
+  }
   return r;
 }
 
@@ -115,6 +125,7 @@ py::dict result_dict(const DistanceResult& r, const brep::Classification& c) {
   st["leaf_pairs"] = r.stats.leaf_pairs;
   st["candidate_face_pairs"] = r.stats.candidate_face_pairs;
   st["refinement_rounds"] = r.stats.refinements;
+  st["time_voxels"] = r.stats.t_voxels;
   st["time_traverse"] = r.stats.t_traverse;
   st["time_refine"] = r.stats.t_refine;
   st["time_polish"] = r.stats.t_polish;
@@ -168,21 +179,23 @@ PYBIND11_MODULE(_core, m) {
         return out;
       }, py::arg("path"), py::arg("options") = py::dict(), "One prepared body per solid of the file.");
   m.def("distance", [](const std::shared_ptr<PreparedShape>& a, const std::shared_ptr<PreparedShape>& b, const py::dict& req, bool volume) {
+        const DistanceRequest rq = request_from(req);  // reads Python objects: before the GIL goes
         DistanceResult r;
         brep::Classification c;
         {
           py::gil_scoped_release release;
-          r = distance(*a->body, *b->body, request_from(req));
+          r = distance(*a->body, *b->body, rq);
           c = brep::classify(a.get(), *b, r, volume);
         }
         return result_dict(r, c);
       }, py::arg("a"), py::arg("b"), py::arg("request") = py::dict(), py::arg("overlap_volume") = false);
   m.def("distance_point", [](const std::array<double, 3>& p, const std::shared_ptr<PreparedShape>& b, const py::dict& req) {
+        const DistanceRequest rq = request_from(req);  // reads Python objects: before the GIL goes
         DistanceResult r;
         brep::Classification c;
         {
           py::gil_scoped_release release;
-          r = distance(Vec3{p[0], p[1], p[2]}, *b->body, request_from(req));
+          r = distance(Vec3{p[0], p[1], p[2]}, *b->body, rq);
           c = brep::classify(nullptr, *b, r, false);
         }
         return result_dict(r, c);

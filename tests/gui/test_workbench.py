@@ -1,13 +1,19 @@
 """GUI check under Xvfb, run as a macro: `freecad tests/gui/test_workbench.py`.
 
-FreeCAD starts with the addon installed, the Clearance workbench activates and
-shows its toolbar and menu, the About text names the version and a compute
-device, and a screenshot of a document is written. Results go to
-$CLEARANCE_GUI_OUT/gui-result.txt; the process ends with os._exit, since
-FreeCAD's window does not close by itself.
+FreeCAD starts with the addon installed; the Clearance workbench activates and
+shows its toolbar and menu; each command runs on a prepared selection and
+makes the right Clearance object; a moved part updates its Clearance object
+live; the analysis panel opens, runs, fills its table and exports; the
+preferences page lists the devices. Screenshots of each step go to
+$CLEARANCE_GUI_OUT (gui-*.png) and are checked not to be blank; the report view
+must show no error. Results go to $CLEARANCE_GUI_OUT/gui-result.txt; the
+process ends with os._exit, since FreeCAD's window does not close by itself.
 """
 
+import csv
+import json
 import os
+import sys
 import traceback
 
 import FreeCAD
@@ -16,11 +22,73 @@ from PySide import QtCore, QtGui
 
 OUT = os.environ.get("CLEARANCE_GUI_OUT", "/tmp/clearance-gui")
 os.makedirs(OUT, exist_ok=True)
+V = FreeCAD.Vector
 checks = []
+uncaught = []
+sys.excepthook = lambda *exc: uncaught.append("".join(traceback.format_exception(*exc)))
 
 
 def check(name, ok, detail=""):
     checks.append((name, bool(ok), detail))
+
+
+def settle():
+    for _ in range(5):
+        QtGui.QApplication.processEvents()
+
+
+def not_blank(path):
+    """The image exists and is not one flat colour."""
+    img = QtGui.QImage(path)
+    if img.isNull():
+        return False
+    colors = {img.pixel(x, y) for x in range(0, img.width(), 7) for y in range(0, img.height(), 7)}
+    return len(colors) > 20
+
+
+def view_shot(name):
+    view = FreeCADGui.ActiveDocument.ActiveView
+    view.viewIsometric()
+    view.fitAll()
+    settle()
+    path = os.path.join(OUT, f"gui-{name}.png")
+    view.saveImage(path, 900, 600, "White")
+    check(f"screenshot {name} not blank", not_blank(path), path)
+    return path
+
+
+def window_shot(name):
+    settle()
+    path = os.path.join(OUT, f"gui-{name}.png")
+    FreeCADGui.getMainWindow().grab().save(path)
+    check(f"screenshot {name} not blank", not_blank(path), path)
+    return path
+
+
+def select(*items):
+    FreeCADGui.Selection.clearSelection()
+    for obj, sub, point in items:
+        if point is None:
+            FreeCADGui.Selection.addSelection(obj.Document.Name, obj.Name, sub)
+        else:
+            FreeCADGui.Selection.addSelection(obj.Document.Name, obj.Name, sub, point.x, point.y, point.z)
+    settle()
+
+
+def new_clearances(doc, before):
+    return [o for o in doc.Objects if o.Name not in before and o.Name.startswith("Clearance")
+            and "Status" in o.PropertiesList]
+
+
+def run_command(doc, name):
+    before = {o.Name for o in doc.Objects}
+    active = FreeCADGui.Command.get(name).isActive() if hasattr(FreeCADGui, "Command") else True
+    check(f"{name} active on its selection", active)
+    FreeCADGui.runCommand(name)
+    settle()
+    made = new_clearances(doc, before)
+    check(f"{name} made one Clearance object", len(made) == 1, str([o.Name for o in made]))
+    return made[0] if made else None
 
 
 def run():
@@ -28,14 +96,15 @@ def run():
         check("workbench registered", "ClearanceWorkbench" in FreeCADGui.listWorkbenches(),
               ", ".join(sorted(FreeCADGui.listWorkbenches())))
         FreeCADGui.activateWorkbench("ClearanceWorkbench")
-        QtGui.QApplication.processEvents()
+        settle()
         wb = FreeCADGui.activeWorkbench()
         check("workbench active", wb.name() == "ClearanceWorkbench", wb.name())
         mw = FreeCADGui.getMainWindow()
         bars = [t for t in mw.findChildren(QtGui.QToolBar) if t.windowTitle() == "Clearance"]
         check("toolbar shown", bars and bars[0].isVisible(), str([t.windowTitle() for t in bars]))
         actions = [a.text() for t in bars for a in t.actions()]
-        check("About on the toolbar", "About Clearance" in actions, str(actions))
+        for text in ("Point to face", "Face clearance", "Solid clearance", "Clearance analysis..."):
+            check(f"'{text}' on the toolbar", text in actions, str(actions))
         menus = [m.title() for m in mw.menuBar().findChildren(QtGui.QMenu)]
         check("menu present", "Clearance" in menus, str(menus))
         from clearance.commands import about
@@ -43,27 +112,151 @@ def run():
         import clearance
         check("About names version and device", clearance.__version__ in text and "CPU backend" in text, text)
 
+        # A small assembly: a plate with a pin in its hole (0.5 clearance), a block on
+        # the plate (contact), a rod through the block (interference), a ball inside an App::Part.
         doc = FreeCAD.newDocument("ClearanceGui")
-        doc.addObject("Part::Box", "Box")
-        cyl = doc.addObject("Part::Cylinder", "Cylinder")
-        cyl.Placement.Base = FreeCAD.Vector(20, 5, 0)
+        import Part
+        plate = doc.addObject("Part::Feature", "Plate")
+        plate.Shape = Part.makeBox(60, 40, 5).cut(Part.makeCylinder(5, 20, V(15, 20, -5)))
+        pin = doc.addObject("Part::Cylinder", "Pin")
+        pin.Radius, pin.Height = 4.5, 15
+        pin.Placement.Base = V(15, 20, -5)
+        block = doc.addObject("Part::Box", "Block")
+        block.Placement.Base = V(35, 5, 5)
+        rod = doc.addObject("Part::Cylinder", "Rod")
+        rod.Radius, rod.Height = 1.5, 20
+        rod.Placement = FreeCAD.Placement(V(30, 10, 10), FreeCAD.Rotation(V(0, 1, 0), 90))
+        holder = doc.addObject("App::Part", "Holder")
+        holder.Placement.Base = V(0, 0, 20)
+        ball = doc.addObject("Part::Sphere", "Ball")
+        ball.Radius = 3
+        ball.Placement.Base = V(50, 30, 0)
+        holder.addObject(ball)
         doc.recompute()
-        view = FreeCADGui.ActiveDocument.ActiveView
-        view.viewIsometric()
-        view.fitAll()
-        QtGui.QApplication.processEvents()
-        shot = os.path.join(OUT, "gui-workbench.png")
-        mw.grab().save(shot)  # whole window: toolbar and 3D view
-        view.saveImage(os.path.join(OUT, "gui-view.png"), 800, 600, "White")
-        check("screenshot written", os.path.getsize(shot) > 10000, shot)
+        # A combo view wide enough for the analysis table.
+        for dock in mw.findChildren(QtGui.QDockWidget):
+            if dock.objectName() == "Combo View":
+                mw.resizeDocks([dock], [640], QtCore.Qt.Horizontal)
+        window_shot("workbench")
+
+        # Face clearance: the plate's top face and the ball (inside the App::Part, 12 above it).
+        top = next(f"Face{i + 1}" for i, f in enumerate(plate.Shape.Faces)
+                   if abs(f.CenterOfMass.z - 5) < 1e-9 and f.Area > 100)
+        select((plate, top, None), (holder, "Ball.Face1", None))
+        fc = run_command(doc, "Clearance_FaceClearance")
+        if fc:
+            check("face clearance: plate top to ball in the Part is 12", abs(fc.Distance.Value - 12) < 1e-4
+                  and fc.Status == "clear" and fc.Element1 == top, f"{fc.Distance} {fc.Status} {fc.Element1}")
+            view_shot("face-clearance")
+            # One undo step takes the object back, redo brings it again.
+            name = fc.Name
+            doc.undo()
+            settle()
+            check("undo removes the new Clearance object", doc.getObject(name) is None)
+            doc.redo()
+            settle()
+            fc = doc.getObject(name)
+            check("redo brings it back", fc is not None and abs(fc.Distance.Value - 12) < 1e-4)
+            if fc:
+                fc.Visibility = False
+
+        # Point to face: a vertex of the block against the rod's side.
+        select((rod, "Face1", None), (block, "Vertex2", None))
+        pf = run_command(doc, "Clearance_PointFace")
+        if pf:
+            vertex = block.Shape.Vertexes[1].Point
+            side = rod.Shape.Faces[0]
+            exact = side.distToShape(Part.Vertex(vertex))[0]
+            check("point to face matches OCCT on a cylinder", abs(pf.Distance.Value - exact) < 1e-4 and
+                  pf.Lower.Value <= exact + 1e-9, f"{pf.Distance} vs {exact}")
+            view_shot("point-to-face")
+            pf.Visibility = False
+
+        # Solid clearance: the pin in the plate's hole: 0.5 all round.
+        select((pin, "Face1", None), (plate, "", None))
+        sc = run_command(doc, "Clearance_SolidClearance")
+        if sc:
+            check("solid clearance: pin in hole is 0.5, clear", abs(sc.Distance.Value - 0.5) < 1e-5
+                  and sc.Status == "clear", f"{sc.Distance} {sc.Status}")
+            view_shot("solid-clearance")
+
+            # Live: moving the pin updates its Clearance object without a recompute.
+            pin.Placement.Base = V(15.3, 20, -5)
+            settle()
+            check("live update after a move", abs(sc.Distance.Value - 0.2) < 1e-5, f"{sc.Distance}")
+            status = mw.statusBar().currentMessage()
+            check("update time in the status bar", "Clearance updated in" in status, status)
+            pin.Placement.Base = V(15, 20, -5)
+            settle()
+            sc.Visibility = False
+
+        # The analysis panel on everything.
+        FreeCADGui.Selection.clearSelection()
+        FreeCADGui.runCommand("Clearance_Analysis")
+        settle()
+        from clearance.gui import analysis_panel
+        panel = analysis_panel.AnalysisPanel.current
+        check("analysis panel open", panel is not None and FreeCADGui.Control.activeDialog())
+        if panel:
+            panel.form.minimumClearance.setValue(1.0)
+            panel.run()
+            settle()
+            rows = panel.form.results.rowCount()
+            check("analysis table filled (5 parts: 10 pairs)", rows == 10, str(rows))
+            statuses = {(p.object1.Name, p.object2.Name): p.status for p in panel.results}
+            found = {tuple(sorted(k)): v for k, v in statuses.items()}
+            check("analysis: rod interferes with block", found.get(("Block", "Rod")) == "interference", str(found))
+            check("analysis: block touches plate", found.get(("Block", "Plate")) == "contact", str(found))
+            panel.form.results.selectRow(0)
+            settle()
+            window_shot("analysis-panel")
+            view_shot("analysis-view")
+            csv_path, json_path = os.path.join(OUT, "analysis.csv"), os.path.join(OUT, "analysis.json")
+            panel.export("csv", csv_path)
+            panel.export("json", json_path)
+            with open(csv_path) as f:
+                rows_csv = list(csv.DictReader(f))
+            with open(json_path) as f:
+                data = json.load(f)
+            check("CSV and JSON exports hold every pair", len(rows_csv) == 10 and len(data["pairs"]) == 10,
+                  f"{len(rows_csv)} {len(data['pairs'])}")
+            from clearance import analysis
+            group = analysis.analysis_group(doc, create=False)
+            check("results kept as Clearance objects in a group", group is not None and len(group.Group) == 10,
+                  str(group and len(group.Group)))
+            panel.reject()
+            settle()
+
+        # Preferences page.
+        from clearance.gui.preferences_page import PreferencesPage
+        page = PreferencesPage()
+        page.loadSettings()
+        check("preferences list the CPU backend", any("CPU backend" in page.device.itemText(i)
+                                                      for i in range(page.device.count())))
+        page.form.resize(520, 300)
+        page.form.show()
+        settle()
+        path = os.path.join(OUT, "gui-preferences.png")
+        page.form.grab().save(path)
+        check("screenshot preferences not blank", not_blank(path), path)
+        page.form.hide()
     except Exception:
         check("no exception", False, traceback.format_exc())
+    report = mw_report_text()
+    check("no error in the report view", "Traceback" not in report and "Clearance:" not in
+          "\n".join(line for line in report.splitlines() if "rror" in line), report[-2000:])
+    check("no uncaught exception", not uncaught, "\n".join(uncaught))
     failed = [c for c in checks if not c[1]]
     with open(os.path.join(OUT, "gui-result.txt"), "w") as f:
         for name, ok, detail in checks:
             f.write(f"{'ok  ' if ok else 'FAIL'} {name}" + ("" if ok else f": {detail}") + "\n")
         f.write(f"gui: {len(checks) - len(failed)} passed, {len(failed)} failed\n")
     os._exit(0 if checks and not failed else 1)
+
+
+def mw_report_text():
+    edits = [w for w in FreeCADGui.getMainWindow().findChildren(QtGui.QTextEdit) if w.objectName() == "Report view"]
+    return edits[0].toPlainText() if edits else ""
 
 
 QtCore.QTimer.singleShot(1500, run)

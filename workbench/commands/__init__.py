@@ -1,6 +1,7 @@
 """GUI commands of the Clearance workbench; imported only when the GUI is up."""
 
-from . import about  # noqa: F401  (registers Clearance_About)
+from . import about, analyze, measure  # noqa: F401  (each registers its commands)
 
-TOOLBAR = ["Clearance_About"]
-MENU = ["Clearance_About"]
+TOOLBAR = ["Clearance_PointFace", "Clearance_FaceClearance", "Clearance_SolidClearance", "Separator",
+           "Clearance_Analysis"]
+MENU = TOOLBAR + ["Separator", "Clearance_About"]

@@ -4,6 +4,7 @@
 // evaluated on the exact surfaces and inside their trims.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@ struct DistanceRequest {
   double relative_tolerance = 1e-6;
   int max_refinements = 40;           // rounds of the certified refinement (each quarters every open pair)
   long max_pairs = 1'000'000;         // candidate pairs kept at once (memory cap)
+  double time_limit = 0;              // seconds; > 0: stop refining after this long (the interval stays certified)
+  std::function<bool()> cancelled;    // polled between levels and rounds: true stops with the interval so far
 };
 
 struct Witness {

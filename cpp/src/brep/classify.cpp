@@ -1,7 +1,7 @@
 #include "brep/classify.h"
 
 #include <BRepAlgoAPI_Common.hxx>
-#include <BRepBuilderAPI_Transform.hxx>
+#include <TopLoc_Location.hxx>
 #include <BRepClass3d_SolidClassifier.hxx>
 #include <BRepGProp.hxx>
 #include <BRep_Tool.hxx>
@@ -48,8 +48,23 @@ TopoDS_Shape placed_shape(const PreparedShape& p) {
   const auto& m = p.body->placement;
   gp_Trsf t;
   t.SetValues(m[0], m[1], m[2], m[9], m[3], m[4], m[5], m[10], m[6], m[7], m[8], m[11]);
-  return BRepBuilderAPI_Transform(p.shape, t, true).Shape();
+  return p.shape.Moved(TopLoc_Location(t));  // a location, not a copy: placements are rigid
 }
+
+namespace {
+// The world box of a prepared body: the union of its faces' root boxes.
+compute::Box world_box(const Body& b) {
+  compute::Box box = compute::empty_box();
+  for (const FaceGrid& g : b.grids) box = compute::box_union(box, b.placed[g.level_offset.back()]);
+  return box;
+}
+
+bool box_within(const compute::Box& in, const compute::Box& out) {
+  for (int k = 0; k < 3; ++k)
+    if (in.lo[k] < out.lo[k] || in.hi[k] > out.hi[k]) return false;
+  return true;
+}
+}  // namespace
 
 Classification classify(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume) {
   Classification c;
@@ -62,16 +77,22 @@ Classification classify(const PreparedShape* a, const PreparedShape& b, const Di
     c.status = r.lower <= r.tolerance ? "contact" : "clear";
     return c;
   }
-  const TopoDS_Shape sa = placed_shape(*a), sb = placed_shape(b);
   const double tol = std::max(r.tolerance, 1e-7);
   if (r.lower > r.tolerance) {
-    // Apart surfaces: clear, unless one solid holds the other.
+    // Apart surfaces: clear, unless one solid holds the other, which needs one box inside the other.
+    const compute::Box ba = world_box(*a->body), bb = world_box(*b.body);
+    if (!box_within(ba, bb) && !box_within(bb, ba)) {
+      c.status = "clear";
+      return c;
+    }
+    const TopoDS_Shape sa = placed_shape(*a), sb = placed_shape(b);
     const bool contained = inside_solid(sb, any_vertex(sa), tol) || inside_solid(sa, any_vertex(sb), tol);
     c.status = contained ? "containment" : "clear";
     if (contained && want_volume) c.overlap_volume = common_volume(sa, sb);
     return c;
   }
   // Touching or crossing surfaces: a volume in common means interference.
+  const TopoDS_Shape sa = placed_shape(*a), sb = placed_shape(b);
   const double v = common_volume(sa, sb);
   const double scale = std::max(a->body->model.size, b.body->model.size);
   c.status = v > tol * scale * scale ? "interference" : "contact";

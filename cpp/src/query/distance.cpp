@@ -35,6 +35,9 @@ constexpr long kTraversalPairFactor = 8;
 // Beyond this many voxel pairs the voxel stage stops pruning (all face pairs go on):
 // the hierarchy prunes those faster than more voxel levels would.
 constexpr long kVoxelPairCap = 1 << 18;
+// Up to this many face pairs the root pairs go to the hierarchy in one launch:
+// cheaper than building the voxel pyramids (tens of ms on a CPU).
+constexpr long kVoxelMinFacePairs = 1 << 12;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -160,6 +163,12 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   res.tolerance = req.tolerance >= 0 ? req.tolerance : req.relative_tolerance * size;
   const double margin = 1e-13 * size;  // rounding of the double geometry behind each lower bound
   Best best;
+  // Why the caller wants us to stop now (time limit, cancellation), or null.
+  auto interrupted = [&]() -> const char* {
+    if (req.time_limit > 0 && since(t_start) > req.time_limit) return "time limit";
+    if (req.cancelled && req.cancelled()) return "cancelled";
+    return nullptr;
+  };
 
   // Upper bounds from the real points under node pairs (pairs[2i], pairs[2i+1]):
   // a few flops each, and a good upper bound early is what lets the boxes prune.
@@ -188,7 +197,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   std::vector<int> frontier, leaf_pairs;
   const auto ra = A.roots(), rb = B.roots();
   if (ra.empty() || rb.empty()) throw InputError("a body has no face left inside its trims");
-  if (A.body && B.body) {
+  if (A.body && B.body && long(ra.size()) * long(rb.size()) > kVoxelMinFacePairs) {
     // Voxel pairing first (sec. 5.4), pruned against the best distance of the faces' real points.
     const auto tv = Clock::now();
     std::vector<int> roots;
@@ -208,6 +217,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   std::vector<MinMax> mm;
   std::vector<int> kept, expanded;
   double traversal_floor = INFINITY;  // lower bound of pairs the traversal had to give up
+  std::string traversal_reason;       // and why it gave them up
   while (!frontier.empty()) {
     res.stats.pairs_per_level.push_back(long(frontier.size() / 2));
     backend.box_pairs_minmax(A.boxes(), B.boxes(), frontier, mm);
@@ -224,9 +234,11 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     backend.expand_pairs(A.children(), B.children(), inner, expanded);
     for (size_t i = 0; i < expanded.size(); i += 2)
       if (expanded[i] >= 0) frontier.insert(frontier.end(), {expanded[i], expanded[i + 1]});
-    if (long(frontier.size() / 2) > kTraversalPairFactor * req.max_pairs) {
+    const char* why = long(frontier.size() / 2) > kTraversalPairFactor * req.max_pairs ? "pair cap in the traversal"
+                                                                                        : interrupted();
+    if (why) {
       // Dropping the frontier would drop candidates: its box distances bound the result from below.
-      res.stop_reason = "pair cap in the traversal";
+      res.stop_reason = traversal_reason = why;
       backend.box_pairs_minmax(A.boxes(), B.boxes(), frontier, mm);
       for (const MinMax& x : mm) traversal_floor = std::min(traversal_floor, double(x.min));
       break;
@@ -333,6 +345,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     if (best.d - lower <= res.tolerance) { res.stop_reason = "tolerance met"; break; }
     if (!res.stop_reason.empty()) break;
     if (round >= req.max_refinements) { res.stop_reason = "refinement cap"; break; }
+    if (const char* why = interrupted()) { res.stop_reason = why; break; }
     // Only pairs whose lower bound is more than the tolerance below `upper` need
     // refining; the others already bound the minimum well enough and stay as they are.
     const double settle = best.d - res.tolerance;
@@ -366,9 +379,20 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     for (size_t i = 0; i < pairs.size(); ++i)
       if (!is_open[i]) next.push_back(pairs[i]);
     const size_t settled = next.size();
+    std::vector<Pair> unsplit;  // left as they are when time runs out mid-round: their bounds stay valid
     for (int i : open) {
       const Pair& p = pairs[i];
-      const bool side_a = A.body && (!B.body || extent(pa[p.a]) >= extent(pb[p.b]));
+      if (!unsplit.empty() || (req.time_limit > 0 && since(t_start) > req.time_limit)) {
+        unsplit.push_back(p);
+        continue;
+      }
+      // Where a surface deviation K makes most of the pair's gap to `upper`, quartering its
+      // patch is what tightens the bound (K / 4); splitting the other side would only
+      // multiply the pairs. Otherwise the larger patch goes.
+      const double ka = pa[p.a].k, kb = pb[p.b].k;
+      const bool side_a = A.body && (!B.body || (std::max(ka, kb) >= 0.5 * (best.d - p.lower)
+                                                     ? ka >= kb
+                                                     : extent(pa[p.a]) >= extent(pb[p.b])));
       if (side_a) {
         const auto [first, n] = split(A, p.a, pa, split_a);
         for (int k = 0; k < n; ++k) next.push_back({first + k, p.b, 0});
@@ -382,6 +406,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       p.lower = patch_lower_bound(pa[p.a], pb[p.b], margin);
       offer_corners(p);
     }
+    next.insert(next.end(), unsplit.begin(), unsplit.end());
     pairs.swap(next);
     ++res.stats.refinements;
     if (long(pairs.size()) > req.max_pairs) res.stop_reason = "pair cap in the refinement";
@@ -394,11 +419,11 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   res.stats.t_refine = since(t0) - res.stats.t_polish;
 
   res.lower = std::min({lower, best.d, traversal_floor});
-  if (traversal_floor < INFINITY) res.stop_reason = "pair cap in the traversal";
   res.upper = best.d;
   res.w1 = best.a;
   res.w2 = best.b;
   res.tolerance_reached = res.upper - res.lower <= res.tolerance;
+  if (traversal_floor < INFINITY && !res.tolerance_reached) res.stop_reason = traversal_reason;
   res.theorem1_bound = theorem_k;
   res.theorem2_bound = std::sqrt(4 * theorem_k * res.upper + theorem_k * theorem_k);
   res.stats.t_total = since(t_start);

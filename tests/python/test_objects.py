@@ -1,0 +1,213 @@
+"""Clearance objects and the analysis, headless (freecadcmd and /usr/bin/python3):
+each kind of object, recompute after a move, save and reload, the analysis of
+the demo assembly with exclusions, CSV / JSON export, early stops."""
+
+import csv
+import importlib.util
+import json
+import os
+import tempfile
+import unittest
+
+import FreeCAD
+import Part
+
+import clearance
+
+V = FreeCAD.Vector
+HERE = os.path.dirname(os.path.abspath(__file__))
+DEMO = os.path.join(HERE, "..", "..", "tools", "make_demo_assembly.py")
+
+
+def witness_ok(test, obj, fp):
+    """Point1/Point2 lie on the named elements at the returned parameters."""
+    for link, element, uv, point in ((fp.Object1, fp.Element1, fp.UV1, fp.Point1),
+                                     (fp.Object2, fp.Element2, fp.UV2, fp.Point2)):
+        if not link or not element:
+            continue
+        shape = Part.getShape(link[0])
+        e = shape.getElement(element)
+        test.assertLess(e.distToShape(Part.Vertex(point))[0], 1e-7, element)
+    test.assertAlmostEqual((fp.Point1 - fp.Point2).Length, fp.Distance.Value, delta=1e-9)
+
+
+class ObjectsTest(unittest.TestCase):
+    def setUp(self):
+        self.doc = FreeCAD.newDocument("ClearanceObjects")
+        self.box = self.doc.addObject("Part::Box", "Box")
+        self.cyl = self.doc.addObject("Part::Cylinder", "Cyl")
+        self.cyl.Placement.Base = V(20, 5, 0)
+        self.doc.recompute()
+
+    def tearDown(self):
+        FreeCAD.closeDocument(self.doc.Name)
+
+    def test_each_kind(self):
+        solid = clearance.make_clearance(self.box, self.cyl)
+        self.assertAlmostEqual(solid.Distance.Value, 8.0, delta=1e-6)
+        self.assertLessEqual(solid.Lower.Value, 8.0 + 1e-9)
+        self.assertEqual((solid.Status, solid.Passes), ("clear", True))
+        witness_ok(self, self.box, solid)
+
+        # The box's far face (x = 0) against the cylinder's side (x >= 18).
+        face = clearance.make_clearance((self.box, ["Face1"]), (self.cyl, ["Face1"]))
+        self.assertAlmostEqual(face.Distance.Value, 18.0, delta=1e-6)
+        self.assertEqual((face.Element1, face.Element2), ("Face1", "Face1"))
+        self.assertLess((self.box.Shape.getElement("Face1").valueAt(*face.UV1) - face.Point1).Length, 1e-7)
+
+        point = V(20, 5, 20)
+        fixed = clearance.make_clearance(point, self.cyl)
+        exact = self.cyl.Shape.distToShape(Part.Vertex(point))[0]
+        self.assertAlmostEqual(fixed.Distance.Value, exact, delta=1e-6)
+        self.assertEqual(fixed.Element1, "")
+        witness_ok(self, None, fixed)
+
+        vertex = clearance.make_clearance((self.box, ["Vertex1"]), (self.cyl, ["Face1"]))
+        exact = self.cyl.Shape.Faces[0].distToShape(Part.Vertex(self.box.Shape.Vertexes[0].Point))[0]
+        self.assertAlmostEqual(vertex.Distance.Value, exact, delta=1e-6)
+
+        # The minimum clearance decides Passes; the status stays geometric.
+        solid.MinimumClearance = 9.0
+        self.doc.recompute()
+        self.assertEqual((solid.Status, solid.Passes), ("clear", False))
+
+    def test_recompute_after_moves(self):
+        fp = clearance.make_clearance(self.box, self.cyl)
+        self.cyl.Placement.Base = V(30, 5, 0)
+        self.doc.recompute()
+        self.assertAlmostEqual(fp.Distance.Value, 18.0, delta=1e-6)
+        self.cyl.Placement.Base = V(11, 5, 0)  # radius 2: overlaps the box
+        self.doc.recompute()
+        self.assertEqual(fp.Status, "interference")
+        self.assertFalse(fp.Passes)
+        self.assertEqual(fp.Lower.Value, 0.0)
+        # An App::Part moving its content moves the measured part.
+        part = self.doc.addObject("App::Part", "Holder")
+        ball = self.doc.addObject("Part::Sphere", "Ball")
+        ball.Radius = 1
+        ball.Placement.Base = V(5, 5, 20)
+        part.addObject(ball)
+        self.doc.recompute()
+        top = clearance.make_clearance((self.box, ["Face6"]), (part, ["Ball."]))
+        self.assertAlmostEqual(top.Distance.Value, 9.0, delta=1e-5)
+        part.Placement.Base = V(0, 0, 10)
+        self.doc.recompute()
+        self.assertAlmostEqual(top.Distance.Value, 19.0, delta=1e-5)
+
+    def test_save_and_reload(self):
+        fp = clearance.make_clearance((self.box, ["Face2"]), self.cyl, minimum_clearance=2.5)
+        path = os.path.join(tempfile.mkdtemp(), "objects.FCStd")
+        self.doc.saveAs(path)
+        name, distance = fp.Name, fp.Distance.Value
+        FreeCAD.closeDocument(self.doc.Name)
+        self.doc = FreeCAD.openDocument(path)
+        fp = self.doc.getObject(name)
+        self.assertTrue(clearance.feature.is_clearance(fp))
+        self.assertAlmostEqual(fp.Distance.Value, distance, delta=1e-12)
+        self.assertEqual((fp.Object1[0].Name, tuple(fp.Object1[1])), ("Box", ("Face2",)))
+        self.assertEqual(fp.MinimumClearance.Value, 2.5)
+        self.doc.getObject("Cyl").Placement.Base = V(15, 5, 0)
+        self.doc.recompute()
+        self.assertAlmostEqual(fp.Distance.Value, 3.0, delta=1e-6)
+
+    def test_bad_inputs_leave_nothing_behind(self):
+        before = len(self.doc.Objects)
+        with self.assertRaises(ValueError):
+            clearance.make_clearance(self.box, self.box)
+        with self.assertRaises(TypeError):
+            clearance.make_clearance("not an object", self.box)
+        wire = self.doc.addObject("Part::Feature", "Wire")
+        wire.Shape = Part.makePolygon([V(0, 0, 30), V(5, 0, 30), V(5, 5, 30)])
+        with self.assertRaisesRegex(ValueError, "no faces"):
+            clearance.make_clearance(wire, self.box)
+        self.assertEqual(len(self.doc.Objects), before + 1)  # the wire only
+
+    def test_early_stop_keeps_a_certified_interval(self):
+        a, b = Part.makeSphere(2), Part.makeSphere(3, V(10, 1, 0))
+        exact = (V(10, 1, 0)).Length - 5
+        r = clearance.distance(a, b, cancel=lambda: True)
+        self.assertEqual(r.stop_reason, "cancelled")
+        self.assertLessEqual(r.lower, exact + 1e-9)
+        self.assertGreaterEqual(r.upper, exact - 1e-9)
+        r = clearance.distance(a, b, time_limit=1e-9)
+        self.assertEqual(r.stop_reason, "time limit")
+        self.assertLessEqual(r.lower, exact + 1e-9)
+
+
+class AnalysisTest(unittest.TestCase):
+    """The demo assembly of the main job: a pin in a hole with 0.5 clearance, a block
+    on the plate (contact), a rod through the block (interference), a cap above."""
+
+    @classmethod
+    def setUpClass(cls):
+        spec = importlib.util.spec_from_file_location("make_demo_assembly", DEMO)
+        demo = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(demo)
+        cls.path = os.path.join(tempfile.mkdtemp(), "demo.FCStd")
+        demo.main(cls.path)
+
+    def setUp(self):
+        self.doc = FreeCAD.openDocument(self.path)
+
+    def tearDown(self):
+        FreeCAD.closeDocument(self.doc.Name)
+
+    def pairs(self, results):
+        return {frozenset((p.object1.Name, p.object2.Name)): p for p in results}
+
+    def test_violations_exclusions_and_export(self):
+        results = clearance.analyze(self.doc.Objects, minimum_clearance=1.0, time_limit=5)
+        self.assertEqual(len(results), 10)
+        distances = [p.distance for p in results]
+        self.assertEqual(distances, sorted(distances))
+        by = self.pairs(results)
+        failing = {k for k, p in by.items() if not p.passes}
+        self.assertEqual(failing, {frozenset(("Plate", "Pin")), frozenset(("Block", "Plate")),
+                                   frozenset(("Block", "Rod"))})
+        self.assertEqual(by[frozenset(("Block", "Rod"))].status, "interference")
+        self.assertEqual(by[frozenset(("Block", "Plate"))].status, "contact")
+        pin = by[frozenset(("Plate", "Pin"))].result
+        self.assertLessEqual(pin.lower, 0.5 + 1e-9)
+        self.assertAlmostEqual(pin.upper, 0.5, delta=1e-6)
+
+        out = tempfile.mkdtemp()
+        clearance.export_csv(results, os.path.join(out, "r.csv"))
+        clearance.export_json(results, os.path.join(out, "r.json"))
+        with open(os.path.join(out, "r.csv")) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual(len(rows), 10)
+        self.assertEqual(float(rows[-1]["distance"]), results[-1].distance)
+        self.assertEqual(sum(r["passes"] == "False" for r in rows), 3)
+        with open(os.path.join(out, "r.json")) as f:
+            data = json.load(f)
+        self.assertEqual(data["failed"], 3)
+        self.assertEqual({(r["label1"], r["label2"]) for r in data["pairs"]},
+                         {(p.object1.Label, p.object2.Label) for p in results})
+
+        rest = clearance.analyze(self.doc.Objects, exclude=["Rod", ("Block", "Plate")], time_limit=5)
+        names = set(self.pairs(rest))
+        self.assertEqual(len(rest), 5)  # 4 objects: 6 pairs, less one
+        self.assertNotIn(frozenset(("Block", "Plate")), names)
+        self.assertFalse(any("Rod" in k for k in names))
+
+        against = clearance.analyze([self.doc.getObject("Cap")], against=self.doc.Objects)
+        self.assertEqual(len(against), 4)
+        self.assertTrue(all(p.object1.Name == "Cap" and p.passes for p in against))
+
+    def test_kept_in_the_document(self):
+        from clearance import analysis
+        results = clearance.analyze([self.doc.getObject(n) for n in ("Block", "Rod", "Cap")])
+        group = analysis.keep_in_document(results, self.doc)
+        self.assertEqual(len(group.Group), 3)
+        kept = {o.Label: o for o in group.Group}
+        rod = next(o for o in kept.values() if {o.Object1[0].Name, o.Object2[0].Name} == {"Block", "Rod"})
+        self.assertEqual(rod.Status, "interference")
+        group.Exclusions = analysis.exclusions_to_strings(["Cap", ("Block", "Rod")])
+        self.assertEqual(analysis.exclusions_from_strings(group.Exclusions), ["Cap", ("Block", "Rod")])
+        # Analysing again replaces the pairs, in one undo step.
+        analysis.keep_in_document(results[:1], self.doc)
+        self.assertEqual(len(group.Group), 1)
+
+
+if __name__ == "__main__":
+    unittest.main()

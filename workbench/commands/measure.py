@@ -1,0 +1,155 @@
+"""The measuring commands: point to face, face clearance, solid clearance.
+Each reads the selection (containers' placements kept: paths from the
+top-level object), makes one Clearance object in one undo step, and is active
+only when the selection fits."""
+
+import FreeCAD
+import FreeCADGui
+
+from .. import resources
+
+
+def QT_TRANSLATE_NOOP(context, text):
+    return text
+
+
+class Item:
+    """One selected thing: a top-level object, a sub-element path ('' = the
+    whole object), and the picked point."""
+
+    def __init__(self, obj, sub, point):
+        self.obj, self.sub, self.point = obj, sub, point
+
+    @property
+    def element(self):
+        return self.sub.split(".")[-1] if self.sub else ""
+
+    @property
+    def is_face(self):
+        return self.element.startswith("Face")
+
+    @property
+    def is_vertex(self):
+        return self.element.startswith("Vertex")
+
+    @property
+    def owner(self):
+        """(object, [path]) of the whole object that holds the element."""
+        prefix = self.sub[:self.sub.rfind(".") + 1] if "." in self.sub else ""
+        return (self.obj, [prefix] if prefix else [])
+
+
+def selection():
+    """The selection as Items, in the order picked."""
+    items = []
+    for s in FreeCADGui.Selection.getSelectionEx("", 0):
+        subs = list(s.SubElementNames) or [""]
+        points = list(s.PickedPoints) + [None] * len(subs)
+        for sub, point in zip(subs, points):
+            items.append(Item(s.Object, sub, point))
+    return items
+
+
+def _make(a, b, what):
+    import clearance
+    try:
+        fp = clearance.make_clearance(a, b)
+    except Exception as exc:  # noqa: BLE001 - reported, and the document is as it was
+        FreeCAD.Console.PrintError(f"Clearance: {what}: {exc}\n")
+        return None
+    FreeCAD.Console.PrintMessage(
+        f"Clearance: {fp.Label}: {fp.Distance.Value:.9g} in [{fp.Lower.Value:.9g}, {fp.Upper.Value:.9g}], "
+        f"{fp.Status}; {fp.Element1 or 'point'} - {fp.Element2} ({fp.UpdateTime:.1f} ms)\n")
+    FreeCADGui.Selection.clearSelection()
+    FreeCADGui.Selection.addSelection(fp)
+    return fp
+
+
+class PointToFace:
+    """A face and a vertex, or a face and a point picked on any other element."""
+
+    def GetResources(self):
+        return {"Pixmap": resources.icon("Clearance_PointFace"),
+                "MenuText": QT_TRANSLATE_NOOP("Clearance_PointFace", "Point to face"),
+                "ToolTip": QT_TRANSLATE_NOOP("Clearance_PointFace",
+                                             "Certified distance from a point to a face: select a face, then a "
+                                             "vertex or a point on another element")}
+
+    @staticmethod
+    def inputs(items):
+        if len(items) != 2:
+            return None
+        faces = [i for i in items if i.is_face]
+        if not faces:
+            return None
+        face = faces[0]
+        other = items[1] if items[0] is face else items[0]
+        if other.is_vertex:
+            return (other.obj, [other.sub]), (face.obj, [face.sub])
+        if other.point is not None:
+            return other.point, (face.obj, [face.sub])
+        return None
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None and self.inputs(selection()) is not None
+
+    def Activated(self):
+        found = self.inputs(selection())
+        if found:
+            return _make(*found, "point to face")
+
+
+class FaceClearance:
+    def GetResources(self):
+        return {"Pixmap": resources.icon("Clearance_FaceClearance"),
+                "MenuText": QT_TRANSLATE_NOOP("Clearance_FaceClearance", "Face clearance"),
+                "ToolTip": QT_TRANSLATE_NOOP("Clearance_FaceClearance",
+                                             "Certified minimum distance between two selected faces "
+                                             "(of one object or two)")}
+
+    @staticmethod
+    def inputs(items):
+        if len(items) == 2 and all(i.is_face for i in items) and \
+                (items[0].obj, items[0].sub) != (items[1].obj, items[1].sub):
+            return (items[0].obj, [items[0].sub]), (items[1].obj, [items[1].sub])
+        return None
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None and self.inputs(selection()) is not None
+
+    def Activated(self):
+        found = self.inputs(selection())
+        if found:
+            return _make(*found, "face clearance")
+
+
+class SolidClearance:
+    def GetResources(self):
+        return {"Pixmap": resources.icon("Clearance_SolidClearance"),
+                "MenuText": QT_TRANSLATE_NOOP("Clearance_SolidClearance", "Solid clearance"),
+                "ToolTip": QT_TRANSLATE_NOOP("Clearance_SolidClearance",
+                                             "Certified clearance between two selected objects (solids, shells, "
+                                             "compounds): distance, contact or interference")}
+
+    @staticmethod
+    def inputs(items):
+        owners = []
+        for i in items:
+            o = i.owner
+            if o not in owners:
+                owners.append(o)
+        return tuple(owners) if len(owners) == 2 else None
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None and self.inputs(selection()) is not None
+
+    def Activated(self):
+        found = self.inputs(selection())
+        if found:
+            a, b = ((o, s) if s else o for o, s in found)
+            return _make(a, b, "solid clearance")
+
+
+FreeCADGui.addCommand("Clearance_PointFace", PointToFace())
+FreeCADGui.addCommand("Clearance_FaceClearance", FaceClearance())
+FreeCADGui.addCommand("Clearance_SolidClearance", SolidClearance())

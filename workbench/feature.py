@@ -1,0 +1,271 @@
+"""The Clearance object: one measured pair in a document, kept up to date.
+
+A FeaturePython with links to its two inputs (whole objects, faces, a vertex,
+or a fixed query point), the tolerance and the minimum acceptable clearance,
+and the certified result as read-only properties. It recomputes when an
+input's shape or placement changes (doc.recompute(); in the GUI also live while
+a part is dragged), survives save and reload, and needs no view provider, so
+it works in freecadcmd. Prepared bodies are cached by the input's local shape,
+so a move costs the refit and the traversal only.
+
+This module imports the compiled library only when a pair is measured, so a
+document with Clearance objects still opens when the library is missing.
+"""
+
+import time
+
+import FreeCAD
+
+from . import settings
+
+TYPE = "Clearance::Pair"
+
+
+def QT_TRANSLATE_NOOP(context, text):
+    return text
+
+
+# (name, type, group, tooltip) of the result properties, all read-only.
+RESULTS = [
+    ("Distance", "App::PropertyDistance", "Certified upper bound: the distance between Point1 and Point2"),
+    ("Lower", "App::PropertyDistance", "Certified lower bound of the minimum distance"),
+    ("Upper", "App::PropertyDistance", "Certified upper bound of the minimum distance (= Distance)"),
+    ("Point1", "App::PropertyVectorDistance", "Closest point on the first input (global coordinates)"),
+    ("Point2", "App::PropertyVectorDistance", "Closest point on the second input (global coordinates)"),
+    ("Element1", "App::PropertyString", "Element of the first input holding Point1 (FaceN, EdgeN)"),
+    ("Element2", "App::PropertyString", "Element of the second input holding Point2 (FaceN, EdgeN)"),
+    ("UV1", "App::PropertyFloatList", "Parameters of Point1: (u, v) on its face, as Face.valueAt takes them"),
+    ("UV2", "App::PropertyFloatList", "Parameters of Point2: (u, v) on its face, as Face.valueAt takes them"),
+    ("Status", "App::PropertyString", "clear, contact, interference, containment, or error"),
+    ("Passes", "App::PropertyBool", "The pair meets MinimumClearance (never with interference)"),
+    ("ToleranceReached", "App::PropertyBool", "Upper - Lower met the tolerance"),
+    ("StopReason", "App::PropertyString", "Why the refinement stopped, or the error"),
+    ("Theorem1Bound", "App::PropertyFloat", "The paper's distance bound K at the prepared resolution"),
+    ("Theorem2Bound", "App::PropertyFloat", "The paper's closest-point radius sqrt(4 K d + K^2)"),
+    ("UpdateTime", "App::PropertyFloat", "Milliseconds the last update took"),
+    ("Device", "App::PropertyString", "Compute device of the last update"),
+]
+
+
+def _link(value):
+    """(object, [subs]) of a PropertyLinkSub value, or (None, [])."""
+    if not value:
+        return None, []
+    obj, subs = value[0], value[1] if len(value) > 1 else ()
+    if isinstance(subs, str):
+        subs = [subs]
+    return obj, [s for s in subs if s]
+
+
+def _split(sub):
+    """('Part.Box.', 'Face3') of a sub-element path."""
+    cut = sub.rfind(".") + 1
+    return sub[:cut], sub[cut:]
+
+
+def element_name(obj, subs, element):
+    """The name, in obj's own terms, of `element` (FaceN / EdgeN of the measured
+    shape). Whole objects keep their names; for face inputs, FaceK is the K-th
+    selected face and EdgeK is found among the object's edges (an edge of a
+    selected Face3 of a box is named as the box's edge)."""
+    if not element or not subs:
+        return element or ""
+    import Part
+    kind = "Face" if element.startswith("Face") else "Edge"
+    index = int(element[len(kind):])
+    faces = [s for s in subs if _split(s)[1].startswith("Face")]
+    if len(faces) != len(subs):
+        if len(subs) == 1 and not _split(subs[0])[1]:  # a whole object inside a container: 'Part.Box.'
+            return subs[0] + element
+        return element
+    if kind == "Face":
+        return faces[index - 1] if 1 <= index <= len(faces) else element
+    # Edges of the measured faces in the order TopExp::MapShapes numbers them, found in the leaf shape.
+    seen = []
+    for sub in faces:
+        prefix, name = _split(sub)
+        whole = Part.getShape(obj, prefix) if prefix else Part.getShape(obj)
+        for e in whole.getElement(name).Edges:
+            if not any(e.isSame(x[0]) for x in seen):
+                seen.append((e, prefix, whole))
+    if not 1 <= index <= len(seen):
+        return element
+    edge, prefix, whole = seen[index - 1]
+    for i, e in enumerate(whole.Edges):
+        if e.isSame(edge):
+            return f"{prefix}Edge{i + 1}"
+    return element
+
+
+class ClearancePair:
+    """Proxy of a Clearance object (App::FeaturePython)."""
+
+    def __init__(self, fp):
+        self.Type = TYPE
+        fp.Proxy = self
+        self.ensure_properties(fp)
+
+    def ensure_properties(self, fp):
+        """Adds any property this version knows and the object lacks (older files)."""
+        def add(kind, name, group, tip):
+            if name not in fp.PropertiesList:
+                fp.addProperty(kind, name, group, tip)
+                return True
+            return False
+        add("App::PropertyLinkSubGlobal", "Object1", "Input",
+            QT_TRANSLATE_NOOP("App::Property", "First input: an object, or faces / a vertex of it; empty: QueryPoint"))
+        add("App::PropertyLinkSubGlobal", "Object2", "Input",
+            QT_TRANSLATE_NOOP("App::Property", "Second input: an object, or faces of it"))
+        add("App::PropertyVectorDistance", "QueryPoint", "Input",
+            QT_TRANSLATE_NOOP("App::Property", "Fixed point measured against Object2 when Object1 is empty"))
+        if add("App::PropertyLength", "Tolerance", "Input",
+               QT_TRANSLATE_NOOP("App::Property",
+                                 "Certified tolerance on Upper - Lower; 0: the preference (relative to the pair's size)")):
+            fp.Tolerance = 0.0
+        add("App::PropertyLength", "MinimumClearance", "Input",
+            QT_TRANSLATE_NOOP("App::Property", "Smallest acceptable distance; below it the pair fails"))
+        if add("App::PropertyFloat", "TimeLimit", "Input",
+               QT_TRANSLATE_NOOP("App::Property",
+                                 "Seconds an update may refine before reporting its interval as it stands; 0: no limit")):
+            fp.TimeLimit = settings.time_limit()
+        if add("App::PropertyBool", "Live", "Input",
+               QT_TRANSLATE_NOOP("App::Property", "Update while an input moves (GUI)")):
+            fp.Live = True
+        for name, kind, tip in RESULTS:
+            if add(kind, name, "Result", QT_TRANSLATE_NOOP("App::Property", tip)):
+                fp.setEditorMode(name, 1)  # read-only in the property editor
+
+    # FreeCAD stores the proxy's state with the document: nothing beyond the properties.
+    def dumps(self):
+        return None
+
+    def loads(self, state):
+        self.Type = TYPE
+
+    __getstate__ = dumps
+    __setstate__ = loads
+
+    def onDocumentRestored(self, fp):
+        self.ensure_properties(fp)
+
+    def _side(self, link, point=None):
+        """(value, placement) for api.distance: a local shape or a point."""
+        from .shapes import placed_input
+        obj, subs = _link(link)
+        if obj is None:
+            if point is None:
+                raise ValueError("Object2 is empty")
+            return (point.x, point.y, point.z), None
+        found = placed_input(obj, subs)
+        if found[0] == "point":
+            return found[1], None
+        return found[1], found[2]
+
+    def execute(self, fp):
+        t0 = time.perf_counter()
+        try:
+            from . import api
+            a, pa = self._side(fp.Object1, fp.QueryPoint)
+            b, pb = self._side(fp.Object2)
+            r = api.distance(a, b, tolerance=fp.Tolerance.Value if fp.Tolerance.Value > 0 else None,
+                             relative_tolerance=settings.relative_tolerance(), placement1=pa, placement2=pb,
+                             device=settings.device(), time_limit=fp.TimeLimit if fp.TimeLimit > 0 else None)
+        except Exception as exc:
+            self.fail(fp, exc)
+            raise RuntimeError(f"{fp.Label}: {exc}") from exc
+        self.apply(fp, r, time.perf_counter() - t0)
+
+    def apply(self, fp, r, seconds):
+        """Writes a clearance.Result into the result properties."""
+        o1, s1 = _link(fp.Object1)
+        o2, s2 = _link(fp.Object2)
+        fp.Lower = r.lower
+        fp.Upper = r.upper
+        fp.Point1 = FreeCAD.Vector(*r.point1)
+        fp.Point2 = FreeCAD.Vector(*r.point2)
+        fp.Element1 = element_name(o1, s1, r.element1) if o1 else ""
+        fp.Element2 = element_name(o2, s2, r.element2) if o2 else ""
+        fp.UV1 = list(r.uv1) if r.uv1 else []
+        fp.UV2 = list(r.uv2) if r.uv2 else []
+        fp.ToleranceReached = r.tolerance_reached
+        fp.StopReason = r.stop_reason
+        fp.Theorem1Bound = r.theorem1_bound
+        fp.Theorem2Bound = r.theorem2_bound
+        fp.Device = r.stats.get("device", "")
+        fp.Passes = settings.passes(r.status, r.lower, fp.MinimumClearance.Value)
+        fp.Status = r.status
+        fp.UpdateTime = 1000.0 * seconds
+        fp.Distance = r.upper  # last: the view provider redraws on it
+
+    def fail(self, fp, exc):
+        fp.Status = "error"
+        fp.StopReason = str(exc)
+        fp.Passes = False
+        FreeCAD.Console.PrintError(f"Clearance: {fp.Label}: {exc}\n")
+
+
+def _as_link(x):
+    """A make_clearance input as a PropertyLinkSub value, or a point (Vector)."""
+    from .shapes import as_point
+    if isinstance(x, tuple) and len(x) == 2 and hasattr(x[0], "TypeId"):
+        subs = [x[1]] if isinstance(x[1], str) else list(x[1])
+        return (x[0], subs), None
+    if hasattr(x, "TypeId"):
+        return (x, []), None
+    p = as_point(x)
+    if p is None:
+        raise TypeError(f"clearance.make_clearance: expected a document object, (object, ['Face3']) or a point; "
+                        f"got {type(x).__name__}")
+    return None, FreeCAD.Vector(*p)
+
+
+def make_clearance(a, b, minimum_clearance=0.0, tolerance=None, name="Clearance", group=None):
+    """A new Clearance object measuring a against b, recomputed; returns it.
+
+    a, b: document objects, or (object, ['Face3']) selections of faces (or a
+    vertex for a), or for a a fixed point (FreeCAD.Vector / 3-tuple).
+    tolerance: absolute; None: the preference (1e-6 of the pair's size).
+    group: a document group to put it in. One undo step.
+    """
+    la, point = _as_link(a)
+    lb, point_b = _as_link(b)
+    if lb is None:
+        raise TypeError("clearance.make_clearance: the second input must be a document object or a selection of it")
+    if la and la[0] is lb[0] and not la[1] and not lb[1]:
+        raise ValueError(f"clearance.make_clearance: '{lb[0].Label}' against itself; pick two objects, "
+                         "or two faces of it")
+    doc = lb[0].Document
+    doc.openTransaction("Clearance")
+    fp = None
+    try:
+        fp = doc.addObject("App::FeaturePython", name)
+        ClearancePair(fp)
+        if la:
+            fp.Object1 = la
+        else:
+            fp.QueryPoint = point
+        fp.Object2 = lb
+        fp.MinimumClearance = float(minimum_clearance)
+        if tolerance:
+            fp.Tolerance = float(tolerance)
+        first = la[0].Label if la else "point"
+        fp.Label = f"Clearance {first} - {lb[0].Label}"
+        if group is not None:
+            group.addObject(fp)
+        if FreeCAD.GuiUp:
+            from .gui.view_provider import ViewProviderClearance
+            ViewProviderClearance(fp.ViewObject)
+        fp.recompute()
+        if fp.Status == "error":
+            raise ValueError(f"clearance.make_clearance: {fp.StopReason}")
+    except Exception:
+        doc.abortTransaction()  # nothing half-made stays behind
+        if fp is not None and doc.getObject(fp.Name) is not None:  # a document without undo
+            doc.removeObject(fp.Name)
+        raise
+    doc.commitTransaction()
+    return fp
+
+
+def is_clearance(obj):
+    return getattr(getattr(obj, "Proxy", None), "Type", None) == TYPE

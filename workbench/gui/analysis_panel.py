@@ -1,0 +1,228 @@
+"""The clearance analysis task panel (Resources/ui/analysis.ui): settings and
+exclusions stored in the document's analysis group, a cancellable run with a
+progress bar, the results table sorted by distance, a click on a row selects
+the pair and shows its closest points, objects coloured by their worst status
+while the panel is open, and CSV / JSON export."""
+
+import FreeCAD
+import FreeCADGui
+
+from .. import analysis, resources, settings
+
+ORDER = {"interference": 0, "containment": 0, "error": 1, "under_minimum": 2, "contact": 3, "clear": 4}
+
+
+def translate(context, text):
+    try:
+        from PySide import QtGui
+        return QtGui.QApplication.translate(context, text)
+    except Exception:  # noqa: BLE001
+        return text
+
+
+class AnalysisPanel:
+    current = None  # the open panel, for scripts and tests
+
+    def __init__(self, doc, selected):
+        from PySide import QtGui
+        AnalysisPanel.current = self
+        self.doc = doc
+        self.selected = list(selected)
+        self.results = []
+        self.cancelled = False
+        self.running = False
+        self.colors = {}  # Name -> original ShapeColor, restored on close
+        self.form = FreeCADGui.PySideUic.loadUi(resources.ui("analysis"))
+        self.form.setWindowIcon(QtGui.QIcon(resources.icon("Clearance_Analysis")))
+        f = self.form
+        group = analysis.analysis_group(doc, create=False)
+        f.minimumClearance.setValue(group.MinimumClearance.Value if group else 0.0)
+        f.tolerance.setText(f"{group.RelativeTolerance if group else settings.relative_tolerance():g}")
+        f.mode.setCurrentIndex(1 if group and group.AgainstRest else 0)
+        for e in (group.Exclusions if group else []):
+            f.exclusions.addItem(e)
+        if not self.selected and group:
+            self.selected = [o for o in group.Selection if o is not None]
+        f.run.clicked.connect(self.run)
+        f.cancel.clicked.connect(self.cancel)
+        f.excludeObjects.clicked.connect(self.exclude_selected)
+        f.excludePair.clicked.connect(self.exclude_pair)
+        f.removeExclusion.clicked.connect(lambda: [f.exclusions.takeItem(f.exclusions.row(i))
+                                                   for i in f.exclusions.selectedItems()])
+        f.results.itemSelectionChanged.connect(self.show_row)
+        f.exportCsv.clicked.connect(lambda: self.export_dialog("csv"))
+        f.exportJson.clicked.connect(lambda: self.export_dialog("json"))
+        f.results.horizontalHeader().setStretchLastSection(True)
+        f.summary.setText(translate("Clearance", "{} objects selected").format(len(self.selected))
+                          if self.selected else translate("Clearance", "No selection: every part of the document"))
+
+    # --- settings ---------------------------------------------------------
+    def exclusions(self):
+        return [self.form.exclusions.item(i).text() for i in range(self.form.exclusions.count())]
+
+    def exclude_selected(self):
+        for s in FreeCADGui.Selection.getSelection():
+            if s.Name not in self.exclusions():
+                self.form.exclusions.addItem(s.Name)
+
+    def exclude_pair(self):
+        sel = FreeCADGui.Selection.getSelection()
+        if len(sel) == 2:
+            self.form.exclusions.addItem(f"{sel[0].Name}|{sel[1].Name}")
+
+    def store_settings(self, group):
+        group.MinimumClearance = self.form.minimumClearance.value()
+        group.RelativeTolerance = self.relative_tolerance()
+        group.AgainstRest = self.form.mode.currentIndex() == 1
+        group.Exclusions = self.exclusions()
+        group.Selection = self.selected
+
+    def relative_tolerance(self):
+        try:
+            return max(float(self.form.tolerance.text()), 1e-15)
+        except ValueError:
+            return settings.relative_tolerance()
+
+    # --- running ------------------------------------------------------------
+    def run(self):
+        from PySide import QtGui
+        f = self.form
+        everything = analysis.parts(self.doc)
+        chosen = analysis.parts(self.selected) if self.selected else everything
+        against = [o for o in everything if o not in chosen] if f.mode.currentIndex() == 1 else None
+        minimum = f.minimumClearance.value()
+        exclude = analysis.exclusions_from_strings(self.exclusions())
+        self.cancelled = False
+        self.running = True
+        for w in (f.run, f.exportCsv, f.exportJson):
+            w.setEnabled(False)
+        f.cancel.setEnabled(True)
+
+        def progress(done, total, label):
+            f.progress.setMaximum(max(total, 1))
+            f.progress.setValue(done)
+            f.summary.setText(label)
+            QtGui.QApplication.processEvents()
+
+        def cancel():
+            QtGui.QApplication.processEvents()  # lets the Cancel button be pressed during a long pair
+            return self.cancelled
+
+        try:
+            self.results = analysis.analyze(chosen, against=against, minimum_clearance=minimum, exclude=exclude,
+                                            relative_tolerance=self.relative_tolerance(),
+                                            time_limit=settings.time_limit() or None, progress=progress,
+                                            cancel=cancel)
+        except Exception as exc:  # noqa: BLE001 - reported; the document is unchanged
+            FreeCAD.Console.PrintError(f"Clearance analysis: {exc}\n")
+            self.results = []
+        finally:
+            self.running = False
+            for w in (f.run, f.exportCsv, f.exportJson):
+                w.setEnabled(True)
+            f.cancel.setEnabled(False)
+        group = analysis.keep_in_document(self.results, self.doc)
+        self.doc.openTransaction("Clearance analysis settings")
+        self.store_settings(group)
+        self.doc.commitTransaction()
+        self.fill_table()
+        self.paint()
+        failed = sum(1 for p in self.results if not p.passes)
+        note = translate("Clearance", " (cancelled)") if self.cancelled else ""
+        f.summary.setText(translate("Clearance", "{} pairs, {} failing{}").format(len(self.results), failed, note))
+        FreeCAD.Console.PrintMessage(f"Clearance analysis: {len(self.results)} pairs, {failed} failing{note}\n")
+
+    def cancel(self):
+        self.cancelled = True
+
+    def fill_table(self):
+        from PySide import QtGui
+        table = self.form.results
+        table.setRowCount(len(self.results))
+        for row, p in enumerate(self.results):
+            r = p.result
+            cells = [p.label,
+                     f"{r.distance:.6g}" if r else "",
+                     f"[{r.lower:.6g}, {r.upper:.6g}]" if r else "",
+                     p.verdict.replace("_", " ") + ("" if p.passes else " - fails"),
+                     f"{r.element1}/{r.element2}" if r else p.error,
+                     f"{1000 * p.seconds:.0f}"]
+            rgb = settings.color(p.verdict)
+            for col, text in enumerate(cells):
+                item = QtGui.QTableWidgetItem(text)
+                if col == 3:
+                    item.setBackground(QtGui.QColor.fromRgbF(*rgb, 0.6))
+                table.setItem(row, col, item)
+        table.resizeColumnsToContents()
+
+    def pair_objects(self):
+        """The Clearance objects of the results, by pair."""
+        group = analysis.analysis_group(self.doc, create=False)
+        out = {}
+        for fp in (group.Group if group else []):
+            link1, link2 = fp.Object1, fp.Object2
+            if link1 and link2:
+                out[(link1[0].Name, link2[0].Name)] = fp
+        return out
+
+    def show_row(self):
+        rows = {i.row() for i in self.form.results.selectedItems()}
+        if not rows:
+            return
+        p = self.results[min(rows)]
+        objects = self.pair_objects()
+        for key, fp in objects.items():
+            fp.Visibility = key == (p.object1.Name, p.object2.Name)
+        FreeCADGui.Selection.clearSelection()
+        FreeCADGui.Selection.addSelection(p.object1)
+        FreeCADGui.Selection.addSelection(p.object2)
+
+    def paint(self):
+        """Colours each object by its worst status (restored when the panel closes)."""
+        worst = {}
+        for p in self.results:
+            for obj in (p.object1, p.object2):
+                if obj.Name not in worst or ORDER[p.verdict] < ORDER[worst[obj.Name][1]]:
+                    worst[obj.Name] = (obj, p.verdict)
+        for name, (obj, verdict) in worst.items():
+            vo = getattr(obj, "ViewObject", None)
+            if vo is None or not hasattr(vo, "ShapeColor"):
+                continue
+            self.colors.setdefault(name, vo.ShapeColor)
+            vo.ShapeColor = settings.color(verdict)
+
+    def restore_colors(self):
+        for name, color in self.colors.items():
+            obj = self.doc.getObject(name)
+            if obj is not None and getattr(obj, "ViewObject", None) is not None:
+                obj.ViewObject.ShapeColor = color
+        self.colors = {}
+
+    # --- export ----------------------------------------------------------------
+    def export(self, kind, path):
+        (analysis.export_csv if kind == "csv" else analysis.export_json)(self.results, path)
+        FreeCAD.Console.PrintMessage(f"Clearance analysis: wrote {path}\n")
+
+    def export_dialog(self, kind):
+        from PySide import QtGui
+        pattern = "CSV (*.csv)" if kind == "csv" else "JSON (*.json)"
+        path, _ = QtGui.QFileDialog.getSaveFileName(self.form, translate("Clearance", "Export clearance results"),
+                                                    f"clearance.{kind}", pattern)
+        if path:
+            self.export(kind, path)
+
+    # --- task dialog ---------------------------------------------------------
+    def getStandardButtons(self):
+        return 0x00200000  # Close
+
+    def reject(self):
+        if self.running:
+            self.cancelled = True
+            return False
+        self.restore_colors()
+        AnalysisPanel.current = None
+        FreeCADGui.Control.closeDialog()
+        return True
+
+    def accept(self):
+        return self.reject()

@@ -1,0 +1,87 @@
+"""Live clearance: while a part moves (placement edits, the Transform dragger,
+an assembly solver setting placements), the Clearance objects measuring it
+update at once, without waiting for a document recompute. Changes are
+coalesced: one update per event-loop turn, whatever the number of placement
+changes. The update time shows in the status bar."""
+
+import FreeCAD
+
+_observer = None
+
+
+def _inputs(fp):
+    """The objects a Clearance object depends on, containers included (a moved
+    App::Part moves what it holds)."""
+    out = set()
+    for link in (fp.Object1, fp.Object2):
+        if link and link[0] is not None:
+            obj = link[0]
+            out.add(obj.Name)
+            for sub in (link[1] if len(link) > 1 else ()) or ():
+                doc = obj.Document
+                for name in sub.split(".")[:-1]:
+                    if doc.getObject(name) is not None:
+                        out.add(name)
+            for parent in obj.InListRecursive:
+                out.add(parent.Name)
+    return out
+
+
+class LiveObserver:
+    def __init__(self):
+        self.pending = {}  # document name -> clearance object names
+        self.busy = False
+
+    def slotChangedObject(self, obj, prop):
+        if self.busy or prop != "Placement":  # shape changes come with a recompute, which updates us
+            return
+        from ..feature import is_clearance
+        if is_clearance(obj):
+            return
+        doc = obj.Document
+        names = self.pending.setdefault(doc.Name, set())
+        before = len(names)
+        for fp in doc.Objects:
+            if is_clearance(fp) and getattr(fp, "Live", True) and obj.Name in _inputs(fp):
+                names.add(fp.Name)
+        if len(names) > before:
+            from PySide import QtCore
+            QtCore.QTimer.singleShot(0, self.flush)
+
+    def flush(self):
+        import time
+        pending, self.pending = self.pending, {}
+        if not pending or self.busy:
+            return
+        self.busy = True
+        t0 = time.perf_counter()
+        done = []
+        try:
+            for doc_name, names in pending.items():
+                doc = FreeCAD.getDocument(doc_name) if doc_name in FreeCAD.listDocuments() else None
+                for name in names:
+                    fp = doc.getObject(name) if doc else None
+                    if fp is None:
+                        continue
+                    try:
+                        fp.Proxy.execute(fp)
+                        fp.purgeTouched()
+                        done.append(fp)
+                    except Exception as exc:  # noqa: BLE001 - already reported by the object
+                        FreeCAD.Console.PrintLog(f"Clearance live update: {exc}\n")
+        finally:
+            self.busy = False
+        if done:
+            ms = 1000 * (time.perf_counter() - t0)
+            text = ", ".join(f"{fp.Label}: {fp.Distance.Value:.6g} ({fp.Status})" for fp in done[:3])
+            import FreeCADGui
+            FreeCADGui.getMainWindow().statusBar().showMessage(f"Clearance updated in {ms:.1f} ms - {text}", 4000)
+
+
+def start():
+    """Installs the observer once per session."""
+    global _observer
+    if _observer is None:
+        _observer = LiveObserver()
+        FreeCAD.addDocumentObserver(_observer)
+    return _observer

@@ -1,0 +1,159 @@
+"""How a Clearance object looks in the 3D view: a segment between the two
+closest points, a marker on each, a label with the distance and its certified
+interval, and the faces that carry the closest points highlighted, all in the
+colour of the pair's status (preferences: interference red, contact yellow,
+under the minimum orange, clear green)."""
+
+import FreeCAD
+
+from .. import resources, settings
+
+
+def _faces(link, element):
+    """The face of `link`'s object that carries a witness (FaceN or EdgeN's faces), global."""
+    import Part
+    obj = link[0] if link else None
+    if obj is None or not element:
+        return []
+    prefix = element[:element.rfind(".") + 1] if "." in element else ""
+    whole = Part.getShape(obj, prefix) if prefix else Part.getShape(obj)
+    name = element[len(prefix):]
+    try:
+        if name.startswith("Face"):
+            return [whole.getElement(name)]
+        if name.startswith("Edge"):
+            edge = whole.getElement(name)
+            return [f for f in whole.Faces if any(e.isSame(edge) for e in f.Edges)]
+    except Exception:  # noqa: BLE001 - a stale element name after a change: nothing to highlight
+        return []
+    return []
+
+
+class ViewProviderClearance:
+    def __init__(self, vobj):
+        vobj.Proxy = self  # FreeCAD calls attach() from here
+
+    def attach(self, vobj):
+        from pivy import coin
+        self.Object = vobj.Object
+        self.root = coin.SoSeparator()
+        self.pick = coin.SoPickStyle()
+        self.pick.style = coin.SoPickStyle.UNPICKABLE
+        self.root.addChild(self.pick)
+        self.color = coin.SoBaseColor()
+        self.root.addChild(self.color)
+        # Faces first, pulled towards the viewer so that they show over the part's own faces.
+        self.faces = coin.SoSeparator()
+        self.root.addChild(self.faces)
+        light = coin.SoLightModel()  # segment, markers, label: flat colour
+        light.model = coin.SoLightModel.BASE_COLOR
+        self.root.addChild(light)
+        style = coin.SoDrawStyle()
+        style.lineWidth = 3
+        style.pointSize = 9
+        self.root.addChild(style)
+        self.coords = coin.SoCoordinate3()
+        self.root.addChild(self.coords)
+        self.line = coin.SoLineSet()
+        self.root.addChild(self.line)
+        self.markers = coin.SoMarkerSet()
+        self.markers.markerIndex = coin.SoMarkerSet.CIRCLE_FILLED_9_9
+        self.root.addChild(self.markers)
+        label = coin.SoSeparator()
+        self.label_at = coin.SoTranslation()
+        font = coin.SoFont()
+        font.size = 16
+        self.text = coin.SoText2()
+        label.addChild(self.label_at)
+        label.addChild(font)
+        label.addChild(self.text)
+        self.root.addChild(label)
+        vobj.addDisplayMode(self.root, "Clearance")
+        self.redraw(vobj.Object)
+
+    def getDisplayModes(self, vobj):
+        return ["Clearance"]
+
+    def getDefaultDisplayMode(self):
+        return "Clearance"
+
+    def setDisplayMode(self, mode):
+        return mode
+
+    def getIcon(self):
+        return resources.icon("Clearance_Object")
+
+    def updateData(self, fp, prop):
+        if prop in ("Distance", "Status", "MinimumClearance"):
+            self.redraw(fp)
+
+    def onChanged(self, vobj, prop):
+        pass
+
+    def claimChildren(self):
+        return []
+
+    def dumps(self):
+        return None
+
+    def loads(self, state):
+        return None
+
+    __getstate__ = dumps
+    __setstate__ = loads
+
+    def redraw(self, fp):
+        from pivy import coin
+        if not hasattr(self, "root") or "Status" not in fp.PropertiesList:
+            return
+        status = fp.Status or "error"
+        kind = settings.verdict(status, fp.Lower.Value, fp.MinimumClearance.Value)
+        rgb = settings.color(kind)
+        self.color.rgb.setValue(*rgb)
+        p1, p2 = fp.Point1, fp.Point2
+        self.faces.removeAllChildren()
+        if status == "error":
+            self.coords.point.setNum(0)
+            self.line.numVertices.setValue(0)
+            self.text.string.setValues(0, 2, ["Clearance: error", fp.StopReason[:80]])
+            return
+        self.coords.point.setValues(0, 2, [[p1.x, p1.y, p1.z], [p2.x, p2.y, p2.z]])
+        self.line.numVertices.setValue(2)
+        mid = (p1 + p2) * 0.5
+        self.label_at.translation.setValue(mid.x, mid.y, mid.z)
+        head = f"{fp.Distance.Value:.6g} mm  {status}" + ("" if fp.Passes else "  (fails)")
+        interval = f"[{fp.Lower.Value:.6g}, {fp.Upper.Value:.6g}]"
+        self.text.string.setValues(0, 2, [head, interval])
+        self._highlight(fp, rgb)
+
+    def _highlight(self, fp, rgb):
+        from pivy import coin
+        faces = _faces(fp.Object1, fp.Element1) + _faces(fp.Object2, fp.Element2)
+        if not faces:
+            return
+        material = coin.SoMaterial()
+        material.diffuseColor.setValue(*rgb)
+        material.transparency.setValue(0.45)
+        offset = coin.SoPolygonOffset()
+        offset.factor = -2.0
+        offset.units = -2.0
+        self.faces.addChild(material)
+        self.faces.addChild(offset)
+        for face in faces:
+            try:
+                size = max(face.BoundBox.DiagonalLength, 1e-9)
+                points, triangles = face.tessellate(size * 0.01)
+            except Exception:  # noqa: BLE001 - a face OCCT cannot mesh: no highlight for it
+                continue
+            coords = coin.SoCoordinate3()
+            coords.point.setValues(0, len(points), [[p.x, p.y, p.z] for p in points])
+            mesh = coin.SoIndexedFaceSet()
+            index = []
+            for t in triangles:
+                index.extend([t[0], t[1], t[2], -1])
+            mesh.coordIndex.setValues(0, len(index), index)
+            sep = coin.SoSeparator()
+            sep.addChild(coords)
+            sep.addChild(mesh)
+            self.faces.addChild(sep)
+        FreeCAD.Console.PrintLog(f"Clearance: highlighted {len(faces)} faces of {fp.Label}\n")
