@@ -13,9 +13,28 @@ Works in FreeCAD's GUI console, in freecadcmd scripts, and in /usr/bin/python3
 (after sys.path.append('/usr/lib/freecad/lib') when passing Part shapes).
 """
 
-from .api import DeviceError, InputError, Result, describe, devices, distance, prepare, version
+try:
+    from .api import DeviceError, InputError, Result, describe, devices, distance, prepare, version
+    __version__ = version()
+except ImportError as _missing:
+    # The compiled library is missing: the package still imports, so that a document
+    # holding Clearance objects opens (their results kept, updates failing with this message).
+    MISSING = str(_missing)
 
-__version__ = version()
+    class InputError(ValueError):
+        pass
+
+    class DeviceError(RuntimeError):
+        pass
+
+    def _unavailable(*args, **kwargs):
+        raise ImportError(MISSING)
+
+    describe = devices = distance = prepare = version = _unavailable
+    Result = None
+    __version__ = "unavailable"
+else:
+    MISSING = ""
 __all__ = ["DeviceError", "InputError", "Result", "describe", "devices", "distance", "prepare", "version",
            "make_clearance", "analyze", "export_csv", "export_json", "__version__"]
 

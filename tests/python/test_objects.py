@@ -134,6 +134,40 @@ class ObjectsTest(unittest.TestCase):
         self.assertLessEqual(r.lower, exact + 1e-9)
 
 
+class MissingLibraryTest(unittest.TestCase):
+    def test_document_opens_without_the_compiled_module(self):
+        """A copy of the package without _core: the document still opens with its
+        results, and a recompute reports the missing library instead of crashing."""
+        import shutil
+        import subprocess
+        import sys
+        tmp = tempfile.mkdtemp()
+        package = os.path.dirname(clearance.__file__)
+        shutil.copytree(package, os.path.join(tmp, "clearance"),
+                        ignore=lambda d, names: [n for n in names if n.startswith("_core")])
+        doc = FreeCAD.newDocument("Missing")
+        box, ball = doc.addObject("Part::Box", "Box"), doc.addObject("Part::Sphere", "Ball")
+        ball.Placement.Base = V(20, 5, 5)
+        doc.recompute()
+        clearance.make_clearance(box, ball)
+        path = os.path.join(tmp, "missing.FCStd")
+        doc.saveAs(path)
+        FreeCAD.closeDocument(doc.Name)
+        script = (
+            "import sys; sys.path.insert(0, %r); sys.path.append('/usr/lib/freecad/lib')\n"
+            "import clearance; print('missing:', bool(clearance.MISSING))\n"
+            "import FreeCAD, Part\n"
+            "doc = FreeCAD.openDocument(%r); fp = doc.getObject('Clearance')\n"
+            "print('kept:', round(fp.Distance.Value, 6), fp.Status)\n"
+            "doc.getObject('Ball').Placement.Base = FreeCAD.Vector(30, 5, 5); doc.recompute()\n"
+            "print('after:', fp.Status, '|', fp.StopReason)\n" % (tmp, path))
+        out = subprocess.run([sys.executable if "freecad" not in sys.executable.lower() else "/usr/bin/python3",
+                              "-c", script], capture_output=True, text=True, timeout=120)
+        self.assertIn("missing: True", out.stdout, out.stderr)
+        self.assertIn("kept: 5.0 clear", out.stdout, out.stderr)
+        self.assertRegex(out.stdout, r"after: error \| .*compiled module clearance/_core is missing", out.stderr)
+
+
 class AnalysisTest(unittest.TestCase):
     """The demo assembly of the main job: a pin in a hole with 0.5 clearance, a block
     on the plate (contact), a rod through the block (interference), a cap above."""

@@ -9,24 +9,19 @@ import FreeCAD
 from .. import resources, settings
 
 
-def _faces(link, element):
-    """The face of `link`'s object that carries a witness (FaceN or EdgeN's faces), global."""
+def _element(link, element):
+    """The face or edge of `link`'s object that carries a witness, global; None if gone."""
     import Part
     obj = link[0] if link else None
     if obj is None or not element:
-        return []
+        return None
     prefix = element[:element.rfind(".") + 1] if "." in element else ""
     whole = Part.getShape(obj, prefix) if prefix else Part.getShape(obj)
     name = element[len(prefix):]
     try:
-        if name.startswith("Face"):
-            return [whole.getElement(name)]
-        if name.startswith("Edge"):
-            edge = whole.getElement(name)
-            return [f for f in whole.Faces if any(e.isSame(edge) for e in f.Edges)]
+        return whole.getElement(name) if name.startswith(("Face", "Edge")) else None
     except Exception:  # noqa: BLE001 - a stale element name after a change: nothing to highlight
-        return []
-    return []
+        return None
 
 
 class ViewProviderClearance:
@@ -128,7 +123,22 @@ class ViewProviderClearance:
 
     def _highlight(self, fp, rgb):
         from pivy import coin
-        faces = _faces(fp.Object1, fp.Element1) + _faces(fp.Object2, fp.Element2)
+        found = [e for e in (_element(fp.Object1, fp.Element1), _element(fp.Object2, fp.Element2)) if e is not None]
+        faces = [e for e in found if e.ShapeType == "Face"]
+        for edge in (e for e in found if e.ShapeType == "Edge"):  # an edge witness: the edge, drawn thick
+            points = edge.discretize(64)
+            sep = coin.SoSeparator()
+            style = coin.SoDrawStyle()
+            style.lineWidth = 6
+            coords = coin.SoCoordinate3()
+            coords.point.setValues(0, len(points), [[p.x, p.y, p.z] for p in points])
+            line = coin.SoLineSet()
+            line.numVertices.setValue(len(points))
+            flat = coin.SoLightModel()
+            flat.model = coin.SoLightModel.BASE_COLOR
+            for node in (flat, style, coords, line):
+                sep.addChild(node)
+            self.faces.addChild(sep)
         if not faces:
             return
         material = coin.SoMaterial()
