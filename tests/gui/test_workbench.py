@@ -224,6 +224,20 @@ def run():
             group = analysis.analysis_group(doc, create=False)
             check("results kept as Clearance objects in a group", group is not None and len(group.Group) == 10,
                   str(group and len(group.Group)))
+            # Exclusions from the selection, remembered in the document; a cancelled run.
+            select((doc.getObject("Rod"), "", None))
+            panel.form.excludeObjects.click()
+            check("exclusion added from the selection", panel.exclusions() == ["Rod"], str(panel.exclusions()))
+            panel.run()
+            settle()
+            check("excluded object left out (6 pairs)", panel.form.results.rowCount() == 6,
+                  str(panel.form.results.rowCount()))
+            check("exclusions stored in the group", list(analysis.analysis_group(doc).Exclusions) == ["Rod"])
+            QtCore.QTimer.singleShot(0, panel.form.cancel.click)
+            panel.run()
+            settle()
+            check("cancel stops the run", panel.form.results.rowCount() < 6 and "cancelled" in
+                  panel.form.summary.text(), f"{panel.form.results.rowCount()} {panel.form.summary.text()}")
             panel.reject()
             settle()
 

@@ -140,7 +140,6 @@ class MissingLibraryTest(unittest.TestCase):
         results, and a recompute reports the missing library instead of crashing."""
         import shutil
         import subprocess
-        import sys
         tmp = tempfile.mkdtemp()
         package = os.path.dirname(clearance.__file__)
         shutil.copytree(package, os.path.join(tmp, "clearance"),
@@ -161,8 +160,7 @@ class MissingLibraryTest(unittest.TestCase):
             "print('kept:', round(fp.Distance.Value, 6), fp.Status)\n"
             "doc.getObject('Ball').Placement.Base = FreeCAD.Vector(30, 5, 5); doc.recompute()\n"
             "print('after:', fp.Status, '|', fp.StopReason)\n" % (tmp, path))
-        out = subprocess.run([sys.executable if "freecad" not in sys.executable.lower() else "/usr/bin/python3",
-                              "-c", script], capture_output=True, text=True, timeout=120)
+        out = subprocess.run(["/usr/bin/python3", "-c", script], capture_output=True, text=True, timeout=120)
         self.assertIn("missing: True", out.stdout, out.stderr)
         self.assertIn("kept: 5.0 clear", out.stdout, out.stderr)
         self.assertRegex(out.stdout, r"after: error \| .*compiled module clearance/_core is missing", out.stderr)
