@@ -17,6 +17,7 @@ add_library(clearance_core STATIC
   src/query/prepare.cpp
   src/query/triangle_distance.cpp
   src/query/patch.cpp
+  src/query/trim_clip.cpp
   src/query/newton.cpp
   src/query/voxel_pairing.cpp
   src/query/distance.cpp)

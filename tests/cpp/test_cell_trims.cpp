@@ -11,6 +11,8 @@
 #include <algorithm>
 
 #include "clearance/trims.h"
+#include "query/trim_clip.h"
+#include "query/triangle_distance.h"
 #include "compute_util.h"
 
 namespace clearance::test {
@@ -64,7 +66,60 @@ void check_shape(const std::string& name, const TopoDS_Shape& shape, Counts& n) 
   }
 }
 
+// Boundary cells: every surface point inside the face (OCCT's two classifiers
+// agreeing) lies within K + radius of the cell's triangles clipped to the trims.
+void check_clips(const std::string& name, const TopoDS_Shape& shape, int& points, int& misses) {
+  const Model model = brep::model_from_shape(shape);
+  const auto body = prepare_on(model, "cpu");
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(shape, TopAbs_FACE, faces);
+  std::mt19937 rng(5);
+  for (size_t fi = 0; fi < body->model.faces.size(); ++fi) {
+    const Face& face = body->model.faces[fi];
+    const auto& f = body->tables.faces[fi];
+    const TopoDS_Face occ = TopoDS::Face(faces(face.id));
+    BRepTopAdaptor_FClass2d second(occ, 1e-9);
+    const double* us = body->tables.lines.data() + f.lines_u;
+    const double* vs = body->tables.lines.data() + f.lines_v;
+    int tried = 0;
+    for (int c = 0; c < f.nu * f.nv && tried < 24; ++c) {
+      if (body->classes[f.cell + c] != CELL_BOUNDARY) continue;
+      ++tried;
+      const int i = c / f.nv, j = c % f.nv;
+      auto grid = [&](int a, int b) {
+        const double* q = body->points.data() + 3 * (f.grid + (i + a) * (f.nv + 1) + j + b);
+        return Vec3{q[0], q[1], q[2]};
+      };
+      const TrimClip clip = clip_to_trims(face, us[i], us[i + 1], vs[j], vs[j + 1], {grid(0, 0), grid(1, 0), grid(0, 1), grid(1, 1)});
+      const double k = body->k[4 * (f.cell + c) + 3];
+      std::uniform_real_distribution<double> rs(us[i], us[i + 1]), rt(vs[j], vs[j + 1]);
+      for (int n = 0; n < 40; ++n) {
+        const Vec2 st{rs(rng), rt(rng)};
+        const Vec2 uv = face.param_map.to_original(st);
+        const gp_Pnt2d p(uv.x, uv.y);
+        if (!(BRepClass_FaceClassifier(occ, p, 1e-9).State() == TopAbs_IN && second.Perform(p) == TopAbs_IN)) continue;
+        ++points;
+        const Vec3 x = evaluate(face.surface, st.x, st.y);
+        double d = INFINITY;
+        for (const auto& t : clip.triangles) d = std::min(d, point_triangle_distance(x, t[0], t[1], t[2]));
+        if (d > k + clip.radius + 1e-9 * model.size && ++misses <= 3)
+          ADD_FAILURE() << name << " Face" << face.id << ": inside point " << d << " from the clipped cell (K " << k
+                        << ", radius " << clip.radius << ") at (" << st.x << ", " << st.y << ") in cell [" << us[i] << ", "
+                        << us[i + 1] << "] x [" << vs[j] << ", " << vs[j + 1] << "]";
+      }
+    }
+  }
+}
+
 }  // namespace
+
+TEST(CellTrims, ClippedCellsHoldTheTrimmedSurface) {
+  int points = 0, misses = 0;
+  for (const NamedShape& s : generated_shapes()) check_clips(s.name, s.shape, points, misses);
+  for (const std::string& p : bundled_model_files()) check_clips(p, brep::read_shape_file(p), points, misses);
+  EXPECT_GT(points, 2000);
+  EXPECT_EQ(misses, 0);
+}
 
 TEST(CellTrims, GeneratedAndBundledModels) {
   Counts n;
@@ -89,10 +144,16 @@ TEST(CellTrims, SharedModels) {
   const auto files = shared_model_files();
   if (files.empty()) GTEST_SKIP() << "../shared/models not present";
   Counts n;
-  for (const std::string& p : files) check_shape(p, brep::read_shape_file(p), n);
-  std::printf("  %d inside points checked\n", n.inside_points);
+  int points = 0, misses = 0;
+  for (const std::string& p : files) {
+    const TopoDS_Shape shape = brep::read_shape_file(p);
+    check_shape(p, shape, n);
+    check_clips(p, shape, points, misses);
+  }
+  std::printf("  %d inside points checked, %d against clipped cells\n", n.inside_points, points);
   EXPECT_EQ(n.violations, 0);
   EXPECT_EQ(n.off_grid, 0);
+  EXPECT_EQ(misses, 0);
 }
 
 }  // namespace clearance::test

@@ -11,7 +11,7 @@ namespace clearance::brep {
 // kMapTolerance; trim polylines follow the pcurves to kTrimTolerance of the
 // face's (s, t) domain diagonal.
 constexpr double kMapTolerance = 1e-10;
-constexpr double kTrimTolerance = 1e-5;
+constexpr double kTrimTolerance = 1e-6;
 
 // Throws InputError for a null shape or one without faces. Faces that cannot be
 // converted are listed in Model::failed with the reason.

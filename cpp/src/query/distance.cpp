@@ -109,6 +109,7 @@ struct Side {
     p.k_axis = (1 + 1e-7) * Vec3{body->k[4 * c], body->k[4 * c + 1], body->k[4 * c + 2]};
     p.frame = &body->placement;
     p.inside = body->classes[c] == CELL_INSIDE;
+    clip_patch(*body, p);  // an empty clip makes every bound of the patch infinite
     return p;
   }
   // Bit k set: corner k of the patch is on the face. Computed once per patch.
@@ -279,7 +280,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   };
   for (size_t i = 0; i < leaf_pairs.size(); i += 2) {
     Pair p{patch_of(A, leaf_pairs[i], pa, leaf_a), patch_of(B, leaf_pairs[i + 1], pb, leaf_b), 0};
-    p.lower = patch_lower_bound(pa[p.a], pb[p.b], margin);
+    p.lower = patch_lower_bound(pa[p.a], pb[p.b], margin, best.d);
     pairs.push_back(p);
     offer_corners(p);
   }
@@ -403,7 +404,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     }
     for (size_t i = settled; i < next.size(); ++i) {
       Pair& p = next[i];
-      p.lower = patch_lower_bound(pa[p.a], pb[p.b], margin);
+      p.lower = patch_lower_bound(pa[p.a], pb[p.b], margin, best.d);
       offer_corners(p);
     }
     next.insert(next.end(), unsplit.begin(), unsplit.end());

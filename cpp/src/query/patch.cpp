@@ -52,7 +52,13 @@ double projected_gap(const Patch& a, const Patch& b, const Vec3& n) {
   return std::max({0.0, alo - bhi, blo - ahi});
 }
 
-double patch_lower_bound(const Patch& a, const Patch& b, double margin) {
+bool clip_patch(const Body& body, Patch& p) {
+  if (p.inside || p.face < 0) return true;
+  p.clip = std::make_shared<const TrimClip>(clip_to_trims(body.model.faces[p.face], p.s0, p.s1, p.t0, p.t1, p.corner));
+  return !p.clip->triangles.empty();
+}
+
+double patch_lower_bound(const Patch& a, const Patch& b, double margin, double cutoff) {
   Vec3 alo, ahi, blo, bhi;
   box_of(a, alo, ahi);
   box_of(b, blo, bhi);
@@ -76,6 +82,22 @@ double patch_lower_bound(const Patch& a, const Patch& b, double margin) {
   const Vec3 d = cb - ca;
   if (norm(d) > 0) axes.push_back((1.0 / norm(d)) * d);
   for (const Vec3& n : axes) best = std::max(best, projected_gap(a, b, n));
+  // Boundary patches: the same over their pieces inside the trims.
+  if ((a.clip || b.clip) && best - margin <= cutoff) {  // the costly part, only where it can matter
+    if ((a.clip && a.clip->triangles.empty()) || (b.clip && b.clip->triangles.empty())) return INFINITY;
+    auto pieces = [](const Patch& p, const Vec3 (&t)[2][3]) {
+      std::vector<std::array<Vec3, 3>> out;
+      if (p.clip) return p.clip->triangles;
+      for (const auto& x : t) out.push_back({x[0], x[1], x[2]});
+      return out;
+    };
+    const auto pa = pieces(a, ta), pb = pieces(b, tb);
+    double clipped = INFINITY;
+    for (const auto& x : pa)
+      for (const auto& y : pb) clipped = std::min(clipped, triangle_triangle_distance(x.data(), y.data()));
+    const double ra = a.k + (a.clip ? a.clip->radius : 0), rb = b.k + (b.clip ? b.clip->radius : 0);
+    best = std::max(best, clipped - ra - rb);
+  }
   return std::max(0.0, best - margin);
 }
 
@@ -106,6 +128,7 @@ int split_patch(const Body& body, const Patch& p, Patch out[4]) {
         const int cls = compute::classify_cell(f, body.tables.segs.data(), q.s0, q.s1, q.t0, q.t1);
         if (cls == CELL_OUTSIDE) continue;
         q.inside = cls == CELL_INSIDE;
+        if (!clip_patch(body, q)) continue;  // in the trims' band, yet no point of the face
       }
       out[n++] = q;
     }

@@ -4,9 +4,12 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <memory>
 
 #include "clearance/vec.h"
 #include "query/body.h"
+#include "query/trim_clip.h"
 
 namespace clearance {
 
@@ -19,15 +22,22 @@ struct Patch {
   const compute::Motion* frame = nullptr;  // the body's placement: its rotation gives those axes in the world
   bool inside = false;           // the whole patch lies inside the face's trims
   int corners_on_face = -1;      // bit k: corner k is on the face (inside or on an exact trim); -1 not yet known
+  std::shared_ptr<const TrimClip> clip;  // a boundary patch's triangles clipped to the trims
 };
+
+// Clips a boundary patch to its face's trims (sets p.clip); false when no point of
+// the face lies in the patch.
+bool clip_patch(const Body& body, Patch& p);
 
 // The placed point of body b's face fi at (s, t), in body then world frame.
 Vec3 placed_point(const Body& b, int fi, double s, double t);
 
 // Certified lower bound of the distance between the surfaces of two patches:
-// max(distance of their enlarged corner boxes, triangle distance - kA - kB, 0),
-// less a rounding margin.
-double patch_lower_bound(const Patch& a, const Patch& b, double margin);
+// max(distance of their enlarged corner boxes, triangle distance - kA - kB,
+// separating axes, and for boundary patches the distance of their pieces inside
+// the trims less K and the trims' allowance, 0), less a rounding margin. Pairs
+// whose cheaper bounds already exceed `cutoff` skip the pieces.
+double patch_lower_bound(const Patch& a, const Patch& b, double margin, double cutoff = INFINITY);
 
 // The four quarters of a face patch, each with K / 4 (eq. 4: K scales with the
 // cell size squared); quarters culled by the trims are left out.

@@ -1,0 +1,30 @@
+// The part of a boundary patch that lies inside its face's trims, as convex
+// planar pieces of the patch's two triangles. A boundary patch's triangle bound
+// covers the whole cell, also the surface beyond the trim, so it converges only
+// linearly in the cell size where a minimum lies on a curved trim edge; the
+// clipped pieces converge quadratically (the trim curve's sagitta in the cell),
+// down to the trim polylines' own deviation.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "clearance/model.h"
+#include "clearance/vec.h"
+
+namespace clearance {
+
+struct TrimClip {
+  std::vector<std::array<Vec3, 3>> triangles;  // world coordinates; empty: no point of the face in the patch
+  double radius = 0;  // extra allowance for the trim polylines' deviation, mapped to 3D
+};
+
+// face: the patch's face; (s0, s1, t0, t1) its rectangle; corner: its four
+// placed corner points (s0,t0), (s1,t0), (s0,t1), (s1,t1), whose triangles
+// (c0, c1, c3) and (c0, c3, c2) the surface deviation bound K refers to.
+// The surface over the patch, inside the trims, lies within K + radius of
+// the union of the triangles.
+TrimClip clip_to_trims(const Face& face, double s0, double s1, double t0, double t1,
+                       const std::array<Vec3, 4>& corner);
+
+}  // namespace clearance
