@@ -1,8 +1,18 @@
-# The benchmark program (not a test): build/bench/clearance_bench.
+# The benchmark programs (not tests): build/bench/clearance_bench (compute
+# layer) and build/bench/clearance_query_bench (queries against BRepExtrema
+# and FCL; tools/benchmark.sh runs it and writes the report).
 add_executable(clearance_bench bench_compute.cpp peak_flops.cpp)
 target_link_libraries(clearance_bench PRIVATE clearance_brep)
-target_compile_definitions(clearance_bench PRIVATE
-  CLEARANCE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
-  CLEARANCE_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
 # The peak loop is built for this machine's widest FMA units; nothing else is.
 set_source_files_properties(peak_flops.cpp PROPERTIES COMPILE_OPTIONS "-march=native;-O3")
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl)
+add_executable(clearance_query_bench bench_queries.cpp paper_surfaces.cpp peak_flops.cpp)
+target_link_libraries(clearance_query_bench PRIVATE clearance_brep TKMesh PkgConfig::FCL)
+
+foreach(t clearance_bench clearance_query_bench)
+  target_compile_definitions(${t} PRIVATE
+    CLEARANCE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+    CLEARANCE_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
+endforeach()

@@ -15,6 +15,7 @@ PACKAGES=(
   pybind11-dev python3-dev libgtest-dev
   cmake ninja-build g++ pkg-config
   xvfb xauth                                    # GUI tests and screenshots
+  libfcl-dev python3-matplotlib                 # the benchmark's FCL peer and its report's plots
 )
 
 step() { printf '\n==> %s\n' "$*"; }

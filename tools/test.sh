@@ -29,18 +29,37 @@ count() {
   [ "${f:-0}" -eq 0 ] || suite_failed+=("$name")
 }
 
+# Adds the counts of a CTest log's summary line.
+count_ctest() {
+  local log=$1 name=$2 line total bad
+  line=$(grep -E "tests passed, [0-9]+ tests failed out of [0-9]+" "$log" | tail -1 || true)
+  if [ -z "$line" ]; then count "" "$name"; return; fi
+  total=$(sed -E 's/.*out of ([0-9]+).*/\1/' <<<"$line")
+  bad=$(sed -E 's/.* ([0-9]+) tests failed.*/\1/' <<<"$line")
+  count "$name: $((total - bad)) passed, $bad failed" "$name"
+}
+
 step "C++ tests (CTest)"
 set +e
 ctest --test-dir "$BUILD" --output-on-failure -j "$(nproc)" 2>&1 | tee "$ARTIFACTS/ctest.log"
 set -e
-line=$(grep -E "tests passed, [0-9]+ tests failed out of [0-9]+" "$ARTIFACTS/ctest.log" | tail -1 || true)
-if [ -n "$line" ]; then
-  total=$(sed -E 's/.*out of ([0-9]+).*/\1/' <<<"$line")
-  bad=$(sed -E 's/.* ([0-9]+) tests failed.*/\1/' <<<"$line")
-  count "c++: $((total - bad)) passed, $bad failed" "c++"
-else
-  count "" "c++"
-fi
+count_ctest "$ARTIFACTS/ctest.log" "c++"
+
+# The same C++ tests built with AddressSanitizer and UndefinedBehaviorSanitizer
+# (any report fails the test). Leak checking is off: OCCT's and PoCL's
+# process-lifetime caches would drown it. The ../shared model sweeps run the
+# same code on more data and take the longest under the sanitizers: left out here.
+step "C++ tests under ASan + UBSan ($BUILD-sanitize)"
+SAN=$BUILD-sanitize
+[ -f "$SAN/CMakeCache.txt" ] || cmake -S "$ROOT" -B "$SAN" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCLEARANCE_SANITIZE=ON -DCLEARANCE_BUILD_PYTHON=OFF -DCLEARANCE_BUILD_BENCH=OFF > "$ARTIFACTS/sanitize-configure.log"
+set +e
+cmake --build "$SAN" -j "$(nproc)" > "$ARTIFACTS/sanitize-build.log" 2>&1 || tail -30 "$ARTIFACTS/sanitize-build.log"
+ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$SAN" --output-on-failure -j "$(nproc)" -E "SharedModels|SharedSolidPairs" 2>&1 \
+  | tee "$ARTIFACTS/ctest-sanitize.log"
+set -e
+count_ctest "$ARTIFACTS/ctest-sanitize.log" "c++ (sanitizers)"
 
 # Python suites run from a scratch folder so that nothing in the checkout shadows the installed package.
 step "Python tests under freecadcmd"

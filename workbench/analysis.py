@@ -49,7 +49,8 @@ class PairResult:
                 "element1": r.element1 if r else None, "element2": r.element2 if r else None,
                 "point1": list(r.point1) if r else None, "point2": list(r.point2) if r else None,
                 "tolerance_reached": r.tolerance_reached if r else False,
-                "stop_reason": r.stop_reason if r else self.error, "seconds": self.seconds}
+                "stop_reason": r.stop_reason if r else self.error, "seconds": self.seconds,
+                "warnings": r.warnings if r else []}
 
     def __repr__(self):
         if not self.result:

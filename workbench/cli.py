@@ -92,6 +92,9 @@ def main(argv=None):
             note = "" if r["tolerance_reached"] else f" ({r['stop_reason']})"
             print(f"{r['a'] + ' - ' + r['b']:<44} {r['distance']:12.6g} {interval:>29} {r['status']:<12} "
                   f"{elements:<18} {r['seconds']:6.2f}  {'ok' if r['ok'] else 'FAIL'}{note}")
+        for r in rows:
+            for w in r["warnings"]:
+                print(f"warning: {r['a']} - {r['b']}: {w}")
         print(f"{len(rows)} pairs, {len(failed)} below the minimum clearance {args.min_clearance:g} or interfering")
     return EXIT_VIOLATION if failed else EXIT_OK
 

@@ -32,8 +32,8 @@ RESULTS = [
     ("Upper", "App::PropertyDistance", "Certified upper bound of the minimum distance (= Distance)"),
     ("Point1", "App::PropertyVectorDistance", "Closest point on the first input (global coordinates)"),
     ("Point2", "App::PropertyVectorDistance", "Closest point on the second input (global coordinates)"),
-    ("Element1", "App::PropertyString", "Element of the first input holding Point1 (FaceN, EdgeN)"),
-    ("Element2", "App::PropertyString", "Element of the second input holding Point2 (FaceN, EdgeN)"),
+    ("Element1", "App::PropertyString", "Element of the first input holding Point1 (FaceN, EdgeN, VertexN)"),
+    ("Element2", "App::PropertyString", "Element of the second input holding Point2 (FaceN, EdgeN, VertexN)"),
     ("UV1", "App::PropertyFloatList", "Parameters of Point1: (u, v) on its face, as Face.valueAt takes them"),
     ("UV2", "App::PropertyFloatList", "Parameters of Point2: (u, v) on its face, as Face.valueAt takes them"),
     ("Status", "App::PropertyString", "clear, contact, interference, containment, or error"),
@@ -44,6 +44,7 @@ RESULTS = [
     ("Theorem2Bound", "App::PropertyFloat", "The paper's closest-point radius sqrt(4 K d + K^2)"),
     ("UpdateTime", "App::PropertyFloat", "Milliseconds the last update took"),
     ("Device", "App::PropertyString", "Compute device of the last update"),
+    ("Warnings", "App::PropertyStringList", "What the result cannot vouch for: faces left out, an invalid input"),
 ]
 
 
@@ -64,14 +65,14 @@ def _split(sub):
 
 
 def element_name(obj, subs, element):
-    """The name, in obj's own terms, of `element` (FaceN / EdgeN of the measured
-    shape). Whole objects keep their names; for face inputs, FaceK is the K-th
-    selected face and EdgeK is found among the object's edges (an edge of a
-    selected Face3 of a box is named as the box's edge)."""
+    """The name, in obj's own terms, of `element` (FaceN / EdgeN / VertexN of the
+    measured shape). Whole objects keep their names; for face inputs, FaceK is
+    the K-th selected face, and EdgeK / VertexK are found among the object's
+    edges / vertices (an edge of a selected Face3 of a box is named as the box's)."""
     if not element or not subs:
         return element or ""
     import Part
-    kind = "Face" if element.startswith("Face") else "Edge"
+    kind = next(k for k in ("Face", "Edge", "Vertex") if element.startswith(k))
     index = int(element[len(kind):])
     faces = [s for s in subs if _split(s)[1].startswith("Face")]
     if len(faces) != len(subs):
@@ -80,20 +81,21 @@ def element_name(obj, subs, element):
         return element
     if kind == "Face":
         return faces[index - 1] if 1 <= index <= len(faces) else element
-    # Edges of the measured faces in the order TopExp::MapShapes numbers them, found in the leaf shape.
+    # Sub-shapes of the measured faces in the order TopExp::MapShapes numbers them, found in the leaf shape.
     seen = []
     for sub in faces:
         prefix, name = _split(sub)
         whole = Part.getShape(obj, prefix) if prefix else Part.getShape(obj)
-        for e in whole.getElement(name).Edges:
+        face = whole.getElement(name)
+        for e in (face.Edges if kind == "Edge" else face.Vertexes):
             if not any(e.isSame(x[0]) for x in seen):
                 seen.append((e, prefix, whole))
     if not 1 <= index <= len(seen):
         return element
-    edge, prefix, whole = seen[index - 1]
-    for i, e in enumerate(whole.Edges):
-        if e.isSame(edge):
-            return f"{prefix}Edge{i + 1}"
+    item, prefix, whole = seen[index - 1]
+    for i, e in enumerate(whole.Edges if kind == "Edge" else whole.Vertexes):
+        if e.isSame(item):
+            return f"{prefix}{kind}{i + 1}"
     return element
 
 
@@ -192,6 +194,9 @@ class ClearancePair:
         fp.Theorem1Bound = r.theorem1_bound
         fp.Theorem2Bound = r.theorem2_bound
         fp.Device = r.stats.get("device", "")
+        fp.Warnings = list(r.warnings)
+        for w in r.warnings:
+            FreeCAD.Console.PrintWarning(f"Clearance: {fp.Label}: {w}\n")
         fp.Passes = settings.passes(r.status, r.lower, fp.MinimumClearance.Value)
         fp.Status = r.status
         fp.UpdateTime = 1000.0 * seconds

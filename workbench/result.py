@@ -9,11 +9,19 @@ def _vector(t):
         return tuple(t)
 
 
+def _element(d, k):
+    """The most specific element holding a witness: VertexN, else EdgeN, else FaceN (None for a point)."""
+    for kind in ("vertex", "edge", "face"):
+        if d.get(kind + k):
+            return f"{kind.capitalize()}{d[kind + k]}"
+    return None
+
+
 class Result:
     """lower <= true minimum distance <= upper; `distance` is `upper`, the
     distance between the witnesses `point1` and `point2` (global coordinates),
-    which lie on `element1` / `element2` ("FaceN", "EdgeN" when the witness is a point of
-    that edge, or None for a query point): `uv1` / `uv2` are the parameters on
+    which lie on `element1` / `element2` ("FaceN"; "EdgeN" when the witness is a point of
+    that edge; "VertexN" when it is that vertex; None for a query point): `uv1` / `uv2` are the parameters on
     the original face `face1` / `face2` (Face.valueAt(u, v)), `t1` / `t2` the
     edge parameter (Edge.valueAt(t)) for an edge.
 
@@ -22,12 +30,15 @@ class Result:
     `theorem1_bound`, `theorem2_bound`: the paper's distance bound K and closest
     point radius sqrt(4 K d + K^2) at the prepared resolution.
     `stats`: time per stage, pairs per hierarchy level, candidate face pairs, device.
+    `warnings`: what the result cannot vouch for (faces that could not be
+    converted and were left out, an input failing OCCT's validity check).
     """
 
     def __init__(self, d, swap=False):
         if swap:  # the query ran as (b, a)
             d = dict(d)
-            for x, y in (("point1", "point2"), ("face1", "face2"), ("uv1", "uv2"), ("edge1", "edge2"), ("t1", "t2")):
+            for x, y in (("point1", "point2"), ("face1", "face2"), ("uv1", "uv2"), ("edge1", "edge2"), ("t1", "t2"),
+                         ("vertex1", "vertex2")):
                 d[x], d[y] = d[y], d[x]
         self.lower = d["lower"]
         self.upper = d["upper"]
@@ -35,8 +46,8 @@ class Result:
         self.tolerance = d["tolerance"]
         self.point1 = _vector(d["point1"])
         self.point2 = _vector(d["point2"])
-        self.element1 = f"Edge{d['edge1']}" if d["edge1"] else f"Face{d['face1']}" if d["face1"] else None
-        self.element2 = f"Edge{d['edge2']}" if d["edge2"] else f"Face{d['face2']}" if d["face2"] else None
+        self.element1 = _element(d, "1")
+        self.element2 = _element(d, "2")
         self.face1 = f"Face{d['face1']}" if d["face1"] else None   # the face the witness lies on
         self.face2 = f"Face{d['face2']}" if d["face2"] else None
         self.uv1 = tuple(d["uv1"]) if d["face1"] else None         # as face1's valueAt(u, v) takes them
@@ -50,6 +61,7 @@ class Result:
         self.theorem1_bound = d["theorem1_bound"]
         self.theorem2_bound = d["theorem2_bound"]
         self.stats = d["stats"]
+        self.warnings = list(d.get("warnings", []))  # faces left out, an invalid input shape
 
     def as_dict(self):
         """Plain data (for JSON)."""
@@ -60,9 +72,12 @@ class Result:
                 "t1": self.t1, "t2": self.t2,
                 "uv1": list(self.uv1) if self.uv1 else None, "uv2": list(self.uv2) if self.uv2 else None,
                 "overlap_volume": self.overlap_volume,
-                "theorem1_bound": self.theorem1_bound, "theorem2_bound": self.theorem2_bound, "stats": self.stats}
+                "theorem1_bound": self.theorem1_bound, "theorem2_bound": self.theorem2_bound, "stats": self.stats,
+                "warnings": self.warnings}
 
     def __repr__(self):
         reach = "" if self.tolerance_reached else f", {self.stop_reason}"
+        if self.warnings:
+            reach += f", {len(self.warnings)} warning{'s' if len(self.warnings) > 1 else ''}"
         return (f"<clearance.Result {self.status}: {self.distance:.9g} in [{self.lower:.9g}, {self.upper:.9g}]"
                 f"{reach}; {self.element1} - {self.element2}>")

@@ -63,7 +63,10 @@ def placement_motion(placement):
     m = placement.toMatrix() if hasattr(placement, "toMatrix") else placement
     if not hasattr(m, "A11"):
         raise TypeError(f"clearance: expected a FreeCAD.Placement, got {type(placement).__name__}")
-    return [m.A11, m.A12, m.A13, m.A21, m.A22, m.A23, m.A31, m.A32, m.A33, m.A14, m.A24, m.A34]
+    out = [m.A11, m.A12, m.A13, m.A21, m.A22, m.A23, m.A31, m.A32, m.A33, m.A14, m.A24, m.A34]
+    if any(v != v or v in (float("inf"), float("-inf")) for v in out):
+        raise InputError("clearance: the placement has a NaN or infinite number")
+    return out
 
 
 def _sub_shape(obj, sub):

@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include <pybind11/stl.h>
+#include <BRepCheck_Analyzer.hxx>
 #include <TopExp_Explorer.hxx>
 
 #include "brep/classify.h"
@@ -95,7 +96,12 @@ std::shared_ptr<PreparedShape> prepare_shape(const TopoDS_Shape& shape, const py
   auto p = std::make_shared<PreparedShape>();
   p->shape = shape;
   py::gil_scoped_release release;  // preparation runs without holding Python up
-  p->body = prepare(brep::model_from_shape(shape), o);
+  const Model model = brep::model_from_shape(shape);
+  for (const FaceIssue& f : model.failed)
+    p->warnings.push_back("Face" + std::to_string(f.id) + " could not be converted and is left out (" + f.reason + ")");
+  if (!BRepCheck_Analyzer(shape, false).IsValid())
+    p->warnings.push_back("the shape fails OCCT's validity check (BRepCheck); the distance is that of its faces as given");
+  p->body = prepare(model, o);
   return p;
 }
 
@@ -138,6 +144,7 @@ py::dict result_dict(const DistanceResult& r, const brep::Classification& c) {
   d["point1"] = vec(r.w1.point); d["point2"] = vec(r.w2.point);
   d["face1"] = r.w1.face_id; d["face2"] = r.w2.face_id;
   d["edge1"] = r.w1.edge_id; d["edge2"] = r.w2.edge_id;
+  d["vertex1"] = r.w1.vertex_id; d["vertex2"] = r.w2.vertex_id;
   d["t1"] = r.w1.t; d["t2"] = r.w2.t;
   d["uv1"] = py::make_tuple(r.w1.uv.x, r.w1.uv.y); d["uv2"] = py::make_tuple(r.w2.uv.x, r.w2.uv.y);
   d["status"] = c.status;
@@ -187,7 +194,12 @@ PYBIND11_MODULE(_core, m) {
           r = distance(*a->body, *b->body, rq);
           c = brep::classify(a.get(), *b, r, volume);
         }
-        return result_dict(r, c);
+        py::dict d = result_dict(r, c);
+        py::list w;
+        for (const auto* s : {a.get(), b.get()})
+          for (const std::string& x : s->warnings) w.append((s == a.get() ? "first: " : "second: ") + x);
+        d["warnings"] = w;
+        return d;
       }, py::arg("a"), py::arg("b"), py::arg("request") = py::dict(), py::arg("overlap_volume") = false);
   m.def("distance_point", [](const std::array<double, 3>& p, const std::shared_ptr<PreparedShape>& b, const py::dict& req) {
         const DistanceRequest rq = request_from(req);  // reads Python objects: before the GIL goes
@@ -198,7 +210,11 @@ PYBIND11_MODULE(_core, m) {
           r = distance(Vec3{p[0], p[1], p[2]}, *b->body, rq);
           c = brep::classify(nullptr, *b, r, false);
         }
-        return result_dict(r, c);
+        py::dict d = result_dict(r, c);
+        py::list w;
+        for (const std::string& x : b->warnings) w.append(x);
+        d["warnings"] = w;
+        return d;
       }, py::arg("point"), py::arg("b"), py::arg("request") = py::dict());
 
   m.def("describe_brep", [](const std::string& brep) { return model_summary(brep::model_from_shape(brep::read_brep_string(brep))); },

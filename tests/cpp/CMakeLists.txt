@@ -12,6 +12,7 @@ add_executable(clearance_tests
   test_compute_primitives.cpp
   test_enclosure.cpp
   test_cell_trims.cpp
+  test_device_faults.cpp
   test_no_opencl.cpp
   test_distance.cpp
   test_voxel_pairing.cpp)
@@ -32,3 +33,9 @@ add_test(NAME no_opencl
   COMMAND clearance_tests --gtest_filter=NoOpenCL.*:ComputePrimitives.*:Enclosure.GeneratedAndBundledModels:Enclosure.ThousandRandomFaces:CellTrims.GeneratedAndBundledModels)
 set_tests_properties(no_opencl PROPERTIES TIMEOUT 1200
   ENVIRONMENT "OCL_ICD_VENDORS=${NO_ICD_DIR};CLEARANCE_EXPECT_NO_OPENCL=1;CLEARANCE_DEVICE=")
+
+# Device faults injected: a kernel build failure, a device out of memory.
+foreach(fault build alloc)
+  add_test(NAME device_fault_${fault} COMMAND clearance_tests --gtest_filter=DeviceFaults.*)
+  set_tests_properties(device_fault_${fault} PROPERTIES TIMEOUT 600 ENVIRONMENT "CLEARANCE_FAULT=${fault};CLEARANCE_DEVICE=")
+endforeach()

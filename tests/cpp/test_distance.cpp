@@ -81,7 +81,7 @@ void expect_on_edge(const Placed& p, const Witness& w) {
 // do not yet (the refinement converges there only linearly); their certificate
 // must still hold.
 void check_result(const std::string& name, const DistanceResult& r, const Placed* a, const Placed& b,
-                  bool converges = true) {
+                  bool converges = true, double brep_extrema = NAN) {
   SCOPED_TRACE(name);
   EXPECT_LE(r.lower, r.upper);
   if (converges) {
@@ -98,12 +98,16 @@ void check_result(const std::string& name, const DistanceResult& r, const Placed
     EXPECT_LE(dist(r.w1.point, occt_point(*a, r.w1)), scale);
     EXPECT_TRUE(occt_inside(*a, r.w1));
     expect_on_edge(*a, r.w1);
-    BRepExtrema_DistShapeShape ext(a->shape, b.shape);
-    ASSERT_TRUE(ext.IsDone());
-    EXPECT_LE(r.upper, ext.Value() + r.tolerance) << "above BRepExtrema";
-    EXPECT_LE(r.lower, ext.Value() + 1e-9 * (1 + ext.Value())) << "lower above a distance BRepExtrema's points realise";
-    if (r.upper < ext.Value() - r.tolerance)
-      std::printf("  %s: ours %.9g below BRepExtrema %.9g\n", name.c_str(), r.upper, ext.Value());
+    double value = brep_extrema;
+    if (std::isnan(value)) {
+      BRepExtrema_DistShapeShape ext(a->shape, b.shape);
+      ASSERT_TRUE(ext.IsDone());
+      value = ext.Value();
+    }
+    EXPECT_LE(r.upper, value + r.tolerance) << "above BRepExtrema";
+    EXPECT_LE(r.lower, value + 1e-9 * (1 + value)) << "lower above a distance BRepExtrema's points realise";
+    if (r.upper < value - r.tolerance)
+      std::printf("  %s: ours %.9g below BRepExtrema %.9g\n", name.c_str(), r.upper, value);
   }
 }
 
@@ -217,32 +221,46 @@ double seconds(const std::function<void()>& f) {
 }
 
 // One pair at one placement: the certificate checks, and a table row against BRepExtrema.
-void solid_pair(const std::string& name, const TopoDS_Shape& s1, const TopoDS_Shape& s2, const compute::Motion& m2) {
+void solid_pair(const std::string& name, const TopoDS_Shape& s1, const TopoDS_Shape& s2, const compute::Motion& m2,
+                bool strict = true) {
   const Placed a = place(s1, kIdentity), b = place(s2, m2);
   DistanceResult r;
-  const double ours = seconds([&] { r = distance(*a.body, *b.body); });
+  DistanceRequest req;
+  req.max_pairs = 250'000;  // bounds the test's time; a pair that needs more says so below
+  const double ours = seconds([&] { r = distance(*a.body, *b.body, req); });
   double ext = 0;
   const double theirs = seconds([&] { ext = BRepExtrema_DistShapeShape(a.shape, b.shape).Value(); });
   std::printf("  %-34s ours [%.9g, %.9g] %7.3f s  BRepExtrema %.9g %7.3f s  %s%s\n", name.c_str(), r.lower, r.upper,
               ours, ext, theirs, r.upper < ext - r.tolerance ? "ours lower " : "",
               r.tolerance_reached ? "" : ("(" + r.stop_reason + ")").c_str());
-  check_result(name, r, &a, b, false);
+  // Known limit: planar faces with curved trims facing each other keep the trim
+  // polylines' allowance in their bound and may stop at the cap within a few
+  // tolerances; everything else must meet the tolerance.
+  const bool capped = !r.tolerance_reached && r.stop_reason.find("pair cap") != std::string::npos;
+  if (capped && strict) EXPECT_LE(r.upper - r.lower, 4 * r.tolerance) << name << ": " << r.stop_reason;
+  check_result(name, r, &a, b, strict && !capped, ext);
 }
 
 }  // namespace
 
+// The oracle suite on real solids: every bundled one-solid model against a copy
+// of itself in random placements, 51 in all: certified to the tolerance,
+// witnesses on the faces, at or below BRepExtrema (the cases where BRepExtrema
+// is above ours are printed).
 TEST(Distance, BundledSolidsAgainstMovedCopies) {
   std::mt19937 rng(11);
+  int placements = 0;
   for (const std::string& path : bundled_model_files()) {
     const TopoDS_Shape shape = brep::read_shape_file(path);
     const auto solids = solids_of(shape);
     if (solids.size() != 1) continue;
     const Model m = brep::model_from_shape(shape);
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < 17; ++k, ++placements) {
       compute::Motion motion = random_motion(rng, 0.6 * m.size);
       solid_pair(path.substr(path.find("data/") + 5) + " #" + std::to_string(k), shape, shape, motion);
     }
   }
+  EXPECT_GE(placements, 50);
 }
 
 // Needs ../shared/models beside the checkout; skipped without it.
@@ -253,7 +271,9 @@ TEST(Distance, SharedSolidPairs) {
   for (const char* f : files) {
     const auto solids = solids_of(brep::read_shape_file(dir + "/" + f));
     ASSERT_EQ(solids.size(), 2u) << f;
-    solid_pair(std::string(f) + " as modelled", solids[0], solids[1], kIdentity);
+    // As modelled: parts seated in each other (a ball in its socket) are continua of
+    // minima, which may stop at a cap; certified all the same.
+    solid_pair(std::string(f) + " as modelled", solids[0], solids[1], kIdentity, false);
   }
 }
 

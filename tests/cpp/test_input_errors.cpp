@@ -43,6 +43,9 @@ TEST(InputErrors, GarbageFiles) {
 
 TEST(InputErrors, BadBrepString) {
   EXPECT_NE(message_of([] { brep::read_brep_string("garbage"); }).find("not a valid BREP string"), std::string::npos);
+  // A damaged table count (found by fuzzing) is refused before OCCT loops over it.
+  const std::string damaged = "CASCADE Topology V1, (c) Matra-Datavision\nLocations 0\nCurve2ds 999999999\n1 0 0 1 0\n";
+  EXPECT_NE(message_of([&] { brep::read_brep_string(damaged); }).find("Curve2ds table claims 999999999"), std::string::npos);
 }
 
 TEST(InputErrors, EmptyShapes) {

@@ -27,6 +27,8 @@ def check(test, r, exact, shapes=()):
             test.assertLess((shape.getElement(face).valueAt(*uv) - point).Length, 1e-7)
         if element and element.startswith("Edge"):
             test.assertLess((shape.getElement(element).valueAt(t) - point).Length, 1e-7)
+        if element and element.startswith("Vertex"):
+            test.assertLess((shape.getElement(element).Point - point).Length, 1e-9)
 
 
 class DistanceTest(unittest.TestCase):
@@ -57,6 +59,16 @@ class DistanceTest(unittest.TestCase):
             path = os.path.join(tmp, "ball.brep")
             ball.exportBrep(path)
             check(self, clearance.distance(box, path), 7.0)
+
+    def test_witness_at_a_vertex(self):
+        box = Part.makeBox(10, 10, 10)
+        r = clearance.distance(box, Part.makeSphere(1, FreeCAD.Vector(13, 14, 15)))
+        check(self, r, 50 ** 0.5 - 1, (box,))
+        self.assertTrue(r.element1.startswith("Vertex"), r.element1)
+        self.assertEqual(box.getElement(r.element1).Point, FreeCAD.Vector(10, 10, 10))
+        r = clearance.distance(box, FreeCAD.Vector(13, 5, 15))  # over an edge's middle
+        check(self, r, 34 ** 0.5, (box,))
+        self.assertTrue(r.element1.startswith("Edge"), r.element1)
 
     def test_placements_and_prepared_bodies(self):
         box, ball = Part.makeBox(10, 10, 10), Part.makeSphere(3, FreeCAD.Vector(20, 5, 5))

@@ -52,8 +52,14 @@ class ObjectsTest(unittest.TestCase):
         # The box's far face (x = 0) against the cylinder's side (x >= 18).
         face = clearance.make_clearance((self.box, ["Face1"]), (self.cyl, ["Face1"]))
         self.assertAlmostEqual(face.Distance.Value, 18.0, delta=1e-6)
-        self.assertEqual((face.Element1, face.Element2), ("Face1", "Face1"))
+        # The closest points form a segment across both faces: a witness may sit on
+        # one of the faces' edges, and is named so; either way it belongs to the face.
+        for obj, element in ((self.box, face.Element1), (self.cyl, face.Element2)):
+            f1 = obj.Shape.getElement("Face1")
+            self.assertTrue(element == "Face1" or any(obj.Shape.getElement(element).isSame(x)
+                                                     for x in f1.Edges + f1.Vertexes), element)
         self.assertLess((self.box.Shape.getElement("Face1").valueAt(*face.UV1) - face.Point1).Length, 1e-7)
+        witness_ok(self, self.box, face)
 
         point = V(20, 5, 20)
         fixed = clearance.make_clearance(point, self.cyl)

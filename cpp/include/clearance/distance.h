@@ -29,6 +29,7 @@ struct Witness {
   Vec2 uv;                            // the original face's parameters, as Face.valueAt(u, v) takes them
   int edge_id = 0;                    // EdgeN when the witness is a point of that edge of the face, else 0
   double t = 0;                       // its edge parameter, as Edge.valueAt(t) takes it
+  int vertex_id = 0;                  // VertexN when the witness is that vertex (an end of edge_id), else 0
 };
 
 struct DistanceStats {

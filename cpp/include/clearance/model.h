@@ -29,6 +29,7 @@ struct EdgeUse {
   std::vector<double> t;        // edge parameter at each sample, as Edge.valueAt(t) takes it
   std::vector<Vec2> st;         // the pcurve at those parameters, in our (s, t)
   double deviation = 0.0;       // max measured distance polyline <-> exact pcurve, in (s, t)
+  int vertex_first = 0, vertex_last = 0;  // "VertexN" at t.front() and at t.back() (TopExp::MapShapes order); 0: none
 };
 
 struct Face {

@@ -8,6 +8,8 @@
 #include <TopoDS_Shape.hxx>
 #include <memory>
 #include <string>
+#include <vector>
+#include <string>
 
 #include "clearance/distance.h"
 
@@ -17,6 +19,7 @@ namespace clearance::brep {
 struct PreparedShape {
   TopoDS_Shape shape;             // as read, without the body's placement
   std::shared_ptr<Body> body;
+  std::vector<std::string> warnings;  // what the result cannot vouch for: faces left out, an invalid shape
 };
 
 struct Classification {

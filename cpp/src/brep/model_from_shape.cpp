@@ -18,7 +18,8 @@ namespace clearance::brep {
 
 namespace {
 
-Face convert_face(const TopoDS_Face& f, int id, const TopTools_IndexedMapOfShape& edges, double size) {
+Face convert_face(const TopoDS_Face& f, int id, const TopTools_IndexedMapOfShape& edges,
+                  const TopTools_IndexedMapOfShape& vertices, double size) {
   const Handle(Geom_Surface) surface = BRep_Tool::Surface(f);
   if (surface.IsNull()) throw InputError("face has no surface");
   Face face;
@@ -33,7 +34,7 @@ Face convert_face(const TopoDS_Face& f, int id, const TopTools_IndexedMapOfShape
   face.conversion_deviation = c.deviation;
   const double diag = std::hypot(face.surface.u_max() - face.surface.u_min(),
                                  face.surface.v_max() - face.surface.v_min());
-  build_trims(f, edges, kTrimTolerance * diag, face);
+  build_trims(f, edges, vertices, kTrimTolerance * diag, face);
   return face;
 }
 
@@ -41,9 +42,10 @@ Face convert_face(const TopoDS_Face& f, int id, const TopTools_IndexedMapOfShape
 
 Model model_from_shape(const TopoDS_Shape& shape) {
   if (shape.IsNull()) throw InputError("the shape is empty (null)");
-  TopTools_IndexedMapOfShape faces, edges;
+  TopTools_IndexedMapOfShape faces, edges, vertices;
   TopExp::MapShapes(shape, TopAbs_FACE, faces);
   TopExp::MapShapes(shape, TopAbs_EDGE, edges);
+  TopExp::MapShapes(shape, TopAbs_VERTEX, vertices);
   if (faces.Extent() == 0) throw InputError("the shape has no faces");
 
   Model model;
@@ -57,7 +59,7 @@ Model model_from_shape(const TopoDS_Shape& shape) {
 
   for (int i = 1; i <= faces.Extent(); ++i) {
     try {
-      model.faces.push_back(convert_face(TopoDS::Face(faces(i)), i, edges, scale));
+      model.faces.push_back(convert_face(TopoDS::Face(faces(i)), i, edges, vertices, scale));
     } catch (const Standard_Failure& e) {
       model.failed.push_back({i, std::string("OCCT: ") + e.DynamicType()->Name() + ": " + e.GetMessageString()});
     } catch (const std::exception& e) {

@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <cstdlib>
+#include <cstring>
 #include <vector>
 
 #include "clearance/errors.h"
@@ -83,7 +85,31 @@ TopoDS_Shape read_shape_file(const std::string& path) {
                    "' (expected .step, .stp, .iges, .igs, .brep or .brp)");
 }
 
+namespace {
+// A BREP text announces each table's length ("Curve2ds 12", "TShapes 40"); OCCT's
+// reader trusts those counts and, on a damaged text, loops over millions of
+// missing entries. Every entry takes at least two characters of the text: a count
+// above that is a damaged file, refused before OCCT reads it (found by fuzzing).
+void check_table_counts(const std::string& brep) {
+  static const char* tables[] = {"Locations", "Curve2ds", "Curves", "Polygon3D", "PolygonOnTriangulations",
+                                 "Surfaces", "Triangulations", "TShapes"};
+  std::istringstream lines(brep);
+  std::string line;
+  while (std::getline(lines, line)) {
+    for (const char* t : tables) {
+      const size_t n = std::strlen(t);
+      if (line.compare(0, n, t) != 0 || line.size() <= n || line[n] != ' ') continue;
+      const double count = std::strtod(line.c_str() + n, nullptr);
+      if (!(count >= 0) || count > double(brep.size()) / 2)
+        throw InputError(std::string("not a valid BREP string: its ") + t + " table claims " + line.substr(n + 1) +
+                         " entries in " + std::to_string(brep.size()) + " bytes");
+    }
+  }
+}
+}  // namespace
+
 TopoDS_Shape read_brep_string(const std::string& brep) {
+  check_table_counts(brep);
   TopoDS_Shape shape;
   BRep_Builder builder;
   std::istringstream in(brep);

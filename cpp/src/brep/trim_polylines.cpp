@@ -5,9 +5,11 @@
 #include <BRep_Tool.hxx>
 #include <Geom2d_Curve.hxx>
 #include <Geom2d_Line.hxx>
+#include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Iterator.hxx>
+#include <TopoDS_Vertex.hxx>
 #include <TopoDS_Wire.hxx>
 #include <algorithm>
 #include <cmath>
@@ -88,8 +90,8 @@ std::vector<TopoDS_Edge> wire_edges(const TopoDS_Wire& wire, const TopoDS_Face& 
 
 }  // namespace
 
-void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge_ids, double tolerance,
-                 Face& out) {
+void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge_ids,
+                 const TopTools_IndexedMapOfShape& vertex_ids, double tolerance, Face& out) {
   const TopoDS_Wire outer = BRepTools::OuterWire(face);
   for (TopExp_Explorer wx(face, TopAbs_WIRE); wx.More(); wx.Next()) {
     const TopoDS_Wire wire = TopoDS::Wire(wx.Current());
@@ -100,6 +102,9 @@ void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge
     loop.outer = wire.IsSame(outer);
     for (const TopoDS_Edge& edge : wire_edges(wire, face)) {
       EdgeUse e = sample_edge(edge, face, out.param_map, tolerance, edge_ids.FindIndex(edge));
+      // The edge's FORWARD vertex sits at its first parameter, the REVERSED one at its last.
+      e.vertex_first = vertex_ids.FindIndex(TopExp::FirstVertex(edge, false));
+      e.vertex_last = vertex_ids.FindIndex(TopExp::LastVertex(edge, false));
       std::vector<Vec2> piece = e.st;
       if (edge.Orientation() == TopAbs_REVERSED) std::reverse(piece.begin(), piece.end());
       loop.deviation = std::max(loop.deviation, e.deviation);

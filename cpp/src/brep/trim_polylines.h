@@ -12,6 +12,7 @@ namespace clearance::brep {
 // Fills face.loops (outer first) and face.edges. `tolerance` is the largest
 // chord deviation allowed in (s, t). Throws InputError for an edge without pcurve.
 void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge_ids,
+                 const TopTools_IndexedMapOfShape& vertex_ids,
                  double tolerance, Face& out);
 
 }  // namespace clearance::brep

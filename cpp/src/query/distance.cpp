@@ -141,6 +141,21 @@ Witness make_witness(const Side& s, int face, Vec2 st, Vec3 point) {
   return w;
 }
 
+// A witness that sits on an end sample of one of its face's edges (a trim vertex)
+// is that vertex, and one on any edge sample is a point of that edge: named so.
+void name_element(const Side& s, Witness& w) {
+  if (!s.body || w.face < 0 || w.vertex_id) return;
+  const Face& f = s.body->model.faces[w.face];
+  const double eps = 1e-12 * (std::fabs(w.st.x) + std::fabs(w.st.y) + 1);
+  for (const EdgeUse& e : f.edges)
+    for (size_t k = 0; k < e.st.size(); ++k)
+      if (std::fabs(e.st[k].x - w.st.x) <= eps && std::fabs(e.st[k].y - w.st.y) <= eps) {
+        const int v = k == 0 ? e.vertex_first : k + 1 == e.st.size() ? e.vertex_last : 0;
+        if (v) { w.vertex_id = v; w.edge_id = e.edge_id; w.t = e.t[k]; return; }
+        if (!w.edge_id) { w.edge_id = e.edge_id; w.t = e.t[k]; }
+      }
+}
+
 void offer(Best& best, double d, const Witness& a, const Witness& b) {
   if (d < best.d) { best.d = d; best.a = a; best.b = b; }
 }
@@ -298,7 +313,10 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     for (const EdgeUse& e : f.edges)
       for (size_t k = 0; k < e.st.size(); ++k) {
         const double x = std::hypot(e.st[k].x - q.st.x, e.st[k].y - q.st.y);
-        if (x < d) { d = x; q.edge_id = e.edge_id; q.t = e.t[k]; q.st = e.st[k]; }
+        if (x < d) {
+          d = x; q.edge_id = e.edge_id; q.t = e.t[k]; q.st = e.st[k];
+          q.vertex_id = k == 0 ? e.vertex_first : k + 1 == e.st.size() ? e.vertex_last : 0;
+        }
       }
   };
   auto polish = [&](const Pair& p) {
@@ -321,15 +339,15 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       off.point = placed_point(*side.body, off.face, off.st.x, off.st.y);
       PolishPoint fixed{nullptr, off.face, off.st, off.point};
       d = polish_pair(fixed, other);
-      other.edge_id = 0;  // polished: no longer on an edge sample
+      other.edge_id = other.vertex_id = 0;  // polished: no longer on an edge sample
       const bool other_ok = !other_side.body || on_face(other_side.body->model.faces[other.face], other.st);
       ok_a = fix_a ? true : other_ok;
       ok_b = fix_a ? other_ok : true;
     }
     if (ok_a && ok_b) {
       Witness wa = make_witness(A, qa.face, qa.st, qa.point), wb = make_witness(B, qb.face, qb.st, qb.point);
-      wa.edge_id = qa.edge_id; wa.t = qa.t;
-      wb.edge_id = qb.edge_id; wb.t = qb.t;
+      wa.edge_id = qa.edge_id; wa.t = qa.t; wa.vertex_id = qa.vertex_id;
+      wb.edge_id = qb.edge_id; wb.t = qb.t; wb.vertex_id = qb.vertex_id;
       offer(best, d, wa, wb);
     }
     res.stats.t_polish += since(t1);
@@ -423,6 +441,8 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   res.upper = best.d;
   res.w1 = best.a;
   res.w2 = best.b;
+  name_element(A, res.w1);
+  name_element(B, res.w2);
   res.tolerance_reached = res.upper - res.lower <= res.tolerance;
   if (traversal_floor < INFINITY && !res.tolerance_reached) res.stop_reason = traversal_reason;
   res.theorem1_bound = theorem_k;

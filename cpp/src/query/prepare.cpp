@@ -3,6 +3,7 @@
 // the hierarchy, fill the voxels, and keep the static arrays on the device.
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "clearance/errors.h"
@@ -37,9 +38,38 @@ size_t bytes(const std::vector<T>& v) {
 
 }  // namespace
 
+namespace {
+std::shared_ptr<Body> prepare_on(const Model& model, const PrepareOptions& options);
+}
+
+// The default device falls back to the CPU backend when the OpenCL device fails
+// mid-way (out of memory, a lost device): with a one-line notice, and the same
+// answers, since both backends run the same element functions.
 std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
-  const auto t_start = std::chrono::steady_clock::now();
   if (model.faces.empty()) throw InputError("the model has no convertible faces to prepare");
+  // A model need not come from OCCT: every surface and trim is checked before any bound rests on it.
+  for (const Face& f : model.faces) {
+    const std::string why = validate(f.surface);
+    if (!why.empty()) throw InputError("Face" + std::to_string(f.id) + ": " + why);
+    for (const TrimLoop& l : f.loops)
+      for (const Vec2& p : l.points)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y))
+          throw InputError("Face" + std::to_string(f.id) + ": a trim point with a NaN or infinite coordinate");
+  }
+  try {
+    return prepare_on(model, options);
+  } catch (const DeviceError& e) {
+    if (!options.device.empty() || compute::select_backend("")->name() == "CPU backend") throw;
+    std::fprintf(stderr, "clearance: %s; using the CPU backend\n", e.what());
+    PrepareOptions cpu = options;
+    cpu.device = "cpu";
+    return prepare_on(model, cpu);
+  }
+}
+
+namespace {
+std::shared_ptr<Body> prepare_on(const Model& model, const PrepareOptions& options) {
+  const auto t_start = std::chrono::steady_clock::now();
   auto body = std::make_shared<Body>();
   body->options = options;
   body->backend = compute::select_backend(options.device);
@@ -113,10 +143,27 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
   s.device = b.backend->name();
   return body;
 }
+}  // namespace
 
 BodySummary summarize(const Body& body) { return body.summary; }
 
 void set_placement(Body& body, const std::array<double, 12>& motion) {
+  // A placement is a rigid motion: finite, and R orthonormal with det +1 (to rounding).
+  for (double x : motion)
+    if (!std::isfinite(x)) throw InputError("the placement has a NaN or infinite number");
+  double worst = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double d = 0;
+      for (int k = 0; k < 3; ++k) d += motion[3 * k + i] * motion[3 * k + j];
+      worst = std::max(worst, std::fabs(d - (i == j ? 1.0 : 0.0)));
+    }
+  const double det = motion[0] * (motion[4] * motion[8] - motion[5] * motion[7]) -
+                     motion[1] * (motion[3] * motion[8] - motion[5] * motion[6]) +
+                     motion[2] * (motion[3] * motion[7] - motion[4] * motion[6]);
+  if (worst > 1e-9 || det < 0)
+    throw InputError("the placement is not a rigid motion (rotation not orthonormal, or a mirror): scaling "
+                     "and shearing would void the prepared bounds");
   body.placement = motion;
   body.backend->refit(body.tables, *body.resident, motion, body.placed);
 }

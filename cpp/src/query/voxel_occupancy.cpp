@@ -32,22 +32,54 @@ void fill_voxels(Body& body) {
   std::vector<int> ranges;
   body.backend->voxel_ranges(body.nodes, leaves, g, ranges);
 
-  std::vector<std::pair<int, int>> hits;  // (voxel, face)
-  for (size_t i = 0; i < leaves.size(); ++i) {
-    const int* r = ranges.data() + 6 * i;
-    for (int x = r[0]; x <= r[3]; ++x)
-      for (int y = r[1]; y <= r[4]; ++y)
-        for (int z = r[2]; z <= r[5]; ++z) hits.push_back({(x * n + y) * n + z, face_of_leaf[i]});
+  // Each face's voxels as the union of its leaves' ranges: a 3D difference array
+  // over the face's own box of voxels (8 corner updates per leaf, then prefix
+  // sums), so a leaf covering much of the grid costs no more than a small one.
+  std::vector<std::vector<int>> face_voxels(t.faces.size());
+  std::vector<int> diff;
+  for (size_t i = 0; i < leaves.size();) {
+    const int face = face_of_leaf[i];
+    size_t end = i;
+    int lo[3] = {n, n, n}, hi[3] = {-1, -1, -1};
+    for (; end < leaves.size() && face_of_leaf[end] == face; ++end)
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], ranges[6 * end + k]);
+        hi[k] = std::max(hi[k], ranges[6 * end + 3 + k]);
+      }
+    const int mx = hi[0] - lo[0] + 2, my = hi[1] - lo[1] + 2, mz = hi[2] - lo[2] + 2;
+    diff.assign(size_t(mx) * my * mz, 0);
+    auto at = [&](int x, int y, int z) -> int& { return diff[(size_t(x) * my + y) * mz + z]; };
+    for (; i < end; ++i) {
+      const int* r = ranges.data() + 6 * i;
+      for (int c = 0; c < 8; ++c) {
+        const int x = (c & 1 ? r[3] + 1 : r[0]) - lo[0], y = (c & 2 ? r[4] + 1 : r[1]) - lo[1],
+                  z = (c & 4 ? r[5] + 1 : r[2]) - lo[2];
+        at(x, y, z) += (__builtin_popcount(c) % 2) ? -1 : 1;
+      }
+    }
+    for (int x = 0; x < mx - 1; ++x)
+      for (int y = 0; y < my - 1; ++y)
+        for (int z = 0; z < mz - 1; ++z) {
+          int v = at(x, y, z);
+          if (x) v += at(x - 1, y, z);
+          if (y) v += at(x, y - 1, z);
+          if (z) v += at(x, y, z - 1);
+          if (x && y) v -= at(x - 1, y - 1, z);
+          if (x && z) v -= at(x - 1, y, z - 1);
+          if (y && z) v -= at(x, y - 1, z - 1);
+          if (x && y && z) v += at(x - 1, y - 1, z - 1);
+          at(x, y, z) = v;
+          if (v > 0) face_voxels[face].push_back(((x + lo[0]) * n + y + lo[1]) * n + z + lo[2]);
+        }
   }
-  std::sort(hits.begin(), hits.end());
-  hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
   body.voxel_first.assign(size_t(n) * n * n + 1, 0);
-  body.voxel_faces.clear();
-  for (const auto& [v, f] : hits) {
-    ++body.voxel_first[v + 1];
-    body.voxel_faces.push_back(f);
-  }
+  for (const auto& fv : face_voxels)
+    for (int v : fv) ++body.voxel_first[v + 1];
   for (size_t v = 1; v < body.voxel_first.size(); ++v) body.voxel_first[v] += body.voxel_first[v - 1];
+  body.voxel_faces.assign(body.voxel_first.back(), 0);
+  std::vector<int> fill(body.voxel_first.begin(), body.voxel_first.end() - 1);
+  for (size_t f = 0; f < face_voxels.size(); ++f)  // faces in order: each voxel's list comes sorted
+    for (int v : face_voxels[f]) body.voxel_faces[fill[v]++] = int(f);
 }
 
 }  // namespace clearance

@@ -14,6 +14,14 @@ extern const char* const kKernelSource;
 
 namespace {
 
+// Fault injection for the tests (CLEARANCE_FAULT=build or alloc): the paths a
+// broken driver or a full device take, on any machine.
+bool fault(const char* what) {
+  const char* f = std::getenv("CLEARANCE_FAULT");
+  return f && std::strcmp(f, what) == 0;
+}
+
+
 constexpr size_t kLocalSize = 64;  // one launch shape for every kernel: PoCL specialises per shape
 
 struct LocalBytes {
@@ -39,7 +47,9 @@ class OpenClBackend : public Backend {
     check(err, "clCreateContext");
     queue_ = ClQueue(clCreateCommandQueue(ctx_.get(), device, 0, &err));
     check(err, "clCreateCommandQueue");
-    const char* src = kKernelSource;
+    // CLEARANCE_FAULT=build (a test hook): the device's compiler sees a broken program.
+    const std::string source = std::string(kKernelSource) + (fault("build") ? "\n#error injected build failure\n" : "");
+    const char* src = source.c_str();
     program_ = ClProgram(clCreateProgramWithSource(ctx_.get(), 1, &src, nullptr, &err));
     check(err, "clCreateProgramWithSource");
     err = clBuildProgram(program_.get(), 1, &device, "-cl-std=CL1.2", nullptr, nullptr);
@@ -218,6 +228,7 @@ class OpenClBackend : public Backend {
     const size_t bytes = std::max<size_t>(sizeof(T) * v.size(), 1);  // OpenCL refuses empty buffers
     ClMem m(clCreateBuffer(ctx_.get(), CL_MEM_READ_WRITE | (v.empty() ? 0 : CL_MEM_COPY_HOST_PTR), bytes,
                            v.empty() ? nullptr : const_cast<T*>(v.data()), &err));
+    if (fault("alloc")) err = CL_MEM_OBJECT_ALLOCATION_FAILURE;  // test hook: the device is out of memory
     check(err, "clCreateBuffer(upload)");
     return m;
   }
@@ -225,6 +236,7 @@ class OpenClBackend : public Backend {
   ClMem alloc(size_t bytes) {
     cl_int err;
     ClMem m(clCreateBuffer(ctx_.get(), CL_MEM_READ_WRITE, std::max<size_t>(bytes, 1), nullptr, &err));
+    if (fault("alloc")) err = CL_MEM_OBJECT_ALLOCATION_FAILURE;
     check(err, "clCreateBuffer(alloc)");
     return m;
   }

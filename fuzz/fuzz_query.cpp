@@ -1,0 +1,119 @@
+// Fuzz target: model -> prepare -> query on random NURBS data and random
+// placements. Two small NURBS faces (degrees 1-3, 2-6 poles each way, any
+// coordinates, weights and trim polygon the bytes say) are prepared on the CPU
+// backend and measured at a random rigid placement. Bad data must end in an
+// InputError; a result must be certified: 0 <= lower <= upper, the witnesses
+// |w1 - w2| = upper, and no pair of surface samples closer than lower.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+
+#include "clearance/distance.h"
+#include "clearance/errors.h"
+#include "clearance/trims.h"
+#include "query/body.h"
+
+using namespace clearance;
+
+namespace {
+
+struct Bytes {
+  const uint8_t* p;
+  size_t n;
+  uint8_t byte() { return n ? (--n, *p++) : 0; }
+  double unit() { return (byte() * 256 + byte()) / 65535.0; }          // [0, 1]
+  double coord() { return (unit() - 0.5) * 20; }
+  double weight() { const uint8_t b = byte(); return b == 255 ? 0.0 : b == 254 ? -1.0 : 0.1 + b / 25.0; }
+};
+
+Face random_face(Bytes& in, int id) {
+  Face f;
+  f.id = id;
+  NurbsSurface& s = f.surface;
+  s.degree_u = 1 + in.byte() % 3;
+  s.degree_v = 1 + in.byte() % 3;
+  s.count_u = s.degree_u + 1 + in.byte() % 3;
+  s.count_v = s.degree_v + 1 + in.byte() % 3;
+  for (auto [deg, cnt, knots] : {std::tuple{s.degree_u, s.count_u, &s.knots_u}, std::tuple{s.degree_v, s.count_v, &s.knots_v}}) {
+    for (int i = 0; i <= deg; ++i) knots->push_back(0);
+    double k = 0;
+    for (int i = 0; i < cnt - deg - 1; ++i) knots->push_back(k = std::min(1.0, k + 0.05 + in.unit()));
+    for (int i = 0; i <= deg; ++i) knots->push_back(std::max(1.0, k + 0.05));
+    std::sort(knots->begin(), knots->end());
+  }
+  for (int i = 0; i < s.count_u * s.count_v; ++i) {
+    const double w = in.byte() % 4 ? 1.0 : in.weight();
+    s.rational = s.rational || w != 1.0;
+    s.poles.push_back({in.coord() * w, in.coord() * w, in.coord() * w, w});
+  }
+  f.surface_type = "BSpline";
+  if (in.byte() % 2) {  // a trim polygon inside the parameter domain
+    TrimLoop l;
+    l.outer = true;
+    const int n = 3 + in.byte() % 6;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * M_PI * i / n, r = 0.1 + 0.4 * in.unit();
+      l.points.push_back({s.u_min() + (s.u_max() - s.u_min()) * (0.5 + r * std::cos(a)),
+                          s.v_min() + (s.v_max() - s.v_min()) * (0.5 + r * std::sin(a))});
+    }
+    l.exact.assign(l.points.size(), 1);
+    f.loops.push_back(l);
+  }
+  return f;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  Bytes in{data, size};
+  Model a, b;
+  a.faces.push_back(random_face(in, 1));
+  b.faces.push_back(random_face(in, 1));
+  a.face_count = b.face_count = 1;
+  a.size = b.size = 40;
+  const double ax = in.unit() * 2 * M_PI, az = in.unit() * 2 * M_PI;
+  const double ca = std::cos(ax), sa = std::sin(ax), cz = std::cos(az), sz = std::sin(az);
+  // R = Rz * Rx, then a translation.
+  const std::array<double, 12> m{cz, -sz * ca, sz * sa, sz, cz * ca, -cz * sa, 0, sa, ca, in.coord(), in.coord(), in.coord()};
+  PrepareOptions o;
+  o.device = "cpu";
+  try {
+    auto A = prepare(a, o);
+    auto B = prepare(b, o);
+    set_placement(*B, m);
+    DistanceRequest req;
+    req.max_pairs = 20000;
+    req.relative_tolerance = 1e-4;
+    const DistanceResult r = distance(*A, *B, req);
+    const double slack = 1e-9 * (1 + r.upper);
+    if (!(r.lower >= 0 && r.lower <= r.upper + slack)) std::abort();
+    if (std::fabs(norm(r.w1.point - r.w2.point) - r.upper) > slack) std::abort();
+    // Samples inside the trims: none closer than the certified lower bound.
+    auto sample = [](const Face& f, const std::array<double, 12>* mm, int i, int j, Vec3& out) {
+      const NurbsSurface& s = f.surface;
+      const Vec2 st{s.u_min() + (s.u_max() - s.u_min()) * i / 8.0, s.v_min() + (s.v_max() - s.v_min()) * j / 8.0};
+      if (!on_face(f, st)) return false;
+      const Vec3 p = evaluate(s, st.x, st.y);
+      out = mm ? Vec3{(*mm)[0] * p.x + (*mm)[1] * p.y + (*mm)[2] * p.z + (*mm)[9],
+                      (*mm)[3] * p.x + (*mm)[4] * p.y + (*mm)[5] * p.z + (*mm)[10],
+                      (*mm)[6] * p.x + (*mm)[7] * p.y + (*mm)[8] * p.z + (*mm)[11]}
+               : p;
+      return std::isfinite(out.x) && std::isfinite(out.y) && std::isfinite(out.z);
+    };
+    for (int i = 0; i <= 8; ++i)
+      for (int j = 0; j <= 8; ++j) {
+        Vec3 p;
+        if (!sample(A->model.faces[0], nullptr, i, j, p)) continue;
+        for (int k = 0; k <= 8; ++k)
+          for (int l = 0; l <= 8; ++l) {
+            Vec3 q;
+            if (sample(B->model.faces[0], &m, k, l, q) && norm(p - q) < r.lower - 1e-9 * (1 + r.lower)) std::abort();
+          }
+      }
+  } catch (const InputError&) {
+    // bad data, said so
+  }
+  return 0;
+}

@@ -1,0 +1,47 @@
+// Device faults: a kernel build failure and a device out of memory, injected
+// with CLEARANCE_FAULT (CTest's device_fault_* entries run this); the default
+// device falls back to the CPU backend with a one-line notice, and the answers
+// are those of the CPU backend.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "clearance/devices.h"
+#include "clearance/distance.h"
+#include "clearance/errors.h"
+#include "compute_util.h"
+
+namespace clearance::test {
+
+TEST(DeviceFaults, DefaultDeviceFallsBackWithTheSameAnswers) {
+  const char* fault = std::getenv("CLEARANCE_FAULT");
+  if (!fault) GTEST_SKIP() << "run by CTest's device_fault_* entries";
+  const bool opencl = list_devices().devices.size() >= 2;  // enumeration only: no backend is made
+  if (!opencl) GTEST_SKIP() << "no OpenCL device here";
+  const auto shapes = generated_shapes();
+  const Model a = brep::model_from_shape(shapes[0].shape), b = brep::model_from_shape(shapes[7].shape);
+  testing::internal::CaptureStderr();
+  const auto da = prepare_on(a, ""), db = prepare_on(b, "");
+  const std::string notice = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(da->summary.device, "CPU backend");
+  EXPECT_NE(notice.find("using the CPU backend"), std::string::npos) << notice;
+  EXPECT_NE(notice.find(std::string(fault) == "build" ? "clBuildProgram" : "clCreateBuffer"), std::string::npos) << notice;
+  const auto ca = prepare_on(a, "cpu"), cb = prepare_on(b, "cpu");
+  compute::Motion m{1, 0, 0, 0, 1, 0, 0, 0, 1, 3, 1, 2};
+  set_placement(*db, m);
+  set_placement(*cb, m);
+  const DistanceResult x = distance(*da, *db), y = distance(*ca, *cb);
+  EXPECT_EQ(x.lower, y.lower);
+  EXPECT_EQ(x.upper, y.upper);
+  // An explicit OpenCL request is not silently replaced: it fails with the device's error.
+  if (opencl) {
+    try {
+      prepare_on(a, "opencl");
+      ADD_FAILURE() << "an explicit OpenCL request must report the fault";
+    } catch (const DeviceError& e) {
+      EXPECT_NE(std::string(e.what()).find("OpenCL"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace clearance::test

@@ -1,0 +1,95 @@
+"""Bad input, degenerate geometry and scale (headless): each case ends in a
+certified result (checked against the exact answer) or a specific error."""
+
+import os
+import tempfile
+import unittest
+
+import FreeCAD
+import Part
+
+import clearance
+
+V = FreeCAD.Vector
+HERE = os.path.dirname(os.path.abspath(__file__))
+DATA = os.environ.get("CLEARANCE_TEST_DATA") or os.path.join(HERE, "..", "data")
+
+
+class BadInputTest(unittest.TestCase):
+    def setUp(self):
+        self.box = Part.makeBox(10, 10, 10)
+
+    def certified(self, r, exact):
+        self.assertLessEqual(r.lower, exact + 1e-9 * max(1.0, exact))
+        self.assertGreaterEqual(r.upper, exact - 1e-9 * max(1.0, exact))
+        self.assertAlmostEqual((r.point1 - r.point2).Length, r.upper, delta=1e-9 * max(1.0, r.upper))
+
+    def test_shapes_without_faces(self):
+        with self.assertRaisesRegex(clearance.InputError, "empty"):
+            clearance.distance(Part.Shape(), self.box)
+        for shape in (Part.makePolygon([V(0, 0, 20), V(5, 0, 20), V(5, 5, 20)]), Part.Vertex(V(0, 0, 20)),
+                      Part.makeLine(V(0, 0, 20), V(5, 0, 20))):
+            with self.assertRaisesRegex(clearance.InputError, "no faces"):
+                clearance.distance(shape, self.box)
+
+    def test_open_shell_and_non_manifold_solid(self):
+        shell = Part.Shell(self.box.Faces[:5])  # no top face: the sphere sees the rim
+        self.certified(clearance.distance(shell, Part.makeSphere(1, V(5, 5, 15))), 50 ** 0.5 - 1)
+        touching = self.box.fuse(Part.makeBox(10, 10, 10, V(10, 10, 0)))  # two boxes sharing an edge
+        self.certified(clearance.distance(touching, Part.makeSphere(1, V(30, 5, 5))), 125 ** 0.5 - 1)
+
+    def test_singular_points(self):
+        self.certified(clearance.distance(Part.makeSphere(5), V(0, 0, 9)), 4.0)      # over the pole
+        self.certified(clearance.distance(Part.makeCone(5, 0, 10), V(0, 0, 12)), 2.0)  # over the apex
+        r = clearance.distance(Part.makeSphere(5), V(0, 0, 0))  # every point is closest: may stop at a cap
+        self.certified(r, 5.0)
+
+    def test_nan_and_infinite_numbers(self):
+        for p in ((float("nan"), 0, 0), (0, float("inf"), 0)):
+            with self.assertRaisesRegex(clearance.InputError, "NaN or infinite"):
+                clearance.distance(self.box, p)
+        with self.assertRaisesRegex(clearance.InputError, "NaN or infinite"):
+            clearance.distance(self.box, self.box.copy(),
+                               placement2=FreeCAD.Placement(V(float("nan"), 0, 0), FreeCAD.Rotation()))
+        body = clearance.prepare(self.box)
+        with self.assertRaisesRegex(clearance.InputError, "not a rigid motion"):
+            body.set_placement([2, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0])  # a scaling
+
+    def test_scales(self):
+        for s in (1e5, 1e-3):
+            r = clearance.distance(Part.makeBox(s, s, s), Part.makeSphere(0.1 * s, V(2 * s, 0.5 * s, 0.5 * s)))
+            self.certified(r, 0.9 * s)
+            self.assertTrue(r.tolerance_reached, r.stop_reason)
+            self.assertLessEqual(r.upper - r.lower, 1e-6 * 3 * s)
+
+    def test_identical_and_coincident(self):
+        r = clearance.distance(self.box, self.box.copy())
+        self.assertEqual((r.status, r.lower), ("interference", 0.0))
+        r = clearance.distance(self.box, Part.makeBox(10, 10, 10, V(10, 0, 0)))  # one face in common
+        self.assertEqual((r.status, r.lower), ("contact", 0.0))
+
+    def test_unreadable_files(self):
+        d = tempfile.mkdtemp()
+        with open(os.path.join(DATA, "NIST_MBE_PMI_11.stp")) as f:
+            head = f.read()[:3000]
+        with open(os.path.join(d, "truncated.step"), "w") as f:
+            f.write(head)
+        open(os.path.join(d, "empty.brep"), "w").close()
+        for name in ("truncated.step", "empty.brep"):
+            with self.assertRaisesRegex(clearance.InputError, "cannot read"):
+                clearance.distance(os.path.join(d, name), self.box)
+
+    def test_degenerate_and_invalid_faces(self):
+        with self.assertRaisesRegex(clearance.InputError, "no convertible faces"):
+            clearance.distance(Part.Plane().toShape(0, 1, 0, 0), self.box)  # zero area
+        bow = Part.Face(Part.makePolygon([V(0, 0, 20), V(10, 10, 20), V(10, 0, 20), V(0, 10, 20), V(0, 0, 20)]))
+        self.assertFalse(bow.isValid())
+        r = clearance.distance(bow, self.box)  # a self-intersecting face: measured as given, and said so
+        self.certified(r, 10.0)
+        self.assertTrue(any("BRepCheck" in w for w in r.warnings), r.warnings)
+        self.assertIn("warning", repr(r))
+        self.assertEqual(clearance.distance(self.box, Part.makeSphere(1, V(5, 5, 20))).warnings, [])
+
+
+if __name__ == "__main__":
+    unittest.main()
