@@ -47,8 +47,9 @@ count_ctest "$ARTIFACTS/ctest.log" "c++"
 
 # The same C++ tests built with AddressSanitizer and UndefinedBehaviorSanitizer
 # (any report fails the test). Leak checking is off: OCCT's and PoCL's
-# process-lifetime caches would drown it. The ../shared model sweeps run the
-# same code on more data and take the longest under the sanitizers: left out here.
+# process-lifetime caches would drown it. The ../shared model sweeps and the
+# 51-placement oracle suite run the same code as the other tests on more data and
+# take tens of minutes under the sanitizers: left out here.
 step "C++ tests under ASan + UBSan ($BUILD-sanitize)"
 SAN=$BUILD-sanitize
 [ -f "$SAN/CMakeCache.txt" ] || cmake -S "$ROOT" -B "$SAN" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -56,7 +57,7 @@ SAN=$BUILD-sanitize
 set +e
 cmake --build "$SAN" -j "$(nproc)" > "$ARTIFACTS/sanitize-build.log" 2>&1 || tail -30 "$ARTIFACTS/sanitize-build.log"
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir "$SAN" --output-on-failure -j "$(nproc)" -E "SharedModels|SharedSolidPairs" 2>&1 \
+  ctest --test-dir "$SAN" --output-on-failure -j "$(nproc)" -E "SharedModels|SharedSolidPairs|BundledSolidsAgainstMovedCopies" 2>&1 \
   | tee "$ARTIFACTS/ctest-sanitize.log"
 set -e
 count_ctest "$ARTIFACTS/ctest-sanitize.log" "c++ (sanitizers)"

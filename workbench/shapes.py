@@ -43,7 +43,10 @@ def to_source(obj, what="shape"):
 
 
 def as_point(obj):
-    """(x, y, z) floats when obj is a point (FreeCAD.Vector or a 3-sequence of numbers), else None."""
+    """(x, y, z) floats when obj is a point (FreeCAD.Vector, a 3-sequence of
+    numbers, or a shape that is a single vertex), else None."""
+    if _is_shape(obj) and not obj.isNull() and obj.ShapeType == "Vertex":
+        obj = obj.Point  # a vertex is measured as the point it is
     if hasattr(obj, "x") and hasattr(obj, "y") and hasattr(obj, "z") and not hasattr(obj, "TypeId") \
             and not hasattr(obj, "exportBrepToString"):
         p = (float(obj.x), float(obj.y), float(obj.z))

@@ -27,10 +27,14 @@ class BadInputTest(unittest.TestCase):
     def test_shapes_without_faces(self):
         with self.assertRaisesRegex(clearance.InputError, "empty"):
             clearance.distance(Part.Shape(), self.box)
-        for shape in (Part.makePolygon([V(0, 0, 20), V(5, 0, 20), V(5, 5, 20)]), Part.Vertex(V(0, 0, 20)),
+        for shape in (Part.makePolygon([V(0, 0, 20), V(5, 0, 20), V(5, 5, 20)]),
                       Part.makeLine(V(0, 0, 20), V(5, 0, 20))):
             with self.assertRaisesRegex(clearance.InputError, "no faces"):
                 clearance.distance(shape, self.box)
+        # A vertex is measured as its point.
+        r = clearance.distance(Part.Vertex(V(3, 4, 20)), self.box)
+        self.certified(r, 10.0)
+        self.assertEqual((r.element1, r.element2), (None, "Face6"))
 
     def test_open_shell_and_non_manifold_solid(self):
         shell = Part.Shell(self.box.Faces[:5])  # no top face: the sphere sees the rim
