@@ -39,12 +39,62 @@ size_t bytes(const std::vector<T>& v) {
 }  // namespace
 
 namespace {
-std::shared_ptr<Body> prepare_on(const Model& model, const PrepareOptions& options);
+
+// The device stages, from the laid-out tables to the resident arrays: all that a
+// change of backend has to redo.
+void run_device_stages(Body& b, std::shared_ptr<compute::Backend> backend) {
+  b.backend = std::move(backend);
+  PrepareTimes& times = b.summary.times;
+  auto t0 = std::chrono::steady_clock::now();
+  b.backend->grid_points(b.tables, b.points, b.normals);
+  times.grid = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  b.backend->classify_cells(b.tables, b.classes);
+  times.classify = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  b.backend->leaf_cells(b.tables, b.points, b.classes, b.k, b.nodes);
+  times.leaves = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  b.backend->build_parents(b.tables, b.nodes);
+  b.tables.children = node_children(b.tables, b.grids, b.classes);
+  b.node_rep = node_representatives(b.model, b.tables, b.grids, b.classes);
+  times.hierarchy = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  fill_voxels(b);
+  times.voxels = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  b.resident = b.backend->make_resident(b.tables, b.points, b.classes, b.k);
+  b.backend->refit(b.tables, *b.resident, b.placement, b.placed);
+  times.resident = seconds_since(t0);
 }
 
-// The default device falls back to the CPU backend when the OpenCL device fails
-// mid-way (out of memory, a lost device): with a one-line notice, and the same
-// answers, since both backends run the same element functions.
+// The counts and memory of a prepared body.
+void summarize_body(Body& b) {
+  BodySummary& s = b.summary;
+  s.faces = int(b.model.faces.size());
+  s.cells = b.tables.ncells;
+  s.grid_points = b.tables.npoints;
+  s.nodes = b.tables.nnodes;
+  for (int c = 0; c < b.tables.ncells; ++c) {
+    s.inside_cells += b.classes[c] == CELL_INSIDE;
+    s.boundary_cells += b.classes[c] == CELL_BOUNDARY;
+    s.outside_cells += b.classes[c] == CELL_OUTSIDE;
+    if (b.classes[c] != CELL_OUTSIDE) s.max_k_dist = std::max(s.max_k_dist, double(b.k[4 * c + 3]));
+  }
+  for (size_t v = 0; v + 1 < b.voxel_first.size(); ++v) s.occupied_voxels += b.voxel_first[v + 1] > b.voxel_first[v];
+  const auto& t = b.tables;
+  s.memory_bytes = bytes(b.points) + bytes(b.normals) + bytes(b.classes) + bytes(b.k) + bytes(b.nodes) +
+                   bytes(b.placed) + bytes(t.children) + bytes(t.knots) + bytes(t.poles) + bytes(t.lines) +
+                   bytes(t.segs) + bytes(t.span_bounds) + bytes(t.faces) + bytes(b.voxel_first) + bytes(b.voxel_faces);
+  s.device = b.backend->name();
+}
+
+}  // namespace
+
+// Plans the grids to the memory budget, lays out the tables, then runs the device
+// stages. The default device falls back to the CPU backend when the OpenCL device
+// fails mid-way (out of memory, a lost device): with a one-line notice, and the
+// same answers, since both backends run the same element functions.
 std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
   if (model.faces.empty()) throw InputError("the model has no convertible faces to prepare");
   // A model need not come from OCCT: every surface and trim is checked before any bound rests on it.
@@ -56,26 +106,12 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
         if (!std::isfinite(p.x) || !std::isfinite(p.y))
           throw InputError("Face" + std::to_string(f.id) + ": a trim point with a NaN or infinite coordinate");
   }
-  try {
-    return prepare_on(model, options);
-  } catch (const DeviceError& e) {
-    if (!options.device.empty() || compute::select_backend("")->name() == "CPU backend") throw;
-    std::fprintf(stderr, "clearance: %s; using the CPU backend\n", e.what());
-    PrepareOptions cpu = options;
-    cpu.device = "cpu";
-    return prepare_on(model, cpu);
-  }
-}
-
-namespace {
-std::shared_ptr<Body> prepare_on(const Model& model, const PrepareOptions& options) {
   const auto t_start = std::chrono::steady_clock::now();
   auto body = std::make_shared<Body>();
   body->options = options;
-  body->backend = compute::select_backend(options.device);
+  auto backend = compute::select_backend(options.device);
   const size_t budget = budget_from_env(options.memory_budget);
   PrepareTimes& times = body->summary.times;
-
   // Plan: relax the target until the body fits the budget.
   auto t0 = std::chrono::steady_clock::now();
   const double scale = model.size > 0 ? model.size : 1.0;
@@ -100,50 +136,17 @@ std::shared_ptr<Body> prepare_on(const Model& model, const PrepareOptions& optio
   body->summary.deviation_target = target;
   times.plan = seconds_since(t0);
 
-  auto& b = *body;
-  t0 = std::chrono::steady_clock::now();
-  b.backend->grid_points(b.tables, b.points, b.normals);
-  times.grid = seconds_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  b.backend->classify_cells(b.tables, b.classes);
-  times.classify = seconds_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  b.backend->leaf_cells(b.tables, b.points, b.classes, b.k, b.nodes);
-  times.leaves = seconds_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  b.backend->build_parents(b.tables, b.nodes);
-  b.tables.children = node_children(b.tables, b.grids, b.classes);
-  b.node_rep = node_representatives(b.model, b.tables, b.grids, b.classes);
-  times.hierarchy = seconds_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  fill_voxels(b);
-  times.voxels = seconds_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  b.resident = b.backend->make_resident(b.tables, b.points, b.classes, b.k);
-  b.backend->refit(b.tables, *b.resident, b.placement, b.placed);
-  times.resident = seconds_since(t0);
-  times.total = seconds_since(t_start);
-
-  BodySummary& s = b.summary;
-  s.faces = int(b.model.faces.size());
-  s.cells = b.tables.ncells;
-  s.grid_points = b.tables.npoints;
-  s.nodes = b.tables.nnodes;
-  for (int c = 0; c < b.tables.ncells; ++c) {
-    s.inside_cells += b.classes[c] == CELL_INSIDE;
-    s.boundary_cells += b.classes[c] == CELL_BOUNDARY;
-    s.outside_cells += b.classes[c] == CELL_OUTSIDE;
-    if (b.classes[c] != CELL_OUTSIDE) s.max_k_dist = std::max(s.max_k_dist, double(b.k[4 * c + 3]));
+  try {
+    run_device_stages(*body, backend);
+  } catch (const DeviceError& e) {
+    if (!options.device.empty() || backend->name() == "CPU backend") throw;
+    std::fprintf(stderr, "clearance: %s; using the CPU backend\n", e.what());
+    run_device_stages(*body, compute::select_backend("cpu"));
   }
-  for (size_t v = 0; v + 1 < b.voxel_first.size(); ++v) s.occupied_voxels += b.voxel_first[v + 1] > b.voxel_first[v];
-  const auto& t = b.tables;
-  s.memory_bytes = bytes(b.points) + bytes(b.normals) + bytes(b.classes) + bytes(b.k) + bytes(b.nodes) +
-                   bytes(b.placed) + bytes(t.children) + bytes(t.knots) + bytes(t.poles) + bytes(t.lines) +
-                   bytes(t.segs) + bytes(t.span_bounds) + bytes(t.faces) + bytes(b.voxel_first) + bytes(b.voxel_faces);
-  s.device = b.backend->name();
+  times.total = seconds_since(t_start);
+  summarize_body(*body);
   return body;
 }
-}  // namespace
 
 BodySummary summarize(const Body& body) { return body.summary; }
 
