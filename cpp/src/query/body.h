@@ -3,6 +3,7 @@
 
 #include "clearance/body.h"
 #include "compute/backend.h"
+#include "query/trim_clip.h"
 
 namespace clearance {
 
@@ -35,6 +36,8 @@ class Body {
   compute::VoxelGrid voxel_grid{};
   std::vector<int> voxel_first;          // CSR: faces of voxel v are voxel_faces[voxel_first[v] .. voxel_first[v+1])
   std::vector<int> voxel_faces;          // indices into model.faces
+
+  std::vector<std::vector<TrimSegment>> trim_segments;  // per face: its trim polygon, for clipping boundary patches
 
   std::unique_ptr<compute::Resident> resident;
   BodySummary summary;

@@ -54,7 +54,7 @@ double projected_gap(const Patch& a, const Patch& b, const Vec3& n) {
 
 bool clip_patch(const Body& body, Patch& p) {
   if (p.inside || p.face < 0) return true;
-  p.clip = std::make_shared<const TrimClip>(clip_to_trims(body.model.faces[p.face], p.s0, p.s1, p.t0, p.t1, p.corner));
+  p.clip = std::make_shared<const TrimClip>(clip_to_trims(body.trim_segments[p.face], p.s0, p.s1, p.t0, p.t1, p.corner));
   return !p.clip->triangles.empty();
 }
 
@@ -85,16 +85,17 @@ double patch_lower_bound(const Patch& a, const Patch& b, double margin, double c
   // Boundary patches: the same over their pieces inside the trims.
   if ((a.clip || b.clip) && best - margin <= cutoff) {  // the costly part, only where it can matter
     if ((a.clip && a.clip->triangles.empty()) || (b.clip && b.clip->triangles.empty())) return INFINITY;
-    auto pieces = [](const Patch& p, const Vec3 (&t)[2][3]) {
-      std::vector<std::array<Vec3, 3>> out;
-      if (p.clip) return p.clip->triangles;
-      for (const auto& x : t) out.push_back({x[0], x[1], x[2]});
-      return out;
+    // A patch's pieces: its clipped triangles, or its two whole ones.
+    auto each_piece = [](const Patch& p, const Vec3 (&t)[2][3], const auto& f) {
+      if (p.clip)
+        for (const auto& x : p.clip->triangles) f(x.data());
+      else
+        for (const auto& x : t) f(x);
     };
-    const auto pa = pieces(a, ta), pb = pieces(b, tb);
     double clipped = INFINITY;
-    for (const auto& x : pa)
-      for (const auto& y : pb) clipped = std::min(clipped, triangle_triangle_distance(x.data(), y.data()));
+    each_piece(a, ta, [&](const Vec3* x) {
+      each_piece(b, tb, [&](const Vec3* y) { clipped = std::min(clipped, triangle_triangle_distance(x, y)); });
+    });
     const double ra = a.k + (a.clip ? a.clip->radius : 0), rb = b.k + (b.clip ? b.clip->radius : 0);
     best = std::max(best, clipped - ra - rb);
   }

@@ -133,6 +133,7 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
   }
   body->model = std::move(model);
   lay_out_body(body->model, plans, body->tables, body->grids);
+  for (const Face& f : body->model.faces) body->trim_segments.push_back(trim_segments(f));
   body->summary.deviation_target = target;
   times.plan = seconds_since(t0);
 

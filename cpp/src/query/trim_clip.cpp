@@ -9,10 +9,7 @@ namespace {
 
 double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
 
-struct Seg {
-  Vec2 a, b;
-  double deviation;  // 0 on an exact (straight) pcurve
-};
+using Seg = TrimSegment;
 
 // Parity of the face's trim segments crossed by the ray from p towards +s: inside the trims.
 bool inside(const std::vector<Seg>& segs, Vec2 p) {
@@ -71,14 +68,17 @@ std::vector<Vec2> hull(std::vector<Vec2> p) {
 
 }  // namespace
 
-TrimClip clip_to_trims(const Face& face, double s0, double s1, double t0, double t1,
-                       const std::array<Vec3, 4>& corner) {
-  std::vector<Seg> segs;
-  for (const TrimLoop& l : face.loops) {
+std::vector<TrimSegment> trim_segments(const Face& face) {
+  std::vector<TrimSegment> segs;
+  for (const TrimLoop& l : face.loops)
     for (size_t i = 0; i < l.points.size(); ++i)
       segs.push_back({l.points[i], l.points[(i + 1) % l.points.size()],
                       i < l.exact.size() && l.exact[i] ? 0.0 : l.deviation});
-  }
+  return segs;
+}
+
+TrimClip clip_to_trims(const std::vector<TrimSegment>& segs, double s0, double s1, double t0, double t1,
+                       const std::array<Vec3, 4>& corner) {
   TrimClip out;
   const Vec2 uv[4] = {{s0, t0}, {s1, t0}, {s0, t1}, {s1, t1}};
   const int tri[2][3] = {{0, 1, 3}, {0, 3, 2}};  // the leaf kernels' diagonal
@@ -90,9 +90,13 @@ TrimClip clip_to_trims(const Face& face, double s0, double s1, double t0, double
     // by delta (about its incentre: each side moves out by delta). Only segments near
     // the grown triangle count, and only curved (non-exact) ones need the allowance.
     Vec2 T[3] = {q[0], q[1], q[2]};
-    const double per = std::hypot(q[1].x - q[2].x, q[1].y - q[2].y) + std::hypot(q[2].x - q[0].x, q[2].y - q[0].y) +
-                       std::hypot(q[0].x - q[1].x, q[0].y - q[1].y);
-    const double r = std::fabs(cross(q[0], q[1], q[2])) / per;  // inradius
+    // Side lengths opposite each corner, the inradius and the incentre.
+    const double side[3] = {std::hypot(q[1].x - q[2].x, q[1].y - q[2].y), std::hypot(q[2].x - q[0].x, q[2].y - q[0].y),
+                            std::hypot(q[0].x - q[1].x, q[0].y - q[1].y)};
+    const double per = side[0] + side[1] + side[2];
+    const double r = std::fabs(cross(q[0], q[1], q[2])) / per;
+    const Vec2 I{(side[0] * q[0].x + side[1] * q[1].x + side[2] * q[2].x) / per,
+                 (side[0] * q[0].y + side[1] * q[1].y + side[2] * q[2].y) / per};
     if (!(r > 0)) {  // a degenerate cell: its whole triangle stands for it
       out.triangles.push_back({X[0], X[1], X[2]});
       continue;
@@ -102,10 +106,6 @@ TrimClip clip_to_trims(const Face& face, double s0, double s1, double t0, double
     bool settled = false;
     for (int pass = 0; pass < 4 && !settled; ++pass) {
       const double f = (r + delta) / r * (1 + 1e-12);
-      const Vec2 I{(std::hypot(q[1].x - q[2].x, q[1].y - q[2].y) * q[0].x + std::hypot(q[2].x - q[0].x, q[2].y - q[0].y) * q[1].x +
-                    std::hypot(q[0].x - q[1].x, q[0].y - q[1].y) * q[2].x) / per,
-                   (std::hypot(q[1].x - q[2].x, q[1].y - q[2].y) * q[0].y + std::hypot(q[2].x - q[0].x, q[2].y - q[0].y) * q[1].y +
-                    std::hypot(q[0].x - q[1].x, q[0].y - q[1].y) * q[2].y) / per};
       for (int k = 0; k < 3; ++k) T[k] = delta > 0 ? Vec2{I.x + f * (q[k].x - I.x), I.y + f * (q[k].y - I.y)} : q[k];
       // Near: meeting the grown triangle's box, with a hair for the rounding of the lines.
       const double hair = 1e-12 * (std::fabs(T[0].x) + std::fabs(T[0].y) + per);

@@ -14,17 +14,28 @@
 
 namespace clearance {
 
+// One segment of a face's trim polygon, with the polyline's deviation from the
+// exact pcurve (0 on an exact, straight one).
+struct TrimSegment {
+  Vec2 a, b;
+  double deviation;
+};
+
+// The face's trim polygon as segments: what clip_to_trims reads. Made once per face
+// when the body is prepared (Body::trim_segments).
+std::vector<TrimSegment> trim_segments(const Face& face);
+
 struct TrimClip {
   std::vector<std::array<Vec3, 3>> triangles;  // world coordinates; empty: no point of the face in the patch
   double radius = 0;  // extra allowance for the trim polylines' deviation, mapped to 3D
 };
 
-// face: the patch's face; (s0, s1, t0, t1) its rectangle; corner: its four
+// segs: the patch's face's trim_segments; (s0, s1, t0, t1) its rectangle; corner: its four
 // placed corner points (s0,t0), (s1,t0), (s0,t1), (s1,t1), whose triangles
 // (c0, c1, c3) and (c0, c3, c2) the surface deviation bound K refers to.
 // The surface over the patch, inside the trims, lies within K + radius of
 // the union of the triangles.
-TrimClip clip_to_trims(const Face& face, double s0, double s1, double t0, double t1,
+TrimClip clip_to_trims(const std::vector<TrimSegment>& segs, double s0, double s1, double t0, double t1,
                        const std::array<Vec3, 4>& corner);
 
 }  // namespace clearance
