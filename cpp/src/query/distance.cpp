@@ -180,8 +180,9 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   const double margin = 1e-13 * size;  // rounding of the double geometry behind each lower bound
   Best best;
   // Why the caller wants us to stop now (time limit, cancellation), or null.
+  auto out_of_time = [&] { return req.time_limit > 0 && since(t_start) > req.time_limit; };
   auto interrupted = [&]() -> const char* {
-    if (req.time_limit > 0 && since(t_start) > req.time_limit) return "time limit";
+    if (out_of_time()) return "time limit";
     if (req.cancelled && req.cancelled()) return "cancelled";
     return nullptr;
   };
@@ -399,9 +400,9 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       if (!is_open[i]) next.push_back(pairs[i]);
     const size_t settled = next.size();
     std::vector<Pair> unsplit;  // left as they are when time runs out mid-round: their bounds stay valid
-    for (int i : open) {
-      const Pair& p = pairs[i];
-      if (!unsplit.empty() || (req.time_limit > 0 && since(t_start) > req.time_limit)) {
+    for (size_t n = 0; n < open.size(); ++n) {
+      const Pair& p = pairs[open[n]];
+      if (!unsplit.empty() || (n % 1024 == 1023 && out_of_time())) {  // the clock every 1024 pairs
         unsplit.push_back(p);
         continue;
       }
