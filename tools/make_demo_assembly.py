@@ -1,6 +1,7 @@
 """Writes the demo assembly the main job checks: a plate with a pin in a hole
 (0.5 clearance), a block resting on the plate (contact), a rod through the
-block (interference) and a cap above (clear). Usage: make_demo_assembly.py OUT.FCStd"""
+block (interference) and a cap above (clear). Usage: make_demo_assembly.py OUT.FCStd
+The GUI and headless tests build the same parts with build(doc)."""
 
 import os
 import sys
@@ -12,9 +13,8 @@ import Part  # noqa: E402
 V = FreeCAD.Vector
 
 
-def main(out):
-    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-    doc = FreeCAD.newDocument("ClearanceDemo")
+def build(doc):
+    """Adds the demo's parts to doc, recomputed; returns them: plate, pin, block, rod, cap."""
     plate = doc.addObject("Part::Feature", "Plate")
     plate.Shape = Part.makeBox(60, 40, 5).cut(Part.makeCylinder(5, 20, V(15, 20, -5)))
     pin = doc.addObject("Part::Cylinder", "Pin")
@@ -29,6 +29,13 @@ def main(out):
     cap.Radius = 3
     cap.Placement.Base = V(50, 30, 12)
     doc.recompute()
+    return plate, pin, block, rod, cap
+
+
+def main(out):
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    doc = FreeCAD.newDocument("ClearanceDemo")
+    build(doc)
     doc.saveAs(out)
     print(f"wrote {out}: {', '.join(o.Label for o in doc.Objects)}")
 

@@ -75,7 +75,7 @@ step "Python tests under /usr/bin/python3"
 count "$(grep -E '^python3: ' "$ARTIFACTS/python3.log" | tail -1)" "python (/usr/bin/python3)"
 
 step "GUI tests under Xvfb"
-(cd "$ARTIFACTS" && QTWEBENGINE_DISABLE_SANDBOX=1 CLEARANCE_GUI_OUT="$ARTIFACTS" \
+(cd "$ARTIFACTS" && QTWEBENGINE_DISABLE_SANDBOX=1 CLEARANCE_GUI_OUT="$ARTIFACTS" CLEARANCE_SOURCE="$ROOT" \
   timeout 300 xvfb-run -a -s "-screen 0 1280x1024x24" freecad "$ROOT/tests/gui/test_workbench.py") \
   > "$ARTIFACTS/gui.log" 2>&1
 set -e

@@ -18,9 +18,12 @@ import traceback
 
 import FreeCAD
 import FreeCADGui
+import Part
 from PySide import QtCore, QtGui
 
 OUT = os.environ.get("CLEARANCE_GUI_OUT", "/tmp/clearance-gui")
+# The checkout (tools/make_demo_assembly.py): tools/test.sh says where; a macro may have no __file__.
+ROOT = os.environ.get("CLEARANCE_SOURCE") or os.path.join(os.path.dirname(os.path.abspath(globals().get("__file__", "."))), "..", "..")
 os.makedirs(OUT, exist_ok=True)
 V = FreeCAD.Vector
 checks = []
@@ -112,26 +115,18 @@ def run():
         import clearance
         check("About names version and device", clearance.__version__ in text and "CPU backend" in text, text)
 
-        # A small assembly: a plate with a pin in its hole (0.5 clearance), a block on
-        # the plate (contact), a rod through the block (interference), a ball inside an App::Part.
+        # The main job's demo assembly: a plate with a pin in its hole (0.5 clearance), a
+        # block on the plate (contact), a rod through the block (interference), and its
+        # cap moved into an App::Part 8 higher, so that container placements count.
         doc = FreeCAD.newDocument("ClearanceGui")
-        import Part
-        plate = doc.addObject("Part::Feature", "Plate")
-        plate.Shape = Part.makeBox(60, 40, 5).cut(Part.makeCylinder(5, 20, V(15, 20, -5)))
-        pin = doc.addObject("Part::Cylinder", "Pin")
-        pin.Radius, pin.Height = 4.5, 15
-        pin.Placement.Base = V(15, 20, -5)
-        block = doc.addObject("Part::Box", "Block")
-        block.Placement.Base = V(35, 5, 5)
-        rod = doc.addObject("Part::Cylinder", "Rod")
-        rod.Radius, rod.Height = 1.5, 20
-        rod.Placement = FreeCAD.Placement(V(30, 10, 10), FreeCAD.Rotation(V(0, 1, 0), 90))
+        import importlib.util
+        spec = importlib.util.spec_from_file_location("make_demo_assembly", os.path.join(ROOT, "tools", "make_demo_assembly.py"))
+        demo = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(demo)
+        plate, pin, block, rod, cap = demo.build(doc)
         holder = doc.addObject("App::Part", "Holder")
-        holder.Placement.Base = V(0, 0, 20)
-        ball = doc.addObject("Part::Sphere", "Ball")
-        ball.Radius = 3
-        ball.Placement.Base = V(50, 30, 0)
-        holder.addObject(ball)
+        holder.Placement.Base = V(0, 0, 8)
+        holder.addObject(cap)
         doc.recompute()
         # A combo view wide enough for the analysis table.
         for dock in mw.findChildren(QtGui.QDockWidget):
@@ -139,13 +134,13 @@ def run():
                 mw.resizeDocks([dock], [640], QtCore.Qt.Horizontal)
         window_shot("workbench")
 
-        # Face clearance: the plate's top face and the ball (inside the App::Part, 12 above it).
+        # Face clearance: the plate's top face and the cap (inside the App::Part, 12 above it).
         top = next(f"Face{i + 1}" for i, f in enumerate(plate.Shape.Faces)
                    if abs(f.CenterOfMass.z - 5) < 1e-9 and f.Area > 100)
-        select((plate, top, None), (holder, "Ball.Face1", None))
+        select((plate, top, None), (holder, "Cap.Face1", None))
         fc = run_command(doc, "Clearance_FaceClearance")
         if fc:
-            check("face clearance: plate top to ball in the Part is 12", abs(fc.Distance.Value - 12) < 1e-4
+            check("face clearance: plate top to the cap in the Part is 12", abs(fc.Distance.Value - 12) < 1e-4
                   and fc.Status == "clear" and fc.Element1 == top, f"{fc.Distance} {fc.Status} {fc.Element1}")
             view_shot("face-clearance")
             # One undo step takes the object back, redo brings it again.
