@@ -135,8 +135,9 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
         if obj.Name not in prepared:
             try:
                 found = placed_input(obj)
-                budget = settings.memory_budget_mb() or None
-                prepared[obj.Name] = (api.prepare(found[1], device=device, memory_budget_mb=budget), found[2])
+                # Through the query cache: a second analysis of unchanged parts prepares nothing.
+                body = api._prepared(found[1], device, obj.Name, settings.memory_budget_mb() or None)
+                prepared[obj.Name] = (body, found[2])
             except Exception as exc:  # noqa: BLE001 - reported per pair, the analysis goes on
                 prepared[obj.Name] = str(exc)
         return prepared[obj.Name]

@@ -1,14 +1,15 @@
 """The Python API: thin functions over the compiled core."""
 
-import hashlib
-
 from .core import DeviceError, InputError, _core
 from .result import Result
-from .shapes import as_point, placement_motion, to_source
+from .shapes import as_point, placement_motion, resolve, to_source
 
 __all__ = ["DeviceError", "InputError", "Result", "describe", "devices", "distance", "prepare", "version"]
 
-_CACHE = {}          # (shape digest, device, side) -> prepared body: a moved part costs a refit only
+# Prepared bodies of recent inputs, oldest first: (shape or path, device, side, body).
+# A shape is found again by identity (the same OCCT shape, location and orientation),
+# so a moved part costs a refit only, not even a serialisation.
+_CACHE = []
 _CACHE_SIZE = 32
 
 
@@ -52,32 +53,38 @@ def prepare(shape, device=None, deviation_target=None, memory_budget_mb=None):
     $CLEARANCE_MEMORY_BUDGET_MB); the grids coarsen to fit.
     `body.summary` gives faces, cells, boundary cells, memory and stage times.
     """
-    kind, value = to_source(shape)
-    options = {"device": device, "deviation_target": deviation_target, "memory_budget_mb": memory_budget_mb}
+    return _prepare(*resolve(shape), {"device": device, "deviation_target": deviation_target,
+                                      "memory_budget_mb": memory_budget_mb})
+
+
+def _prepare(kind, value, options):
     if kind == "file":
         return _core.prepare_file(value, options)
-    return _core.prepare_brep(value, options)
+    return _core.prepare_brep(value.exportBrepToString(), options)
 
 
-def _prepared(obj, device, side):
-    """A prepared body for obj (a prepared body itself, or anything prepare() takes), cached."""
+def _prepared(obj, device, side, memory_budget_mb=None):
+    """A prepared body for obj (a prepared body itself, or anything prepare() takes),
+    cached per (device, side, budget): `side` tells apart two inputs of one shape."""
     if isinstance(obj, _core.Body):
         return obj
-    kind, value = to_source(obj)
-    digest = hashlib.sha1(value.encode()).hexdigest() if kind == "brep" else value
-    key = (kind, digest, device, side)
-    body = _CACHE.get(key)
-    if body is None:
-        options = {"device": device}
-        body = _core.prepare_file(value, options) if kind == "file" else _core.prepare_brep(value, options)
-        if len(_CACHE) >= _CACHE_SIZE:
-            _CACHE.pop(next(iter(_CACHE)))
-        _CACHE[key] = body
+    kind, value = resolve(obj)
+    key = (device, side, memory_budget_mb)
+    for source, k, body in _CACHE:
+        if k == key and (source == value if kind == "file" else not isinstance(source, str) and source.isEqual(value)):
+            return body
+    body = _prepare(kind, value, {"device": device, "memory_budget_mb": memory_budget_mb})
+    if len(_CACHE) >= _CACHE_SIZE:
+        _CACHE.pop(0)
+    if kind == "shape":  # a handle of its own (same OCCT shape): the caller may move its Part.Shape in place
+        import Part
+        value = Part.Shape(value)
+    _CACHE.append((value, key, body))
     return body
 
 
 def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, placement2=None, device=None,
-             overlap_volume=False, time_limit=None, cancel=None):
+             overlap_volume=False, time_limit=None, cancel=None, memory_budget_mb=None):
     """Certified minimum distance between a and b.
 
     a, b: Part.Shape, document objects with a Shape, STEP/IGES/BREP paths,
@@ -88,7 +95,8 @@ def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, pla
     volume of interfering solids. time_limit (seconds) and cancel (a callable
     returning True to stop, polled between refinement rounds) end the query
     early: the interval is still certified, tolerance_reached is False and
-    stop_reason says "time limit" or "cancelled". Returns a Result.
+    stop_reason says "time limit" or "cancelled". memory_budget_mb: as prepare(),
+    for the bodies this call prepares. Returns a Result.
     """
     request = {"tolerance": tolerance, "relative_tolerance": relative_tolerance, "time_limit": time_limit,
                "cancel": cancel}
@@ -97,10 +105,10 @@ def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, pla
         raise TypeError("clearance.distance: at least one of a, b must be a shape")
     if pa is not None or pb is not None:
         point, other, placement = (pa, b, placement2) if pa is not None else (pb, a, placement1)
-        body = _prepared(other, device, "b")
+        body = _prepared(other, device, "b", memory_budget_mb)
         body.set_placement(placement_motion(placement))
         return Result(_core.distance_point(point, body, request), swap=pa is None)
-    ba, bb = _prepared(a, device, "a"), _prepared(b, device, "b")
+    ba, bb = _prepared(a, device, "a", memory_budget_mb), _prepared(b, device, "b", memory_budget_mb)
     if ba is bb:
         raise ValueError("clearance.distance: a and b are the same prepared body; prepare the second one separately")
     ba.set_placement(placement_motion(placement1))

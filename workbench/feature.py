@@ -15,14 +15,13 @@ document with Clearance objects still opens when the library is missing.
 import time
 
 import FreeCAD
+from FreeCAD import Qt
 
 from . import settings
 
 TYPE = "Clearance::Pair"
 
-
-def QT_TRANSLATE_NOOP(context, text):
-    return text
+QT_TRANSLATE_NOOP = Qt.QT_TRANSLATE_NOOP  # marks strings for translation; FreeCAD translates at display
 
 
 # (name, type, group, tooltip) of the result properties, all read-only.
@@ -171,7 +170,8 @@ class ClearancePair:
             b, pb = self._side(fp.Object2)
             r = api.distance(a, b, tolerance=fp.Tolerance.Value if fp.Tolerance.Value > 0 else None,
                              relative_tolerance=settings.relative_tolerance(), placement1=pa, placement2=pb,
-                             device=settings.device(), time_limit=fp.TimeLimit if fp.TimeLimit > 0 else None)
+                             device=settings.device(), time_limit=fp.TimeLimit if fp.TimeLimit > 0 else None,
+                             memory_budget_mb=settings.memory_budget_mb() or None)
         except Exception as exc:
             self.fail(fp, exc)
             raise RuntimeError(f"{fp.Label}: {exc}") from exc

@@ -18,8 +18,8 @@ def _is_document_object(obj):
     return hasattr(obj, "TypeId") and hasattr(obj, "Document")
 
 
-def to_source(obj, what="shape"):
-    """Returns ('brep', text) or ('file', path); raises TypeError / InputError."""
+def resolve(obj, what="shape"):
+    """Returns ('shape', Part.Shape) or ('file', path); raises TypeError / InputError."""
     if isinstance(obj, (str, os.PathLike)):
         path = os.fspath(obj)
         if not os.path.isfile(path):
@@ -32,14 +32,20 @@ def to_source(obj, what="shape"):
         label = getattr(obj, "Label", obj.Name)
         if shape.isNull():
             raise InputError(f"clearance: object '{label}' has no shape")
-        return "brep", shape.exportBrepToString()
+        return "shape", shape
     if _is_shape(obj):
         if obj.isNull():
             raise InputError(f"clearance: the {what} is empty (a null Part.Shape)")
-        return "brep", obj.exportBrepToString()
+        return "shape", obj
     raise TypeError(
         f"clearance: expected a Part.Shape, a document object with a Shape, or the path "
         f"of a STEP/IGES/BREP file as {what}; got {type(obj).__name__}")
+
+
+def to_source(obj, what="shape"):
+    """Returns ('brep', text) or ('file', path): what the compiled module reads."""
+    kind, value = resolve(obj, what)
+    return ("brep", value.exportBrepToString()) if kind == "shape" else (kind, value)
 
 
 def as_point(obj):
