@@ -1,13 +1,12 @@
 """About: the library version and the compute devices this process found."""
 
 import FreeCAD
+from FreeCAD import Qt
 import FreeCADGui
 
 from .. import resources
 
-
-def QT_TRANSLATE_NOOP(context, text):
-    return text
+QT_TRANSLATE_NOOP = Qt.QT_TRANSLATE_NOOP  # marks strings for translation; FreeCAD translates at display
 
 
 def about_text():

@@ -2,13 +2,12 @@
 themselves (or against the rest of the document); no selection: every part."""
 
 import FreeCAD
+from FreeCAD import Qt
 import FreeCADGui
 
 from .. import resources
 
-
-def QT_TRANSLATE_NOOP(context, text):
-    return text
+QT_TRANSLATE_NOOP = Qt.QT_TRANSLATE_NOOP  # marks strings for translation; FreeCAD translates at display
 
 
 class Analysis:

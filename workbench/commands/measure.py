@@ -4,13 +4,12 @@ top-level object), makes one Clearance object in one undo step, and is active
 only when the selection fits."""
 
 import FreeCAD
+from FreeCAD import Qt
 import FreeCADGui
 
 from .. import resources
 
-
-def QT_TRANSLATE_NOOP(context, text):
-    return text
+QT_TRANSLATE_NOOP = Qt.QT_TRANSLATE_NOOP  # marks strings for translation; FreeCAD translates at display
 
 
 class Item:
@@ -65,15 +64,34 @@ def _make(a, b, what):
     return fp
 
 
-class PointToFace:
-    """A face and a vertex, or a face and a point picked on any other element."""
+class Measure:
+    """A measuring command: active while the selection gives its two inputs
+    (`inputs(items)`, None when it does not fit); running makes their Clearance object."""
+
+    icon = menu = tip = what = ""
 
     def GetResources(self):
-        return {"Pixmap": resources.icon("Clearance_PointFace"),
-                "MenuText": QT_TRANSLATE_NOOP("Clearance_PointFace", "Point to face"),
-                "ToolTip": QT_TRANSLATE_NOOP("Clearance_PointFace",
-                                             "Certified distance from a point to a face: select a face, then a "
-                                             "vertex or a point on another element")}
+        return {"Pixmap": resources.icon(self.icon), "MenuText": self.menu, "ToolTip": self.tip}
+
+    @staticmethod
+    def inputs(items):
+        raise NotImplementedError
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None and self.inputs(selection()) is not None
+
+    def Activated(self):
+        found = self.inputs(selection())
+        if found:
+            return _make(*found, self.what)
+
+
+class PointToFace(Measure):
+    """A face and a vertex, or a face and a point picked on any other element."""
+    icon, what = "Clearance_PointFace", "point to face"
+    menu = QT_TRANSLATE_NOOP("Clearance_PointFace", "Point to face")
+    tip = QT_TRANSLATE_NOOP("Clearance_PointFace", "Certified distance from a point to a face: select a face, then a "
+                                                   "vertex or a point on another element")
 
     @staticmethod
     def inputs(items):
@@ -90,22 +108,12 @@ class PointToFace:
             return other.point, (face.obj, [face.sub])
         return None
 
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None and self.inputs(selection()) is not None
 
-    def Activated(self):
-        found = self.inputs(selection())
-        if found:
-            return _make(*found, "point to face")
-
-
-class FaceClearance:
-    def GetResources(self):
-        return {"Pixmap": resources.icon("Clearance_FaceClearance"),
-                "MenuText": QT_TRANSLATE_NOOP("Clearance_FaceClearance", "Face clearance"),
-                "ToolTip": QT_TRANSLATE_NOOP("Clearance_FaceClearance",
-                                             "Certified minimum distance between two selected faces "
-                                             "(of one object or two)")}
+class FaceClearance(Measure):
+    icon, what = "Clearance_FaceClearance", "face clearance"
+    menu = QT_TRANSLATE_NOOP("Clearance_FaceClearance", "Face clearance")
+    tip = QT_TRANSLATE_NOOP("Clearance_FaceClearance",
+                            "Certified minimum distance between two selected faces (of one object or two)")
 
     @staticmethod
     def inputs(items):
@@ -114,40 +122,20 @@ class FaceClearance:
             return (items[0].obj, [items[0].sub]), (items[1].obj, [items[1].sub])
         return None
 
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None and self.inputs(selection()) is not None
 
-    def Activated(self):
-        found = self.inputs(selection())
-        if found:
-            return _make(*found, "face clearance")
-
-
-class SolidClearance:
-    def GetResources(self):
-        return {"Pixmap": resources.icon("Clearance_SolidClearance"),
-                "MenuText": QT_TRANSLATE_NOOP("Clearance_SolidClearance", "Solid clearance"),
-                "ToolTip": QT_TRANSLATE_NOOP("Clearance_SolidClearance",
-                                             "Certified clearance between two selected objects (solids, shells, "
-                                             "compounds): distance, contact or interference")}
+class SolidClearance(Measure):
+    icon, what = "Clearance_SolidClearance", "solid clearance"
+    menu = QT_TRANSLATE_NOOP("Clearance_SolidClearance", "Solid clearance")
+    tip = QT_TRANSLATE_NOOP("Clearance_SolidClearance", "Certified clearance between two selected objects (solids, "
+                                                        "shells, compounds): distance, contact or interference")
 
     @staticmethod
     def inputs(items):
-        owners = []
+        owners = []  # the whole objects (with their container paths) the selection touches
         for i in items:
-            o = i.owner
-            if o not in owners:
-                owners.append(o)
+            if i.owner not in owners:
+                owners.append(i.owner)
         return tuple(owners) if len(owners) == 2 else None
-
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None and self.inputs(selection()) is not None
-
-    def Activated(self):
-        found = self.inputs(selection())
-        if found:
-            a, b = ((o, s) if s else o for o, s in found)
-            return _make(a, b, "solid clearance")
 
 
 FreeCADGui.addCommand("Clearance_PointFace", PointToFace())

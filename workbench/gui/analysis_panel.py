@@ -5,6 +5,7 @@ the pair and shows its closest points, objects coloured by their worst status
 while the panel is open, and CSV / JSON export."""
 
 import FreeCAD
+from FreeCAD import Qt
 import FreeCADGui
 
 from .. import analysis, resources, settings
@@ -12,12 +13,7 @@ from .. import analysis, resources, settings
 ORDER = {"interference": 0, "containment": 0, "error": 1, "under_minimum": 2, "contact": 3, "clear": 4}
 
 
-def translate(context, text):
-    try:
-        from PySide import QtGui
-        return QtGui.QApplication.translate(context, text)
-    except Exception:  # noqa: BLE001
-        return text
+translate = Qt.translate
 
 
 class AnalysisPanel:

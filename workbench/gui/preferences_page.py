@@ -2,12 +2,12 @@
 CPU backend), default tolerance, time limit of a GUI update, memory budget,
 and the status colours."""
 
+from FreeCAD import Qt
+
 from .. import settings
 
 
-def translate(context, text):
-    from PySide import QtGui
-    return QtGui.QApplication.translate(context, text)
+translate = Qt.translate
 
 
 class PreferencesPage:
