@@ -141,10 +141,11 @@ Witness make_witness(const Side& s, int face, Vec2 st, Vec3 point) {
   return w;
 }
 
-// A witness that sits on an end sample of one of its face's edges (a trim vertex)
-// is that vertex, and one on any edge sample is a point of that edge: named so.
+// The final witnesses: one that sits on an end sample of one of its face's edges
+// (a trim vertex: a grid corner, a snapped point) is that vertex, and one on any
+// edge sample is a point of that edge, with its parameter t.
 void name_element(const Side& s, Witness& w) {
-  if (!s.body || w.face < 0 || w.vertex_id) return;
+  if (!s.body || w.face < 0) return;
   const Face& f = s.body->model.faces[w.face];
   const double eps = 1e-12 * (std::fabs(w.st.x) + std::fabs(w.st.y) + 1);
   for (const EdgeUse& e : f.edges)
@@ -308,16 +309,13 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   }
 
   // Moves q to the edge sample nearest to it: a point of the exact pcurve, so of the
-  // face's edge, whose edge and parameter the witness then names.
+  // face's edge (name_element names it when it is the final witness).
   auto snap_to_edge = [](const Face& f, PolishPoint& q) {
     double d = INFINITY;
     for (const EdgeUse& e : f.edges)
-      for (size_t k = 0; k < e.st.size(); ++k) {
-        const double x = std::hypot(e.st[k].x - q.st.x, e.st[k].y - q.st.y);
-        if (x < d) {
-          d = x; q.edge_id = e.edge_id; q.t = e.t[k]; q.st = e.st[k];
-          q.vertex_id = k == 0 ? e.vertex_first : k + 1 == e.st.size() ? e.vertex_last : 0;
-        }
+      for (const Vec2& st : e.st) {
+        const double x = std::hypot(st.x - q.st.x, st.y - q.st.y);
+        if (x < d) { d = x; q.st = st; }
       }
   };
   auto polish = [&](const Pair& p) {
@@ -340,17 +338,11 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       off.point = placed_point(*side.body, off.face, off.st.x, off.st.y);
       PolishPoint fixed{nullptr, off.face, off.st, off.point};
       d = polish_pair(fixed, other);
-      other.edge_id = other.vertex_id = 0;  // polished: no longer on an edge sample
       const bool other_ok = !other_side.body || on_face(other_side.body->model.faces[other.face], other.st);
       ok_a = fix_a ? true : other_ok;
       ok_b = fix_a ? other_ok : true;
     }
-    if (ok_a && ok_b) {
-      Witness wa = make_witness(A, qa.face, qa.st, qa.point), wb = make_witness(B, qb.face, qb.st, qb.point);
-      wa.edge_id = qa.edge_id; wa.t = qa.t; wa.vertex_id = qa.vertex_id;
-      wb.edge_id = qb.edge_id; wb.t = qb.t; wb.vertex_id = qb.vertex_id;
-      offer(best, d, wa, wb);
-    }
+    if (ok_a && ok_b) offer(best, d, make_witness(A, qa.face, qa.st, qa.point), make_witness(B, qb.face, qb.st, qb.point));
     res.stats.t_polish += since(t1);
   };
 

@@ -13,8 +13,6 @@ struct PolishPoint {
   int face = -1;
   Vec2 st;
   Vec3 point;                  // placed
-  int edge_id = 0;             // set while the point sits on a sample of that edge (EdgeUse), else 0
-  int vertex_id = 0;           // set while that sample is the edge's end vertex, else 0
   double t = 0;
 };
 
