@@ -79,7 +79,9 @@ class ViewProviderClearance:
         return resources.icon("Clearance_Object")
 
     def updateData(self, fp, prop):
-        if prop in ("Distance", "Status", "MinimumClearance"):
+        # An update writes Distance last (ClearancePair.apply), a failure only Status:
+        # one redraw (and one tessellation of the witness faces) per update.
+        if prop in ("Distance", "MinimumClearance") or (prop == "Status" and fp.Status == "error"):
             self.redraw(fp)
 
     def onChanged(self, vobj, prop):
