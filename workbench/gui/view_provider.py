@@ -40,20 +40,24 @@ class ViewProviderClearance:
         # Faces first, pulled towards the viewer so that they show over the part's own faces.
         self.faces = coin.SoSeparator()
         self.root.addChild(self.faces)
-        light = coin.SoLightModel()  # segment, markers, label: flat colour
+        # Segment, markers and label drawn over the parts (an annotation): closest points
+        # often sit in a hole or behind a part, and the label must stay readable.
+        over = coin.SoAnnotation()
+        self.root.addChild(over)
+        light = coin.SoLightModel()  # flat colour
         light.model = coin.SoLightModel.BASE_COLOR
-        self.root.addChild(light)
+        over.addChild(light)
         style = coin.SoDrawStyle()
         style.lineWidth = 3
         style.pointSize = 9
-        self.root.addChild(style)
+        over.addChild(style)
         self.coords = coin.SoCoordinate3()
-        self.root.addChild(self.coords)
+        over.addChild(self.coords)
         self.line = coin.SoLineSet()
-        self.root.addChild(self.line)
+        over.addChild(self.line)
         self.markers = coin.SoMarkerSet()
         self.markers.markerIndex = coin.SoMarkerSet.CIRCLE_FILLED_9_9
-        self.root.addChild(self.markers)
+        over.addChild(self.markers)
         label = coin.SoSeparator()
         self.label_at = coin.SoTranslation()
         font = coin.SoFont()
@@ -62,7 +66,7 @@ class ViewProviderClearance:
         label.addChild(self.label_at)
         label.addChild(font)
         label.addChild(self.text)
-        self.root.addChild(label)
+        over.addChild(label)
         vobj.addDisplayMode(self.root, "Clearance")
         self.redraw(vobj.Object)
 
