@@ -6,6 +6,8 @@ foreach(target query brep)
   target_link_libraries(fuzz_${target}_replay PRIVATE clearance_brep)
   add_test(NAME fuzz_regressions_${target}
            COMMAND fuzz_${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target} ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${target})
+  # Some findings were hangs: a regression must fail, not wait for CTest's default.
+  set_tests_properties(fuzz_regressions_${target} PROPERTIES TIMEOUT 300)
   if(CLEARANCE_FUZZ)
     add_executable(fuzz_${target} fuzz_${target}.cpp)
     target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

@@ -1,12 +1,19 @@
 #!/usr/bin/env bash
 # Fuzzing, bounded in time, outside CI's default path: builds the libFuzzer
 # targets with clang, ASan and UBSan in build-fuzz/, and runs each for
-# SECONDS (default 300) on 2 jobs, starting from fuzz/seeds/. Inputs that
-# crash or break an invariant are copied to fuzz/regressions/TARGET/, which
-# CTest replays from then on (fuzz_regressions_*).
-#   bash tools/fuzz.sh [SECONDS]
+# SECONDS (default 300) starting from fuzz/seeds/ and the corpus of earlier
+# runs. It runs in fork mode, so a finding is recorded and the run goes on.
+# Inputs that crash, leak, hang or run out of memory are copied to
+# fuzz/regressions/TARGET/ for triage; CTest replays that folder from then on
+# (fuzz_regressions_*), so a finding left with another project (an OCCT bug)
+# goes to fuzz/occt-findings/ instead.
+#   bash tools/fuzz.sh [SECONDS] [query|brep|both] [WORKERS]
+# Long runs beside other work: nice -n 19 bash tools/fuzz.sh 7200 query 1
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 SECONDS_EACH=${1:-300}
+TARGETS=${2:-both}
+[ "$TARGETS" = both ] && TARGETS="query brep"
+WORKERS=${3:-2}
 ensure_packages
 if ! command -v clang++ >/dev/null; then
   step "Installing clang for libFuzzer"
@@ -17,17 +24,19 @@ FUZZ=$ROOT/build-fuzz
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLEARANCE_FUZZ=ON -DCLEARANCE_SANITIZE=ON \
   -DCLEARANCE_BUILD_PYTHON=OFF -DCLEARANCE_BUILD_BENCH=OFF
 cmake --build "$FUZZ" -j "$(nproc)" --target fuzz_query fuzz_brep
-for target in query brep; do
+for target in $TARGETS; do
   step "fuzz_$target for ${SECONDS_EACH}s"
   work=$FUZZ/corpus-$target
+  rm -rf "$FUZZ/artifacts-$target"  # findings of earlier runs were copied out then
   mkdir -p "$work" "$FUZZ/artifacts-$target"
   set +e
-  # -jobs writes its fuzz-N.log files into the working folder: the build folder.
+  # Fork mode keeps its temporary files in the working folder: the build folder.
   (cd "$FUZZ" && ASAN_OPTIONS=detect_leaks=0 "$FUZZ/fuzz/fuzz_$target" "$work" "$ROOT/fuzz/seeds/$target" \
-    -max_total_time="$SECONDS_EACH" -jobs=2 -workers=2 -max_len=4096 \
+    -max_total_time="$SECONDS_EACH" -fork="$WORKERS" -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1 \
+    -timeout=60 -rss_limit_mb=4096 -max_len=4096 \
     -artifact_prefix="$FUZZ/artifacts-$target/" > "$FUZZ/fuzz-$target.log" 2>&1)
   set -e
-  grep -hE "^#[0-9]+.*DONE" "$FUZZ"/fuzz-*.log 2>/dev/null | tail -2 || true
+  grep -hE "^#[0-9]+" "$FUZZ/fuzz-$target.log" 2>/dev/null | tail -1 || true
   found=$(ls "$FUZZ/artifacts-$target" 2>/dev/null | grep -cE '^(crash|leak|timeout|oom)-' || true)
   echo "fuzz_$target: $found findings"
   if [ "$found" -gt 0 ]; then

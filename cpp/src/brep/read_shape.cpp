@@ -12,6 +12,7 @@
 #include <Standard_Failure.hxx>
 #include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <cstdlib>
 #include <cstring>
@@ -72,11 +73,13 @@ TopoDS_Shape read_shape_file(const std::string& path) {
     if (ext == "step" || ext == "stp") return read_with<STEPControl_Reader>(path, "STEP");
     if (ext == "iges" || ext == "igs") return read_with<IGESControl_Reader>(path, "IGES");
     if (ext == "brep" || ext == "brp") {
-      TopoDS_Shape shape;
-      BRep_Builder builder;
-      if (!BRepTools::Read(shape, path.c_str(), builder) || shape.IsNull())
-        throw InputError("cannot read " + path + ": not a valid BREP file");
-      return shape;
+      std::ifstream file(path, std::ios::binary);
+      const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+      try {
+        return read_brep_string(text);  // the same guards as for strings
+      } catch (const InputError& e) {
+        throw InputError("cannot read " + path + ": " + e.what());
+      }
     }
   } catch (const Standard_Failure& e) {
     throw InputError("cannot read " + path + ": " + e.GetMessageString());
@@ -113,10 +116,16 @@ TopoDS_Shape read_brep_string(const std::string& brep) {
   TopoDS_Shape shape;
   BRep_Builder builder;
   std::istringstream in(brep);
+  // OCCT's reader goes on after its stream fails: a read on a failed stream leaves
+  // the last number in place, and the loops over an edge's representations spin
+  // on it for ever (found by fuzzing). The first failed read ends it here instead.
+  in.exceptions(std::ios::failbit | std::ios::badbit);
   try {
     BRepTools::Read(shape, in, builder);
   } catch (const Standard_Failure& e) {
     throw InputError(std::string("not a valid BREP string: ") + e.GetMessageString());
+  } catch (const std::ios_base::failure&) {
+    throw InputError("not a valid BREP string: it is damaged or breaks off (a number or keyword missing)");
   }
   if (shape.IsNull()) throw InputError("not a valid BREP string: no shape in it");
   return shape;
