@@ -59,6 +59,7 @@ add_library(clearance_brep STATIC
   src/brep/read_shape.cpp
   src/brep/surface_to_nurbs.cpp
   src/brep/trim_polylines.cpp
+  src/brep/free_elements.cpp
   src/brep/model_from_shape.cpp
   src/brep/classify.cpp)
 target_include_directories(clearance_brep PUBLIC include src ${OpenCASCADE_INCLUDE_DIR})

@@ -1,6 +1,7 @@
 // Fuzz target: model -> prepare -> query on random NURBS data and random
 // placements. Two small NURBS faces (degrees 1-3, 2-6 poles each way, any
-// coordinates, weights and trim polygon the bytes say) are prepared on the CPU
+// coordinates, weights and trim polygon the bytes say; or a free edge or vertex,
+// a surface collapsed along t or to a point) are prepared on the CPU
 // backend and measured at a random rigid placement. Bad data must end in an
 // InputError; a result must be certified: 0 <= lower <= upper, the witnesses
 // |w1 - w2| = upper, and no pair of surface samples closer than lower.
@@ -49,6 +50,14 @@ Face random_face(Bytes& in, int id) {
     s.poles.push_back({in.coord() * w, in.coord() * w, in.coord() * w, w});
   }
   f.surface_type = "BSpline";
+  const uint8_t kind = in.byte() % 8;
+  if (kind < 2) {  // a free edge (S(s, t) = C(s)) or a free vertex (S = P): brep/free_elements.h
+    for (int i = 0; i < s.count_u; ++i)
+      for (int j = 0; j < s.count_v; ++j) s.poles[size_t(i) * s.count_v + j] = kind ? s.pole(i, 0) : s.pole(0, 0);
+    (kind ? f.free_edge : f.free_vertex) = id;
+    f.id = 0;
+    return f;
+  }
   if (in.byte() % 2) {  // a trim polygon inside the parameter domain
     TrimLoop l;
     l.outer = true;
@@ -84,7 +93,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     auto B = prepare(b, o);
     set_placement(*B, m);
     DistanceRequest req;
-    req.max_pairs = 20000;
+    req.max_pairs = 4000;  // the cap path is fuzzed too, and inputs stay cheap
     req.relative_tolerance = 1e-4;
     const DistanceResult r = distance(*A, *B, req);
     const double slack = 1e-9 * (1 + r.upper);

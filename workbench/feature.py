@@ -65,34 +65,32 @@ def _split(sub):
 
 def element_name(obj, subs, element):
     """The name, in obj's own terms, of `element` (FaceN / EdgeN / VertexN of the
-    measured shape). Whole objects keep their names; for face inputs, FaceK is
-    the K-th selected face, and EdgeK / VertexK are found among the object's
-    edges / vertices (an edge of a selected Face3 of a box is named as the box's)."""
+    measured shape). Whole objects keep their names. For sub-element inputs the
+    measured shape is theirs, numbered as TopExp::MapShapes numbers a compound:
+    FaceK is the K-th selected face, and EdgeK / VertexK are found among the
+    selected elements' edges / vertices, then named as the object's (an edge
+    of a selected Face3 of a box is named as the box's)."""
     if not element or not subs:
         return element or ""
     import Part
+    if len(subs) == 1 and not _split(subs[0])[1]:  # a whole object inside a container: 'Part.Box.'
+        return subs[0] + element
     kind = next(k for k in ("Face", "Edge", "Vertex") if element.startswith(k))
     index = int(element[len(kind):])
-    faces = [s for s in subs if _split(s)[1].startswith("Face")]
-    if len(faces) != len(subs):
-        if len(subs) == 1 and not _split(subs[0])[1]:  # a whole object inside a container: 'Part.Box.'
-            return subs[0] + element
-        return element
-    if kind == "Face":
-        return faces[index - 1] if 1 <= index <= len(faces) else element
-    # Sub-shapes of the measured faces in the order TopExp::MapShapes numbers them, found in the leaf shape.
-    seen = []
-    for sub in faces:
+    plural = kind + ("es" if kind == "Vertex" else "s")
+    seen = []  # (sub-shape, container prefix, leaf object's shape), in measured order
+    for sub in subs:
         prefix, name = _split(sub)
+        if not name:
+            return element
         whole = Part.getShape(obj, prefix) if prefix else Part.getShape(obj)
-        face = whole.getElement(name)
-        for e in (face.Edges if kind == "Edge" else face.Vertexes):
+        for e in getattr(whole.getElement(name), plural):
             if not any(e.isSame(x[0]) for x in seen):
                 seen.append((e, prefix, whole))
     if not 1 <= index <= len(seen):
         return element
     item, prefix, whole = seen[index - 1]
-    for i, e in enumerate(whole.Edges if kind == "Edge" else whole.Vertexes):
+    for i, e in enumerate(getattr(whole, plural)):
         if e.isSame(item):
             return f"{prefix}{kind}{i + 1}"
     return element

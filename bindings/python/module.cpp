@@ -8,6 +8,7 @@
 #include <TopExp_Explorer.hxx>
 
 #include "brep/classify.h"
+#include "brep/free_elements.h"
 #include "brep/model_from_shape.h"
 #include "clearance/distance.h"
 #include "brep/read_shape.h"
@@ -28,7 +29,7 @@ py::dict face_summary(const Face& f) {
   for (const TrimLoop& l : f.loops) { holes += !l.outer; trim_dev = std::max(trim_dev, l.deviation); }
   py::dict d;
   d["id"] = f.id;
-  d["name"] = "Face" + std::to_string(f.id);
+  d["name"] = element_name(f);
   d["surface_type"] = f.surface_type;
   d["degree"] = py::make_tuple(f.surface.degree_u, f.surface.degree_v);
   d["poles"] = py::make_tuple(f.surface.count_u, f.surface.count_v);
@@ -48,10 +49,9 @@ py::dict model_summary(const Model& m) {
   py::list faces, failed;
   double dev = 0;
   for (const Face& f : m.faces) { faces.append(face_summary(f)); dev = std::max(dev, f.conversion_deviation); }
-  for (const FaceIssue& f : m.failed) {
+  for (const ElementIssue& f : m.failed) {
     py::dict d;
-    d["id"] = f.id;
-    d["name"] = "Face" + std::to_string(f.id);
+    d["name"] = f.element;
     d["reason"] = f.reason;
     failed.append(d);
   }
@@ -97,8 +97,8 @@ std::shared_ptr<PreparedShape> prepare_shape(const TopoDS_Shape& shape, const py
   p->shape = shape;
   py::gil_scoped_release release;  // preparation runs without holding Python up
   const Model model = brep::model_from_shape(shape);
-  for (const FaceIssue& f : model.failed)
-    p->warnings.push_back("Face" + std::to_string(f.id) + " could not be converted and is left out (" + f.reason + ")");
+  for (const ElementIssue& f : model.failed)
+    p->warnings.push_back(f.element + " could not be converted and is left out (" + f.reason + ")");
   if (!BRepCheck_Analyzer(shape, false).IsValid())
     p->warnings.push_back("the shape fails OCCT's validity check (BRepCheck); the distance is that of its faces as given");
   p->body = prepare(model, o);
@@ -192,6 +192,8 @@ PYBIND11_MODULE(_core, m) {
         {
           py::gil_scoped_release release;
           r = distance(*a->body, *b->body, rq);
+          brep::exact_edge_parameter(*a, r.w1);
+          brep::exact_edge_parameter(*b, r.w2);
           c = brep::classify(a.get(), *b, r, volume);
         }
         py::dict d = result_dict(r, c);
@@ -208,6 +210,7 @@ PYBIND11_MODULE(_core, m) {
         {
           py::gil_scoped_release release;
           r = distance(Vec3{p[0], p[1], p[2]}, *b->body, rq);
+          brep::exact_edge_parameter(*b, r.w2);
           c = brep::classify(nullptr, *b, r, false);
         }
         py::dict d = result_dict(r, c);

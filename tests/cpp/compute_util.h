@@ -60,6 +60,7 @@ inline Model random_model(int faces, unsigned seed, int max_degree = 7) {
 inline std::vector<std::pair<std::string, Model>> test_models(bool shared) {
   std::vector<std::pair<std::string, Model>> out;
   for (const NamedShape& s : generated_shapes()) out.push_back({s.name, brep::model_from_shape(s.shape)});
+  out.push_back({"free edges and a vertex", brep::model_from_shape(free_elements_shape())});
   for (const std::string& p : bundled_model_files()) out.push_back({p, brep::model_from_shape(brep::read_shape_file(p))});
   if (shared)
     for (const std::string& p : shared_model_files()) out.push_back({p, brep::model_from_shape(brep::read_shape_file(p))});

@@ -1,6 +1,17 @@
 #include "models.h"
 
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRepBuilderAPI_MakeVertex.hxx>
+#include <BRep_Builder.hxx>
+#include <GC_MakeArcOfCircle.hxx>
+#include <Geom_BezierCurve.hxx>
+#include <Geom_Circle.hxx>
+#include <Geom_Hyperbola.hxx>
+#include <Geom_Line.hxx>
+#include <Geom_OffsetCurve.hxx>
+#include <Geom_Parabola.hxx>
+#include <TopoDS_Compound.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
@@ -68,6 +79,38 @@ Handle(Geom_BSplineSurface) wavy_bspline(bool rational, bool periodic) {
 }
 
 }  // namespace
+
+TopoDS_Shape free_elements_shape() {
+  const gp_Ax2 frame(gp_Pnt(1, 2, 3), gp_Dir(1, 2, 2), gp_Dir(2, -1, 0));
+  TColgp_Array1OfPnt poles(1, 5);
+  poles(1) = gp_Pnt(0, 0, 0); poles(2) = gp_Pnt(3, 5, 1); poles(3) = gp_Pnt(6, -2, 2);
+  poles(4) = gp_Pnt(9, 4, -1); poles(5) = gp_Pnt(12, 0, 0);
+  TColStd_Array1OfReal knots(1, 3);
+  knots(1) = 0; knots(2) = 0.4; knots(3) = 1;
+  TColStd_Array1OfInteger mults(1, 3);
+  mults(1) = 4; mults(2) = 1; mults(3) = 4;
+  const Handle(Geom_BSplineCurve) spline = new Geom_BSplineCurve(poles, knots, mults, 3);
+  TColgp_Array1OfPnt bezier(1, 4);
+  bezier(1) = gp_Pnt(-5, 0, 4); bezier(2) = gp_Pnt(-3, 4, 6); bezier(3) = gp_Pnt(0, -3, 5); bezier(4) = gp_Pnt(2, 1, 9);
+  TColgp_Array1OfPnt flat(1, 4);  // in z = 7, so that the offset in that plane is defined
+  flat(1) = gp_Pnt(0, 0, 7); flat(2) = gp_Pnt(2, 3, 7); flat(3) = gp_Pnt(5, -1, 7); flat(4) = gp_Pnt(8, 2, 7);
+  const std::vector<TopoDS_Edge> edges{
+      BRepBuilderAPI_MakeEdge(gp_Pnt(-4, -4, -4), gp_Pnt(3, -6, 1)).Edge(),
+      BRepBuilderAPI_MakeEdge(new Geom_Circle(frame, 4)).Edge(),
+      BRepBuilderAPI_MakeEdge(GC_MakeArcOfCircle(gp_Pnt(10, 0, 0), gp_Pnt(12, 3, 1), gp_Pnt(11, 6, -2)).Value()).Edge(),
+      BRepBuilderAPI_MakeEdge(new Geom_Ellipse(frame, 6, 2.5), 0.3, 4.0).Edge(),
+      BRepBuilderAPI_MakeEdge(new Geom_Hyperbola(frame, 3, 2), -1.2, 0.9).Edge(),
+      BRepBuilderAPI_MakeEdge(new Geom_Parabola(frame, 1.5), -3, 2).Edge(),
+      BRepBuilderAPI_MakeEdge(spline).Edge(),
+      BRepBuilderAPI_MakeEdge(new Geom_BezierCurve(bezier)).Edge(),
+      BRepBuilderAPI_MakeEdge(new Geom_OffsetCurve(new Geom_BezierCurve(flat), 0.7, gp_Dir(0, 0, 1))).Edge()};
+  TopoDS_Compound c;
+  BRep_Builder b;
+  b.MakeCompound(c);
+  for (const TopoDS_Edge& e : edges) b.Add(c, e);
+  b.Add(c, BRepBuilderAPI_MakeVertex(gp_Pnt(-2, 7, 3)).Vertex());
+  return c;
+}
 
 std::vector<NamedShape> generated_shapes() {
   std::vector<NamedShape> out;

@@ -17,6 +17,9 @@ struct NamedShape {
 };
 
 std::vector<NamedShape> generated_shapes();
+// A compound of edges no face uses, one of every curve type (line, circle, arc,
+// ellipse, hyperbola, parabola, B-spline, Bezier, offset), and one loose vertex.
+TopoDS_Shape free_elements_shape();
 std::vector<std::string> bundled_model_files();   // tests/data
 std::vector<std::string> shared_model_files();    // ../shared/models, empty when absent
 

@@ -10,17 +10,22 @@
 //    (gmsh/wing_fuselage.step Face2: u spans 1, v spans 380).
 #include <BRepClass_FaceClassifier.hxx>
 #include <BRepTools.hxx>
+#include <GeomAPI_ProjectPointOnCurve.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
 #include <BRep_Tool.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Vertex.hxx>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <random>
 #include <set>
 
 #include "brep/model_from_shape.h"
+#include "query/grid_plan.h"
 #include "brep/read_shape.h"
 #include "clearance/trims.h"
 #include "models.h"
@@ -46,7 +51,7 @@ bool keeps_parametrization(const std::string& type) {
 Report check_model(const std::string& name, const TopoDS_Shape& shape) {
   Report r;
   const Model m = brep::model_from_shape(shape);
-  for (const FaceIssue& f : m.failed) ADD_FAILURE() << name << " Face" << f.id << " not converted: " << f.reason;
+  for (const ElementIssue& f : m.failed) ADD_FAILURE() << name << " " << f.element << " not converted: " << f.reason;
   TopTools_IndexedMapOfShape faces;
   TopExp::MapShapes(shape, TopAbs_FACE, faces);
   EXPECT_EQ(m.face_count, faces.Extent());
@@ -173,6 +178,59 @@ TEST(BrepConversion, EdgeIdsFollowMapShapes) {
     }
   }
   EXPECT_EQ(seen.size(), 12u);  // every edge is used, each by two faces
+}
+
+// Edges no face uses and loose vertices become surfaces constant along t:
+// S(s, t) = C(t(s)) for the edge's curve C, with its ids and its ends' vertices,
+// and a grid one cell wide along t.
+TEST(BrepConversion, FreeEdgesAndVerticesStandAsCurves) {
+  const TopoDS_Shape shape = free_elements_shape();
+  const Model m = brep::model_from_shape(shape);
+  TopTools_IndexedMapOfShape edges, vertices;
+  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
+  TopExp::MapShapes(shape, TopAbs_VERTEX, vertices);
+  for (const ElementIssue& f : m.failed) ADD_FAILURE() << f.element << " not converted: " << f.reason;
+  ASSERT_EQ(m.faces.size(), size_t(edges.Extent() + 1));
+  std::mt19937 rng(7);
+  for (const Face& f : m.faces) {
+    EXPECT_EQ(f.id, 0);
+    EXPECT_TRUE(f.loops.empty());
+    const GridPlan plan = plan_grid(f, 1e-6 * m.size, 0, 4, 1 << 16);
+    EXPECT_EQ(plan.vs.size(), 2u) << element_name(f) << ": one cell along t";
+    const NurbsSurface& s = f.surface;
+    std::uniform_real_distribution<double> ps(s.u_min(), s.u_max());
+    if (f.free_vertex) {
+      EXPECT_EQ(plan.us.size(), 2u);
+      const gp_Pnt p = BRep_Tool::Pnt(TopoDS::Vertex(vertices(f.free_vertex)));
+      EXPECT_LT(norm(evaluate(s, ps(rng), s.v_max()) - Vec3{p.X(), p.Y(), p.Z()}), 1e-12);
+      continue;
+    }
+    ASSERT_GE(f.free_edge, 1);
+    const TopoDS_Edge edge = TopoDS::Edge(edges(f.free_edge));
+    ASSERT_EQ(f.edges.size(), 1u);
+    EXPECT_EQ(f.edges[0].vertex_first, vertices.FindIndex(TopExp::FirstVertex(edge, false)));
+    EXPECT_EQ(f.edges[0].vertex_last, vertices.FindIndex(TopExp::LastVertex(edge, false)));
+    double t0, t1;
+    const Handle(Geom_Curve) curve = BRep_Tool::Curve(edge, t0, t1);
+    EXPECT_NEAR(f.param_map.u.to_original(s.u_min()), t0, 1e-12 * (1 + std::fabs(t0))) << element_name(f);
+    EXPECT_NEAR(f.param_map.u.to_original(s.u_max()), t1, 1e-12 * (1 + std::fabs(t1))) << element_name(f);
+    // Where no law maps s to t (the hyperbola; the offset curve, approximated), the
+    // shape is checked by projection against the recorded deviation.
+    EXPECT_LT(f.conversion_deviation, 1e-6 * m.size) << element_name(f);
+    for (int k = 0; k < 50; ++k) {
+      const double x = ps(rng);
+      const Vec3 a = evaluate(s, x, s.v_min()), b = evaluate(s, x, s.v_max());
+      EXPECT_EQ(norm(a - b), 0.0) << element_name(f) << ": not constant along t";
+      if (f.param_map.exact) {
+        const gp_Pnt c = curve->Value(f.param_map.u.to_original(x));
+        EXPECT_LT(norm(a - Vec3{c.X(), c.Y(), c.Z()}), kRelativeTolerance * m.size) << element_name(f);
+      } else {
+        GeomAPI_ProjectPointOnCurve proj(gp_Pnt(a.x, a.y, a.z), curve, t0, t1);
+        ASSERT_GT(proj.NbPoints(), 0) << element_name(f);
+        EXPECT_LE(proj.LowerDistance(), f.conversion_deviation + 1e-12 * m.size) << element_name(f);
+      }
+    }
+  }
 }
 
 TEST(BrepConversion, SeamAndDegenerateEdgesAreMarked) {

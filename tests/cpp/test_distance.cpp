@@ -237,7 +237,9 @@ void solid_pair(const std::string& name, const TopoDS_Shape& s1, const TopoDS_Sh
   // polylines' allowance in their bound and may stop at the cap within a few
   // tolerances; everything else must meet the tolerance.
   const bool capped = !r.tolerance_reached && r.stop_reason.find("pair cap") != std::string::npos;
-  if (capped && strict) EXPECT_LE(r.upper - r.lower, 4 * r.tolerance) << name << ": " << r.stop_reason;
+  if (capped && strict) {
+    EXPECT_LE(r.upper - r.lower, 4 * r.tolerance) << name << ": " << r.stop_reason;
+  }
   check_result(name, r, &a, b, strict && !capped, ext);
 }
 

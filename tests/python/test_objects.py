@@ -72,6 +72,20 @@ class ObjectsTest(unittest.TestCase):
         exact = self.cyl.Shape.Faces[0].distToShape(Part.Vertex(self.box.Shape.Vertexes[0].Point))[0]
         self.assertAlmostEqual(vertex.Distance.Value, exact, delta=1e-6)
 
+        # An edge (x = 10, z = 0, along y) to the cylinder's side, and a wire object
+        # to the box: edges are measured as curves and named in their object's terms.
+        edge = clearance.make_clearance((self.box, ["Edge8"]), (self.cyl, ["Face1"]))
+        self.assertAlmostEqual(edge.Distance.Value, 8.0, delta=1e-6)
+        self.assertEqual(edge.Element1, "Edge8")
+        witness_ok(self, self.box, edge)
+        wire = self.doc.addObject("Part::Feature", "Wire")
+        wire.Shape = Part.makePolygon([V(0, 0, 30), V(5, 0, 30), V(5, 5, 13)])
+        self.doc.recompute()
+        path = clearance.make_clearance(wire, self.box)
+        self.assertAlmostEqual(path.Distance.Value, 3.0, delta=1e-6)
+        self.assertEqual((path.Element1, path.Element2, path.Status), ("Vertex3", "Face6", "clear"))
+        witness_ok(self, wire, path)
+
         # The minimum clearance decides Passes; the status stays geometric.
         solid.MinimumClearance = 9.0
         self.doc.recompute()
@@ -122,11 +136,11 @@ class ObjectsTest(unittest.TestCase):
             clearance.make_clearance(self.box, self.box)
         with self.assertRaises(TypeError):
             clearance.make_clearance("not an object", self.box)
-        wire = self.doc.addObject("Part::Feature", "Wire")
-        wire.Shape = Part.makePolygon([V(0, 0, 30), V(5, 0, 30), V(5, 5, 30)])
-        with self.assertRaisesRegex(ValueError, "no faces"):
-            clearance.make_clearance(wire, self.box)
-        self.assertEqual(len(self.doc.Objects), before + 1)  # the wire only
+        empty = self.doc.addObject("Part::Feature", "Empty")
+        empty.Shape = Part.Compound([])
+        with self.assertRaisesRegex(ValueError, "no faces, edges or vertices"):
+            clearance.make_clearance(empty, self.box)
+        self.assertEqual(len(self.doc.Objects), before + 1)  # the empty compound only
 
     def test_early_stop_keeps_a_certified_interval(self):
         a, b = Part.makeSphere(2), Part.makeSphere(3, V(10, 1, 0))

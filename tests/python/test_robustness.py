@@ -24,17 +24,86 @@ class BadInputTest(unittest.TestCase):
         self.assertGreaterEqual(r.upper, exact - 1e-9 * max(1.0, exact))
         self.assertAlmostEqual((r.point1 - r.point2).Length, r.upper, delta=1e-9 * max(1.0, r.upper))
 
+    def box_distance(self, p):
+        """Exact distance from point p to self.box, [0, 10]^3."""
+        d = [max(0.0, -c, c - 10.0) for c in (p.x, p.y, p.z)]
+        return (d[0] ** 2 + d[1] ** 2 + d[2] ** 2) ** 0.5
+
     def test_shapes_without_faces(self):
         with self.assertRaisesRegex(clearance.InputError, "empty"):
             clearance.distance(Part.Shape(), self.box)
-        for shape in (Part.makePolygon([V(0, 0, 20), V(5, 0, 20), V(5, 5, 20)]),
-                      Part.makeLine(V(0, 0, 20), V(5, 0, 20))):
-            with self.assertRaisesRegex(clearance.InputError, "no faces"):
-                clearance.distance(shape, self.box)
+        with self.assertRaisesRegex(clearance.InputError, "no faces, edges or vertices"):
+            clearance.distance(Part.Compound([]), self.box)
         # A vertex is measured as its point.
         r = clearance.distance(Part.Vertex(V(3, 4, 20)), self.box)
         self.certified(r, 10.0)
         self.assertEqual((r.element1, r.element2), (None, "Face6"))
+
+    def test_wires_and_edges(self):
+        """Edges no face uses are measured as the curves they are. Oracle: the exact
+        distance to the box at 20001 points along each edge, which can only be at
+        or above the true minimum; the witness must lie on its edge at its t."""
+        hyperbola = Part.Hyperbola()
+        hyperbola.MajorRadius, hyperbola.MinorRadius, hyperbola.Center = 3, 2, V(3, 4, 14)
+        edges = {
+            "line": Part.makeLine(V(0, 0, 20), V(5, 0, 20)),
+            "polygon": Part.makePolygon([V(-4, 3, 16), V(5, -6, 13), V(14, 5, 12.5)]),
+            "circle": Part.makeCircle(3, V(5, 5, 15), V(1, 1, 1)),
+            "arc": Part.Edge(Part.Circle(V(5, 5, 25), V(0, 1, 0), 12), 3.5, 6.0),
+            "ellipse": Part.Ellipse(V(5, 5, 17), 8, 3).toShape(),
+            "bspline": Part.BSplineCurve([V(-5, -5, 14), V(0, 3, 11), V(5, 8, 16), V(12, 12, 12)]).toShape(),
+            "bspline through": Part.BSplineCurve([V(-5, 5, 5), V(5, 12, 5), V(15, 5, 5)]).toShape(),
+            # No parameter law maps our s to the hyperbola's t: t comes by projection.
+            "hyperbola": Part.Edge(hyperbola, -1.2, 0.9),
+        }
+        for name, shape in edges.items():
+            with self.subTest(name):
+                r = clearance.distance(shape, self.box)
+                sampled = min(self.box_distance(e.valueAt(e.FirstParameter + (e.LastParameter - e.FirstParameter) * i / 20000))
+                              for e in shape.Edges for i in range(20001))
+                self.assertTrue(r.tolerance_reached, r)
+                self.assertLessEqual(r.lower, sampled + 1e-12)
+                self.assertLessEqual(r.upper, sampled + r.tolerance)
+                self.assertLess(self.box_distance(r.point2), 1e-9)
+                self.assertLessEqual(self.box_distance(r.point1), r.upper + 1e-9)
+                self.assertAlmostEqual((r.point1 - r.point2).Length, r.upper, delta=1e-9)
+                self.assertRegex(r.element1, r"^(Edge|Vertex)\d+$")
+                self.assertLess(shape.getElement(r.element1).distToShape(Part.Vertex(r.point1))[0], 1e-9)
+                if r.element1.startswith("Edge"):
+                    self.assertLess((shape.getElement(r.element1).valueAt(r.t1) - r.point1).Length, 1e-9)
+                self.assertEqual(r.status, "interference" if name == "bspline through" else "clear")
+        # Edge to edge, and a point to an edge: against BRepExtrema.
+        circle, arc = edges["circle"], edges["arc"]
+        r = clearance.distance(circle, arc)
+        self.assertLessEqual(r.lower, circle.distToShape(arc)[0] + 1e-12)
+        self.assertTrue(r.tolerance_reached)
+        for element in (r.element1, r.element2):
+            self.assertRegex(element, r"^(Edge1|Vertex[12])$")
+        r = clearance.distance(V(5, 5, 30), circle)
+        self.certified(r, circle.distToShape(Part.Vertex(V(5, 5, 30)))[0])
+        # Loose vertices in a compound: each measured as its point.
+        r = clearance.distance(Part.makeCompound([Part.Vertex(V(1, 2, 13)), Part.Vertex(V(4, 4, 12))]), self.box)
+        self.certified(r, 2.0)
+        self.assertEqual(r.element1, "Vertex2")
+
+    def test_inside_a_solid(self):
+        """A shell, wire or point inside a solid is contained; one that passes into
+        it interferes; one that only lies on its boundary is in contact."""
+        cases = [
+            (Part.makePolygon([V(2, 2, 2), V(8, 2, 2), V(8, 8, 5)]), "containment", 2.0),
+            (Part.makeLine(V(5, 5, -5), V(5, 5, 15)), "interference", 0.0),
+            (Part.makeLine(V(0, 0, 10), V(10, 10, 10)), "contact", 0.0),
+            (Part.makePlane(4, 4, V(3, 3, 5)), "containment", 3.0),
+            (Part.makePlane(20, 20, V(-5, -5, 5)), "interference", 0.0),
+            (Part.makePlane(4, 4, V(3, 3, 10)), "contact", 0.0),
+            (V(5, 5, 5), "containment", 5.0),
+            (V(5, 5, 10), "contact", 0.0),
+        ]
+        for shape, status, exact in cases:
+            with self.subTest(status=status, exact=exact):
+                r = clearance.distance(shape, self.box)
+                self.certified(r, exact)
+                self.assertEqual(r.status, status)
 
     def test_open_shell_and_non_manifold_solid(self):
         shell = Part.Shell(self.box.Faces[:5])  # no top face: the sphere sees the rim

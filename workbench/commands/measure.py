@@ -28,6 +28,10 @@ class Item:
         return self.element.startswith("Face")
 
     @property
+    def is_edge(self):
+        return self.element.startswith("Edge")
+
+    @property
     def is_vertex(self):
         return self.element.startswith("Vertex")
 
@@ -87,20 +91,20 @@ class Measure:
 
 
 class PointToFace(Measure):
-    """A face and a vertex, or a face and a point picked on any other element."""
+    """A face (or an edge) and a vertex, or a point picked on any other element."""
     icon, what = "Clearance_PointFace", "point to face"
     menu = QT_TRANSLATE_NOOP("Clearance_PointFace", "Point to face")
-    tip = QT_TRANSLATE_NOOP("Clearance_PointFace", "Certified distance from a point to a face: select a face, then a "
-                                                   "vertex or a point on another element")
+    tip = QT_TRANSLATE_NOOP("Clearance_PointFace", "Certified distance from a point to a face or an edge: select it, "
+                                                   "then a vertex or a point on another element")
 
     @staticmethod
     def inputs(items):
         if len(items) != 2:
             return None
-        faces = [i for i in items if i.is_face]
-        if not faces:
+        targets = [i for i in items if i.is_face] + [i for i in items if i.is_edge]
+        if not targets:
             return None
-        face = faces[0]
+        face = targets[0]
         other = items[1] if items[0] is face else items[0]
         if other.is_vertex:
             return (other.obj, [other.sub]), (face.obj, [face.sub])
@@ -113,11 +117,11 @@ class FaceClearance(Measure):
     icon, what = "Clearance_FaceClearance", "face clearance"
     menu = QT_TRANSLATE_NOOP("Clearance_FaceClearance", "Face clearance")
     tip = QT_TRANSLATE_NOOP("Clearance_FaceClearance",
-                            "Certified minimum distance between two selected faces (of one object or two)")
+                            "Certified minimum distance between two selected faces or edges (of one object or two)")
 
     @staticmethod
     def inputs(items):
-        if len(items) == 2 and all(i.is_face for i in items) and \
+        if len(items) == 2 and all(i.is_face or i.is_edge for i in items) and \
                 (items[0].obj, items[0].sub) != (items[1].obj, items[1].sub):
             return (items[0].obj, [items[0].sub]), (items[1].obj, [items[1].sub])
         return None

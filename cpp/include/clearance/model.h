@@ -32,8 +32,12 @@ struct EdgeUse {
   int vertex_first = 0, vertex_last = 0;  // "VertexN" at t.front() and at t.back() (TopExp::MapShapes order); 0: none
 };
 
+// A face of the shape, or an edge or vertex that no face uses, which stands
+// here as a surface constant along t (brep/free_elements.h).
 struct Face {
-  int id = 0;                   // 1-based index in TopExp::MapShapes(shape, FACE): "FaceN"
+  int id = 0;                   // 1-based index in TopExp::MapShapes(shape, FACE): "FaceN"; 0 for a free edge or vertex
+  int free_edge = 0;            // "EdgeN" when this stands for that edge: S(s, t) = C(s), no loops, edges[0] is the edge
+  int free_vertex = 0;          // "VertexN" when this stands for that vertex: S(s, t) = P
   std::string surface_type;     // the original surface: Plane, Cylinder, BSpline, ...
   NurbsSurface surface;         // exact NURBS over our parameters (s, t)
   ParamMap param_map;           // our (s, t) <-> the original face's (u, v)
@@ -43,16 +47,22 @@ struct Face {
   double conversion_deviation = 0.0;  // max measured |NURBS(s,t) - original(u(s), v(t))|
 };
 
-// A face the adapter could not convert: reported, never silently dropped.
-struct FaceIssue {
-  int id = 0;
+// The name FreeCAD shows for what a Face stands for: "FaceN", "EdgeN" or "VertexN".
+inline std::string element_name(const Face& f) {
+  return f.free_edge ? "Edge" + std::to_string(f.free_edge)
+         : f.free_vertex ? "Vertex" + std::to_string(f.free_vertex) : "Face" + std::to_string(f.id);
+}
+
+// A face (or free edge) the adapter could not convert: reported, never silently dropped.
+struct ElementIssue {
+  std::string element;  // "FaceN", "EdgeN"
   std::string reason;
 };
 
 struct Model {
   std::vector<Face> faces;
-  std::vector<FaceIssue> failed;
-  int face_count = 0;           // faces in the input shape (converted + failed)
+  std::vector<ElementIssue> failed;
+  int face_count = 0;           // faces in the input shape (converted + failed), free edges and vertices not counted
   int edge_count = 0;
   double size = 0.0;            // diagonal of the shape's bounding box: the scale for relative tolerances
 };

@@ -3,6 +3,8 @@
 #include <BRepAlgoAPI_Common.hxx>
 #include <TopLoc_Location.hxx>
 #include <BRepClass3d_SolidClassifier.hxx>
+#include <BRepClass3d_SolidExplorer.hxx>
+#include <Geom_Curve.hxx>
 #include <BRepGProp.hxx>
 #include <BRep_Tool.hxx>
 #include <GProp_GProps.hxx>
@@ -64,39 +66,69 @@ bool box_within(const compute::Box& in, const compute::Box& out) {
     if (in.lo[k] < out.lo[k] || in.hi[k] > out.hi[k]) return false;
   return true;
 }
+
+// Does a shape without solids (a shell, a wire) pass into the solid, not just
+// along its boundary? The pieces the two have in common (BRepAlgoAPI_Common
+// keeps those on the boundary too) are tested at one inner point each.
+bool passes_inside(const TopoDS_Shape& solid, const TopoDS_Shape& other, double tol) {
+  BRepAlgoAPI_Common common(solid, other);
+  if (!common.IsDone()) return true;  // unknown: never call it contact for sure
+  for (TopExp_Explorer e(common.Shape(), TopAbs_FACE); e.More(); e.Next()) {
+    gp_Pnt p;
+    double u, v;
+    if (BRepClass3d_SolidExplorer::FindAPointInTheFace(TopoDS::Face(e.Current()), p, u, v) && inside_solid(solid, p, tol))
+      return true;
+  }
+  for (TopExp_Explorer e(common.Shape(), TopAbs_EDGE); e.More(); e.Next()) {
+    double t0, t1;
+    const Handle(Geom_Curve) c = BRep_Tool::Curve(TopoDS::Edge(e.Current()), t0, t1);
+    if (!c.IsNull() && inside_solid(solid, c->Value(0.5 * (t0 + t1)), tol)) return true;
+  }
+  return false;
+}
 }  // namespace
 
+// Without a solid on either side there is no inside: only clear or contact.
+// With one, a part of the other side inside it is containment when apart, and
+// interference when touching: two solids share a volume, a shell an area, a
+// wire a length. A point (a null `a`, the point is r.w1) is contained or not.
 Classification classify(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume) {
   Classification c;
-  if (!a) {
-    c.status = r.lower <= r.tolerance ? "contact" : "clear";
-    return c;
-  }
-  const bool solids = has_solid(a->shape) && has_solid(b.shape);
-  if (!solids) {  // surfaces only: no volume to overlap
-    c.status = r.lower <= r.tolerance ? "contact" : "clear";
+  const bool touching = r.lower <= r.tolerance;
+  const bool solid_a = a && has_solid(a->shape), solid_b = has_solid(b.shape);
+  if (!solid_a && !solid_b) {
+    c.status = touching ? "contact" : "clear";
     return c;
   }
   const double tol = std::max(r.tolerance, 1e-7);
-  if (r.lower > r.tolerance) {
-    // Apart surfaces: clear, unless one solid holds the other, which needs one box inside the other.
-    const compute::Box ba = world_box(*a->body), bb = world_box(*b.body);
-    if (!box_within(ba, bb) && !box_within(bb, ba)) {
-      c.status = "clear";
-      return c;
-    }
-    const TopoDS_Shape sa = placed_shape(*a), sb = placed_shape(b);
-    const bool contained = inside_solid(sb, any_vertex(sa), tol) || inside_solid(sa, any_vertex(sb), tol);
+  const TopoDS_Shape sb = placed_shape(b), sa = a ? placed_shape(*a) : TopoDS_Shape();
+  if (!touching) {
+    // Apart surfaces: clear, unless one side holds the other, which needs its box inside the other's.
+    const compute::Box bb = world_box(*b.body);
+    compute::Box ba;
+    const Vec3 p = r.w1.point;
+    if (a) ba = world_box(*a->body);
+    else ba = {{float(p.x), float(p.y), float(p.z)}, {float(p.x), float(p.y), float(p.z)}};
+    const gp_Pnt pa = a ? any_vertex(sa) : gp_Pnt(p.x, p.y, p.z);
+    const bool contained = (solid_b && box_within(ba, bb) && inside_solid(sb, pa, tol)) ||
+                           (solid_a && box_within(bb, ba) && inside_solid(sa, any_vertex(sb), tol));
     c.status = contained ? "containment" : "clear";
-    if (contained && want_volume) c.overlap_volume = common_volume(sa, sb);
+    if (contained && want_volume && solid_a && solid_b) c.overlap_volume = common_volume(sa, sb);
     return c;
   }
-  // Touching or crossing surfaces: a volume in common means interference.
-  const TopoDS_Shape sa = placed_shape(*a), sb = placed_shape(b);
-  const double v = common_volume(sa, sb);
-  const double scale = std::max(a->body->model.size, b.body->model.size);
-  c.status = v > tol * scale * scale ? "interference" : "contact";
-  if (want_volume) c.overlap_volume = std::max(v, 0.0);
+  if (!a) {  // a point on a solid's boundary
+    c.status = "contact";
+    return c;
+  }
+  if (solid_a && solid_b) {
+    const double scale = std::max(a->body->model.size, b.body->model.size);
+    const double v = common_volume(sa, sb);
+    c.status = v > tol * scale * scale ? "interference" : "contact";
+    if (want_volume) c.overlap_volume = std::max(v, 0.0);
+    return c;
+  }
+  // A shell or a wire against a solid: does some of it lie inside?
+  c.status = passes_inside(solid_a ? sa : sb, solid_a ? sb : sa, tol) ? "interference" : "contact";
   return c;
 }
 

@@ -1,7 +1,8 @@
 // Classification of a body pair from its certified distance (DESIGN.md 3.6):
-// clear, contact (touching within tolerance, no volume overlap), interference
-// (volumes overlap; volume on request), containment (one solid inside the
-// other without surface contact). Needs the OCCT shapes: solids are tested
+// clear, contact (touching within tolerance, nothing inside the other),
+// interference (volumes overlap, volume on request; or a shell or wire passes
+// into a solid), containment (one side inside a solid of the other without
+// surface contact; a point inside a solid too). Needs the OCCT shapes: solids are tested
 // with BRepClass3d and Boolean common, which the NURBS model does not hold.
 #pragma once
 
@@ -9,7 +10,6 @@
 #include <memory>
 #include <string>
 #include <vector>
-#include <string>
 
 #include "clearance/distance.h"
 
@@ -27,7 +27,7 @@ struct Classification {
   double overlap_volume = -1;     // when asked and both are solids; -1 otherwise
 };
 
-// `a` may be null for a point query (then only clear / contact).
+// `a` may be null for a point query, the point being r.w1 (then clear, contact or containment).
 Classification classify(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume);
 
 // The placed OCCT shape (the body's placement applied).

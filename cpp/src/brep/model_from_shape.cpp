@@ -6,10 +6,12 @@
 #include <Bnd_Box.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 #include <cmath>
 
+#include "brep/free_elements.h"
 #include "brep/surface_to_nurbs.h"
 #include "brep/trim_polylines.h"
 #include "clearance/errors.h"
@@ -46,7 +48,17 @@ Model model_from_shape(const TopoDS_Shape& shape) {
   TopExp::MapShapes(shape, TopAbs_FACE, faces);
   TopExp::MapShapes(shape, TopAbs_EDGE, edges);
   TopExp::MapShapes(shape, TopAbs_VERTEX, vertices);
-  if (faces.Extent() == 0) throw InputError("the shape has no faces");
+  // Edges no face uses, and vertices no edge uses, are measured as what they are.
+  TopTools_IndexedDataMapOfShapeListOfShape edge_faces, vertex_edges;
+  TopExp::MapShapesAndAncestors(shape, TopAbs_EDGE, TopAbs_FACE, edge_faces);
+  TopExp::MapShapesAndAncestors(shape, TopAbs_VERTEX, TopAbs_EDGE, vertex_edges);
+  std::vector<int> free_edges, free_vertices;
+  for (int i = 1; i <= edges.Extent(); ++i)
+    if (edge_faces.FindFromKey(edges(i)).IsEmpty()) free_edges.push_back(i);
+  for (int i = 1; i <= vertices.Extent(); ++i)
+    if (vertex_edges.FindFromKey(vertices(i)).IsEmpty()) free_vertices.push_back(i);
+  if (faces.Extent() == 0 && free_edges.empty() && free_vertices.empty())
+    throw InputError("the shape has no faces, edges or vertices (an empty compound)");
 
   Model model;
   model.face_count = faces.Extent();
@@ -57,15 +69,22 @@ Model model_from_shape(const TopoDS_Shape& shape) {
   if (!std::isfinite(model.size)) throw InputError("the shape's bounding box is not finite (NaN or infinite coordinates)");
   const double scale = model.size > 0 ? model.size : 1.0;
 
-  for (int i = 1; i <= faces.Extent(); ++i) {
+  // Converts one element; one that fails is reported and left out.
+  auto add = [&](const std::string& name, auto&& convert) {
     try {
-      model.faces.push_back(convert_face(TopoDS::Face(faces(i)), i, edges, vertices, scale));
+      model.faces.push_back(convert());
     } catch (const Standard_Failure& e) {
-      model.failed.push_back({i, std::string("OCCT: ") + e.DynamicType()->Name() + ": " + e.GetMessageString()});
+      model.failed.push_back({name, std::string("OCCT: ") + e.DynamicType()->Name() + ": " + e.GetMessageString()});
     } catch (const std::exception& e) {
-      model.failed.push_back({i, e.what()});
+      model.failed.push_back({name, e.what()});
     }
-  }
+  };
+  for (int i = 1; i <= faces.Extent(); ++i)
+    add("Face" + std::to_string(i), [&] { return convert_face(TopoDS::Face(faces(i)), i, edges, vertices, scale); });
+  for (int i : free_edges)
+    add("Edge" + std::to_string(i), [&] { return free_edge_face(TopoDS::Edge(edges(i)), i, vertices, kMapTolerance * scale); });
+  for (int i : free_vertices)
+    add("Vertex" + std::to_string(i), [&] { return free_vertex_face(TopoDS::Vertex(vertices(i)), i); });
   return model;
 }
 

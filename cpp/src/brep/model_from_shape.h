@@ -13,8 +13,9 @@ namespace clearance::brep {
 constexpr double kMapTolerance = 1e-10;
 constexpr double kTrimTolerance = 1e-6;
 
-// Throws InputError for a null shape or one without faces. Faces that cannot be
-// converted are listed in Model::failed with the reason.
+// Throws InputError for a null shape or one with nothing to measure. Faces,
+// then edges no face uses, then vertices no edge uses (brep/free_elements.h).
+// Those that cannot be converted are listed in Model::failed with the reason.
 Model model_from_shape(const TopoDS_Shape& shape);
 
 }  // namespace clearance::brep

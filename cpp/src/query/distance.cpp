@@ -143,11 +143,25 @@ Witness make_witness(const Side& s, int face, Vec2 st, Vec3 point) {
 
 // The final witnesses: one that sits on an end sample of one of its face's edges
 // (a trim vertex: a grid corner, a snapped point) is that vertex, and one on any
-// edge sample is a point of that edge, with its parameter t.
+// edge sample is a point of that edge, with its parameter t. On a free edge,
+// every point is the edge's, at t = the map of s; on a free vertex, the vertex.
 void name_element(const Side& s, Witness& w) {
   if (!s.body || w.face < 0) return;
   const Face& f = s.body->model.faces[w.face];
   const double eps = 1e-12 * (std::fabs(w.st.x) + std::fabs(w.st.y) + 1);
+  if (f.free_vertex) { w.vertex_id = f.free_vertex; return; }
+  if (f.free_edge) {
+    w.edge_id = f.free_edge;
+    w.t = f.param_map.u.to_original(w.st.x);
+    w.uv = {};
+    for (const EdgeUse& e : f.edges)  // the edge itself: its ends are its vertices
+      for (size_t k : {size_t(0), e.st.size() - 1})
+        if (k < e.st.size() && k < e.t.size() && std::fabs(w.st.x - e.st[k].x) <= eps) {
+          w.vertex_id = k ? e.vertex_last : e.vertex_first;
+          w.t = e.t[k];
+        }
+    return;
+  }
   for (const EdgeUse& e : f.edges)
     for (size_t k = 0; k < e.st.size(); ++k)
       if (std::fabs(e.st[k].x - w.st.x) <= eps && std::fabs(e.st[k].y - w.st.y) <= eps) {

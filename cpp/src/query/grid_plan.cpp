@@ -101,6 +101,9 @@ GridPlan plan_grid(const Face& face, double target, double max_extent, int min_c
     if (lu > max_extent) hu = std::min(hu, (s1 - s0) * max_extent / lu);
     if (lv > max_extent) hv = std::min(hv, (t1 - t0) * max_extent / lv);
   }
+  // A direction the surface does not move along (a free edge's t, brep/free_elements.h) needs one cell.
+  if (lu == 0) hu = s1 - s0;
+  if (lv == 0) hv = t1 - t0;
   while (double(cells_along(bu, hu)) * cells_along(bv, hv) > max_cells) {  // the extent rule yields to the cap
     if ((s1 - s0) / hu > (t1 - t0) / hv) hu *= 2; else hv *= 2;
   }

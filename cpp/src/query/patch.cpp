@@ -114,15 +114,22 @@ int split_patch(const Body& body, const Patch& p, Patch out[4]) {
     for (int j = 0; j < 3; ++j)
       if ((i == 1 || j == 1)) g[i][j] = placed_point(body, p.face, ss[i], ts[j]);
   const compute::FaceTable& f = body.tables.faces[p.face];
+  // A free edge does not change along t, a free vertex not at all (brep/free_elements.h):
+  // halving those directions would only copy the patch. K still scales with the
+  // square of the halved direction.
+  const Face& face = body.model.faces[p.face];
+  const int ns = face.free_vertex ? 1 : 2, nt = face.free_vertex || face.free_edge ? 1 : 2;
+  const int step_s = 2 / ns, step_t = 2 / nt;
   int n = 0;
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b) {
+  for (int a = 0; a < 2; a += step_s)
+    for (int b = 0; b < 2; b += step_t) {
       Patch q;
       q.face = p.face;
-      q.s0 = ss[a]; q.s1 = ss[a + 1]; q.t0 = ts[b]; q.t1 = ts[b + 1];
-      q.corner = {g[a][b], g[a + 1][b], g[a][b + 1], g[a + 1][b + 1]};
-      q.k = p.k * 0.25;
-      q.k_axis = 0.25 * p.k_axis;
+      q.s0 = ss[a]; q.s1 = ss[a + step_s]; q.t0 = ts[b]; q.t1 = ts[b + step_t];
+      q.corner = {g[a][b], g[a + step_s][b], g[a][b + step_t], g[a + step_s][b + step_t]};
+      const double shrink = ns * nt > 1 ? 0.25 : 1.0;
+      q.k = p.k * shrink;
+      q.k_axis = shrink * p.k_axis;
       q.frame = p.frame;
       q.inside = p.inside;
       if (!q.inside) {

@@ -40,7 +40,8 @@ Vec3 placed_point(const Body& b, int fi, double s, double t);
 double patch_lower_bound(const Patch& a, const Patch& b, double margin, double cutoff = INFINITY);
 
 // The four quarters of a face patch, each with K / 4 (eq. 4: K scales with the
-// cell size squared); quarters culled by the trims are left out.
+// cell size squared); quarters culled by the trims are left out. A free edge's
+// patch is halved along s only, a free vertex's is returned as it is.
 int split_patch(const Body& body, const Patch& p, Patch out[4]);
 
 }  // namespace clearance
