@@ -34,8 +34,9 @@ add_test(NAME no_opencl
 set_tests_properties(no_opencl PROPERTIES TIMEOUT 1200
   ENVIRONMENT "OCL_ICD_VENDORS=${NO_ICD_DIR};CLEARANCE_EXPECT_NO_OPENCL=1;CLEARANCE_DEVICE=")
 
-# Device faults injected: a kernel build failure, a device out of memory.
-foreach(fault build alloc)
+# Device faults injected: a kernel build failure, a device out of memory, a
+# device that fails in the middle of a query.
+foreach(fault build alloc query)
   add_test(NAME device_fault_${fault} COMMAND clearance_tests --gtest_filter=DeviceFaults.*)
   set_tests_properties(device_fault_${fault} PROPERTIES TIMEOUT 600 ENVIRONMENT "CLEARANCE_FAULT=${fault};CLEARANCE_DEVICE=")
 endforeach()

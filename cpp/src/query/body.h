@@ -43,4 +43,11 @@ class Body {
   BodySummary summary;
 };
 
+// After a device fault in a query or a refit: a body prepared for the default
+// device moves to the CPU backend, with a one-line notice. Its host arrays are
+// complete, so only the backend's resident copy is made again; the answers stay
+// those of the same element functions. False for a body whose device was asked
+// for by name: that fault is the caller's to see.
+bool fall_back_to_cpu(Body& body, const std::string& why);
+
 }  // namespace clearance

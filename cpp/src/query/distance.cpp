@@ -460,11 +460,27 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
 
 }  // namespace
 
+namespace {
+// A query whose device fails mid-way runs again on the CPU backend, when every
+// body in it was prepared for the default device (fall_back_to_cpu). The bodies
+// are caches of their models: moving them to another backend changes no answer,
+// hence the const_cast.
+DistanceResult run_with_fallback(const Side& A, const Side& B, const DistanceRequest& request) {
+  try {
+    return run(A, B, request);
+  } catch (const DeviceError& e) {
+    for (const Side* s : {&A, &B})
+      if (s->body && !fall_back_to_cpu(const_cast<Body&>(*s->body), e.what())) throw;
+    return run(A, B, request);
+  }
+}
+}  // namespace
+
 DistanceResult distance(const Body& a, const Body& b, const DistanceRequest& request) {
   Side A, B;
   A.body = &a;
   B.body = &b;
-  return run(A, B, request);
+  return run_with_fallback(A, B, request);
 }
 
 DistanceResult distance(const Vec3& point, const Body& b, const DistanceRequest& request) {
@@ -477,7 +493,7 @@ DistanceResult distance(const Vec3& point, const Body& b, const DistanceRequest&
   for (int k = 0; k < 3; ++k) { p.lo[k] = compute::round_down(x[k]); p.hi[k] = compute::round_up(x[k]); }
   A.point_box = {p};
   B.body = &b;
-  return run(A, B, request);
+  return run_with_fallback(A, B, request);
 }
 
 }  // namespace clearance

@@ -149,6 +149,16 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
   return body;
 }
 
+bool fall_back_to_cpu(Body& body, const std::string& why) {
+  if (!body.options.device.empty()) return false;
+  if (body.backend->name() == "CPU backend") return true;
+  std::fprintf(stderr, "clearance: %s; using the CPU backend\n", why.c_str());
+  body.backend = compute::select_backend("cpu");
+  body.resident = body.backend->make_resident(body.tables, body.points, body.classes, body.k);
+  body.summary.device = body.backend->name();
+  return true;
+}
+
 BodySummary summarize(const Body& body) { return body.summary; }
 
 void set_placement(Body& body, const std::array<double, 12>& motion) {
@@ -169,7 +179,12 @@ void set_placement(Body& body, const std::array<double, 12>& motion) {
     throw InputError("the placement is not a rigid motion (rotation not orthonormal, or a mirror): scaling "
                      "and shearing would void the prepared bounds");
   body.placement = motion;
-  body.backend->refit(body.tables, *body.resident, motion, body.placed);
+  try {
+    body.backend->refit(body.tables, *body.resident, motion, body.placed);
+  } catch (const DeviceError& e) {
+    if (!fall_back_to_cpu(body, e.what())) throw;
+    body.backend->refit(body.tables, *body.resident, motion, body.placed);
+  }
 }
 
 }  // namespace clearance

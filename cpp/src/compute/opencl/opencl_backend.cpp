@@ -14,8 +14,8 @@ extern const char* const kKernelSource;
 
 namespace {
 
-// Fault injection for the tests (CLEARANCE_FAULT=build or alloc): the paths a
-// broken driver or a full device take, on any machine.
+// Fault injection for the tests (CLEARANCE_FAULT=build, alloc or query): the
+// paths a broken driver, a full device or one lost mid-query take, on any machine.
 bool fault(const char* what) {
   const char* f = std::getenv("CLEARANCE_FAULT");
   return f && std::strcmp(f, what) == 0;
@@ -139,6 +139,7 @@ class OpenClBackend : public Backend {
   void box_pairs_minmax(const std::vector<Box>& a, const std::vector<Box>& b, const std::vector<int>& pairs,
                         std::vector<MinMax>& out) override {
     const size_t n = pairs.size() / 2;
+    if (fault("query")) check(CL_OUT_OF_RESOURCES, "clEnqueueNDRangeKernel(box_pairs_minmax)");  // test hook
     ClMem ba = upload(a), bb = upload(b), p = upload(pairs), o = alloc(sizeof(MinMax) * n);
     run("box_pairs_minmax", n, ba, bb, p, o, int(n));
     read(o, out, n);
