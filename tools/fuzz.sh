@@ -27,8 +27,8 @@ cmake --build "$FUZZ" -j "$(nproc)" --target fuzz_query fuzz_brep
 for target in $TARGETS; do
   step "fuzz_$target for ${SECONDS_EACH}s"
   work=$FUZZ/corpus-$target
-  rm -rf "$FUZZ/artifacts-$target"  # findings of earlier runs were copied out then
   mkdir -p "$work" "$FUZZ/artifacts-$target"
+  touch "$FUZZ/run-start-$target"  # findings of this run are the artifacts newer than this
   set +e
   # Fork mode keeps its temporary files in the working folder: the build folder.
   (cd "$FUZZ" && ASAN_OPTIONS=detect_leaks=0 "$FUZZ/fuzz/fuzz_$target" "$work" "$ROOT/fuzz/seeds/$target" \
@@ -37,10 +37,12 @@ for target in $TARGETS; do
     -artifact_prefix="$FUZZ/artifacts-$target/" > "$FUZZ/fuzz-$target.log" 2>&1)
   set -e
   grep -hE "^#[0-9]+" "$FUZZ/fuzz-$target.log" 2>/dev/null | tail -1 || true
-  found=$(ls "$FUZZ/artifacts-$target" 2>/dev/null | grep -cE '^(crash|leak|timeout|oom)-' || true)
-  echo "fuzz_$target: $found findings"
-  if [ "$found" -gt 0 ]; then
-    cp "$FUZZ/artifacts-$target"/{crash,leak,timeout,oom}-* "$ROOT/fuzz/regressions/$target/" 2>/dev/null || true
+  new=$(find "$FUZZ/artifacts-$target" -type f -newer "$FUZZ/run-start-$target" \
+        \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \))
+  echo "fuzz_$target: $(echo -n "$new" | grep -c . || true) findings"
+  if [ -n "$new" ]; then
+    # shellcheck disable=SC2086
+    cp $new "$ROOT/fuzz/regressions/$target/"
     echo "copied to fuzz/regressions/$target/: replay with $FUZZ/fuzz/fuzz_${target}_replay FILE"
   fi
 done

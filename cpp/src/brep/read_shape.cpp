@@ -1,6 +1,11 @@
 #include "brep/read_shape.h"
 
 #include <BRepTools.hxx>
+#include <GeomTools.hxx>
+#include <GeomTools_UndefinedTypeHandler.hxx>
+#include <Geom2d_Curve.hxx>
+#include <Geom_Curve.hxx>
+#include <Geom_Surface.hxx>
 #include <BRep_Builder.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESControl_Reader.hxx>
@@ -109,10 +114,40 @@ void check_table_counts(const std::string& brep) {
     }
   }
 }
+// OCCT's reader hands a curve or surface type it does not know to a handler,
+// whose default leaves the handle null; a surface of extrusion or revolution, or
+// an offset, built on that null curve then crashes in its constructor (found by
+// fuzzing). While we read, unknown types are an error instead. The handler is
+// OCCT-global: it is put back when the read ends, so FreeCAD's reads are as they were.
+class RefuseUnknownTypes : public GeomTools_UndefinedTypeHandler {
+ public:
+  Standard_IStream& ReadCurve(const Standard_Integer type, Standard_IStream& in, Handle(Geom_Curve)&) const override {
+    throw InputError("not a valid BREP string: unknown curve type " + std::to_string(type));
+    return in;
+  }
+  Standard_IStream& ReadCurve2d(const Standard_Integer type, Standard_IStream& in, Handle(Geom2d_Curve)&) const override {
+    throw InputError("not a valid BREP string: unknown 2D curve type " + std::to_string(type));
+    return in;
+  }
+  Standard_IStream& ReadSurface(const Standard_Integer type, Standard_IStream& in, Handle(Geom_Surface)&) const override {
+    throw InputError("not a valid BREP string: unknown surface type " + std::to_string(type));
+    return in;
+  }
+};
+
+class ScopedTypeHandler {
+ public:
+  ScopedTypeHandler() : saved_(GeomTools::GetUndefinedTypeHandler()) { GeomTools::SetUndefinedTypeHandler(new RefuseUnknownTypes); }
+  ~ScopedTypeHandler() { GeomTools::SetUndefinedTypeHandler(saved_); }
+
+ private:
+  Handle(GeomTools_UndefinedTypeHandler) saved_;
+};
 }  // namespace
 
 TopoDS_Shape read_brep_string(const std::string& brep) {
   check_table_counts(brep);
+  const ScopedTypeHandler refuse_unknown_types;
   TopoDS_Shape shape;
   BRep_Builder builder;
   std::istringstream in(brep);
