@@ -156,7 +156,8 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
             continue
         try:
             r = api.distance(ba[0], bb[0], tolerance=tolerance, relative_tolerance=rel, placement1=ba[1],
-                             placement2=bb[1], time_limit=time_limit, cancel=cancel)
+                             placement2=bb[1], time_limit=time_limit, cancel=cancel,
+                             memory_budget_mb=settings.memory_budget_mb() or None)
             results.append(PairResult(a, b, r, minimum_clearance, time.perf_counter() - t0))
         except Exception as exc:  # noqa: BLE001
             results.append(PairResult(a, b, None, minimum_clearance, time.perf_counter() - t0, str(exc)))

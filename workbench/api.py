@@ -96,10 +96,12 @@ def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, pla
     returning True to stop, polled between refinement rounds) end the query
     early: the interval is still certified, tolerance_reached is False and
     stop_reason says "time limit" or "cancelled". memory_budget_mb: as prepare(),
-    for the bodies this call prepares. Returns a Result.
+    for the bodies this call prepares, and the most the query's candidate pairs
+    may take (default: up to 1M pairs, about 128 MiB); a query that reaches it
+    stops with its certified interval and stop_reason "pair cap ...". Returns a Result.
     """
     request = {"tolerance": tolerance, "relative_tolerance": relative_tolerance, "time_limit": time_limit,
-               "cancel": cancel}
+               "cancel": cancel, "memory_budget_mb": memory_budget_mb}
     pa, pb = as_point(a), as_point(b)
     if pa is not None and pb is not None:
         raise TypeError("clearance.distance: at least one of a, b must be a shape")

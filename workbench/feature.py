@@ -35,7 +35,8 @@ RESULTS = [
     ("Element2", "App::PropertyString", "Element of the second input holding Point2 (FaceN, EdgeN, VertexN)"),
     ("UV1", "App::PropertyFloatList", "Parameters of Point1: (u, v) on its face, as Face.valueAt takes them"),
     ("UV2", "App::PropertyFloatList", "Parameters of Point2: (u, v) on its face, as Face.valueAt takes them"),
-    ("Status", "App::PropertyString", "clear, contact, interference, containment, or error"),
+    ("Status", "App::PropertyString", "clear, contact, interference, containment, undetermined (stopped early, "
+                                     "neither contact nor a gap shown), or error"),
     ("Passes", "App::PropertyBool", "The pair meets MinimumClearance (never with interference)"),
     ("ToleranceReached", "App::PropertyBool", "Upper - Lower met the tolerance"),
     ("StopReason", "App::PropertyString", "Why the refinement stopped, or the error"),

@@ -25,7 +25,9 @@ class Result:
     the original face `face1` / `face2` (Face.valueAt(u, v)), `t1` / `t2` the
     edge parameter (Edge.valueAt(t)) for an edge.
 
-    `status`: "clear", "contact", "interference" or "containment".
+    `status`: "clear", "contact", "interference", "containment", or
+    "undetermined" when the query stopped early (time limit, pair cap) with
+    lower <= tolerance < upper: no contact shown, no gap proven.
     `tolerance_reached`, `stop_reason`: whether upper - lower met the tolerance.
     `theorem1_bound`, `theorem2_bound`: the paper's distance bound K and closest
     point radius sqrt(4 K d + K^2) at the prepared resolution.

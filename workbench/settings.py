@@ -11,6 +11,7 @@ DEFAULT_COLORS = {
     "containment": (0.90, 0.10, 0.10),
     "contact": (0.95, 0.80, 0.05),
     "under_minimum": (1.00, 0.50, 0.00),
+    "undetermined": (0.60, 0.40, 0.85),
     "clear": (0.10, 0.70, 0.20),
     "error": (0.50, 0.50, 0.50),
 }
@@ -43,7 +44,7 @@ def time_limit():
 
 
 def memory_budget_mb():
-    """Memory budget of a prepared body in MiB; 0 = the library's default."""
+    """Memory budget of a prepared body, and of one query's candidate pairs, in MiB; 0 = the library's default."""
     p = _params()
     return p.GetInt("MemoryBudgetMB", 0) if p else 0
 

@@ -112,6 +112,8 @@ DistanceRequest request_from(const py::dict& d) {
     r.relative_tolerance = d["relative_tolerance"].cast<double>();
   if (d.contains("time_limit") && !d["time_limit"].is_none()) r.time_limit = d["time_limit"].cast<double>();
   if (d.contains("max_pairs") && !d["max_pairs"].is_none()) r.max_pairs = d["max_pairs"].cast<long>();
+  if (d.contains("memory_budget_mb") && !d["memory_budget_mb"].is_none())
+    r.memory_budget = d["memory_budget_mb"].cast<double>() * (1 << 20);
   if (d.contains("cancel") && !d["cancel"].is_none()) {
     // Called between rounds with the GIL released around the query: take it back for the call.
     py::function f = d["cancel"].cast<py::function>();

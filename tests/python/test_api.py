@@ -89,6 +89,23 @@ class PrepareTest(unittest.TestCase):
             self.assertIn("faces", repr(body))
         self.assertEqual(clearance.prepare(plate, device="cpu").summary["device"], "CPU backend")
 
+    def test_query_memory_budget(self):
+        """The candidate pairs of a query stay within memory_budget_mb: a pin in its
+        hole (a continuum of minima, 0.5 all round) stops at the pair cap sooner,
+        and still returns a certified interval."""
+        plate = Part.makeBox(20, 20, 10).cut(Part.makeCylinder(2.5, 10, FreeCAD.Vector(10, 10, 0)))
+        pin = Part.makeCylinder(2.0, 10, FreeCAD.Vector(10, 10, 0))
+        small = clearance.distance(pin, plate, memory_budget_mb=2)
+        larger = clearance.distance(pin, plate, memory_budget_mb=32)
+        for r in (small, larger):
+            self.assertIn("pair cap", r.stop_reason)
+            self.assertLessEqual(r.lower, 0.5 + 1e-12)
+            self.assertGreaterEqual(r.upper, 0.5 - 1e-12)
+        self.assertLess(small.lower, larger.lower)  # the larger budget got further
+        # Stopped with lower <= tolerance < upper: neither contact nor a gap is shown.
+        self.assertEqual((small.lower, small.status), (0.0, "undetermined"))
+        self.assertEqual(larger.status, "clear")
+
     def test_prepare_target_and_budget(self):
         cyl = Part.makeCylinder(5, 10)
         coarse = clearance.prepare(cyl, device="cpu", deviation_target=1e-2).summary

@@ -10,7 +10,8 @@ import FreeCADGui
 
 from .. import analysis, resources, settings
 
-ORDER = {"interference": 0, "containment": 0, "error": 1, "under_minimum": 2, "contact": 3, "clear": 4}
+ORDER = {"interference": 0, "containment": 0, "error": 1, "undetermined": 2, "under_minimum": 2, "contact": 3,
+         "clear": 4}
 
 
 translate = Qt.translate

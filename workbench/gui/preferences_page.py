@@ -34,9 +34,9 @@ class PreferencesPage:
         self.memory.setRange(0, 1 << 20)
         self.memory.setSuffix(" MiB")
         self.memory.setSpecialValueText(translate("Clearance", "library default (256 MiB)"))
-        layout.addRow(translate("Clearance", "Memory budget per body"), self.memory)
+        layout.addRow(translate("Clearance", "Memory budget per body and query"), self.memory)
         self.colors = {}
-        for kind in ("interference", "contact", "under_minimum", "clear"):
+        for kind in ("interference", "contact", "under_minimum", "undetermined", "clear"):
             button = QtGui.QPushButton()
             button.clicked.connect(lambda checked=False, k=kind: self.pick(k))
             self.colors[kind] = [button, settings.color(kind)]

@@ -17,6 +17,7 @@ struct DistanceRequest {
   double relative_tolerance = 1e-6;
   int max_refinements = 40;           // rounds of the certified refinement (each quarters every open pair)
   long max_pairs = 1'000'000;         // candidate pairs kept at once (memory cap)
+  double memory_budget = 0;           // bytes the candidate pairs may take; > 0 lowers the pair caps to fit
   double time_limit = 0;              // seconds; > 0: stop refining after this long (the interval stays certified)
   std::function<bool()> cancelled;    // polled between levels and rounds: true stops with the interval so far
 };

@@ -88,11 +88,12 @@ bool passes_inside(const TopoDS_Shape& solid, const TopoDS_Shape& other, double 
 }
 }  // namespace
 
+namespace {
 // Without a solid on either side there is no inside: only clear or contact.
 // With one, a part of the other side inside it is containment when apart, and
 // interference when touching: two solids share a volume, a shell an area, a
 // wire a length. A point (a null `a`, the point is r.w1) is contained or not.
-Classification classify(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume) {
+Classification classify_pair(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume) {
   Classification c;
   const bool touching = r.lower <= r.tolerance;
   const bool solid_a = a && has_solid(a->shape), solid_b = has_solid(b.shape);
@@ -129,6 +130,16 @@ Classification classify(const PreparedShape* a, const PreparedShape& b, const Di
   }
   // A shell or a wire against a solid: does some of it lie inside?
   c.status = passes_inside(solid_a ? sa : sb, solid_a ? sb : sa, tol) ? "interference" : "contact";
+  return c;
+}
+
+}  // namespace
+
+Classification classify(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume) {
+  Classification c = classify_pair(a, b, r, want_volume);
+  // A query that stopped early with lower <= tolerance < upper has not shown
+  // that the two touch: nothing of one inside the other, and no gap proven.
+  if (c.status == "contact" && !r.tolerance_reached && r.upper > r.tolerance) c.status = "undetermined";
   return c;
 }
 

@@ -2,7 +2,8 @@
 // clear, contact (touching within tolerance, nothing inside the other),
 // interference (volumes overlap, volume on request; or a shell or wire passes
 // into a solid), containment (one side inside a solid of the other without
-// surface contact; a point inside a solid too). Needs the OCCT shapes: solids are tested
+// surface contact; a point inside a solid too), undetermined (a query that
+// stopped early with lower <= tolerance < upper, nothing inside the other). Needs the OCCT shapes: solids are tested
 // with BRepClass3d and Boolean common, which the NURBS model does not hold.
 #pragma once
 
@@ -23,7 +24,7 @@ struct PreparedShape {
 };
 
 struct Classification {
-  std::string status;             // "clear", "contact", "interference", "containment"
+  std::string status;             // "clear", "contact", "interference", "containment", "undetermined"
   double overlap_volume = -1;     // when asked and both are solids; -1 otherwise
 };
 

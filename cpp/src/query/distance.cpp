@@ -32,6 +32,10 @@ using Clock = std::chrono::steady_clock;
 
 // Traversal pairs are 16 bytes with their min/max: the traversal may hold more of them than the refinement.
 constexpr long kTraversalPairFactor = 8;
+// Peak bytes per candidate pair, measured (a pin in its hole: 1M refined pairs
+// took 113 MB, 240k traversal pairs 15 MB): a refined pair with its share of
+// patches and clipped triangles; a traversal pair with its box distances and children.
+constexpr double kBytesPerRefinedPair = 128, kBytesPerTraversalPair = 64;
 // Beyond this many voxel pairs the voxel stage stops pruning (all face pairs go on):
 // the hierarchy prunes those faster than more voxel levels would.
 constexpr long kVoxelPairCap = 1 << 18;
@@ -193,6 +197,11 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   const double size = scene_size(A, B);
   res.tolerance = req.tolerance >= 0 ? req.tolerance : req.relative_tolerance * size;
   const double margin = 1e-13 * size;  // rounding of the double geometry behind each lower bound
+  long refinement_cap = req.max_pairs, traversal_cap = kTraversalPairFactor * req.max_pairs;
+  if (req.memory_budget > 0) {  // a smaller budget stops sooner, with a wider certified interval
+    refinement_cap = std::min(refinement_cap, std::max(1L, long(req.memory_budget / kBytesPerRefinedPair)));
+    traversal_cap = std::min(traversal_cap, std::max(1L, long(req.memory_budget / kBytesPerTraversalPair)));
+  }
   Best best;
   // Why the caller wants us to stop now (time limit, cancellation), or null.
   auto out_of_time = [&] { return req.time_limit > 0 && since(t_start) > req.time_limit; };
@@ -266,7 +275,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     backend.expand_pairs(A.children(), B.children(), inner, expanded);
     for (size_t i = 0; i < expanded.size(); i += 2)
       if (expanded[i] >= 0) frontier.insert(frontier.end(), {expanded[i], expanded[i + 1]});
-    const char* why = long(frontier.size() / 2) > kTraversalPairFactor * req.max_pairs ? "pair cap in the traversal"
+    const char* why = long(frontier.size() / 2) > traversal_cap ? "pair cap in the traversal"
                                                                                         : interrupted();
     if (why) {
       // Dropping the frontier would drop candidates: its box distances bound the result from below.
@@ -435,7 +444,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     next.insert(next.end(), unsplit.begin(), unsplit.end());
     pairs.swap(next);
     ++res.stats.refinements;
-    if (long(pairs.size()) > req.max_pairs) res.stop_reason = "pair cap in the refinement";
+    if (long(pairs.size()) > refinement_cap) res.stop_reason = "pair cap in the refinement";
   }
   if (!pairs.empty()) {  // a last polish of the best pair
     auto it = std::min_element(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.lower < y.lower; });
