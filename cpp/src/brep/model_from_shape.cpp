@@ -40,9 +40,7 @@ Face convert_face(const TopoDS_Face& f, int id, const TopTools_IndexedMapOfShape
   return face;
 }
 
-}  // namespace
-
-Model model_from_shape(const TopoDS_Shape& shape) {
+Model convert_shape(const TopoDS_Shape& shape) {
   if (shape.IsNull()) throw InputError("the shape is empty (null)");
   TopTools_IndexedMapOfShape faces, edges, vertices;
   TopExp::MapShapes(shape, TopAbs_FACE, faces);
@@ -86,6 +84,18 @@ Model model_from_shape(const TopoDS_Shape& shape) {
   for (int i : free_vertices)
     add("Vertex" + std::to_string(i), [&] { return free_vertex_face(TopoDS::Vertex(vertices(i)), i); });
   return model;
+}
+
+}  // namespace
+
+Model model_from_shape(const TopoDS_Shape& shape) {
+  // Per-face failures are listed below; one in the whole-shape steps (maps, the
+  // bounding box of a damaged shape) is the shape's.
+  try {
+    return convert_shape(shape);
+  } catch (const Standard_Failure& e) {
+    throw InputError(std::string("the shape is invalid: OCCT: ") + e.DynamicType()->Name() + ": " + e.GetMessageString());
+  }
 }
 
 }  // namespace clearance::brep

@@ -1,7 +1,13 @@
 #include "brep/read_shape.h"
 
 #include <BRepTools.hxx>
+#include <BRep_Tool.hxx>
 #include <GeomTools.hxx>
+#include <OSD.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Face.hxx>
+#include <csignal>
 #include <GeomTools_UndefinedTypeHandler.hxx>
 #include <Geom2d_Curve.hxx>
 #include <Geom_Curve.hxx>
@@ -135,6 +141,37 @@ class RefuseUnknownTypes : public GeomTools_UndefinedTypeHandler {
   }
 };
 
+// OCCT's reader guards each curve and surface record (OCC_CATCH_SIGNALS) but
+// swallows what it catches and returns a null handle, which a surface of
+// revolution or extrusion built on it then dereferences: a segfault (found by
+// fuzzing). With OCCT's signal handlers installed, that fault becomes a caught
+// exception inside the reader, and the damaged record ends up null, which we
+// refuse below. The process's own handlers (FreeCAD's, the sanitizers') are put
+// back when the read ends.
+class ScopedOcctSignals {
+ public:
+  ScopedOcctSignals() {
+    for (int s = 1; s < kSignals; ++s) saved_ok_[s] = sigaction(s, nullptr, &saved_[s]) == 0;
+    OSD::SetSignal(OSD_SignalMode_Set, false);
+  }
+  ~ScopedOcctSignals() {
+    for (int s = 1; s < kSignals; ++s)
+      if (saved_ok_[s]) sigaction(s, &saved_[s], nullptr);
+  }
+
+ private:
+  static constexpr int kSignals = 32;
+  struct sigaction saved_[kSignals] {};
+  bool saved_ok_[kSignals] = {};
+};
+
+// A face without a surface is what the reader leaves of a damaged record.
+void check_geometry(const TopoDS_Shape& shape) {
+  for (TopExp_Explorer e(shape, TopAbs_FACE); e.More(); e.Next())
+    if (BRep_Tool::Surface(TopoDS::Face(e.Current())).IsNull())
+      throw InputError("not a valid BREP string: a face has no surface (a damaged surface record)");
+}
+
 class ScopedTypeHandler {
  public:
   ScopedTypeHandler() : saved_(GeomTools::GetUndefinedTypeHandler()) { GeomTools::SetUndefinedTypeHandler(new RefuseUnknownTypes); }
@@ -148,6 +185,7 @@ class ScopedTypeHandler {
 TopoDS_Shape read_brep_string(const std::string& brep) {
   check_table_counts(brep);
   const ScopedTypeHandler refuse_unknown_types;
+  const ScopedOcctSignals faults_become_exceptions;
   TopoDS_Shape shape;
   BRep_Builder builder;
   std::istringstream in(brep);
@@ -163,6 +201,7 @@ TopoDS_Shape read_brep_string(const std::string& brep) {
     throw InputError("not a valid BREP string: it is damaged or breaks off (a number or keyword missing)");
   }
   if (shape.IsNull()) throw InputError("not a valid BREP string: no shape in it");
+  check_geometry(shape);
   return shape;
 }
 
