@@ -7,6 +7,7 @@
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Face.hxx>
+#include <cfenv>
 #include <csignal>
 #include <GeomTools_UndefinedTypeHandler.hxx>
 #include <Geom2d_Curve.hxx>
@@ -152,14 +153,17 @@ class ScopedOcctSignals {
  public:
   ScopedOcctSignals() {
     for (int s = 1; s < kSignals; ++s) saved_ok_[s] = sigaction(s, nullptr, &saved_[s]) == 0;
-    OSD::SetSignal(OSD_SignalMode_Set, false);
+    OSD::SetSignal(OSD_SignalMode_Set, false);  // false: floating-point traps off while we read
   }
   ~ScopedOcctSignals() {
     for (int s = 1; s < kSignals; ++s)
       if (saved_ok_[s]) sigaction(s, &saved_[s], nullptr);
+    feclearexcept(FE_ALL_EXCEPT);
+    if (traps_) feenableexcept(traps_);  // as the process had them
   }
 
  private:
+  const int traps_ = fegetexcept();
   static constexpr int kSignals = 32;
   struct sigaction saved_[kSignals] {};
   bool saved_ok_[kSignals] = {};
