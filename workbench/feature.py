@@ -240,9 +240,10 @@ def make_clearance(a, b, minimum_clearance=0.0, tolerance=None, name="Clearance"
                          "or two faces of it")
     doc = lb[0].Document
     doc.openTransaction("Clearance")
-    fp = None
+    made = None  # its name: after an aborted transaction the object itself is gone
     try:
         fp = doc.addObject("App::FeaturePython", name)
+        made = fp.Name
         ClearancePair(fp)
         if la:
             fp.Object1 = la
@@ -264,8 +265,8 @@ def make_clearance(a, b, minimum_clearance=0.0, tolerance=None, name="Clearance"
             raise ValueError(f"clearance.make_clearance: {fp.StopReason}")
     except Exception:
         doc.abortTransaction()  # nothing half-made stays behind
-        if fp is not None and doc.getObject(fp.Name) is not None:  # a document without undo
-            doc.removeObject(fp.Name)
+        if made is not None and doc.getObject(made) is not None:  # a document without undo
+            doc.removeObject(made)
         raise
     doc.commitTransaction()
     return fp

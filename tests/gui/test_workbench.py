@@ -167,6 +167,21 @@ def run():
             view_shot("point-to-face")
             pf.Visibility = False
 
+        # Face clearance between two edges: one of the block, a curved one of the cap in the App::Part.
+        rim = next(f"Edge{i + 1}" for i, e in enumerate(cap.Shape.Edges) if not e.Degenerated and e.Curve.TypeId == "Part::GeomCircle")
+        select((block, "Edge1", None), (holder, "Cap." + rim, None))
+        ec = run_command(doc, "Clearance_FaceClearance")
+        if ec:
+            e1 = Part.getShape(block, "Edge1", needSubElement=True)
+            e2 = Part.getShape(holder, "Cap." + rim, needSubElement=True)
+            exact = e1.distToShape(e2)[0]
+            check("edge clearance matches OCCT, witnesses named as edges or vertices",
+                  ec.Lower.Value <= exact + 1e-9 and abs(ec.Distance.Value - exact) < 1e-4
+                  and all(e.split(".")[-1].startswith(("Edge", "Vertex")) for e in (ec.Element1, ec.Element2)),
+                  f"{ec.Distance} vs {exact}; {ec.Element1} - {ec.Element2}")
+            view_shot("edge-clearance")
+            ec.Visibility = False
+
         # Solid clearance: the pin in the plate's hole: 0.5 all round.
         select((pin, "Face1", None), (plate, "", None))
         sc = run_command(doc, "Clearance_SolidClearance")

@@ -81,6 +81,11 @@ class BadInputTest(unittest.TestCase):
             self.assertRegex(element, r"^(Edge1|Vertex[12])$")
         r = clearance.distance(V(5, 5, 30), circle)
         self.certified(r, circle.distToShape(Part.Vertex(V(5, 5, 30)))[0])
+        # A degenerate edge (a sphere's pole) is the point it collapses to.
+        pole = next(e for e in Part.makeSphere(2, V(5, 5, 20)).Edges if e.Degenerated)
+        r = clearance.distance(pole, self.box)
+        self.certified(r, self.box_distance(pole.Vertexes[0].Point))
+        self.assertEqual(r.element1, "Vertex1")
         # Loose vertices in a compound: each measured as its point.
         r = clearance.distance(Part.makeCompound([Part.Vertex(V(1, 2, 13)), Part.Vertex(V(4, 4, 12))]), self.box)
         self.certified(r, 2.0)

@@ -22,7 +22,11 @@ constexpr int kDeviationSamples = 200;
 }  // namespace
 
 Face free_edge_face(const TopoDS_Edge& edge, int edge_id, const TopTools_IndexedMapOfShape& vertices, double tolerance) {
-  if (BRep_Tool::Degenerated(edge)) throw InputError("edge is degenerate (a point)");
+  if (BRep_Tool::Degenerated(edge)) {  // a point in space (a sphere's pole): measured as its vertex
+    const TopoDS_Vertex v = TopExp::FirstVertex(edge);
+    if (v.IsNull()) throw InputError("edge is degenerate and has no vertex");
+    return free_vertex_face(v, vertices.FindIndex(v));
+  }
   double first, last;
   const Handle(Geom_Curve) curve = BRep_Tool::Curve(edge, first, last);  // with the edge's location applied
   if (curve.IsNull()) throw InputError("edge has no 3D curve");

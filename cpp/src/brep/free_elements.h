@@ -17,8 +17,9 @@
 namespace clearance::brep {
 
 // `edge_id`: EdgeN of the shape; `vertices`: the shape's vertex map, for the
-// ends' VertexN; `tolerance`: as for surface_to_nurbs. Throws InputError or
-// Standard_Failure when the edge has no 3D curve or it cannot be converted.
+// ends' VertexN; `tolerance`: as for surface_to_nurbs. A degenerate edge (a
+// point in space) stands as its vertex. Throws InputError or Standard_Failure
+// when the edge has no 3D curve or it cannot be converted.
 Face free_edge_face(const TopoDS_Edge& edge, int edge_id, const TopTools_IndexedMapOfShape& vertices, double tolerance);
 
 Face free_vertex_face(const TopoDS_Vertex& vertex, int vertex_id);

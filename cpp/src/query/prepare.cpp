@@ -96,7 +96,11 @@ void summarize_body(Body& b) {
 // fails mid-way (out of memory, a lost device): with a one-line notice, and the
 // same answers, since both backends run the same element functions.
 std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
-  if (model.faces.empty()) throw InputError("the model has no convertible faces to prepare");
+  if (model.faces.empty()) {
+    std::string why;  // what could not be converted, and why
+    for (const ElementIssue& f : model.failed) why += (why.empty() ? ": " : "; ") + f.element + ": " + f.reason;
+    throw InputError("the model has no convertible faces to prepare" + why);
+  }
   // A model need not come from OCCT: every surface and trim is checked before any bound rests on it.
   for (const Face& f : model.faces) {
     const std::string why = validate(f.surface);
