@@ -131,6 +131,7 @@ class ObjectsTest(unittest.TestCase):
         self.assertAlmostEqual(fp.Distance.Value, 3.0, delta=1e-6)
 
     def test_bad_inputs_leave_nothing_behind(self):
+        self.doc.UndoMode = 1  # as in the GUI: the aborted transaction removes the half-made object
         before = len(self.doc.Objects)
         with self.assertRaises(ValueError):
             clearance.make_clearance(self.box, self.box)
