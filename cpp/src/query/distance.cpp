@@ -417,7 +417,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     std::vector<Pair> unsplit;  // left as they are when time runs out mid-round: their bounds stay valid
     for (size_t n = 0; n < open.size(); ++n) {
       const Pair& p = pairs[open[n]];
-      if (!unsplit.empty() || (n % 1024 == 1023 && out_of_time())) {  // the clock every 1024 pairs
+      if (!unsplit.empty() || (n % 16 == 15 && out_of_time())) {  // the clock every 16 pairs: a split can be slow
         unsplit.push_back(p);
         continue;
       }
@@ -428,17 +428,19 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       const bool side_a = A.body && (!B.body || (std::max(ka, kb) >= 0.5 * (best.d - p.lower)
                                                      ? ka >= kb
                                                      : extent(pa[p.a]) >= extent(pb[p.b])));
+      // A child starts with its parent's bound, which holds for any part of the parent.
       if (side_a) {
         const auto [first, n] = split(A, p.a, pa, split_a);
-        for (int k = 0; k < n; ++k) next.push_back({first + k, p.b, 0});
+        for (int k = 0; k < n; ++k) next.push_back({first + k, p.b, p.lower});
       } else {
         const auto [first, n] = split(B, p.b, pb, split_b);
-        for (int k = 0; k < n; ++k) next.push_back({p.a, first + k, 0});
+        for (int k = 0; k < n; ++k) next.push_back({p.a, first + k, p.lower});
       }
     }
     for (size_t i = settled; i < next.size(); ++i) {
+      if (i % 16 == 15 && out_of_time()) break;  // the rest keep their parents' bounds
       Pair& p = next[i];
-      p.lower = patch_lower_bound(pa[p.a], pb[p.b], margin, best.d);
+      p.lower = std::max(p.lower, patch_lower_bound(pa[p.a], pb[p.b], margin, best.d));
       offer_corners(p);
     }
     next.insert(next.end(), unsplit.begin(), unsplit.end());
