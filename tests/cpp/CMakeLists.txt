@@ -21,6 +21,7 @@ target_link_libraries(clearance_tests PRIVATE clearance_brep GTest::gtest_main
 # Bundled models always; ../shared/models only when it sits beside the checkout.
 target_compile_definitions(clearance_tests PRIVATE
   CLEARANCE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+  CLEARANCE_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/fuzz/regressions"
   CLEARANCE_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
 
 include(GoogleTest)

@@ -41,6 +41,24 @@ TEST(InputErrors, GarbageFiles) {
   EXPECT_NE(message_of([&] { brep::read_shape_file(path); }).find("unknown extension"), std::string::npos);
 }
 
+// Damaged BREP files that made OCCT's reader hang or crash (found by fuzzing):
+// each now ends in a clear error that names the file.
+TEST(InputErrors, DamagedBrepFiles) {
+  const std::string dir = std::string(CLEARANCE_FUZZ_REGRESSIONS) + "/brep/";
+  const std::pair<const char*, const char*> cases[] = {
+      {"stream-fails-inside-an-edge-1.brep", "damaged or breaks off"},
+      {"unknown-curve-in-an-extrusion-1.brep", "unknown surface type"},
+      {"null-curve-in-a-revolution.brep", "not a valid BREP file"},
+      {"null-curve-in-an-extrusion.brep", "not a valid BREP file"},
+      {"huge-table-count.brep", "table claims"},
+      {"construction-error-in-the-bounding-box.brep", "a face has no surface"}};
+  for (const auto& [file, says] : cases) {
+    const std::string msg = message_of([&] { brep::read_shape_file(dir + file); });
+    EXPECT_NE(msg.find("cannot read " + dir + file + ": not a valid BREP file"), std::string::npos) << file << ": " << msg;
+    EXPECT_NE(msg.find(says), std::string::npos) << file << ": " << msg;
+  }
+}
+
 TEST(InputErrors, BadBrepString) {
   EXPECT_NE(message_of([] { brep::read_brep_string("garbage"); }).find("not a valid BREP string"), std::string::npos);
   // A damaged table count (found by fuzzing) is refused before OCCT loops over it.

@@ -90,7 +90,10 @@ TopoDS_Shape read_shape_file(const std::string& path) {
       try {
         return read_brep_string(text);  // the same guards as for strings
       } catch (const InputError& e) {
-        throw InputError("cannot read " + path + ": " + e.what());
+        std::string why = e.what();
+        const std::string said = "not a valid BREP string: ";
+        if (why.compare(0, said.size(), said) == 0) why = "not a valid BREP file: " + why.substr(said.size());
+        throw InputError("cannot read " + path + ": " + why);
       }
     }
   } catch (const Standard_Failure& e) {
