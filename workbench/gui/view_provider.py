@@ -2,7 +2,7 @@
 closest points, a marker on each, a label with the distance and its certified
 interval, and the faces that carry the closest points highlighted, all in the
 colour of the pair's status (preferences: interference red, contact yellow,
-under the minimum orange, clear green)."""
+under the minimum orange, undetermined violet, clear green)."""
 
 import FreeCAD
 
