@@ -16,9 +16,10 @@ def face_table(summary):
 
 
 def model_line(name, summary):
-    """One line: model, faces, converted, max deviation (absolute and relative)."""
+    """One line: model, faces, converted faces, max deviation (absolute and relative)."""
     size = summary["size"] or 1.0
-    return (f"{name:<40} {summary['face_count']:>6} {len(summary['faces']):>9} "
+    converted = sum(1 for f in summary["faces"] if f["name"].startswith("Face"))  # free edges are not faces
+    return (f"{name:<40} {summary['face_count']:>6} {converted:>9} "
             f"{summary['max_deviation']:>12.2e} {summary['max_deviation'] / size:>12.2e}")
 
 

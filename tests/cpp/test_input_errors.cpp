@@ -5,10 +5,13 @@
 
 #include <fstream>
 #include <functional>
+#include <random>
 
 #include "brep/model_from_shape.h"
 #include "brep/read_shape.h"
 #include "clearance/errors.h"
+#include "models.h"
+#include "query/body.h"
 
 namespace clearance::test {
 
@@ -71,6 +74,23 @@ TEST(InputErrors, EmptyShapes) {
   TopoDS_Compound c;
   BRep_Builder().MakeCompound(c);
   EXPECT_NE(message_of([&] { brep::model_from_shape(c); }).find("no faces"), std::string::npos);
+}
+
+// The refinement trusts the free-edge and free-vertex marks (it halves such a
+// surface along s only, or not at all): a Model that marks a surface moving
+// along t is refused, since its bounds would not hold.
+TEST(InputErrors, FreeElementMarksOnSurfacesThatMove) {
+  std::mt19937 rng(3);
+  Model m;
+  m.faces.push_back(Face{});
+  m.faces[0].surface = random_surface(rng, 3, false);
+  m.face_count = 1;
+  m.size = 10;
+  m.faces[0].free_edge = 4;
+  EXPECT_NE(message_of([&] { prepare(m); }).find("Edge4: a free edge's surface varies along t"), std::string::npos);
+  m.faces[0].free_edge = 0;
+  m.faces[0].free_vertex = 2;
+  EXPECT_NE(message_of([&] { prepare(m); }).find("Vertex2: a free vertex's surface is not a point"), std::string::npos);
 }
 
 }  // namespace clearance::test

@@ -102,6 +102,8 @@ class BadInputTest(unittest.TestCase):
             (Part.makePlane(20, 20, V(-5, -5, 5)), "interference", 0.0),
             (Part.makePlane(4, 4, V(3, 3, 10)), "contact", 0.0),
             (V(5, 5, 5), "containment", 5.0),
+            # Loose vertices, one on the boundary and one inside: interference.
+            (Part.makeCompound([Part.Vertex(V(5, 5, 10)), Part.Vertex(V(5, 5, 5))]), "interference", 0.0),
             (V(5, 5, 10), "contact", 0.0),
         ]
         for shape, status, exact in cases:

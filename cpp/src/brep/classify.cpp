@@ -84,6 +84,8 @@ bool passes_inside(const TopoDS_Shape& solid, const TopoDS_Shape& other, double 
     const Handle(Geom_Curve) c = BRep_Tool::Curve(TopoDS::Edge(e.Current()), t0, t1);
     if (!c.IsNull() && inside_solid(solid, c->Value(0.5 * (t0 + t1)), tol)) return true;
   }
+  for (TopExp_Explorer e(common.Shape(), TopAbs_VERTEX); e.More(); e.Next())  // loose vertices too
+    if (inside_solid(solid, BRep_Tool::Pnt(TopoDS::Vertex(e.Current())), tol)) return true;
   return false;
 }
 }  // namespace
@@ -109,7 +111,8 @@ Classification classify_pair(const PreparedShape* a, const PreparedShape& b, con
     compute::Box ba;
     const Vec3 p = r.w1.point;
     if (a) ba = world_box(*a->body);
-    else ba = {{float(p.x), float(p.y), float(p.z)}, {float(p.x), float(p.y), float(p.z)}};
+    else ba = {{compute::round_down(p.x), compute::round_down(p.y), compute::round_down(p.z)},
+               {compute::round_up(p.x), compute::round_up(p.y), compute::round_up(p.z)}};
     const gp_Pnt pa = a ? any_vertex(sa) : gp_Pnt(p.x, p.y, p.z);
     const bool contained = (solid_b && box_within(ba, bb) && inside_solid(sb, pa, tol)) ||
                            (solid_a && box_within(bb, ba) && inside_solid(sa, any_vertex(sb), tol));

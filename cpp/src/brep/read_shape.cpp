@@ -161,12 +161,18 @@ class ScopedOcctSignals {
   ~ScopedOcctSignals() {
     for (int s = 1; s < kSignals; ++s)
       if (saved_ok_[s]) sigaction(s, &saved_[s], nullptr);
-    feclearexcept(FE_ALL_EXCEPT);
-    if (traps_) feenableexcept(traps_);  // as the process had them
+    fesetexceptflag(&flags_, FE_ALL_EXCEPT);  // the caller's sticky flags
+    if (traps_) feenableexcept(traps_);        // and traps, as the process had them
   }
 
  private:
   const int traps_ = fegetexcept();
+  fexcept_t flags_ = saved_flags();
+  static fexcept_t saved_flags() {
+    fexcept_t f;
+    fegetexceptflag(&f, FE_ALL_EXCEPT);
+    return f;
+  }
   static constexpr int kSignals = 32;
   struct sigaction saved_[kSignals] {};
   bool saved_ok_[kSignals] = {};

@@ -191,7 +191,8 @@ double scene_size(const Side& a, const Side& b) {
 DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   const auto t_start = Clock::now();
   const Body* any = A.body ? A.body : B.body;
-  compute::Backend& backend = *any->backend;
+  const std::shared_ptr<compute::Backend> held = any->backend;  // kept alive if a fallback swaps it
+  compute::Backend& backend = *held;
   DistanceResult res;
   res.stats.device = backend.name();
   const double size = scene_size(A, B);
@@ -199,8 +200,12 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   const double margin = 1e-13 * size;  // rounding of the double geometry behind each lower bound
   long refinement_cap = req.max_pairs, traversal_cap = kTraversalPairFactor * req.max_pairs;
   if (req.memory_budget > 0) {  // a smaller budget stops sooner, with a wider certified interval
-    refinement_cap = std::min(refinement_cap, std::max(1L, long(req.memory_budget / kBytesPerRefinedPair)));
-    traversal_cap = std::min(traversal_cap, std::max(1L, long(req.memory_budget / kBytesPerTraversalPair)));
+    auto fit = [&](long& cap, double bytes_per_pair) {
+      const double n = req.memory_budget / bytes_per_pair;  // compared as a double: the budget may be huge
+      if (n < double(cap)) cap = std::max(1L, long(n));
+    };
+    fit(refinement_cap, kBytesPerRefinedPair);
+    fit(traversal_cap, kBytesPerTraversalPair);
   }
   Best best;
   // Why the caller wants us to stop now (time limit, cancellation), or null.

@@ -104,11 +104,21 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
   // A model need not come from OCCT: every surface and trim is checked before any bound rests on it.
   for (const Face& f : model.faces) {
     const std::string why = validate(f.surface);
-    if (!why.empty()) throw InputError("Face" + std::to_string(f.id) + ": " + why);
+    if (!why.empty()) throw InputError(element_name(f) + ": " + why);
     for (const TrimLoop& l : f.loops)
       for (const Vec2& p : l.points)
         if (!std::isfinite(p.x) || !std::isfinite(p.y))
-          throw InputError("Face" + std::to_string(f.id) + ": a trim point with a NaN or infinite coordinate");
+          throw InputError(element_name(f) + ": a trim point with a NaN or infinite coordinate");
+    // The refinement halves a free edge along s only, and a free vertex not at all,
+    // with K scaled to match: right only if the surface does not move there.
+    const NurbsSurface& s = f.surface;
+    for (int i = 0; i < s.count_u && (f.free_edge || f.free_vertex); ++i)
+      for (int j = 0; j < s.count_v; ++j) {
+        const Vec4 &p = s.pole(i, j), &q = f.free_vertex ? s.pole(0, 0) : s.pole(i, 0);
+        if (p.x != q.x || p.y != q.y || p.z != q.z || p.w != q.w)
+          throw InputError(element_name(f) + ": a free " + (f.free_vertex ? "vertex's surface is not a point"
+                                                                            : "edge's surface varies along t"));
+      }
   }
   const auto t_start = std::chrono::steady_clock::now();
   auto body = std::make_shared<Body>();
@@ -157,8 +167,10 @@ bool fall_back_to_cpu(Body& body, const std::string& why) {
   if (!body.options.device.empty()) return false;
   if (body.backend->name() == "CPU backend") return true;
   std::fprintf(stderr, "clearance: %s; using the CPU backend\n", why.c_str());
-  body.backend = compute::select_backend("cpu");
-  body.resident = body.backend->make_resident(body.tables, body.points, body.classes, body.k);
+  auto cpu = compute::select_backend("cpu");
+  auto resident = cpu->make_resident(body.tables, body.points, body.classes, body.k);  // before anything changes
+  body.backend = std::move(cpu);
+  body.resident = std::move(resident);
   body.summary.device = body.backend->name();
   return true;
 }
@@ -182,13 +194,16 @@ void set_placement(Body& body, const std::array<double, 12>& motion) {
   if (worst > 1e-9 || det < 0)
     throw InputError("the placement is not a rigid motion (rotation not orthonormal, or a mirror): scaling "
                      "and shearing would void the prepared bounds");
-  body.placement = motion;
+  // Boxes and placement change together: a failed refit leaves the body as it was.
+  std::vector<compute::Box> placed;
   try {
-    body.backend->refit(body.tables, *body.resident, motion, body.placed);
+    body.backend->refit(body.tables, *body.resident, motion, placed);
   } catch (const DeviceError& e) {
     if (!fall_back_to_cpu(body, e.what())) throw;
-    body.backend->refit(body.tables, *body.resident, motion, body.placed);
+    body.backend->refit(body.tables, *body.resident, motion, placed);
   }
+  body.placed.swap(placed);
+  body.placement = motion;
 }
 
 }  // namespace clearance
