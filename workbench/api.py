@@ -97,7 +97,8 @@ def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, pla
     early: the interval is still certified, tolerance_reached is False and
     stop_reason says "time limit" or "cancelled". memory_budget_mb: as prepare(),
     for the bodies this call prepares, and the most the query's candidate pairs
-    may take (default: up to 1M pairs, about 128 MiB); a query that reaches it
+    may take (default: up to 1M refined pairs, about 128 MiB, after at most 8M
+    traversal pairs, about 512 MiB); a query that reaches it
     stops with its certified interval and stop_reason "pair cap ...". Returns a Result.
     """
     request = {"tolerance": tolerance, "relative_tolerance": relative_tolerance, "time_limit": time_limit,
