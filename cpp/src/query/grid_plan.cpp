@@ -26,9 +26,11 @@ std::vector<double> c0_breaks(const std::vector<double>& knots, int degree, doub
   return b;
 }
 
-int cells_along(const std::vector<double>& breaks, double h) {
-  int n = 0;
-  for (size_t i = 0; i + 1 < breaks.size(); ++i) n += std::max(1, int(std::ceil((breaks[i + 1] - breaks[i]) / h - 1e-9)));
+// In double: a tiny h over a long domain asks for more cells than an int holds
+// (found by fuzzing), and the caps below only compare the count.
+double cells_along(const std::vector<double>& breaks, double h) {
+  double n = 0;
+  for (size_t i = 0; i + 1 < breaks.size(); ++i) n += std::max(1.0, std::ceil((breaks[i + 1] - breaks[i]) / h - 1e-9));
   return n;
 }
 
@@ -104,7 +106,7 @@ GridPlan plan_grid(const Face& face, double target, double max_extent, int min_c
   // A direction the surface does not move along (a free edge's t, brep/free_elements.h) needs one cell.
   if (lu == 0) hu = s1 - s0;
   if (lv == 0) hv = t1 - t0;
-  while (double(cells_along(bu, hu)) * cells_along(bv, hv) > max_cells) {  // the extent rule yields to the cap
+  while (cells_along(bu, hu) * cells_along(bv, hv) > max_cells) {  // the extent rule yields to the cap
     if ((s1 - s0) / hu > (t1 - t0) / hv) hu *= 2; else hv *= 2;
   }
   for (;;) {
@@ -112,7 +114,7 @@ GridPlan plan_grid(const Face& face, double target, double max_extent, int min_c
     if (!(K > target)) break;
     const double cu = hu * hu * M1 + hu * hv * M2, cv = hv * hv * M3 + hu * hv * M2;
     const double nhu = cu >= cv ? hu / 2 : hu, nhv = cu >= cv ? hv : hv / 2;
-    if (double(cells_along(bu, nhu)) * cells_along(bv, nhv) > max_cells) break;
+    if (cells_along(bu, nhu) * cells_along(bv, nhv) > max_cells) break;
     hu = nhu;
     hv = nhv;
   }
