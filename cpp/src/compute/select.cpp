@@ -37,6 +37,10 @@ std::shared_ptr<Backend> make(const ClDevice& c) {
 #endif
 }
 
+void say_cpu_fallback(const std::string& why) {
+  std::fprintf(stderr, "clearance: %s; using the CPU backend\n", why.c_str());
+}
+
 }  // namespace
 
 std::shared_ptr<Backend> select_backend(const std::string& asked) {
@@ -88,12 +92,17 @@ std::shared_ptr<Backend> select_backend(const std::string& asked) {
       }
     }
     if (!backend) {
-      std::fprintf(stderr, "clearance: %s; using the CPU backend\n", why.c_str());
-      backend = make_cpu_backend();
+      say_cpu_fallback(why);
+      backend = make_cpu_backend();  // not select_backend("cpu"): the lock is held
     }
   }
   made[request] = backend;
   return backend;
+}
+
+std::shared_ptr<Backend> fall_back_to_cpu_backend(const std::string& why) {
+  say_cpu_fallback(why);
+  return select_backend("cpu");
 }
 
 }  // namespace clearance::compute

@@ -19,4 +19,8 @@ namespace clearance::compute {
 // default falls back to the CPU backend and says why, once, on stderr.
 std::shared_ptr<Backend> select_backend(const std::string& request = "");
 
+// The default device failed (no platform, a build failure, out of memory, a
+// fault mid-query): says why on stderr and returns the CPU backend.
+std::shared_ptr<Backend> fall_back_to_cpu_backend(const std::string& why);
+
 }  // namespace clearance::compute

@@ -155,8 +155,7 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
     run_device_stages(*body, backend);
   } catch (const DeviceError& e) {
     if (!options.device.empty() || backend->name() == "CPU backend") throw;
-    std::fprintf(stderr, "clearance: %s; using the CPU backend\n", e.what());
-    run_device_stages(*body, compute::select_backend("cpu"));
+    run_device_stages(*body, compute::fall_back_to_cpu_backend(e.what()));
   }
   times.total = seconds_since(t_start);
   summarize_body(*body);
@@ -166,8 +165,7 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
 bool fall_back_to_cpu(Body& body, const std::string& why) {
   if (!body.options.device.empty()) return false;
   if (body.backend->name() == "CPU backend") return true;
-  std::fprintf(stderr, "clearance: %s; using the CPU backend\n", why.c_str());
-  auto cpu = compute::select_backend("cpu");
+  auto cpu = compute::fall_back_to_cpu_backend(why);
   auto resident = cpu->make_resident(body.tables, body.points, body.classes, body.k);  // before anything changes
   body.backend = std::move(cpu);
   body.resident = std::move(resident);
