@@ -93,8 +93,9 @@ bool passes_inside(const TopoDS_Shape& solid, const TopoDS_Shape& other, double 
 namespace {
 // Without a solid on either side there is no inside: only clear or contact.
 // With one, a part of the other side inside it is containment when apart, and
-// interference when touching: two solids share a volume, a shell an area, a
-// wire a length. A point (a null `a`, the point is r.w1) is contained or not.
+// interference when touching: two solids share a volume; a shell, wire or loose
+// vertex has a point strictly inside (passes_inside). A point (a null `a`, the
+// point is r.w1) is contained or not.
 Classification classify_pair(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume) {
   Classification c;
   const bool touching = r.lower <= r.tolerance;
