@@ -6,6 +6,7 @@ add_library(clearance_core STATIC
   src/nurbs/basis.cpp
   src/nurbs/surface_eval.cpp
   src/nurbs/derivative_bounds.cpp
+  src/nurbs/knot_insertion.cpp
   src/model/param_map.cpp
   src/model/trim_loops.cpp
   src/compute/devices.cpp

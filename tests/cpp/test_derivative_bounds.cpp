@@ -50,13 +50,16 @@ TEST(DerivativeBounds, ExactForAQuadraticPolynomial) {
   const double z[3][3] = {{0, 0, -1}, {0, 0.75, 0.5}, {1, 2.5, 3}};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) s.poles.push_back({i / 2.0, j / 2.0, z[i][j], 1.0});
-  const auto b = second_derivative_bounds(s);
-  ASSERT_EQ(b.size(), 1u);
-  EXPECT_NEAR(b[0].axis_uu.z, 2.0, 1e-12);
-  EXPECT_NEAR(b[0].axis_uv.z, 3.0, 1e-12);
-  EXPECT_NEAR(b[0].axis_vv.z, 2.0, 1e-12);
-  EXPECT_NEAR(b[0].norm_uv, 3.0, 1e-12);
-  EXPECT_NEAR(b[0].axis_uu.x, 0.0, 1e-12);
+  // Each piece of the span (second_derivative_bounds cuts spans) bounds them exactly.
+  const auto bounds = second_derivative_bounds(s);
+  ASSERT_EQ(bounds.size(), 4u);
+  for (const SpanBounds& b : bounds) {
+    EXPECT_NEAR(b.axis_uu.z, 2.0, 1e-12);
+    EXPECT_NEAR(b.axis_uv.z, 3.0, 1e-12);
+    EXPECT_NEAR(b.axis_vv.z, 2.0, 1e-12);
+    EXPECT_NEAR(b.norm_uv, 3.0, 1e-12);
+    EXPECT_NEAR(b.axis_uu.x, 0.0, 1e-12);
+  }
   const SurfaceDerivatives d = evaluate_derivatives(s, 0.3, 0.6);
   EXPECT_NEAR(d.p.z, 0.09 + 0.54 - 0.36, 1e-12);
 }
@@ -66,6 +69,47 @@ TEST(DerivativeBounds, RejectNonPositiveWeights) {
   NurbsSurface s = random_surface(rng, 3, true);
   s.poles[2].w = 0.0;
   EXPECT_THROW(second_derivative_bounds(s), std::invalid_argument);
+}
+
+TEST(DerivativeBounds, SplitSpansKeepsTheSurface) {
+  std::mt19937 rng(21);
+  for (int n = 0; n < 100; ++n) {
+    const NurbsSurface s = random_surface(rng, 5, n % 2 == 0);
+    const NurbsSurface r = split_spans(s, 1 + n % 4, 1 + (n / 4) % 3);
+    ASSERT_TRUE(validate(r).empty()) << validate(r);
+    for (int i = 0; i <= 10; ++i)
+      for (int j = 0; j <= 10; ++j) {
+        const double u = s.u_min() + (s.u_max() - s.u_min()) * i / 10, v = s.v_min() + (s.v_max() - s.v_min()) * j / 10;
+        ASSERT_LE(norm(evaluate(r, u, v) - evaluate(s, u, v)), 1e-11 * (1 + norm(evaluate(s, u, v))));
+      }
+  }
+}
+
+TEST(DerivativeBounds, PiecesTightenUnevenRationalBounds) {
+  // Weights 0.05 .. 20 over one bicubic span: the span's own bound divides by the
+  // smallest weight everywhere; the pieces' nets do far better.
+  NurbsSurface s;
+  s.degree_u = s.degree_v = 3;
+  s.count_u = s.count_v = 4;
+  s.knots_u = s.knots_v = {0, 0, 0, 0, 1, 1, 1, 1};
+  const double w[4] = {0.05, 1, 20, 2};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const double ww = w[(i + 2 * j) % 4];
+      s.poles.push_back({ww * i, ww * j, ww * 0.3 * ((i + j) % 3), ww});
+    }
+  s.rational = true;
+  const auto pieces = second_derivative_bounds(s);
+  ASSERT_GT(pieces.size(), 1u);
+  const SpanBounds whole = knot_span_bounds(s).front();
+  double worst = 0, sampled = 0;
+  for (const SpanBounds& b : pieces) worst = std::max(worst, b.norm_uu);
+  for (int i = 0; i <= 100; ++i)
+    for (int j = 0; j <= 100; ++j) sampled = std::max(sampled, norm(evaluate_derivatives(s, i / 100.0, j / 100.0).duu));
+  EXPECT_LE(worst, 0.25 * whole.norm_uu) << "pieces " << worst << ", span " << whole.norm_uu << ", sampled " << sampled;
+  int checked = 0;
+  check_bounds(s, 40, checked);
+  EXPECT_GT(checked, 1000);
 }
 
 }  // namespace clearance::test

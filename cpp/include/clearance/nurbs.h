@@ -42,9 +42,17 @@ struct SpanBounds {
   double norm_uu = 0, norm_uv = 0, norm_vv = 0;
 };
 
-// One entry per non-empty knot span, u-major. Rational surfaces need positive
-// weights: throws std::invalid_argument otherwise.
+// One entry per piece, u-major over a tensor grid of pieces: each non-empty knot
+// span is cut into a few pieces (more for rational surfaces, fewer where the face
+// has many spans), and each piece keeps the tighter of its own net's bound and its
+// span's. Rational surfaces need positive weights: throws std::invalid_argument otherwise.
 std::vector<SpanBounds> second_derivative_bounds(const NurbsSurface& s);
+
+// The bounds of each whole non-empty knot span, from its own net (what the pieces improve on).
+std::vector<SpanBounds> knot_span_bounds(const NurbsSurface& s);
+
+// The same surface with each non-empty knot span cut into equal pieces (knot insertion).
+NurbsSurface split_spans(const NurbsSurface& s, int pieces_u, int pieces_v);
 
 // Checks the structural invariants (sizes, knot order, finite numbers,
 // positive weights); returns an empty string or the first problem found.

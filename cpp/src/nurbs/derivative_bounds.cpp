@@ -21,6 +21,11 @@ namespace clearance {
 
 namespace {
 
+// Pieces per knot span and direction, and the most pieces per face (memory: 48
+// bytes of table each).
+constexpr int kRationalPieces = 4, kPolynomialPieces = 2;
+constexpr double kMaxPieces = 4096;
+
 using Net = std::vector<std::vector<Vec4>>;  // local window [i][j]
 
 // One derivative step of a local net along u (dir 0) or v (dir 1):
@@ -71,9 +76,15 @@ NetBound derivative_bound(const Net& W, const NurbsSurface& s, int fu, int fv, i
   return bound(Q);
 }
 
+int spans(const std::vector<double>& knots, int degree, int count) {
+  int n = 0;
+  for (int k = degree; k < count; ++k) n += knots[k] < knots[k + 1];
+  return n;
+}
+
 }  // namespace
 
-std::vector<SpanBounds> second_derivative_bounds(const NurbsSurface& s) {
+std::vector<SpanBounds> knot_span_bounds(const NurbsSurface& s) {
   const int p = s.degree_u, q = s.degree_v;
   for (const Vec4& P : s.poles)
     if (!(P.w > 0)) throw std::invalid_argument("NURBS surface has a non-positive weight");
@@ -124,6 +135,37 @@ std::vector<SpanBounds> second_derivative_bounds(const NurbsSurface& s) {
     }
   }
   return out;
+}
+
+std::vector<SpanBounds> second_derivative_bounds(const NurbsSurface& s) {
+  const std::vector<SpanBounds> coarse = knot_span_bounds(s);  // also checks the weights
+  // Pieces per span: a rational net bounds its quotient loosely (the smallest weight
+  // divides everything), and cutting the span brings each piece's weights together.
+  const int su = spans(s.knots_u, s.degree_u, s.count_u), sv = spans(s.knots_v, s.degree_v, s.count_v);
+  int pieces = s.rational ? kRationalPieces : kPolynomialPieces;
+  while (pieces > 1 && double(su) * sv * pieces * pieces > kMaxPieces) --pieces;
+  const int pu = s.degree_u > 1 ? pieces : 1, pv = s.degree_v > 1 ? pieces : 1;  // degree 1: straight, nothing to gain
+  if (pu * pv == 1) return coarse;
+  std::vector<SpanBounds> fine = knot_span_bounds(split_spans(s, pu, pv));
+  // Both bounds hold on a piece: keep the smaller of each.
+  size_t c = 0;
+  for (size_t i = 0; i < fine.size(); ++i) {
+    SpanBounds& f = fine[i];
+    const SpanBounds* parent = nullptr;
+    for (size_t k = 0; k < coarse.size() && !parent; ++k) {
+      const SpanBounds& b = coarse[(c + k) % coarse.size()];  // usually the same or the next span
+      if (f.u0 >= b.u0 && f.u1 <= b.u1 && f.v0 >= b.v0 && f.v1 <= b.v1) { parent = &b; c = (c + k) % coarse.size(); }
+    }
+    if (!parent) continue;
+    auto tight = [](Vec3 a, const Vec3& b) { return Vec3{std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)}; };
+    f.axis_uu = tight(f.axis_uu, parent->axis_uu);
+    f.axis_uv = tight(f.axis_uv, parent->axis_uv);
+    f.axis_vv = tight(f.axis_vv, parent->axis_vv);
+    f.norm_uu = std::min(f.norm_uu, parent->norm_uu);
+    f.norm_uv = std::min(f.norm_uv, parent->norm_uv);
+    f.norm_vv = std::min(f.norm_vv, parent->norm_vv);
+  }
+  return fine;
 }
 
 }  // namespace clearance

@@ -7,12 +7,6 @@ namespace clearance {
 
 namespace {
 
-std::vector<double> distinct(const std::vector<double>& knots, int degree, int count) {
-  std::vector<double> out(knots.begin() + degree, knots.begin() + count + 1);
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
 // Domain pieces between C0 knots: [a0, a1], [a1, a2], ...
 std::vector<double> c0_breaks(const std::vector<double>& knots, int degree, double lo, double hi) {
   std::vector<double> b{lo};
@@ -84,8 +78,13 @@ GridPlan plan_grid(const Face& face, double target, double max_extent, int min_c
   const NurbsSurface& s = face.surface;
   GridPlan plan;
   plan.spans = second_derivative_bounds(s);
-  plan.span_us = distinct(s.knots_u, s.degree_u, s.count_u);
-  plan.span_vs = distinct(s.knots_v, s.degree_v, s.count_v);
+  // The pieces' breakpoints (a tensor grid, u-major): every u0 and v0, and the last ends.
+  for (const SpanBounds& b : plan.spans) { plan.span_us.push_back(b.u0); plan.span_vs.push_back(b.v0); }
+  if (!plan.spans.empty()) { plan.span_us.push_back(plan.spans.back().u1); plan.span_vs.push_back(plan.spans.back().v1); }
+  for (auto* v : {&plan.span_us, &plan.span_vs}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
 
   double s0, s1, t0, t1;
   face_domain(face, s0, s1, t0, t1);

@@ -127,9 +127,16 @@ int split_patch(const Body& body, const Patch& p, Patch out[4]) {
       q.face = p.face;
       q.s0 = ss[a]; q.s1 = ss[a + step_s]; q.t0 = ts[b]; q.t1 = ts[b + step_t];
       q.corner = {g[a][b], g[a + step_s][b], g[a][b + step_t], g[a + step_s][b + step_t]};
+      // K / 4 from the parent, or the quarter's own bound from the span pieces it meets
+      // (second_derivative_bounds cuts knot spans: a leaf over several pieces takes the
+      // worst of them, its quarters only their own), whichever is smaller: both hold.
       const double shrink = ns * nt > 1 ? 0.25 : 1.0;
-      q.k = p.k * shrink;
-      q.k_axis = shrink * p.k_axis;
+      float own[4];
+      compute::cell_deviation(f, body.tables.lines.data(), body.tables.span_bounds.data(), q.s0, q.s1, q.t0, q.t1, own);
+      constexpr double kRounding = 1 + 1e-7;  // as the leaves': float K, and the motion's rounding
+      q.k = std::min(p.k * shrink, own[3] * kRounding);
+      q.k_axis = {std::min(shrink * p.k_axis.x, own[0] * kRounding), std::min(shrink * p.k_axis.y, own[1] * kRounding),
+                  std::min(shrink * p.k_axis.z, own[2] * kRounding)};
       q.frame = p.frame;
       q.inside = p.inside;
       if (!q.inside) {
