@@ -59,10 +59,14 @@ find_package(OpenCASCADE CONFIG REQUIRED)
 add_library(clearance_brep STATIC
   src/brep/read_shape.cpp
   src/brep/surface_to_nurbs.cpp
+  src/brep/chord_bound.cpp
   src/brep/trim_polylines.cpp
   src/brep/free_elements.cpp
   src/brep/model_from_shape.cpp
-  src/brep/classify.cpp)
+  src/brep/classify.cpp
+  src/brep/prepared_shape.cpp
+  src/brep/witness_check.cpp
+  src/brep/measure.cpp)
 target_include_directories(clearance_brep PUBLIC include src ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(clearance_brep PUBLIC clearance_core
   TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKShHealing

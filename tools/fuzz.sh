@@ -7,12 +7,12 @@
 # fuzz/regressions/TARGET/ for triage; CTest replays that folder from then on
 # (fuzz_regressions_*), so a finding left with another project (an OCCT bug)
 # goes to fuzz/occt-findings/ instead.
-#   bash tools/fuzz.sh [SECONDS] [query|brep|both] [WORKERS]
+#   bash tools/fuzz.sh [SECONDS] [query|brep|shapes|all] [WORKERS]
 # Long runs beside other work: nice -n 19 bash tools/fuzz.sh 7200 query 1
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 SECONDS_EACH=${1:-300}
-TARGETS=${2:-both}
-[ "$TARGETS" = both ] && TARGETS="query brep"
+TARGETS=${2:-all}
+[ "$TARGETS" = all ] || [ "$TARGETS" = both ] && TARGETS="query brep shapes"
 WORKERS=${3:-2}
 ensure_packages
 if ! command -v clang++ >/dev/null; then
@@ -23,7 +23,7 @@ FUZZ=$ROOT/build-fuzz
 [ -f "$FUZZ/CMakeCache.txt" ] || CC=clang CXX=clang++ cmake -S "$ROOT" -B "$FUZZ" -G Ninja \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLEARANCE_FUZZ=ON -DCLEARANCE_SANITIZE=ON \
   -DCLEARANCE_BUILD_PYTHON=OFF -DCLEARANCE_BUILD_BENCH=OFF
-cmake --build "$FUZZ" -j "$(nproc)" --target fuzz_query fuzz_brep
+cmake --build "$FUZZ" -j "$(nproc)" --target fuzz_query fuzz_brep fuzz_shapes
 for target in $TARGETS; do
   step "fuzz_$target for ${SECONDS_EACH}s"
   work=$FUZZ/corpus-$target

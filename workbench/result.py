@@ -33,7 +33,11 @@ class Result:
     point radius sqrt(4 K d + K^2) at the prepared resolution.
     `stats`: time per stage, pairs per hierarchy level, candidate face pairs, device.
     `warnings`: what the result cannot vouch for (faces that could not be
-    converted and were left out, an input failing OCCT's validity check).
+    converted and were left out, faces approximated because they have no exact
+    NURBS form, an input failing OCCT's validity check).
+    `witness_offsets`: how far each witness of the NURBS model lay from its face
+    of the original shape before it was moved onto it (an approximated face's
+    allowance, or a trim polyline's deviation from a curved trim).
     """
 
     def __init__(self, d, swap=False):
@@ -63,7 +67,11 @@ class Result:
         self.theorem1_bound = d["theorem1_bound"]
         self.theorem2_bound = d["theorem2_bound"]
         self.stats = d["stats"]
-        self.warnings = list(d.get("warnings", []))  # faces left out, an invalid input shape
+        self.warnings = list(d.get("warnings", []))  # faces left out, approximated faces, an invalid input shape
+        # How far each witness of the model lay from its element of the shape before it was
+        # moved onto it: an approximated face's allowance, a trim polyline's deviation.
+        offsets = tuple(d.get("witness_offsets", (0.0, 0.0)))
+        self.witness_offsets = offsets[::-1] if swap else offsets
 
     def as_dict(self):
         """Plain data (for JSON)."""
@@ -75,7 +83,7 @@ class Result:
                 "uv1": list(self.uv1) if self.uv1 else None, "uv2": list(self.uv2) if self.uv2 else None,
                 "overlap_volume": self.overlap_volume,
                 "theorem1_bound": self.theorem1_bound, "theorem2_bound": self.theorem2_bound, "stats": self.stats,
-                "warnings": self.warnings}
+                "witness_offsets": list(self.witness_offsets), "warnings": self.warnings}
 
     def __repr__(self):
         reach = "" if self.tolerance_reached else f", {self.stop_reason}"

@@ -3,12 +3,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <pybind11/stl.h>
-#include <BRepCheck_Analyzer.hxx>
 #include <TopExp_Explorer.hxx>
 
-#include "brep/classify.h"
-#include "brep/free_elements.h"
+#include "brep/measure.h"
 #include "brep/model_from_shape.h"
 #include "clearance/distance.h"
 #include "brep/read_shape.h"
@@ -93,16 +90,8 @@ using brep::PreparedShape;
 
 std::shared_ptr<PreparedShape> prepare_shape(const TopoDS_Shape& shape, const py::dict& options) {
   const PrepareOptions o = options_from(options);
-  auto p = std::make_shared<PreparedShape>();
-  p->shape = shape;
   py::gil_scoped_release release;  // preparation runs without holding Python up
-  const Model model = brep::model_from_shape(shape);
-  for (const ElementIssue& f : model.failed)
-    p->warnings.push_back(f.element + " could not be converted and is left out (" + f.reason + ")");
-  if (!BRepCheck_Analyzer(shape, false).IsValid())
-    p->warnings.push_back("the shape fails OCCT's validity check (BRepCheck); the distance is that of its faces as given");
-  p->body = prepare(model, o);
-  return p;
+  return brep::prepare_shape(shape, o);
 }
 
 DistanceRequest request_from(const py::dict& d) {
@@ -127,7 +116,9 @@ DistanceRequest request_from(const py::dict& d) {
 
 py::tuple vec(const Vec3& v) { return py::make_tuple(v.x, v.y, v.z); }
 
-py::dict result_dict(const DistanceResult& r, const brep::Classification& c) {
+py::dict result_dict(const brep::Measurement& m) {
+  const DistanceResult& r = m.distance;
+  const brep::Classification& c = m.classification;
   py::dict st;
   st["pairs_per_level"] = r.stats.pairs_per_level;
   st["leaf_pairs"] = r.stats.leaf_pairs;
@@ -152,6 +143,8 @@ py::dict result_dict(const DistanceResult& r, const brep::Classification& c) {
   d["status"] = c.status;
   d["overlap_volume"] = c.overlap_volume >= 0 ? py::cast(c.overlap_volume) : py::none();
   d["stats"] = st;
+  d["witness_offsets"] = py::make_tuple(m.check.offset[0], m.check.offset[1]);
+  d["warnings"] = m.warnings;
   return d;
 }
 
@@ -189,37 +182,21 @@ PYBIND11_MODULE(_core, m) {
       }, py::arg("path"), py::arg("options") = py::dict(), "One prepared body per solid of the file.");
   m.def("distance", [](const std::shared_ptr<PreparedShape>& a, const std::shared_ptr<PreparedShape>& b, const py::dict& req, bool volume) {
         const DistanceRequest rq = request_from(req);  // reads Python objects: before the GIL goes
-        DistanceResult r;
-        brep::Classification c;
+        brep::Measurement r;
         {
           py::gil_scoped_release release;
-          r = distance(*a->body, *b->body, rq);
-          brep::exact_edge_parameter(*a, r.w1);
-          brep::exact_edge_parameter(*b, r.w2);
-          c = brep::classify(a.get(), *b, r, volume);
+          r = brep::measure(*a, *b, rq, volume);
         }
-        py::dict d = result_dict(r, c);
-        py::list w;
-        for (const auto* s : {a.get(), b.get()})
-          for (const std::string& x : s->warnings) w.append((s == a.get() ? "first: " : "second: ") + x);
-        d["warnings"] = w;
-        return d;
+        return result_dict(r);
       }, py::arg("a"), py::arg("b"), py::arg("request") = py::dict(), py::arg("overlap_volume") = false);
   m.def("distance_point", [](const std::array<double, 3>& p, const std::shared_ptr<PreparedShape>& b, const py::dict& req) {
         const DistanceRequest rq = request_from(req);  // reads Python objects: before the GIL goes
-        DistanceResult r;
-        brep::Classification c;
+        brep::Measurement r;
         {
           py::gil_scoped_release release;
-          r = distance(Vec3{p[0], p[1], p[2]}, *b->body, rq);
-          brep::exact_edge_parameter(*b, r.w2);
-          c = brep::classify(nullptr, *b, r, false);
+          r = brep::measure(Vec3{p[0], p[1], p[2]}, *b, rq);
         }
-        py::dict d = result_dict(r, c);
-        py::list w;
-        for (const std::string& x : b->warnings) w.append(x);
-        d["warnings"] = w;
-        return d;
+        return result_dict(r);
       }, py::arg("point"), py::arg("b"), py::arg("request") = py::dict());
 
   m.def("describe_brep", [](const std::string& brep) { return model_summary(brep::model_from_shape(brep::read_brep_string(brep))); },

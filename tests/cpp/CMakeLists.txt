@@ -6,6 +6,7 @@ add_executable(clearance_tests
   test_nurbs_eval.cpp
   test_derivative_bounds.cpp
   test_param_map.cpp
+  test_chord_bounds.cpp
   test_brep_conversion.cpp
   test_input_errors.cpp
   test_devices.cpp

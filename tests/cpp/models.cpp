@@ -14,6 +14,10 @@
 #include <TopoDS_Compound.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakePolygon.hxx>
+#include <BRepBuilderAPI_MakeWire.hxx>
+#include <Geom_Plane.hxx>
+#include <Geom_TrimmedCurve.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
@@ -159,6 +163,31 @@ std::vector<NamedShape> generated_shapes() {
   out.push_back({"bspline_rational_part", face_of(wavy_bspline(true, false), 0.7, 3.1, -0.2, 1.6)});
   out.push_back({"bspline_periodic", face_of(wavy_bspline(false, true), 0, 7, 0, 1)});
   out.push_back({"bspline_periodic_shifted", face_of(wavy_bspline(true, true), -1.5, 2.5, 0.1, 0.9)});
+
+  // Adversarial: no law between a hyperbola's NURBS parameter and its own but the
+  // hyperbolic one; parabolas; offset curves, which have no exact NURBS form; a trim
+  // spike that lives in 2e-5 of its edge's parameter range.
+  const gp_Ax2 conic_frame(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1));
+  Handle(Geom_Curve) hyperbola = new Geom_TrimmedCurve(new Geom_Hyperbola(conic_frame, 3, 2), -1.4, 1.1);
+  out.push_back({"extrusion_hyperbola", face_of(new Geom_SurfaceOfLinearExtrusion(hyperbola, gp_Dir(0, 0.3, 1)), -1.4, 1.1, -2, 5)});
+  Handle(Geom_Curve) parabola = new Geom_TrimmedCurve(new Geom_Parabola(gp_Ax2(gp_Pnt(6, 0, 0), gp_Dir(0, 1, 0)), 1.5), -3, 2.5);
+  out.push_back({"revolution_parabola", face_of(new Geom_SurfaceOfRevolution(parabola, gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1))), 0.2, 4.5, -3, 2.5)});
+  Handle(Geom_Curve) offset = new Geom_OffsetCurve(meridian, 0.6, gp_Dir(0, 1, 0));
+  out.push_back({"extrusion_offset_curve", face_of(new Geom_SurfaceOfLinearExtrusion(offset, gp_Dir(0, 1, 0.1)), 0.1, 0.9, 0, 6)});
+  {
+    TColgp_Array1OfPnt sp(1, 5);
+    sp(1) = gp_Pnt(10, 10, 0); sp(2) = gp_Pnt(5.0001, 10, 0); sp(3) = gp_Pnt(5, 30, 0); sp(4) = gp_Pnt(4.9999, 10, 0); sp(5) = gp_Pnt(0, 10, 0);
+    TColStd_Array1OfReal sk(1, 5);
+    TColStd_Array1OfInteger sm(1, 5);
+    const double knots[5] = {0, 0.5, 0.50001, 0.50002, 1};
+    for (int i = 1; i <= 5; ++i) { sk(i) = knots[i - 1]; sm(i) = i == 1 || i == 5 ? 2 : 1; }
+    BRepBuilderAPI_MakeWire w;
+    w.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(10, 0, 0)).Edge());
+    w.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(10, 0, 0), gp_Pnt(10, 10, 0)).Edge());
+    w.Add(BRepBuilderAPI_MakeEdge(new Geom_BSplineCurve(sp, sk, sm, 1)).Edge());
+    w.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 10, 0), gp_Pnt(0, 0, 0)).Edge());
+    out.push_back({"plane_with_spike", BRepBuilderAPI_MakeFace(w.Wire(), true).Face()});
+  }
   return out;
 }
 

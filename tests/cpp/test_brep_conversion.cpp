@@ -65,11 +65,18 @@ Report check_model(const std::string& name, const TopoDS_Shape& shape) {
     const Handle(Geom_Surface) exact = BRep_Tool::Surface(face);
     const NurbsSurface& s = f.surface;
     const std::string where = name + " Face" + std::to_string(f.id) + " (" + f.surface_type + ")";
-    // An offset of a freeform surface has no exact NURBS: it is approximated and says so.
-    const bool approximated = f.surface_type == "Offset" && !f.param_map.exact;
+    // An offset of a freeform surface, a swept offset curve: no exact NURBS; they are
+    // approximated in their own parameters and say so, with an allowance that holds.
+    const bool approximated = f.approximated;
+    EXPECT_TRUE(f.param_map.exact) << where;
     if (!approximated) {
-      EXPECT_TRUE(f.param_map.exact) << where;
       EXPECT_LE(f.conversion_deviation, tol) << where;
+      EXPECT_EQ(f.allowance, 0.0) << where;
+    } else {
+      EXPECT_TRUE(f.surface_type == "Offset" || f.surface_type == "Extrusion" || f.surface_type == "Revolution") << where;
+      EXPECT_GE(f.allowance, f.conversion_deviation) << where;
+      EXPECT_LE(f.allowance, 1e-8 * m.size) << where << ": a loose approximation";
+      EXPECT_TRUE(f.param_map.u.spans.empty() && f.param_map.v.spans.empty()) << where << ": not in its own parameters";
     }
     if (keeps_parametrization(f.surface_type)) {
       EXPECT_TRUE(f.param_map.u.spans.empty() && f.param_map.v.spans.empty()) << where << ": map is not the identity";
@@ -87,11 +94,7 @@ Report check_model(const std::string& name, const TopoDS_Shape& shape) {
         EXPECT_LE(gap(ours, exact->Value(a, b).XYZ()), tol) << where;
       }
     }
-    if (!approximated) {
-      EXPECT_LE(worst, tol) << where << ": NURBS leaves the exact surface";
-    } else {
-      EXPECT_LE(worst, std::max(2 * f.conversion_deviation, 1e-6 * m.size)) << where;
-    }
+    EXPECT_LE(worst, approximated ? f.allowance : tol) << where << ": NURBS leaves the exact surface";
     r.max_deviation = std::max(r.max_deviation, worst / m.size);
 
     // Trims against OCCT's classifier, outside the band where the polyline may differ.

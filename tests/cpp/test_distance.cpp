@@ -126,6 +126,34 @@ TEST(Distance, TwoSpheres) {
   }
 }
 
+TEST(Distance, LeftOutFacesBoundTheLowerBound) {
+  // A box whose model lost a face (as when a face cannot be converted): the face's
+  // box, 0.3 from the other body where the rest is 5 away, holds the lower bound
+  // down, and the result says it could not see there. Far away, it changes nothing.
+  const TopoDS_Shape box = BRepPrimAPI_MakeBox(10, 10, 10).Shape();
+  for (const double gap : {0.3, 50.0}) {
+    Model m = brep::model_from_shape(box);
+    m.faces.pop_back();  // Face6, z = 10
+    m.failed.push_back({"Face6", "left out for the test", {0, 0, 10}, {10, 10, 10 + 5 - gap}});
+    const auto a = prepare_on(m, "");
+    const Placed b = place(BRepPrimAPI_MakeBox(10, 10, 10).Shape(), translation(0, 0, 15));
+    const DistanceResult r = distance(*a, *b.body);
+    if (gap < 5) {
+      EXPECT_LE(r.lower, gap + 1e-12);
+      EXPECT_FALSE(r.tolerance_reached);
+      EXPECT_EQ(r.stop_reason, "faces left out");
+    } else {
+      EXPECT_TRUE(r.tolerance_reached) << r.stop_reason;
+      EXPECT_NEAR(r.lower, 5.0, r.tolerance);
+    }
+  }
+  // An element whose box is unknown (infinite) leaves nothing certified above 0.
+  Model m = brep::model_from_shape(box);
+  m.failed.push_back({"Face7", "no box either"});
+  const Placed b = place(BRepPrimAPI_MakeBox(10, 10, 10).Shape(), translation(0, 0, 15));
+  EXPECT_EQ(distance(*prepare_on(m, ""), *b.body).lower, 0.0);
+}
+
 TEST(Distance, ParallelPlanes) {
   const TopoDS_Shape box = BRepPrimAPI_MakeBox(10, 10, 10).Shape();
   const Placed a = place(box, kIdentity), b = place(box, translation(3, 4, 10.25));

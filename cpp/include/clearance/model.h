@@ -3,6 +3,7 @@
 // UV polylines, and the ids FreeCAD shows (FaceN, EdgeN).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -18,7 +19,8 @@ struct TrimLoop {
   std::vector<Vec2> points;  // closed: the last point joins the first
   std::vector<uint8_t> exact;  // per segment (i, i+1 mod n): 1 where it lies on the exact pcurve (a straight pcurve)
   bool outer = false;        // the face's outer wire (others are holes)
-  double deviation = 0.0;    // max measured distance polyline <-> exact pcurve, in (s, t)
+  double deviation = 0.0;    // max distance polyline <-> exact pcurve, in (s, t): a proven bound (brep/chord_bound.h)
+  bool proven = true;        // false where a pcurve's deviation is only measured on probes (an offset pcurve)
 };
 
 // One use of an edge by a face: the edge as a curve on the face.
@@ -45,6 +47,13 @@ struct Face {
   std::vector<EdgeUse> edges;
   bool reversed = false;        // face orientation is opposite to the surface normal
   double conversion_deviation = 0.0;  // max measured |NURBS(s,t) - original(u(s), v(t))|
+  // The surface (or edge curve) has no exact NURBS form, or no law maps our
+  // parameters onto its own: `surface` approximates it. Every distance bound of
+  // this face is widened by `allowance`, which bounds the distance between the
+  // two (measured on dense samples, with a safety factor); witnesses on it are
+  // moved onto the original before they are returned.
+  bool approximated = false;
+  double allowance = 0.0;
 };
 
 // The name FreeCAD shows for what a Face stands for: "FaceN", "EdgeN" or "VertexN".
@@ -53,10 +62,13 @@ inline std::string element_name(const Face& f) {
          : f.free_vertex ? "Vertex" + std::to_string(f.free_vertex) : "Face" + std::to_string(f.id);
 }
 
-// A face (or free edge) the adapter could not convert: reported, never silently dropped.
+// A face (or free edge) the adapter could not convert: reported, never silently
+// dropped. Its box (the model's frame, OCCT's bounding box with the element's
+// tolerance) still bounds the distance from below: the query takes it into account.
 struct ElementIssue {
   std::string element;  // "FaceN", "EdgeN"
   std::string reason;
+  Vec3 lo{-INFINITY, -INFINITY, -INFINITY}, hi{INFINITY, INFINITY, INFINITY};  // infinite when unknown
 };
 
 struct Model {

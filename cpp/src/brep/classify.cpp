@@ -1,18 +1,22 @@
 #include "brep/classify.h"
 
+#include <BRepAdaptor_Surface.hxx>
 #include <BRepAlgoAPI_Common.hxx>
-#include <TopLoc_Location.hxx>
+#include <BRepBndLib.hxx>
 #include <BRepClass3d_SolidClassifier.hxx>
 #include <BRepClass3d_SolidExplorer.hxx>
-#include <Geom_Curve.hxx>
 #include <BRepGProp.hxx>
+#include <BRepLProp_SLProps.hxx>
 #include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
 #include <GProp_GProps.hxx>
+#include <Geom_Curve.hxx>
+#include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
-#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopoDS.hxx>
-#include <gp_Trsf.hxx>
+#include <algorithm>
 
 #include "query/body.h"
 
@@ -20,9 +24,13 @@ namespace clearance::brep {
 
 namespace {
 
+// Inner points tried per common piece: faces, and depths halving from half the
+// piece's thinnest extent down to twice the tolerance.
+constexpr int kFacesPerPiece = 32, kDepths = 40;
+
 bool has_solid(const TopoDS_Shape& s) { return TopExp_Explorer(s, TopAbs_SOLID).More(); }
 
-// Is point p strictly inside some solid of s (ON counts as not inside)?
+// Is point p strictly inside some solid of s, farther than tol from its boundary?
 bool inside_solid(const TopoDS_Shape& s, const gp_Pnt& p, double tol) {
   for (TopExp_Explorer e(s, TopAbs_SOLID); e.More(); e.Next()) {
     BRepClass3d_SolidClassifier c(e.Current(), p, tol);
@@ -31,40 +39,102 @@ bool inside_solid(const TopoDS_Shape& s, const gp_Pnt& p, double tol) {
   return false;
 }
 
-gp_Pnt any_vertex(const TopoDS_Shape& s) {
-  TopExp_Explorer e(s, TopAbs_VERTEX);
-  return e.More() ? BRep_Tool::Pnt(TopoDS::Vertex(e.Current())) : gp_Pnt();
+// A point of a shape: a vertex, or a point inside one of its faces.
+bool point_of(const TopoDS_Shape& s, gp_Pnt& p) {
+  TopExp_Explorer v(s, TopAbs_VERTEX);
+  if (v.More()) { p = BRep_Tool::Pnt(TopoDS::Vertex(v.Current())); return true; }
+  double u, w;
+  for (TopExp_Explorer f(s, TopAbs_FACE); f.More(); f.Next())
+    if (BRepClass3d_SolidExplorer::FindAPointInTheFace(TopoDS::Face(f.Current()), p, u, w)) return true;
+  return false;
 }
 
-double common_volume(const TopoDS_Shape& a, const TopoDS_Shape& b) {
-  BRepAlgoAPI_Common common(a, b);
-  if (!common.IsDone()) return -1;
+Bnd_Box box_of(const TopoDS_Shape& s) {
+  Bnd_Box b;
+  BRepBndLib::Add(s, b, false);
+  return b;
+}
+
+bool box_within(const Bnd_Box& in, const Bnd_Box& out) {
+  if (in.IsVoid() || out.IsVoid()) return false;
+  double a[6], b[6];
+  in.Get(a[0], a[1], a[2], a[3], a[4], a[5]);
+  out.Get(b[0], b[1], b[2], b[3], b[4], b[5]);
+  return a[0] >= b[0] && a[1] >= b[1] && a[2] >= b[2] && a[3] <= b[3] && a[4] <= b[4] && a[5] <= b[5];
+}
+
+// The connected pieces a compound is made of, each measured as one: its solids, the
+// faces no solid holds, the edges no face holds, the vertices no edge holds.
+std::vector<TopoDS_Shape> pieces(const TopoDS_Shape& s) {
+  std::vector<TopoDS_Shape> out;
+  for (TopExp_Explorer e(s, TopAbs_SOLID); e.More(); e.Next()) out.push_back(e.Current());
+  for (TopExp_Explorer e(s, TopAbs_FACE, TopAbs_SOLID); e.More(); e.Next()) out.push_back(e.Current());
+  for (TopExp_Explorer e(s, TopAbs_EDGE, TopAbs_FACE); e.More(); e.Next()) out.push_back(e.Current());
+  for (TopExp_Explorer e(s, TopAbs_VERTEX, TopAbs_EDGE); e.More(); e.Next()) out.push_back(e.Current());
+  return out;
+}
+
+// Apart (the surfaces farther than tol): does a piece of `inner` lie inside a solid of
+// `outer`? Each piece is wholly inside or wholly outside, since no boundary crosses:
+// one point of it decides, and only for pieces whose box lies in that solid's box.
+bool contains_a_piece(const TopoDS_Shape& outer, const TopoDS_Shape& inner, double tol) {
+  std::vector<std::pair<TopoDS_Shape, Bnd_Box>> solids;
+  for (TopExp_Explorer e(outer, TopAbs_SOLID); e.More(); e.Next()) solids.push_back({e.Current(), box_of(e.Current())});
+  if (solids.empty()) return false;
+  for (const TopoDS_Shape& piece : pieces(inner)) {
+    const Bnd_Box pb = box_of(piece);
+    gp_Pnt p;
+    if (!point_of(piece, p)) continue;
+    for (const auto& [solid, sb] : solids)
+      if (box_within(pb, sb) && inside_solid(solid, p, tol)) return true;
+  }
+  return false;
+}
+
+double volume_of(const TopoDS_Shape& s) {
   GProp_GProps props;
-  BRepGProp::VolumeProperties(common.Shape(), props);
+  BRepGProp::VolumeProperties(s, props);
   return props.Mass();
 }
 
-}  // namespace
-
-TopoDS_Shape placed_shape(const PreparedShape& p) {
-  const auto& m = p.body->placement;
-  gp_Trsf t;
-  t.SetValues(m[0], m[1], m[2], m[9], m[3], m[4], m[5], m[10], m[6], m[7], m[8], m[11]);
-  return p.shape.Moved(TopLoc_Location(t));  // a location, not a copy: placements are rigid
-}
-
-namespace {
-// The world box of a prepared body: the union of its faces' root boxes.
-compute::Box world_box(const Body& b) {
-  compute::Box box = compute::empty_box();
-  for (const FaceGrid& g : b.grids) box = compute::box_union(box, b.placed[g.level_offset.back()]);
-  return box;
-}
-
-bool box_within(const compute::Box& in, const compute::Box& out) {
-  for (int k = 0; k < 3; ++k)
-    if (in.lo[k] < out.lo[k] || in.hi[k] > out.hi[k]) return false;
-  return true;
+// Two solids interfere when some point lies strictly inside both, farther than tol
+// from both boundaries: decided from the geometry, not from a volume threshold (which
+// grows with the model and let a 0.5 mm stud pushed 5 mm into a plate pass as
+// contact). Candidates come from their Boolean common: from a point inside each
+// face of each common piece, steps along the inward normal at depths halving from
+// half the piece's thinnest extent. Touching solids leave a common of zero or
+// tolerance thickness, where no step reaches a point farther than tol inside both.
+// `volume`: the common's volume, when asked. A failed Boolean counts as interference.
+bool interfere(const TopoDS_Shape& a, const TopoDS_Shape& b, double tol, double* volume) {
+  BRepAlgoAPI_Common common(a, b);
+  if (!common.IsDone()) return true;  // unknown: never call it contact for sure
+  const TopoDS_Shape c = common.Shape();
+  if (volume) *volume = std::max(0.0, volume_of(c));
+  for (TopExp_Explorer pe(c, TopAbs_SOLID); pe.More(); pe.Next()) {
+    const TopoDS_Shape piece = pe.Current();
+    const Bnd_Box pb = box_of(piece);
+    if (pb.IsVoid()) continue;
+    double x0, y0, z0, x1, y1, z1;
+    pb.Get(x0, y0, z0, x1, y1, z1);
+    const double thinnest = std::min({x1 - x0, y1 - y0, z1 - z0});
+    int faces = 0;
+    for (TopExp_Explorer fe(piece, TopAbs_FACE); fe.More() && faces < kFacesPerPiece; fe.Next(), ++faces) {
+      const TopoDS_Face f = TopoDS::Face(fe.Current());
+      gp_Pnt p;
+      double u, v;
+      if (!BRepClass3d_SolidExplorer::FindAPointInTheFace(f, p, u, v)) continue;
+      BRepLProp_SLProps props(BRepAdaptor_Surface(f), u, v, 1, 1e-9);
+      if (!props.IsNormalDefined()) continue;
+      gp_Dir n = props.Normal();  // the surface's normal; the face's outward one when FORWARD
+      if (f.Orientation() != TopAbs_REVERSED) n.Reverse();  // now inward
+      double h = 0.5 * thinnest;
+      for (int k = 0; k < kDepths && h > 2 * tol; ++k, h *= 0.5) {
+        const gp_Pnt q = p.Translated(h * gp_Vec(n));
+        if (inside_solid(a, q, tol) && inside_solid(b, q, tol)) return true;
+      }
+    }
+  }
+  return false;
 }
 
 // Does a shape without solids (a shell, a wire) pass into the solid, not just
@@ -88,14 +158,12 @@ bool passes_inside(const TopoDS_Shape& solid, const TopoDS_Shape& other, double 
     if (inside_solid(solid, BRep_Tool::Pnt(TopoDS::Vertex(e.Current())), tol)) return true;
   return false;
 }
-}  // namespace
 
-namespace {
 // Without a solid on either side there is no inside: only clear or contact.
-// With one, a part of the other side inside it is containment when apart, and
-// interference when touching: two solids share a volume; a shell, wire or loose
-// vertex has a point strictly inside (passes_inside). A point (a null `a`, the
-// point is r.w1) is contained or not.
+// With one, a piece of the other side inside it is containment when apart, and
+// interference when touching: two solids share an inner point; a shell, wire or
+// loose vertex has a point strictly inside (passes_inside). A point (a null `a`,
+// the point is r.w1) is contained or not. Compounds are judged piece by piece.
 Classification classify_pair(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume) {
   Classification c;
   const bool touching = r.lower <= r.tolerance;
@@ -106,30 +174,24 @@ Classification classify_pair(const PreparedShape* a, const PreparedShape& b, con
   }
   const double tol = std::max(r.tolerance, 1e-7);
   const TopoDS_Shape sb = placed_shape(b), sa = a ? placed_shape(*a) : TopoDS_Shape();
-  if (!touching) {
-    // Apart surfaces: clear, unless one side holds the other, which needs its box inside the other's.
-    const compute::Box bb = world_box(*b.body);
-    compute::Box ba;
+  if (!a) {  // a point: inside a solid, on its boundary, or apart
     const Vec3 p = r.w1.point;
-    if (a) ba = world_box(*a->body);
-    else ba = {{compute::round_down(p.x), compute::round_down(p.y), compute::round_down(p.z)},
-               {compute::round_up(p.x), compute::round_up(p.y), compute::round_up(p.z)}};
-    const gp_Pnt pa = a ? any_vertex(sa) : gp_Pnt(p.x, p.y, p.z);
-    const bool contained = (solid_b && box_within(ba, bb) && inside_solid(sb, pa, tol)) ||
-                           (solid_a && box_within(bb, ba) && inside_solid(sa, any_vertex(sb), tol));
-    c.status = contained ? "containment" : "clear";
-    if (contained && want_volume && solid_a && solid_b) c.overlap_volume = common_volume(sa, sb);
+    c.status = touching ? "contact" : inside_solid(sb, gp_Pnt(p.x, p.y, p.z), tol) ? "containment" : "clear";
     return c;
   }
-  if (!a) {  // a point on a solid's boundary
-    c.status = "contact";
+  double volume = -1;
+  if (!touching) {
+    const bool contained = (solid_b && contains_a_piece(sb, sa, tol)) || (solid_a && contains_a_piece(sa, sb, tol));
+    c.status = contained ? "containment" : "clear";
+    if (contained && want_volume && solid_a && solid_b) {
+      BRepAlgoAPI_Common common(sa, sb);
+      if (common.IsDone()) c.overlap_volume = std::max(0.0, volume_of(common.Shape()));
+    }
     return c;
   }
   if (solid_a && solid_b) {
-    const double scale = std::max(a->body->model.size, b.body->model.size);
-    const double v = common_volume(sa, sb);
-    c.status = v > tol * scale * scale ? "interference" : "contact";
-    if (want_volume) c.overlap_volume = std::max(v, 0.0);
+    c.status = interfere(sa, sb, tol, want_volume ? &volume : nullptr) ? "interference" : "contact";
+    if (want_volume) c.overlap_volume = std::max(volume, 0.0);
     return c;
   }
   // A shell or a wire against a solid: does some of it lie inside?
@@ -140,7 +202,13 @@ Classification classify_pair(const PreparedShape* a, const PreparedShape& b, con
 }  // namespace
 
 Classification classify(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume) {
-  Classification c = classify_pair(a, b, r, want_volume);
+  Classification c;
+  try {
+    c = classify_pair(a, b, r, want_volume);
+  } catch (const Standard_Failure& e) {
+    // OCCT could not classify: touching may be interference, apart may be containment.
+    c.status = r.lower > r.tolerance ? "undetermined" : "interference";
+  }
   // A query that stopped early with lower <= tolerance < upper has not shown
   // that the two touch: nothing of one inside the other, and no gap proven.
   if (c.status == "contact" && !r.tolerance_reached && r.upper > r.tolerance) c.status = "undetermined";

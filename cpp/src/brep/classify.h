@@ -12,16 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "brep/prepared_shape.h"
 #include "clearance/distance.h"
 
 namespace clearance::brep {
-
-// A shape with its prepared body: what a query needs for its distance and its class.
-struct PreparedShape {
-  TopoDS_Shape shape;             // as read, without the body's placement
-  std::shared_ptr<Body> body;
-  std::vector<std::string> warnings;  // what the result cannot vouch for: faces left out, an invalid shape
-};
 
 struct Classification {
   std::string status;             // "clear", "contact", "interference", "containment", "undetermined"
@@ -30,8 +24,5 @@ struct Classification {
 
 // `a` may be null for a point query, the point being r.w1 (then clear, contact or containment).
 Classification classify(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume);
-
-// The placed OCCT shape (the body's placement applied).
-TopoDS_Shape placed_shape(const PreparedShape& p);
 
 }  // namespace clearance::brep

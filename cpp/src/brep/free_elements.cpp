@@ -18,7 +18,7 @@
 namespace clearance::brep {
 
 namespace {
-constexpr int kDeviationSamples = 200;
+constexpr int kDeviationSamples = 2000;
 }  // namespace
 
 Face free_edge_face(const TopoDS_Edge& edge, int edge_id, const TopTools_IndexedMapOfShape& vertices, double tolerance) {
@@ -35,6 +35,7 @@ Face free_edge_face(const TopoDS_Edge& edge, int edge_id, const TopTools_Indexed
   // deviation measured below say how close it is.
   Handle(Geom_Curve) source = curve;
   bool approximated = false;
+  double approximation_error = 0;  // as OCCT's approximation reports it
   Handle(Geom_Curve) basis = curve;
   while (auto t = Handle(Geom_TrimmedCurve)::DownCast(basis)) basis = t->BasisCurve();
   if (basis->IsKind(STANDARD_TYPE(Geom_OffsetCurve))) {
@@ -42,6 +43,7 @@ Face free_edge_face(const TopoDS_Edge& edge, int edge_id, const TopTools_Indexed
     if (!approx.HasResult()) throw InputError("offset curve could not be approximated by NURBS");
     source = approx.Curve();
     approximated = true;
+    approximation_error = approx.MaxError();
   }
   // The curve extruded a unit along z, converted like a face (exact NURBS, and
   // the map from our s to the edge's t, half-angle spans for conics included),
@@ -58,11 +60,13 @@ Face free_edge_face(const TopoDS_Edge& edge, int edge_id, const TopTools_Indexed
   f.surface = std::move(s);
   f.param_map = std::move(c.map);
   f.conversion_deviation = c.deviation;  // measured along t = 0, where the extrusion is the curve
+  f.approximated = approximated || c.approximated;
+  f.allowance = c.allowance;
   if (approximated) f.param_map.exact = false;  // the map was fitted to the approximation
   if (!f.param_map.exact) {
-    // No law maps s to t (a hyperbola's rational arcs, an approximated offset curve):
-    // the deviation through the map says nothing of the shape, so measure it by
-    // projection. The witnesses' t is then found the same way (exact_edge_parameter).
+    // An approximated offset curve: its parameter only nears the edge's, so the
+    // deviation through the map says little of the shape; measure it by projection.
+    // The witnesses' t is then found the same way (exact_edge_parameter).
     f.conversion_deviation = 0;
     for (int k = 0; k <= kDeviationSamples; ++k) {
       const double x = f.surface.u_min() + (f.surface.u_max() - f.surface.u_min()) * k / kDeviationSamples;
@@ -76,6 +80,7 @@ Face free_edge_face(const TopoDS_Edge& edge, int edge_id, const TopTools_Indexed
       }
       f.conversion_deviation = std::max(f.conversion_deviation, d);
     }
+    f.allowance = std::max(f.allowance, kAllowanceFactor * std::max(f.conversion_deviation, approximation_error));
   }
   EdgeUse e;  // the edge itself, for the names of its ends
   e.edge_id = edge_id;

@@ -10,6 +10,7 @@
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 #include <cmath>
+#include <cstdio>
 
 #include "brep/free_elements.h"
 #include "brep/surface_to_nurbs.h"
@@ -19,6 +20,14 @@
 namespace clearance::brep {
 
 namespace {
+
+void refuse_loose(const Face& f, double size) {
+  if (f.allowance <= kMaxAllowance * size) return;
+  char why[200];
+  std::snprintf(why, sizeof why, "%s could only be approximated within %.3g (over %.0e of the model's size)",
+                f.surface_type.c_str(), f.allowance, kMaxAllowance);
+  throw InputError(why);
+}
 
 Face convert_face(const TopoDS_Face& f, int id, const TopTools_IndexedMapOfShape& edges,
                   const TopTools_IndexedMapOfShape& vertices, double size) {
@@ -34,10 +43,30 @@ Face convert_face(const TopoDS_Face& f, int id, const TopTools_IndexedMapOfShape
   face.surface = std::move(c.nurbs);
   face.param_map = std::move(c.map);
   face.conversion_deviation = c.deviation;
+  face.approximated = c.approximated;
+  face.allowance = c.allowance;
+  refuse_loose(face, size);
   const double diag = std::hypot(face.surface.u_max() - face.surface.u_min(),
                                  face.surface.v_max() - face.surface.v_min());
   build_trims(f, edges, vertices, kTrimTolerance * diag, face);
   return face;
+}
+
+// The box of an element left out, grown by its tolerance; infinite when OCCT cannot tell.
+void element_box(const TopoDS_Shape& element, ElementIssue& issue) {
+  try {
+    Bnd_Box box;
+    BRepBndLib::Add(element, box, false);  // with the element's tolerance
+    if (box.IsVoid()) return;
+    double x0, y0, z0, x1, y1, z1;
+    box.Get(x0, y0, z0, x1, y1, z1);
+    for (double x : {x0, y0, z0, x1, y1, z1})
+      if (!std::isfinite(x)) return;
+    issue.lo = {x0, y0, z0};
+    issue.hi = {x1, y1, z1};
+  } catch (const Standard_Failure&) {
+    // the infinite box stands
+  }
 }
 
 Model convert_shape(const TopoDS_Shape& shape) {
@@ -67,22 +96,30 @@ Model convert_shape(const TopoDS_Shape& shape) {
   if (!std::isfinite(model.size)) throw InputError("the shape's bounding box is not finite (NaN or infinite coordinates)");
   const double scale = model.size > 0 ? model.size : 1.0;
 
-  // Converts one element; one that fails is reported and left out.
-  auto add = [&](const std::string& name, auto&& convert) {
+  // Converts one element; one that fails is reported with its box and left out.
+  auto add = [&](const std::string& name, const TopoDS_Shape& element, auto&& convert) {
+    ElementIssue issue{name, ""};
     try {
       model.faces.push_back(convert());
+      return;
     } catch (const Standard_Failure& e) {
-      model.failed.push_back({name, std::string("OCCT: ") + e.DynamicType()->Name() + ": " + e.GetMessageString()});
+      issue.reason = std::string("OCCT: ") + e.DynamicType()->Name() + ": " + e.GetMessageString();
     } catch (const std::exception& e) {
-      model.failed.push_back({name, e.what()});
+      issue.reason = e.what();
     }
+    element_box(element, issue);
+    model.failed.push_back(issue);
   };
   for (int i = 1; i <= faces.Extent(); ++i)
-    add("Face" + std::to_string(i), [&] { return convert_face(TopoDS::Face(faces(i)), i, edges, vertices, scale); });
+    add("Face" + std::to_string(i), faces(i), [&] { return convert_face(TopoDS::Face(faces(i)), i, edges, vertices, scale); });
   for (int i : free_edges)
-    add("Edge" + std::to_string(i), [&] { return free_edge_face(TopoDS::Edge(edges(i)), i, vertices, kMapTolerance * scale); });
+    add("Edge" + std::to_string(i), edges(i), [&] {
+      Face f = free_edge_face(TopoDS::Edge(edges(i)), i, vertices, kMapTolerance * scale);
+      refuse_loose(f, scale);
+      return f;
+    });
   for (int i : free_vertices)
-    add("Vertex" + std::to_string(i), [&] { return free_vertex_face(TopoDS::Vertex(vertices(i)), i); });
+    add("Vertex" + std::to_string(i), vertices(i), [&] { return free_vertex_face(TopoDS::Vertex(vertices(i)), i); });
   return model;
 }
 

@@ -12,6 +12,10 @@ namespace clearance::brep {
 // face's (s, t) domain diagonal.
 constexpr double kMapTolerance = 1e-10;
 constexpr double kTrimTolerance = 1e-6;
+// An approximated face (no exact NURBS form) whose allowance exceeds this, times
+// the model size, is refused and left out (its box bounds it): such a face is
+// one OCCT's approximation could not follow (an offset past a curvature radius).
+constexpr double kMaxAllowance = 1e-4;
 
 // Throws InputError for a null shape or one with nothing to measure. Faces,
 // then edges no face uses, then vertices no edge uses (brep/free_elements.h).

@@ -1,7 +1,10 @@
 #include "brep/surface_to_nurbs.h"
 
 #include <GeomConvert.hxx>
+#include <GeomConvert_ApproxCurve.hxx>
 #include <GeomConvert_ApproxSurface.hxx>
+#include <Geom_OffsetCurve.hxx>
+#include <Geom_TrimmedCurve.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <Geom_BezierSurface.hxx>
 #include <Geom_ConicalSurface.hxx>
@@ -103,16 +106,18 @@ ParamMap1D fit_direction(const Handle(Geom_Surface)& surface, const NurbsSurface
         }
       return err;
     };
-    // Affine first: it is what B-spline, Bezier and planar faces keep.
+    // Affine first: it is what B-spline, Bezier and planar faces keep; then the
+    // arcs of circles and of hyperbolas.
     ParamSpan sp{knots[k], knots[k + 1], knots[k], knots[k + 1], ParamLaw::affine};
-    const double affine_err = error_of(sp);
-    if (affine_err > tolerance) {
+    double err = error_of(sp);
+    for (ParamLaw law : {ParamLaw::half_angle, ParamLaw::hyperbolic}) {
+      if (!(err > tolerance)) break;
       ParamSpan arc = sp;
-      arc.law = ParamLaw::half_angle;
+      arc.law = law;
       const double arc_err = error_of(arc);
-      if (arc_err < affine_err) sp = arc;
-      if (std::min(arc_err, affine_err) > tolerance) exact = false;
+      if (arc_err < err) { sp = arc; err = arc_err; }
     }
+    if (!(err <= tolerance)) exact = false;
     if (sp.law != ParamLaw::affine) all_affine = false;
     map.spans.push_back(sp);
   }
@@ -137,6 +142,69 @@ std::string surface_type_name(const Handle(Geom_Surface)& surface) {
   return s->DynamicType()->Name();
 }
 
+namespace {
+
+Handle(Geom_Curve) unwrap(Handle(Geom_Curve) c) {
+  while (auto t = Handle(Geom_TrimmedCurve)::DownCast(c)) c = t->BasisCurve();
+  return c;
+}
+
+// Surfaces OCCT's exact conversion would approximate on its own, with a
+// tolerance it does not report: an offset of a freeform surface, and swept
+// surfaces of offset curves. We approximate those ourselves, tightly, and say so.
+bool is_freeform_offset(const Handle(Geom_Surface)& basis) {
+  auto o = Handle(Geom_OffsetSurface)::DownCast(basis);
+  return !o.IsNull() && o->Surface().IsNull();
+}
+
+// The swept surface's curve when it is an offset curve (no exact NURBS form), else null.
+Handle(Geom_Curve) swept_offset_curve(const Handle(Geom_Surface)& basis) {
+  Handle(Geom_Curve) curve;
+  if (auto e = Handle(Geom_SurfaceOfLinearExtrusion)::DownCast(basis)) curve = e->BasisCurve();
+  if (auto r = Handle(Geom_SurfaceOfRevolution)::DownCast(basis)) curve = r->BasisCurve();
+  return !curve.IsNull() && unwrap(curve)->IsKind(STANDARD_TYPE(Geom_OffsetCurve)) ? curve : Handle(Geom_Curve)();
+}
+
+// A bound at a periodic direction's seam within rounding of a knot (a scaled
+// sphere's u from -4.4e-15): cutting there would make a sliver span of width
+// 1e-15, which OCCT's segmentation cannot allocate. Snap it onto the knot.
+void snap_to_knots(const Handle(Geom_Surface)& basis, bool along_u, double& a, double& b) {
+  auto bs = Handle(Geom_BSplineSurface)::DownCast(basis);
+  if (bs.IsNull()) return;
+  const int n = along_u ? bs->NbUKnots() : bs->NbVKnots();
+  const double period = along_u ? (bs->IsUPeriodic() ? bs->UPeriod() : 0) : (bs->IsVPeriodic() ? bs->VPeriod() : 0);
+  const double first = along_u ? bs->UKnot(1) : bs->VKnot(1), last = along_u ? bs->UKnot(n) : bs->VKnot(n);
+  const double eps = 1e-9 * std::max(last - first, 1e-300);
+  for (double* x : {&a, &b})
+    for (int i = 1; i <= n; ++i) {
+      const double k = along_u ? bs->UKnot(i) : bs->VKnot(i);
+      const double shift = period > 0 ? period * std::round((*x - k) / period) : 0.0;
+      if (std::fabs(*x - (k + shift)) <= eps) { *x = k + shift; break; }
+    }
+}
+
+ConvertedSurface approximate(const Handle(Geom_Surface)& surface, const Handle(Geom_Surface)& source, double tolerance) {
+  // C2 where the surface is (offsets of C1 faces are C0): the approximation fits
+  // spans between the creases instead of smoothing over them.
+  const GeomAbs_Shape cont = std::min(source->Continuity(), GeomAbs_C2);
+  GeomConvert_ApproxSurface approx(source, tolerance, cont, cont, 9, 9, 200, 1);
+  if (!approx.HasResult()) throw InputError(surface_type_name(surface) + " surface could not be approximated by NURBS");
+  Handle(Geom_BSplineSurface) b = approx.Surface();
+  if (b->IsUPeriodic()) b->SetUNotPeriodic();
+  if (b->IsVPeriodic()) b->SetVNotPeriodic();
+  ConvertedSurface out;
+  out.nurbs = from_bspline(b);
+  const std::string problem = validate(out.nurbs);
+  if (!problem.empty()) throw InputError("approximated surface is invalid: " + problem);
+  out.approximated = true;  // the identity map: the approximation keeps the parameters
+  out.deviation = std::max(measure_deviation(surface, out.nurbs, out.map, true), approx.MaxError());
+  if (!std::isfinite(out.deviation)) throw InputError(surface_type_name(surface) + " surface: its approximation has no finite deviation");
+  out.allowance = kAllowanceFactor * out.deviation;
+  return out;
+}
+
+}  // namespace
+
 ConvertedSurface surface_to_nurbs(const Handle(Geom_Surface)& surface, double u0, double u1,
                                   double v0, double v1, double tolerance) {
   for (double x : {u0, u1, v0, v1})
@@ -145,6 +213,8 @@ ConvertedSurface surface_to_nurbs(const Handle(Geom_Surface)& surface, double u0
   double U1, U2, V1, V2;
   const Handle(Geom_Surface) basis = unwrap(surface);
   basis->Bounds(U1, U2, V1, V2);
+  snap_to_knots(basis, true, u0, u1);
+  snap_to_knots(basis, false, v0, v1);
   if (!basis->IsUPeriodic()) { u0 = std::max(u0, U1); u1 = std::min(u1, U2); }
   else u1 = std::min(u1, u0 + basis->UPeriod());
   if (!basis->IsVPeriodic()) { v0 = std::max(v0, V1); v1 = std::min(v1, V2); }
@@ -159,18 +229,29 @@ ConvertedSurface surface_to_nurbs(const Handle(Geom_Surface)& surface, double u0
                               (!basis->IsVPeriodic() || (v0 >= V1 && v1 <= V2));
   Handle(Geom_Surface) source = basis;
   if (!freeform || !inside_natural) source = new Geom_RectangularTrimmedSurface(basis, u0, u1, v0, v1);
-
-  Handle(Geom_BSplineSurface) b;
-  if (basis->IsKind(STANDARD_TYPE(Geom_OffsetSurface)) &&
-      Handle(Geom_OffsetSurface)::DownCast(basis)->Surface().IsNull()) {
-    // An offset of a freeform surface has no exact NURBS form: approximate it
-    // tightly and let the measured deviation say how close it is.
-    GeomConvert_ApproxSurface approx(source, tolerance, GeomAbs_C2, GeomAbs_C2, 9, 9, 200, 1);
-    if (!approx.HasResult()) throw InputError("offset surface could not be approximated by NURBS");
-    b = approx.Surface();
-  } else {
-    b = GeomConvert::SurfaceToBSplineSurface(source);
+  if (is_freeform_offset(basis)) return approximate(surface, source, tolerance);
+  if (const Handle(Geom_Curve) curve = swept_offset_curve(basis); !curve.IsNull()) {
+    // The same sweep of the curve approximated in its own parameter (one dimension:
+    // tight and reliable), then converted exactly; a sweep moves points rigidly, so
+    // the surfaces lie as far apart as the curves do.
+    const bool along_u = basis->IsKind(STANDARD_TYPE(Geom_SurfaceOfLinearExtrusion));  // extrusions: the curve runs along u
+    const double c0 = along_u ? u0 : v0, c1 = along_u ? u1 : v1;
+    GeomConvert_ApproxCurve approx(new Geom_TrimmedCurve(curve, c0, c1), tolerance, GeomAbs_C2, 200, 9);
+    if (!approx.HasResult()) throw InputError("offset curve of a swept surface could not be approximated by NURBS");
+    Handle(Geom_Surface) swept;
+    if (auto e = Handle(Geom_SurfaceOfLinearExtrusion)::DownCast(basis))
+      swept = new Geom_SurfaceOfLinearExtrusion(approx.Curve(), e->Direction());
+    else
+      swept = new Geom_SurfaceOfRevolution(approx.Curve(), Handle(Geom_SurfaceOfRevolution)::DownCast(basis)->Axis());
+    ConvertedSurface out = surface_to_nurbs(swept, u0, u1, v0, v1, tolerance);
+    out.approximated = true;
+    out.deviation = std::max(measure_deviation(surface, out.nurbs, out.map, true), approx.MaxError());
+    if (!std::isfinite(out.deviation)) throw InputError("swept offset curve: its approximation has no finite deviation");
+    out.allowance = kAllowanceFactor * out.deviation;
+    return out;
   }
+
+  Handle(Geom_BSplineSurface) b = GeomConvert::SurfaceToBSplineSurface(source);
   if (b->IsUPeriodic()) b->SetUNotPeriodic();
   if (b->IsVPeriodic()) b->SetVNotPeriodic();
 
@@ -189,24 +270,42 @@ ConvertedSurface surface_to_nurbs(const Handle(Geom_Surface)& surface, double u0
   bool exact = true;
   out.map.u = fit_direction(surface, out.nurbs, true, tolerance, exact);
   out.map.v = fit_direction(surface, out.nurbs, false, tolerance, exact);
-  out.map.exact = exact;
+  // No law maps our parameters onto the surface's: the trims (in its parameters)
+  // could not be placed on ours. Approximate in its own parameters instead.
+  if (!exact) return approximate(surface, source, tolerance);
   out.deviation = measure_deviation(surface, out.nurbs, out.map);
   return out;
 }
 
-double measure_deviation(const Handle(Geom_Surface)& surface, const NurbsSurface& s, const ParamMap& map) {
+double measure_deviation(const Handle(Geom_Surface)& surface, const NurbsSurface& s, const ParamMap& map, bool dense) {
   const double a0 = s.u_min(), a1 = s.u_max(), b0 = s.v_min(), b1 = s.v_max();
   double dev = 0;
   auto probe = [&](double a, double b) {
     const Vec2 uv = map.to_original({a, b});
-    dev = std::max(dev, gap(evaluate(s, a, b), original(surface, uv.x, uv.y)));
+    const double d = gap(evaluate(s, a, b), original(surface, uv.x, uv.y));
+    dev = std::isnan(d) ? INFINITY : std::max(dev, d);
   };
-  constexpr int kGrid = 12, kRandom = 100;
-  for (int i = 0; i <= kGrid; ++i)
-    for (int j = 0; j <= kGrid; ++j) probe(a0 + (a1 - a0) * i / kGrid, b0 + (b1 - b0) * j / kGrid);
+  // Grid lines: uniform, or kPerSpan per knot span (capped), so that every span is seen.
+  auto lines = [&](const std::vector<double>& knots, int degree, int count, double lo, double hi) {
+    std::vector<double> out;
+    constexpr int kGrid = 12, kPerSpan = 5, kMaxLines = 200;
+    if (!dense) {
+      for (int i = 0; i <= kGrid; ++i) out.push_back(lo + (hi - lo) * i / kGrid);
+      return out;
+    }
+    std::vector<double> br(knots.begin() + degree, knots.begin() + count + 1);
+    br.erase(std::unique(br.begin(), br.end()), br.end());
+    const int per = std::max(1, std::min(kPerSpan, kMaxLines / std::max<int>(1, int(br.size()) - 1)));
+    for (size_t k = 0; k + 1 < br.size(); ++k)
+      for (int i = 0; i < per; ++i) out.push_back(br[k] + (br[k + 1] - br[k]) * (i + 0.5) / per);
+    for (double x : br) out.push_back(x);
+    return out;
+  };
+  for (double a : lines(s.knots_u, s.degree_u, s.count_u, a0, a1))
+    for (double b : lines(s.knots_v, s.degree_v, s.count_v, b0, b1)) probe(a, b);
   std::mt19937 rng(12345);
   std::uniform_real_distribution<double> ru(a0, a1), rv(b0, b1);
-  for (int i = 0; i < kRandom; ++i) probe(ru(rng), rv(rng));
+  for (int i = 0; i < (dense ? 2000 : 100); ++i) probe(ru(rng), rv(rng));
   return dev;
 }
 

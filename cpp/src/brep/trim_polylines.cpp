@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "brep/chord_bound.h"
 #include "clearance/errors.h"
 
 namespace clearance::brep {
@@ -22,41 +23,38 @@ namespace {
 
 constexpr int kMaxDepth = 14;  // at most 2^14 segments per initial segment
 
-double chord_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-  double f = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
-  f = std::clamp(f, 0.0, 1.0);
-  return std::hypot(p.x - a.x - f * dx, p.y - a.y - f * dy);
-}
-
+// Samples a pcurve in our (s, t): segments start at the ends and knots
+// (ChordBound::breaks) and halve while their proven deviation exceeds the tolerance.
 struct Sampler {
   const Handle(Geom2d_Curve)& curve;
   const ParamMap& map;
+  const ChordBound& bound;
   double tolerance;
   Vec2 at(double t) const {
     const gp_Pnt2d p = curve->Value(t);
     return map.from_original({p.X(), p.Y()});
   }
-  // Appends samples in (ta, tb]; splits while an interior probe leaves the chord.
-  void refine(double ta, Vec2 a, double tb, Vec2 b, int depth, EdgeUse& e) const {
-    double worst = 0;
-    for (double f : {0.25, 0.5, 0.75}) worst = std::max(worst, chord_distance(at(ta + f * (tb - ta)), a, b));
-    if (worst > tolerance && depth < kMaxDepth) {
+  // Appends samples in (ta, tb].
+  void refine(double ta, double tb, int depth, EdgeUse& e, bool& straight) const {
+    bool line = false;
+    const double dev = bound.st(ta, tb, map, &line);
+    if (!(dev <= tolerance) && depth < kMaxDepth) {
       const double tm = 0.5 * (ta + tb);
-      const Vec2 m = at(tm);
-      refine(ta, a, tm, m, depth + 1, e);
-      refine(tm, m, tb, b, depth + 1, e);
+      refine(ta, tm, depth + 1, e, straight);
+      refine(tm, tb, depth + 1, e, straight);
       return;
     }
-    // Measured deviation of the final segment, on finer probes than the split test.
-    for (int k = 1; k < 8; ++k) e.deviation = std::max(e.deviation, chord_distance(at(ta + k * (tb - ta) / 8), a, b));
+    if (!std::isfinite(dev))  // a control point with a non-positive weight, a NaN: nothing bounds the curve
+      throw InputError("Edge" + std::to_string(e.edge_id) + ": its curve on the face has no bounded deviation from its chords");
+    straight = straight && line;
+    e.deviation = std::max(e.deviation, dev);
     e.t.push_back(tb);
-    e.st.push_back(b);
+    e.st.push_back(at(tb));
   }
 };
 
 EdgeUse sample_edge(const TopoDS_Edge& edge, const TopoDS_Face& face, const ParamMap& map,
-                    double tolerance, int edge_id) {
+                    double tolerance, int edge_id, bool& straight, bool& proven) {
   double first, last;
   const Handle(Geom2d_Curve) curve = BRep_Tool::CurveOnSurface(edge, face, first, last);
   if (curve.IsNull()) throw InputError("Edge" + std::to_string(edge_id) + " has no curve on the face (pcurve)");
@@ -64,14 +62,25 @@ EdgeUse sample_edge(const TopoDS_Edge& edge, const TopoDS_Face& face, const Para
   e.edge_id = edge_id;
   e.seam = BRep_Tool::IsClosed(edge, face);
   e.degenerate = BRep_Tool::Degenerated(edge);
-  const Sampler sampler{curve, map, tolerance};
-  const int initial = curve->IsKind(STANDARD_TYPE(Geom2d_Line)) ? 2 : 16;
-  e.t.push_back(first);
-  e.st.push_back(sampler.at(first));
-  for (int i = 0; i < initial; ++i) {
-    const double ta = first + (last - first) * i / initial, tb = first + (last - first) * (i + 1) / initial;
-    sampler.refine(ta, e.st.back(), tb, sampler.at(tb), 0, e);
+  const ChordBound bound(curve, first, last);
+  proven = bound.proven();
+  const Sampler sampler{curve, map, bound, tolerance};
+  // Lines need no more than their ends (two segments keep a midpoint for the polish's
+  // snap); curves start from 16 segments, and at every knot.
+  const bool line = curve->IsKind(STANDARD_TYPE(Geom2d_Line));
+  std::vector<double> starts = bound.breaks();
+  const int initial = line ? 2 : 16;
+  if (int(starts.size()) - 1 < initial) {
+    starts.clear();
+    for (int i = 0; i <= initial; ++i) starts.push_back(first + (last - first) * i / initial);
+    for (double k : bound.breaks()) starts.push_back(k);
+    std::sort(starts.begin(), starts.end());
+    starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
   }
+  e.t.push_back(starts.front());
+  e.st.push_back(sampler.at(starts.front()));
+  straight = true;
+  for (size_t i = 0; i + 1 < starts.size(); ++i) sampler.refine(starts[i], starts[i + 1], 0, e, straight);
   return e;
 }
 
@@ -101,14 +110,16 @@ void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge
     TrimLoop loop;
     loop.outer = wire.IsSame(outer);
     for (const TopoDS_Edge& edge : wire_edges(wire, face)) {
-      EdgeUse e = sample_edge(edge, face, out.param_map, tolerance, edge_ids.FindIndex(edge));
+      bool straight = false, proven = true;
+      EdgeUse e = sample_edge(edge, face, out.param_map, tolerance, edge_ids.FindIndex(edge), straight, proven);
+      loop.proven = loop.proven && proven;
       // The edge's FORWARD vertex sits at its first parameter, the REVERSED one at its last.
       e.vertex_first = vertex_ids.FindIndex(TopExp::FirstVertex(edge, false));
       e.vertex_last = vertex_ids.FindIndex(TopExp::LastVertex(edge, false));
       std::vector<Vec2> piece = e.st;
       if (edge.Orientation() == TopAbs_REVERSED) std::reverse(piece.begin(), piece.end());
       loop.deviation = std::max(loop.deviation, e.deviation);
-      piece_exact.push_back(e.deviation <= 1e-14 * std::max(1.0, std::fabs(piece.front().x) + std::fabs(piece.front().y)));
+      piece_exact.push_back(straight);
       pieces.push_back(std::move(piece));
       out.edges.push_back(std::move(e));
     }

@@ -7,19 +7,59 @@ namespace clearance {
 
 namespace {
 
+struct Frame {  // a span's centres and half lengths
+  double ms, hs, mu, hu;
+};
+
+Frame frame(const ParamSpan& sp) {
+  return {0.5 * (sp.s0 + sp.s1), 0.5 * (sp.s1 - sp.s0), 0.5 * (sp.u0 + sp.u1), 0.5 * (sp.u1 - sp.u0)};
+}
+
 double forward(const ParamSpan& sp, double s) {
-  const double ms = 0.5 * (sp.s0 + sp.s1), hs = 0.5 * (sp.s1 - sp.s0);
-  const double mu = 0.5 * (sp.u0 + sp.u1), hu = 0.5 * (sp.u1 - sp.u0);
-  const double x = (s - ms) / hs;  // -1 .. 1 on the span
-  if (sp.law == ParamLaw::affine) return mu + x * hu;
-  return mu + 2.0 * std::atan(x * std::tan(0.5 * hu));
+  const Frame f = frame(sp);
+  const double x = (s - f.ms) / f.hs;  // -1 .. 1 on the span
+  switch (sp.law) {
+    case ParamLaw::affine: return f.mu + x * f.hu;
+    case ParamLaw::half_angle: return f.mu + 2.0 * std::atan(x * std::tan(0.5 * f.hu));
+    case ParamLaw::hyperbolic: return f.mu + 2.0 * std::atanh(x * std::tanh(0.5 * f.hu));
+  }
+  return s;
 }
 
 double inverse(const ParamSpan& sp, double u) {
-  const double ms = 0.5 * (sp.s0 + sp.s1), hs = 0.5 * (sp.s1 - sp.s0);
-  const double mu = 0.5 * (sp.u0 + sp.u1), hu = 0.5 * (sp.u1 - sp.u0);
-  if (sp.law == ParamLaw::affine) return ms + hs * (u - mu) / hu;
-  return ms + hs * std::tan(0.5 * (u - mu)) / std::tan(0.5 * hu);
+  const Frame f = frame(sp);
+  switch (sp.law) {
+    case ParamLaw::affine: return f.ms + f.hs * (u - f.mu) / f.hu;
+    case ParamLaw::half_angle: return f.ms + f.hs * std::tan(0.5 * (u - f.mu)) / std::tan(0.5 * f.hu);
+    case ParamLaw::hyperbolic: return f.ms + f.hs * std::tanh(0.5 * (u - f.mu)) / std::tanh(0.5 * f.hu);
+  }
+  return u;
+}
+
+// |ds/du| and |d2s/du2| of one span's inverse at u. With y = (u - mu) / 2 and c = hs / (2 g(hu / 2)):
+//   half_angle: s' = c sec^2 y,   s'' = c sec^2 y tan y
+//   hyperbolic: s' = c sech^2 y,  s'' = -c sech^2 y tanh y
+void inverse_derivatives(const ParamSpan& sp, double u, double& d1, double& d2) {
+  const Frame f = frame(sp);
+  const double y = 0.5 * (u - f.mu);
+  switch (sp.law) {
+    case ParamLaw::affine:
+      d1 = std::fabs(f.hs / f.hu);
+      d2 = 0;
+      return;
+    case ParamLaw::half_angle: {
+      const double c = std::fabs(f.hs / (2 * std::tan(0.5 * f.hu))), sec2 = 1 / (std::cos(y) * std::cos(y));
+      d1 = c * sec2;
+      d2 = c * sec2 * std::fabs(std::tan(y));
+      return;
+    }
+    case ParamLaw::hyperbolic: {
+      const double c = std::fabs(f.hs / (2 * std::tanh(0.5 * f.hu))), sech2 = 1 / (std::cosh(y) * std::cosh(y));
+      d1 = c * sech2;
+      d2 = c * sech2 * std::fabs(std::tanh(y));
+      return;
+    }
+  }
 }
 
 // The span that holds x (by s or by u); outside the range, the end span extends.
@@ -40,6 +80,44 @@ double ParamMap1D::to_original(double s) const {
 double ParamMap1D::from_original(double u) const {
   if (spans.empty()) return u;
   return inverse(locate(spans, u, [](const ParamSpan& sp) { return sp.u0; }), u);
+}
+
+void ParamMap1D::inverse_derivative_bounds(double u0, double u1, double& d1, double& d2, bool& smooth) const {
+  d1 = spans.empty() ? 1 : 0;
+  d2 = 0;
+  smooth = true;
+  if (spans.empty()) return;
+  if (u1 < u0) std::swap(u0, u1);
+  // Every span the interval meets, the end spans extended as from_original extends them.
+  double last_d1 = -1;
+  for (size_t k = 0; k < spans.size(); ++k) {
+    const ParamSpan& sp = spans[k];
+    const double lo = k == 0 ? -INFINITY : sp.u0, hi = k + 1 == spans.size() ? INFINITY : sp.u1;
+    if (u1 < lo || u0 > hi) continue;
+    const double a = std::max(u0, lo), b = std::min(u1, hi);
+    // On one span |s'| and |s''| are monotone in |y| but for the hyperbolic s'', which
+    // peaks at |tanh y| = 1/sqrt(3): the ends, the centre and that point cover the maxima.
+    const Frame f = frame(sp);
+    const double peak = 2 * std::atanh(1 / std::sqrt(3.0));
+    double probes[5] = {a, b, std::clamp(f.mu, a, b), std::clamp(f.mu + peak, a, b), std::clamp(f.mu - peak, a, b)};
+    for (double u : probes) {
+      double x1, x2;
+      inverse_derivatives(sp, u, x1, x2);
+      d1 = std::max(d1, x1);
+      d2 = std::max(d2, x2);
+    }
+    // A joint inside the interval: does s' agree from both sides?
+    if (last_d1 >= 0 && a > u0) {
+      double x1, x2;
+      inverse_derivatives(sp, a, x1, x2);
+      if (std::fabs(x1 - last_d1) > 1e-9 * std::max(x1, last_d1)) smooth = false;
+    }
+    double e1, e2;
+    inverse_derivatives(sp, b, e1, e2);
+    last_d1 = e1;
+  }
+  d1 *= 1 + 1e-12;
+  d2 *= 1 + 1e-12;
 }
 
 }  // namespace clearance

@@ -39,6 +39,10 @@ class Body {
 
   std::vector<std::vector<TrimSegment>> trim_segments;  // per face: its trim polygon, for clipping boundary patches
 
+  // The largest Face::allowance (approximated surfaces): a query's bounds are those of
+  // the model, and the shape lies within this of it.
+  double allowance = 0;
+
   std::unique_ptr<compute::Resident> resident;
   BodySummary summary;
 };

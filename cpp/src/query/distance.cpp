@@ -116,6 +116,37 @@ struct Side {
     clip_patch(*body, p);  // an empty clip makes every bound of the patch infinite
     return p;
   }
+  // The shape lies within this of the model (approximated faces, Face::allowance).
+  double allowance() const { return body ? body->allowance : 0.0; }
+  // The world box of everything on this side (the union of its faces' root boxes).
+  Box world_box() const {
+    Box all = compute::empty_box();
+    for (int r : roots()) all = compute::box_union(all, boxes()[r]);
+    return all;
+  }
+  // World boxes of the elements the model left out (Model::failed), rounded outward.
+  std::vector<Box> left_out_boxes() const {
+    std::vector<Box> out;
+    if (!body) return out;
+    const auto& m = body->placement;
+    for (const ElementIssue& e : body->model.failed) {
+      Box b = compute::empty_box();
+      for (int c = 0; c < 8; ++c) {
+        const Vec3 p{c & 1 ? e.hi.x : e.lo.x, c & 2 ? e.hi.y : e.lo.y, c & 4 ? e.hi.z : e.lo.z};
+        const double q[3] = {m[0] * p.x + m[1] * p.y + m[2] * p.z + m[9], m[3] * p.x + m[4] * p.y + m[5] * p.z + m[10],
+                             m[6] * p.x + m[7] * p.y + m[8] * p.z + m[11]};
+        for (int k = 0; k < 3; ++k) {
+          // An unknown (infinite) box, or one the motion rounds: grown by a relative hair.
+          const float lo = std::isfinite(q[k]) ? compute::round_down(q[k] - 1e-12 * std::fabs(q[k])) : -INFINITY;
+          const float hi = std::isfinite(q[k]) ? compute::round_up(q[k] + 1e-12 * std::fabs(q[k])) : INFINITY;
+          b.lo[k] = std::min(b.lo[k], lo);
+          b.hi[k] = std::max(b.hi[k], hi);
+        }
+      }
+      out.push_back(b);
+    }
+    return out;
+  }
   // Bit k set: corner k of the patch is on the face. Computed once per patch.
   int corners_on_face(Patch& p) const {
     if (p.corners_on_face >= 0) return p.corners_on_face;
@@ -152,7 +183,10 @@ Witness make_witness(const Side& s, int face, Vec2 st, Vec3 point) {
 void name_element(const Side& s, Witness& w) {
   if (!s.body || w.face < 0) return;
   const Face& f = s.body->model.faces[w.face];
-  const double eps = 1e-12 * (std::fabs(w.st.x) + std::fabs(w.st.y) + 1);
+  // Per direction: the two parameters' ranges may differ by orders of magnitude.
+  const NurbsSurface& ns = f.surface;
+  const double eps_s = 1e-12 * (std::fabs(w.st.x) + ns.u_max() - ns.u_min());
+  const double eps_t = 1e-12 * (std::fabs(w.st.y) + ns.v_max() - ns.v_min());
   if (f.free_vertex) { w.vertex_id = f.free_vertex; return; }
   if (f.free_edge) {
     w.edge_id = f.free_edge;
@@ -160,7 +194,7 @@ void name_element(const Side& s, Witness& w) {
     w.uv = {};
     for (const EdgeUse& e : f.edges)  // the edge itself: its ends are its vertices
       for (size_t k : {size_t(0), e.st.size() - 1})
-        if (k < e.st.size() && k < e.t.size() && std::fabs(w.st.x - e.st[k].x) <= eps) {
+        if (k < e.st.size() && k < e.t.size() && std::fabs(w.st.x - e.st[k].x) <= eps_s) {
           w.vertex_id = k ? e.vertex_last : e.vertex_first;
           w.t = e.t[k];
         }
@@ -168,7 +202,7 @@ void name_element(const Side& s, Witness& w) {
   }
   for (const EdgeUse& e : f.edges)
     for (size_t k = 0; k < e.st.size(); ++k)
-      if (std::fabs(e.st[k].x - w.st.x) <= eps && std::fabs(e.st[k].y - w.st.y) <= eps) {
+      if (std::fabs(e.st[k].x - w.st.x) <= eps_s && std::fabs(e.st[k].y - w.st.y) <= eps_t) {
         const int v = k == 0 ? e.vertex_first : k + 1 == e.st.size() ? e.vertex_last : 0;
         if (v) { w.vertex_id = v; w.edge_id = e.edge_id; w.t = e.t[k]; return; }
         if (!w.edge_id) { w.edge_id = e.edge_id; w.t = e.t[k]; }
@@ -180,12 +214,44 @@ void offer(Best& best, double d, const Witness& a, const Witness& b) {
 }
 
 double scene_size(const Side& a, const Side& b) {
-  Box all = compute::empty_box();
-  for (const Side* s : {&a, &b})
-    for (int r : s->roots()) all = compute::box_union(all, s->boxes()[r]);
+  const Box all = compute::box_union(a.world_box(), b.world_box());
   if (compute::box_is_empty(all)) return 1.0;
   const double dx = all.hi[0] - all.lo[0], dy = all.hi[1] - all.lo[1], dz = all.hi[2] - all.lo[2];
   return std::max(std::sqrt(dx * dx + dy * dy + dz * dz), 1e-300);
+}
+
+// The largest coordinate magnitude of the scene: double rounding of points grows with
+// it, whatever the shapes' size (two small parts 1e6 from the origin).
+double scene_magnitude(const Side& a, const Side& b) {
+  const Box all = compute::box_union(a.world_box(), b.world_box());
+  double m = 0;
+  for (int k = 0; k < 3 && !compute::box_is_empty(all); ++k)
+    m = std::max({m, std::fabs(double(all.lo[k])), std::fabs(double(all.hi[k]))});
+  return std::isfinite(m) ? m : 0.0;
+}
+
+double box_gap(const Box& a, const Box& b) {
+  double g2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double g = std::max({0.0, double(a.lo[k]) - double(b.hi[k]), double(b.lo[k]) - double(a.hi[k])});
+    g2 += g * g;
+  }
+  return std::isfinite(g2) ? std::sqrt(g2) : 0.0;
+}
+
+// A lower bound of the distance between what one side's model left out (faces that
+// could not be converted) and anything of the other side: their boxes' gap.
+// Infinite when nothing was left out.
+double left_out_floor(const Side& A, const Side& B) {
+  double floor = INFINITY;
+  const std::vector<Box> la = A.left_out_boxes(), lb = B.left_out_boxes();
+  const Box wa = A.world_box(), wb = B.world_box();
+  for (const Box& x : la) {
+    floor = std::min(floor, box_gap(x, wb));
+    for (const Box& y : lb) floor = std::min(floor, box_gap(x, y));
+  }
+  for (const Box& y : lb) floor = std::min(floor, box_gap(y, wa));
+  return floor;
 }
 
 DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
@@ -197,7 +263,15 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   res.stats.device = backend.name();
   const double size = scene_size(A, B);
   res.tolerance = req.tolerance >= 0 ? req.tolerance : req.relative_tolerance * size;
-  const double margin = 1e-13 * size;  // rounding of the double geometry behind each lower bound
+  // Rounding of the double geometry behind each lower bound: relative to the scene's
+  // size and to its coordinates' magnitude.
+  const double margin = 1e-13 * (size + scene_magnitude(A, B));
+  // Approximated faces: the model's lower bound drops by both sides' allowances, and
+  // the witnesses, moved onto the shapes (brep/witness_check.h), may add as much to
+  // `upper`: the refinement aims that much tighter (down to a tenth of the tolerance;
+  // beyond that the tolerance cannot be met, and the result says so).
+  const double allowance = A.allowance() + B.allowance();
+  const double target = std::max(res.tolerance - 2 * allowance, 0.1 * res.tolerance);
   long refinement_cap = req.max_pairs, traversal_cap = kTraversalPairFactor * req.max_pairs;
   if (req.memory_budget > 0) {  // a smaller budget stops sooner, with a wider certified interval
     auto fit = [&](long& cap, double bytes_per_pair) {
@@ -382,13 +456,13 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     for (const Pair& p : pairs)
       if (p.lower <= best.d) { live.push_back(p); lower = std::min(lower, p.lower); }
     pairs.swap(live);
-    if (best.d - lower <= res.tolerance) { res.stop_reason = "tolerance met"; break; }
+    if (best.d - lower <= target) { res.stop_reason = "tolerance met"; break; }
     if (!res.stop_reason.empty()) break;
     if (round >= req.max_refinements) { res.stop_reason = "refinement cap"; break; }
     if (const char* why = interrupted()) { res.stop_reason = why; break; }
     // Only pairs whose lower bound is more than the tolerance below `upper` need
     // refining; the others already bound the minimum well enough and stay as they are.
-    const double settle = best.d - res.tolerance;
+    const double settle = best.d - target;
     std::vector<int> open;
     for (size_t i = 0; i < pairs.size(); ++i)
       if (pairs[i].lower < settle) open.push_back(int(i));
@@ -456,11 +530,14 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   if (!pairs.empty()) {  // a last polish of the best pair
     auto it = std::min_element(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.lower < y.lower; });
     polish(*it);
-    if (best.d - lower <= res.tolerance) res.stop_reason = "tolerance met";
+    if (best.d - lower <= target) res.stop_reason = "tolerance met";
   }
   res.stats.t_refine = since(t0) - res.stats.t_polish;
 
-  res.lower = std::min({lower, best.d, traversal_floor});
+  // The model's interval, widened by the approximations' allowances, and never above
+  // what the left-out faces' boxes allow.
+  const double left_out = left_out_floor(A, B);
+  res.lower = std::min(std::max(0.0, std::min({lower, best.d, traversal_floor}) - allowance), left_out);
   res.upper = best.d;
   res.w1 = best.a;
   res.w2 = best.b;
@@ -468,6 +545,9 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   name_element(B, res.w2);
   res.tolerance_reached = res.upper - res.lower <= res.tolerance;
   if (traversal_floor < INFINITY && !res.tolerance_reached) res.stop_reason = traversal_reason;
+  if (!res.tolerance_reached && left_out < res.upper) res.stop_reason = "faces left out";
+  else if (!res.tolerance_reached && allowance > 0 && res.stop_reason == "tolerance met")
+    res.stop_reason = "approximation allowance";
   res.theorem1_bound = theorem_k;
   res.theorem2_bound = std::sqrt(4 * theorem_k * res.upper + theorem_k * theorem_k);
   res.stats.t_total = since(t_start);

@@ -72,7 +72,9 @@ double polish_pair(PolishPoint& a, PolishPoint& b, int iterations) {
     for (int i = 0; i < n; ++i) scale = std::max(scale, dot(J[i], J[i]));
     for (int i = 0; i < n; ++i) {
       for (int j = 0; j < n; ++j) A[i][j] = dot(J[i], J[j]);
-      A[i][i] += lambda * (scale > 0 ? scale : 1.0);
+      // Marquardt's scaling: each unknown damped by its own curvature, so that the
+      // step does not depend on the parameters' scale (knots over [0, 1e5] or [0, 1]).
+      A[i][i] += lambda * (A[i][i] > 1e-300 * scale ? A[i][i] : (scale > 0 ? scale : 1.0));
       g[i] = -dot(J[i], r);
     }
     if (!solve(n, A, g, x)) break;

@@ -1,6 +1,7 @@
 // prepare(): the stages of DESIGN.md 2, timed: plan the grids, evaluate them,
 // classify cells against the trims, bound K and build the leaf boxes, build
 // the hierarchy, fill the voxels, and keep the static arrays on the device.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -109,6 +110,8 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
       for (const Vec2& p : l.points)
         if (!std::isfinite(p.x) || !std::isfinite(p.y))
           throw InputError(element_name(f) + ": a trim point with a NaN or infinite coordinate");
+    if (!(f.allowance >= 0) || !std::isfinite(f.allowance))
+      throw InputError(element_name(f) + ": its approximation allowance is not a finite, non-negative number");
     // The refinement halves a free edge along s only, and a free vertex not at all,
     // with K scaled to match: right only if the surface does not move there.
     const NurbsSurface& s = f.surface;
@@ -146,6 +149,7 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
     extent *= 2;
   }
   body->model = std::move(model);
+  for (const Face& f : body->model.faces) body->allowance = std::max(body->allowance, f.allowance);
   lay_out_body(body->model, plans, body->tables, body->grids);
   for (const Face& f : body->model.faces) body->trim_segments.push_back(trim_segments(f));
   body->summary.deviation_target = target;

@@ -1,0 +1,51 @@
+#include "brep/prepared_shape.h"
+
+#include <BRepCheck_Analyzer.hxx>
+#include <TopExp.hxx>
+#include <TopLoc_Location.hxx>
+#include <algorithm>
+#include <cstdio>
+#include <gp_Trsf.hxx>
+
+#include "brep/model_from_shape.h"
+#include "query/body.h"
+
+namespace clearance::brep {
+
+std::shared_ptr<PreparedShape> prepare_shape(const TopoDS_Shape& shape, const PrepareOptions& options) {
+  auto p = std::make_shared<PreparedShape>();
+  p->shape = shape;
+  Model model = model_from_shape(shape);
+  for (const ElementIssue& f : model.failed)
+    p->warnings.push_back(f.element + " could not be converted and is left out (" + f.reason +
+                          "); the distance is certified above its box only");
+  for (const Face& f : model.faces)
+    if (f.approximated) {
+      char line[240];
+      std::snprintf(line, sizeof line,
+                    "%s (%s) has no exact NURBS form: it is approximated within %.2g (measured on dense samples, "
+                    "not proven), and the bounds are widened by that much",
+                    element_name(f).c_str(), f.surface_type.c_str(), f.allowance);
+      p->warnings.push_back(line);
+    }
+  for (const Face& f : model.faces)
+    if (std::any_of(f.loops.begin(), f.loops.end(), [](const TrimLoop& l) { return !l.proven; }))
+      p->warnings.push_back(element_name(f) + " has a trim curve (an offset curve) whose distance from its polyline is "
+                                              "measured on samples, not proven");
+  if (!BRepCheck_Analyzer(shape, false).IsValid())
+    p->warnings.push_back("the shape fails OCCT's validity check (BRepCheck); the distance is that of its faces as given");
+  TopExp::MapShapes(shape, TopAbs_FACE, p->faces);
+  TopExp::MapShapes(shape, TopAbs_EDGE, p->edges);
+  TopExp::MapShapes(shape, TopAbs_VERTEX, p->vertices);
+  p->body = prepare(std::move(model), options);
+  return p;
+}
+
+TopoDS_Shape placed_shape(const PreparedShape& p) {
+  const auto& m = p.body->placement;
+  gp_Trsf t;
+  t.SetValues(m[0], m[1], m[2], m[9], m[3], m[4], m[5], m[10], m[6], m[7], m[8], m[11]);
+  return p.shape.Moved(TopLoc_Location(t));  // a location, not a copy: placements are rigid
+}
+
+}  // namespace clearance::brep

@@ -1,0 +1,118 @@
+#include "brep/witness_check.h"
+
+#include <BRepBuilderAPI_MakeVertex.hxx>
+#include <BRepClass_FaceClassifier.hxx>
+#include <BRepExtrema_DistShapeShape.hxx>
+#include <BRep_Tool.hxx>
+#include <GeomAPI_ProjectPointOnCurve.hxx>
+#include <Geom_Curve.hxx>
+#include <Geom_Surface.hxx>
+#include <Geom2d_Curve.hxx>
+#include <Standard_Failure.hxx>
+#include <TopoDS.hxx>
+#include <cmath>
+
+#include "query/body.h"
+
+namespace clearance::brep {
+
+namespace {
+
+// The body's placement and its inverse: the check works in the shape's own frame.
+gp_Pnt to_local(const compute::Motion& m, const Vec3& p) {
+  const Vec3 d = p - Vec3{m[9], m[10], m[11]};
+  return {m[0] * d.x + m[3] * d.y + m[6] * d.z, m[1] * d.x + m[4] * d.y + m[7] * d.z, m[2] * d.x + m[5] * d.y + m[8] * d.z};
+}
+Vec3 to_world(const compute::Motion& m, const gp_Pnt& q) {
+  return {m[0] * q.X() + m[1] * q.Y() + m[2] * q.Z() + m[9], m[3] * q.X() + m[4] * q.Y() + m[5] * q.Z() + m[10],
+          m[6] * q.X() + m[7] * q.Y() + m[8] * q.Z() + m[11]};
+}
+
+// The nearest point of a face to p (local frame), by OCCT's extrema; it is a
+// point of the face whatever its accuracy. Names the edge or vertex it lies on.
+bool nearest_on_face(const PreparedShape& s, const TopoDS_Face& face, const gp_Pnt& p, gp_Pnt& q, Witness& w) {
+  BRepExtrema_DistShapeShape ext(BRepBuilderAPI_MakeVertex(p).Vertex(), face);
+  if (!ext.IsDone() || ext.NbSolution() < 1) return false;
+  q = ext.PointOnShape2(1);
+  w.edge_id = w.vertex_id = 0;
+  const TopoDS_Shape support = ext.SupportOnShape2(1);
+  switch (ext.SupportTypeShape2(1)) {
+    case BRepExtrema_IsInFace: {
+      double u, v;
+      ext.ParOnFaceS2(1, u, v);
+      w.uv = {u, v};
+      break;
+    }
+    case BRepExtrema_IsOnEdge: {
+      double t, first, last;
+      ext.ParOnEdgeS2(1, t);
+      const TopoDS_Edge edge = TopoDS::Edge(support);
+      const Handle(Geom2d_Curve) pc = BRep_Tool::CurveOnSurface(edge, face, first, last);
+      if (!pc.IsNull()) w.uv = {pc->Value(t).X(), pc->Value(t).Y()};
+      w.edge_id = s.edges.FindIndex(edge);
+      w.t = t;
+      break;
+    }
+    case BRepExtrema_IsVertex:
+      w.vertex_id = s.vertices.FindIndex(support);
+      break;
+  }
+  return true;
+}
+
+// Moves w onto its element of s; returns how far it lay from it.
+double settle(const PreparedShape& s, Witness& w) {
+  if (w.face < 0) return 0;  // a query point
+  const Face& f = s.body->model.faces[w.face];
+  const compute::Motion& m = s.body->placement;
+  const gp_Pnt p = to_local(m, w.point);
+  gp_Pnt q = p;
+  if (f.free_vertex) {
+    q = BRep_Tool::Pnt(TopoDS::Vertex(s.vertices(f.free_vertex)));
+  } else if (f.free_edge) {
+    double first, last;
+    const Handle(Geom_Curve) c = BRep_Tool::Curve(TopoDS::Edge(s.edges(f.free_edge)), first, last);
+    if (c.IsNull()) return 0;
+    q = c->Value(w.t);
+    if (f.approximated && !w.vertex_id) {  // t came by projection; take the curve's nearest point
+      GeomAPI_ProjectPointOnCurve proj(p, c, first, last);
+      if (proj.NbPoints() > 0 && proj.LowerDistance() < p.Distance(q)) {
+        w.t = proj.LowerDistanceParameter();
+        q = proj.NearestPoint();
+      }
+    }
+  } else {
+    const TopoDS_Face face = TopoDS::Face(s.faces(f.id));
+    const Handle(Geom_Surface) surface = BRep_Tool::Surface(face);  // with the face's location
+    const double tol = 1e-9 * std::max(s.body->model.size, 1e-300);
+    BRepClass_FaceClassifier in(face, gp_Pnt2d(w.uv.x, w.uv.y), tol);
+    if (in.State() == TopAbs_IN || in.State() == TopAbs_ON) {
+      q = surface->Value(w.uv.x, w.uv.y);
+    } else if (!nearest_on_face(s, face, p, q, w)) {
+      return 0;  // OCCT cannot tell: the witness stays as the model has it
+    }
+    w.st = f.param_map.from_original(w.uv);
+  }
+  const double offset = p.Distance(q);
+  w.point = to_world(m, q);
+  return offset;
+}
+
+}  // namespace
+
+WitnessCheck check_witnesses(const PreparedShape* a, const PreparedShape& b, DistanceResult& r) {
+  WitnessCheck c;
+  try {
+    if (a) c.offset[0] = settle(*a, r.w1);
+    c.offset[1] = settle(b, r.w2);
+  } catch (const Standard_Failure&) {
+    // OCCT failed on this face: the witnesses stay the model's
+  }
+  const bool was_reached = r.tolerance_reached;
+  r.upper = norm(r.w1.point - r.w2.point);
+  r.tolerance_reached = r.upper - r.lower <= r.tolerance;
+  if (was_reached && !r.tolerance_reached) r.stop_reason = "witness moved onto its face";
+  return c;
+}
+
+}  // namespace clearance::brep
