@@ -18,6 +18,7 @@ add_library(clearance_core STATIC
   src/query/prepare.cpp
   src/query/triangle_distance.cpp
   src/query/patch.cpp
+  src/query/continuum.cpp
   src/query/trim_clip.cpp
   src/query/newton.cpp
   src/query/voxel_pairing.cpp
@@ -60,6 +61,7 @@ add_library(clearance_brep STATIC
   src/brep/read_shape.cpp
   src/brep/surface_to_nurbs.cpp
   src/brep/chord_bound.cpp
+  src/brep/holding_box.cpp
   src/brep/trim_polylines.cpp
   src/brep/free_elements.cpp
   src/brep/model_from_shape.cpp

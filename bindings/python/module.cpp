@@ -5,6 +5,7 @@
 
 #include <TopExp_Explorer.hxx>
 
+#include "brep/holding_box.h"
 #include "brep/measure.h"
 #include "brep/model_from_shape.h"
 #include "clearance/distance.h"
@@ -100,6 +101,8 @@ DistanceRequest request_from(const py::dict& d) {
   if (d.contains("relative_tolerance") && !d["relative_tolerance"].is_none())
     r.relative_tolerance = d["relative_tolerance"].cast<double>();
   if (d.contains("time_limit") && !d["time_limit"].is_none()) r.time_limit = d["time_limit"].cast<double>();
+  if (d.contains("minimum_clearance") && !d["minimum_clearance"].is_none())
+    r.minimum_clearance = d["minimum_clearance"].cast<double>();
   if (d.contains("max_pairs") && !d["max_pairs"].is_none()) r.max_pairs = d["max_pairs"].cast<long>();
   if (d.contains("memory_budget_mb") && !d["memory_budget_mb"].is_none())
     r.memory_budget = d["memory_budget_mb"].cast<double>() * (1 << 20);
@@ -133,6 +136,7 @@ py::dict result_dict(const brep::Measurement& m) {
   py::dict d;
   d["lower"] = r.lower; d["upper"] = r.upper; d["tolerance"] = r.tolerance;
   d["tolerance_reached"] = r.tolerance_reached; d["stop_reason"] = r.stop_reason;
+  d["decision"] = r.decision > 0 ? py::cast("pass") : r.decision < 0 ? py::cast("fail") : py::none();
   d["theorem1_bound"] = r.theorem1_bound; d["theorem2_bound"] = r.theorem2_bound;
   d["point1"] = vec(r.w1.point); d["point2"] = vec(r.w2.point);
   d["face1"] = r.w1.face_id; d["face2"] = r.w2.face_id;
@@ -170,6 +174,23 @@ PYBIND11_MODULE(_core, m) {
         py::arg("brep"), py::arg("options") = py::dict());
   m.def("prepare_file", [](const std::string& path, const py::dict& o) { return prepare_shape(brep::read_shape_file(path), o); },
         py::arg("path"), py::arg("options") = py::dict());
+  py::class_<TopoDS_Shape>(m, "Shape", "An OCCT shape read from a file or a BREP string, not yet prepared.")
+      .def_property_readonly("box", [](const TopoDS_Shape& s) -> py::object {
+            Vec3 lo, hi;
+            if (!brep::holding_box(s, lo, hi)) return py::none();
+            return py::make_tuple(lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
+          }, "(xmin, ymin, zmin, xmax, ymax, zmax): a box that holds the whole shape, or None")
+      .def("prepare", [](const TopoDS_Shape& s, const py::dict& o) { return prepare_shape(s, o); },
+           py::arg("options") = py::dict(), "The prepared body (see prepare_brep).");
+  m.def("read_brep", [](const std::string& brep) { return brep::read_brep_string(brep); }, py::arg("brep"));
+  m.def("read_file", [](const std::string& path) { return brep::read_shape_file(path); }, py::arg("path"),
+        "The whole shape of a STEP, IGES or BREP file.");
+  m.def("read_solids_file", [](const std::string& path) {
+        std::vector<TopoDS_Shape> out;
+        const TopoDS_Shape s = brep::read_shape_file(path);
+        for (TopExp_Explorer e(s, TopAbs_SOLID); e.More(); e.Next()) out.push_back(e.Current());
+        return out;
+      }, py::arg("path"), "The solids of a STEP, IGES or BREP file, in file order.");
   m.def("solid_count_file", [](const std::string& path) {
         int n = 0;
         for (TopExp_Explorer e(brep::read_shape_file(path), TopAbs_SOLID); e.More(); e.Next()) ++n;

@@ -19,6 +19,11 @@ struct DistanceRequest {
   long max_pairs = 1'000'000;         // candidate pairs kept at once (memory cap)
   double memory_budget = 0;           // bytes the candidate pairs may take; > 0 lowers the pair caps to fit
   double time_limit = 0;              // seconds; > 0: stop refining after this long (the interval stays certified)
+  // >= 0: a decision is wanted, not the distance: stop as soon as lower >= X - tolerance
+  // (passes: at least X, or at X within the tolerance) or upper < X - tolerance (fails),
+  // and drop every pair that cannot take the minimum below X - tolerance. (At X within
+  // the tolerance of 0: lower > tolerance passes, touching is the classification's.)
+  double minimum_clearance = -1;
   std::function<bool()> cancelled;    // polled between levels and rounds: true stops with the interval so far
 };
 
@@ -47,7 +52,8 @@ struct DistanceResult {
   Witness w1, w2;                     // |w1.point - w2.point| == upper
   double tolerance = 0;               // the absolute tolerance asked for
   bool tolerance_reached = false;     // upper - lower <= tolerance
-  std::string stop_reason;            // "tolerance met", "refinement cap", "pair cap", ...
+  std::string stop_reason;            // "tolerance met", "decided", "refinement cap", "pair cap", ...
+  int decision = 0;                   // with minimum_clearance: +1 passes, -1 fails (as above), 0 neither
   double theorem1_bound = 0;          // the paper's |d - d*| < K at the leaf resolution (Theorem 1)
   double theorem2_bound = 0;          // closest-point radius sqrt(4 K d + K^2) (Theorem 2)
   DistanceStats stats;

@@ -34,6 +34,23 @@ struct EdgeUse {
   int vertex_first = 0, vertex_last = 0;  // "VertexN" at t.front() and at t.back() (TopExp::MapShapes order); 0: none
 };
 
+// The elementary surface a face lies on, in the model's frame, when it is one:
+// where two faces' distance is constant along them (parallel planes, coaxial
+// cylinders, concentric spheres, coaxial tori of one major radius, coaxial cones
+// of one angle opening the same way: a pin in its hole, a ball in its socket) the
+// query bounds the whole continuum at once (query/continuum.h) instead of
+// subdividing it cell by cell.
+struct Analytic {
+  enum class Kind { none, plane, cylinder, sphere, cone, torus };
+  Kind kind = Kind::none;
+  Vec3 origin;         // plane: a point of it; cylinder: of its axis; sphere, torus: the centre; cone: the apex
+  Vec3 axis;           // unit: the plane's normal, the axis of a cylinder, cone or torus
+  double radius = 0;   // cylinder, sphere; torus: the major radius
+  double minor = 0;    // torus: the minor radius
+  double angle = 0;    // cone: its half angle, in (0, pi/2)
+  int nappe = 0;       // cone: +1 when the face lies where (q - apex) . axis > 0, -1 where < 0
+};
+
 // A face of the shape, or an edge or vertex that no face uses, which stands
 // here as a surface constant along t (brep/free_elements.h).
 struct Face {
@@ -54,6 +71,7 @@ struct Face {
   // moved onto the original before they are returned.
   bool approximated = false;
   double allowance = 0.0;
+  Analytic analytic;            // the elementary surface it lies on exactly, if any
 };
 
 // The name FreeCAD shows for what a Face stands for: "FaceN", "EdgeN" or "VertexN".

@@ -2,6 +2,13 @@
 
 #include <BRepBndLib.hxx>
 #include <BRepTools.hxx>
+#include <Geom_ConicalSurface.hxx>
+#include <Geom_CylindricalSurface.hxx>
+#include <Geom_OffsetSurface.hxx>
+#include <Geom_Plane.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
+#include <Geom_SphericalSurface.hxx>
+#include <Geom_ToroidalSurface.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <Standard_Failure.hxx>
@@ -13,6 +20,7 @@
 #include <cstdio>
 
 #include "brep/free_elements.h"
+#include "brep/holding_box.h"
 #include "brep/surface_to_nurbs.h"
 #include "brep/trim_polylines.h"
 #include "clearance/errors.h"
@@ -27,6 +35,54 @@ void refuse_loose(const Face& f, double size) {
   std::snprintf(why, sizeof why, "%s could only be approximated within %.3g (over %.0e of the model's size)",
                 f.surface_type.c_str(), f.allowance, kMaxAllowance);
   throw InputError(why);
+}
+
+Vec3 vec(const gp_XYZ& p) { return {p.X(), p.Y(), p.Z()}; }
+
+// The elementary surface a face lies on (query/continuum.h), from its exact OCCT
+// form (an offset of one is one of the same kind); none for any other.
+Analytic analytic_of(const TopoDS_Face& f) {
+  Analytic a;
+  Handle(Geom_Surface) s = BRep_Tool::Surface(f);  // with the face's location
+  while (auto t = Handle(Geom_RectangularTrimmedSurface)::DownCast(s)) s = t->BasisSurface();
+  if (auto o = Handle(Geom_OffsetSurface)::DownCast(s)) {
+    if (o->Surface().IsNull()) return a;
+    s = o->Surface();
+  }
+  if (auto p = Handle(Geom_Plane)::DownCast(s)) {
+    a.kind = Analytic::Kind::plane;
+    a.origin = vec(p->Location().XYZ());
+    a.axis = vec(p->Axis().Direction().XYZ());
+  } else if (auto c = Handle(Geom_CylindricalSurface)::DownCast(s)) {
+    a.kind = Analytic::Kind::cylinder;
+    a.origin = vec(c->Location().XYZ());
+    a.axis = vec(c->Axis().Direction().XYZ());
+    a.radius = c->Radius();
+  } else if (auto sp = Handle(Geom_SphericalSurface)::DownCast(s)) {
+    a.kind = Analytic::Kind::sphere;
+    a.origin = vec(sp->Location().XYZ());
+    a.radius = sp->Radius();
+  } else if (auto t = Handle(Geom_ToroidalSurface)::DownCast(s)) {
+    a.kind = Analytic::Kind::torus;
+    a.origin = vec(t->Location().XYZ());
+    a.axis = vec(t->Axis().Direction().XYZ());
+    a.radius = t->MajorRadius();
+    a.minor = t->MinorRadius();
+  } else if (auto k = Handle(Geom_ConicalSurface)::DownCast(s)) {
+    const double angle = std::fabs(k->SemiAngle());
+    if (!(angle > 0 && angle < M_PI / 2)) return a;
+    a.kind = Analytic::Kind::cone;
+    a.origin = vec(k->Apex().XYZ());
+    a.axis = vec(k->Axis().Direction().XYZ());
+    a.angle = angle;
+    // The nappe the face lies on: where a point inside its parameter bounds is.
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(f, u0, u1, v0, v1);
+    const gp_Pnt q = s->Value(0.5 * (u0 + u1), 0.5 * (v0 + v1));
+    const Vec3 d = vec(q.XYZ()) - a.origin;
+    a.nappe = dot(d, a.axis) >= 0 ? 1 : -1;
+  }
+  return a;
 }
 
 Face convert_face(const TopoDS_Face& f, int id, const TopTools_IndexedMapOfShape& edges,
@@ -46,6 +102,7 @@ Face convert_face(const TopoDS_Face& f, int id, const TopTools_IndexedMapOfShape
   face.approximated = c.approximated;
   face.allowance = c.allowance;
   refuse_loose(face, size);
+  if (!face.approximated) face.analytic = analytic_of(f);
   const double diag = std::hypot(face.surface.u_max() - face.surface.u_min(),
                                  face.surface.v_max() - face.surface.v_min());
   build_trims(f, edges, vertices, kTrimTolerance * diag, face);
@@ -54,19 +111,8 @@ Face convert_face(const TopoDS_Face& f, int id, const TopTools_IndexedMapOfShape
 
 // The box of an element left out, grown by its tolerance; infinite when OCCT cannot tell.
 void element_box(const TopoDS_Shape& element, ElementIssue& issue) {
-  try {
-    Bnd_Box box;
-    BRepBndLib::Add(element, box, false);  // with the element's tolerance
-    if (box.IsVoid()) return;
-    double x0, y0, z0, x1, y1, z1;
-    box.Get(x0, y0, z0, x1, y1, z1);
-    for (double x : {x0, y0, z0, x1, y1, z1})
-      if (!std::isfinite(x)) return;
-    issue.lo = {x0, y0, z0};
-    issue.hi = {x1, y1, z1};
-  } catch (const Standard_Failure&) {
-    // the infinite box stands
-  }
+  Vec3 lo, hi;
+  if (holding_box(element, lo, hi)) { issue.lo = lo; issue.hi = hi; }
 }
 
 Model convert_shape(const TopoDS_Shape& shape) {

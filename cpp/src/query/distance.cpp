@@ -18,6 +18,7 @@
 #include "clearance/errors.h"
 #include "clearance/trims.h"
 #include "query/body.h"
+#include "query/continuum.h"
 #include "query/newton.h"
 #include "query/patch.h"
 #include "query/voxel_pairing.h"
@@ -272,6 +273,16 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   // beyond that the tolerance cannot be met, and the result says so).
   const double allowance = A.allowance() + B.allowance();
   const double target = std::max(res.tolerance - 2 * allowance, 0.1 * res.tolerance);
+  // A decision at X (minimum_clearance), made to within the tolerance: the pair passes
+  // once its lower bound reaches X - tolerance (a fit at its specification is not failed
+  // on the tolerance's last micrometre) and fails once its upper bound falls below
+  // that. Pairs whose lower bound reaches it, allowance added, cannot change the
+  // answer and are dropped like those above `upper`.
+  // (At a minimum of 0, or within the tolerance of it: a positive distance passes, shown
+  // once the lower bound clears the tolerance; touching is the classification's to judge.)
+  const double X = req.minimum_clearance >= 0 ? std::max(req.minimum_clearance - res.tolerance, res.tolerance) : -1;
+  const bool deciding = X >= 0;
+  const double decide_at = deciding ? X + allowance : INFINITY;
   long refinement_cap = req.max_pairs, traversal_cap = kTraversalPairFactor * req.max_pairs;
   if (req.memory_budget > 0) {  // a smaller budget stops sooner, with a wider certified interval
     auto fit = [&](long& cap, double bytes_per_pair) {
@@ -282,6 +293,12 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     fit(traversal_cap, kBytesPerTraversalPair);
   }
   Best best;
+  auto cutoff = [&] { return std::min(best.d, decide_at); };  // pairs above it cannot matter
+  auto decided = [&](double low) {
+    if (!deciding) return 0;
+    if (low - allowance >= X) return 1;
+    return best.d + 2 * allowance < X ? -1 : 0;
+  };
   // Why the caller wants us to stop now (time limit, cancellation), or null.
   auto out_of_time = [&] { return req.time_limit > 0 && since(t_start) > req.time_limit; };
   auto interrupted = [&]() -> const char* {
@@ -324,7 +341,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     for (int x : ra)
       for (int y : rb) roots.insert(roots.end(), {x, y});
     offer_reps(roots, nullptr);
-    for (const auto& [fa, fb] : candidate_face_pairs(*A.body, *B.body, best.d, kVoxelPairCap)) {
+    for (const auto& [fa, fb] : candidate_face_pairs(*A.body, *B.body, cutoff(), kVoxelPairCap)) {
       const int x = A.body->grids[fa].level_offset.back(), y = B.body->grids[fb].level_offset.back();
       if (!compute::box_is_empty(A.boxes()[x]) && !compute::box_is_empty(B.boxes()[y])) frontier.insert(frontier.end(), {x, y});
     }
@@ -342,7 +359,17 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     res.stats.pairs_per_level.push_back(long(frontier.size() / 2));
     backend.box_pairs_minmax(A.boxes(), B.boxes(), frontier, mm);
     offer_reps(frontier, &mm);
-    backend.compact_below(mm, frontier, compute::round_up(best.d), kept);
+    // Touching within the target, or a decision already failed: nothing below 0 to find,
+    // or nothing more to know. The frontier's box distances bound the rest from below.
+    if (best.d <= target || decided(INFINITY) < 0) {
+      for (const MinMax& x : mm) traversal_floor = std::min(traversal_floor, double(x.min));
+      traversal_floor = std::min(traversal_floor, best.d);
+      frontier.clear();
+      leaf_pairs.clear();
+      res.stop_reason = traversal_reason = best.d <= target ? "tolerance met" : "decided";
+      break;
+    }
+    backend.compact_below(mm, frontier, compute::round_up(cutoff()), kept);
     frontier.clear();
     std::vector<int> inner;
     for (size_t i = 0; i < kept.size(); i += 2) {
@@ -397,9 +424,26 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       }
     }
   };
+  // Continua (query/continuum.h): a bound that holds for a whole face pair, or for a
+  // point against a whole face; children keep it with their parents' bounds.
+  std::unordered_map<long, double> floors;
+  const double magnitude = scene_magnitude(A, B);
+  auto continuum = [&](const Patch& x, const Patch& y) {
+    if (x.face < 0 || y.face < 0) {
+      if (x.face < 0 && y.face < 0) return 0.0;
+      const Side& s = x.face < 0 ? B : A;
+      const Patch& on = x.face < 0 ? y : x;
+      return point_floor(s.body->model.faces[on.face].analytic, s.body->placement, x.face < 0 ? A.point : B.point) - margin;
+    }
+    const long key = long(x.face) * long(B.body->model.faces.size()) + y.face;
+    auto it = floors.find(key);
+    if (it != floors.end()) return it->second;
+    return floors[key] = continuum_floor(A.body->model.faces[x.face].analytic, A.body->placement,
+                                         B.body->model.faces[y.face].analytic, B.body->placement, size, magnitude) - margin;
+  };
   for (size_t i = 0; i < leaf_pairs.size(); i += 2) {
     Pair p{patch_of(A, leaf_pairs[i], pa, leaf_a), patch_of(B, leaf_pairs[i + 1], pb, leaf_b), 0};
-    p.lower = patch_lower_bound(pa[p.a], pb[p.b], margin, best.d);
+    p.lower = std::max(patch_lower_bound(pa[p.a], pb[p.b], margin, cutoff()), continuum(pa[p.a], pb[p.b]));
     pairs.push_back(p);
     offer_corners(p);
   }
@@ -452,11 +496,12 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   for (int round = 0;; ++round) {
     // Prune, and the certified lower bound: pruned pairs lie above `upper` already.
     std::vector<Pair> live;
-    lower = best.d;
+    lower = std::min(cutoff(), traversal_floor);  // what the traversal gave up bounds too
     for (const Pair& p : pairs)
-      if (p.lower <= best.d) { live.push_back(p); lower = std::min(lower, p.lower); }
+      if (p.lower <= cutoff()) { live.push_back(p); lower = std::min(lower, p.lower); }
     pairs.swap(live);
     if (best.d - lower <= target) { res.stop_reason = "tolerance met"; break; }
+    if (decided(lower)) { res.stop_reason = "decided"; break; }
     if (!res.stop_reason.empty()) break;
     if (round >= req.max_refinements) { res.stop_reason = "refinement cap"; break; }
     if (const char* why = interrupted()) { res.stop_reason = why; break; }
@@ -519,7 +564,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     for (size_t i = settled; i < next.size(); ++i) {
       if (i % 16 == 15 && out_of_time()) break;  // the rest keep their parents' bounds
       Pair& p = next[i];
-      p.lower = std::max(p.lower, patch_lower_bound(pa[p.a], pb[p.b], margin, best.d));
+      p.lower = std::max(p.lower, patch_lower_bound(pa[p.a], pb[p.b], margin, cutoff()));
       offer_corners(p);
     }
     next.insert(next.end(), unsplit.begin(), unsplit.end());
@@ -527,7 +572,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     ++res.stats.refinements;
     if (long(pairs.size()) > refinement_cap) res.stop_reason = "pair cap in the refinement";
   }
-  if (!pairs.empty()) {  // a last polish of the best pair
+  if (!pairs.empty() && res.stop_reason != "decided") {  // a last polish of the best pair
     auto it = std::min_element(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.lower < y.lower; });
     polish(*it);
     if (best.d - lower <= target) res.stop_reason = "tolerance met";
@@ -544,7 +589,9 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   name_element(A, res.w1);
   name_element(B, res.w2);
   res.tolerance_reached = res.upper - res.lower <= res.tolerance;
-  if (traversal_floor < INFINITY && !res.tolerance_reached) res.stop_reason = traversal_reason;
+  if (deciding) res.decision = res.lower >= X ? 1 : res.upper < X ? -1 : 0;
+  if (traversal_floor < INFINITY && !res.tolerance_reached && traversal_reason != "decided") res.stop_reason = traversal_reason;
+  if (res.tolerance_reached && res.stop_reason == "decided") res.stop_reason = "tolerance met";
   if (!res.tolerance_reached && left_out < res.upper) res.stop_reason = "faces left out";
   else if (!res.tolerance_reached && allowance > 0 && res.stop_reason == "tolerance met")
     res.stop_reason = "approximation allowance";

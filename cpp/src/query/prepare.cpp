@@ -10,6 +10,7 @@
 #include "clearance/errors.h"
 #include "compute/select.h"
 #include "query/body_layout.h"
+#include "query/continuum.h"
 #include "query/voxel_occupancy.h"
 
 namespace clearance {
@@ -67,6 +68,26 @@ void run_device_stages(Body& b, std::shared_ptr<compute::Backend> backend) {
   b.resident = b.backend->make_resident(b.tables, b.points, b.classes, b.k);
   b.backend->refit(b.tables, *b.resident, b.placement, b.placed);
   times.resident = seconds_since(t0);
+}
+
+// A face's elementary surface (Face::analytic) lets the query bound a whole face
+// pair at once: a claim a model from elsewhere may get wrong. Every grid point of
+// the face must lie on it, to rounding; a face whose points do not loses the claim.
+void check_analytic(Body& b) {
+  const compute::Motion identity{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+  const double scale = b.model.size > 0 ? b.model.size : 1.0;
+  for (size_t fi = 0; fi < b.model.faces.size(); ++fi) {
+    Analytic& a = b.model.faces[fi].analytic;
+    if (a.kind == Analytic::Kind::none) continue;
+    const auto& f = b.tables.faces[fi];
+    const bool unit_axis = a.kind == Analytic::Kind::sphere || std::fabs(norm(a.axis) - 1) < 1e-12;
+    bool on = unit_axis;
+    for (int g = f.grid; on && g < f.grid + (f.nu + 1) * (f.nv + 1); ++g) {
+      const Vec3 p{b.points[3 * g], b.points[3 * g + 1], b.points[3 * g + 2]};
+      on = point_floor(a, identity, p) <= 1e-9 * (scale + norm(p));
+    }
+    if (!on) a = Analytic{};
+  }
 }
 
 // The counts and memory of a prepared body.
@@ -161,6 +182,7 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
     if (!options.device.empty() || backend->name() == "CPU backend") throw;
     run_device_stages(*body, compute::fall_back_to_cpu_backend(e.what()));
   }
+  check_analytic(*body);
   times.total = seconds_since(t_start);
   summarize_body(*body);
   return body;

@@ -1,0 +1,28 @@
+// Continua of minima certified as a whole: a pin in its hole has a circle (or a
+// band) of closest points, and subdividing the pair cell by cell closes the gap
+// only linearly. For two faces on elementary surfaces related so that a
+// 1-Lipschitz function is constant on each (the distance to the common axis on
+// coaxial cylinders, to the common centre on concentric spheres, to the common
+// core circle on coaxial tori, the height along the common normal on parallel
+// planes, the offset across parallel coaxial cones), any point of one is at
+// least the difference of those constants from any point of the other: a lower
+// bound for every patch pair of the two faces at once.
+#pragma once
+
+#include "clearance/model.h"
+#include "compute/body_tables.h"
+
+namespace clearance {
+
+// The bound for faces on surfaces a and b (model frames) placed by ma and mb; 0
+// when no such relation holds. `scale` is the scene's size and `magnitude` its
+// largest coordinate: the relation is accepted up to rounding (1e-9 of the
+// scale), and its effect over the scene is taken off the bound.
+double continuum_floor(const Analytic& a, const compute::Motion& ma, const Analytic& b, const compute::Motion& mb,
+                       double scale, double magnitude);
+
+// For a point: its distance to the whole surface a (placed by ma), a lower bound of
+// its distance to any face on it (a point at a sphere's centre, on a cylinder's axis).
+double point_floor(const Analytic& a, const compute::Motion& ma, const Vec3& p);
+
+}  // namespace clearance

@@ -1,0 +1,138 @@
+// Continua of minima: the bound for a whole face pair (query/continuum.h) holds
+// against dense samples of both faces, is refused where the distance is not
+// constant along them, and lets a pin in its hole, a ball in its socket, stacked
+// plates and nested cones meet the tolerance; decisions at a minimum clearance
+// (DistanceRequest::minimum_clearance) agree with the full interval.
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepBuilderAPI_Transform.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCone.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepPrimAPI_MakeTorus.hxx>
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "brep/model_from_shape.h"
+#include "clearance/distance.h"
+#include "compute_util.h"
+#include "query/continuum.h"
+
+namespace clearance::test {
+
+namespace {
+
+const compute::Motion kIdentity{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+
+std::shared_ptr<Body> body(const TopoDS_Shape& s) { return prepare_on(brep::model_from_shape(s), "cpu"); }
+
+// Pin in its hole, ball in its socket, plate on plate, cone in a cone, tube in a tube:
+// (outer part, inner part, the distance all along).
+struct Fit {
+  const char* name;
+  TopoDS_Shape outer, inner;
+  double gap;
+};
+
+std::vector<Fit> fits() {
+  const TopoDS_Shape block = BRepPrimAPI_MakeBox(gp_Pnt(-10, -10, 0), 20, 20, 10).Shape();
+  const gp_Ax2 up(gp_Pnt(0, 0, -5), gp_Dir(0, 0, 1));
+  std::vector<Fit> out;
+  out.push_back({"pin in a hole", BRepAlgoAPI_Cut(block, BRepPrimAPI_MakeCylinder(up, 2.5, 20).Shape()).Shape(),
+                 BRepPrimAPI_MakeCylinder(up, 2, 20).Shape(), 0.5});
+  out.push_back({"ball in a socket", BRepAlgoAPI_Cut(block, BRepPrimAPI_MakeSphere(gp_Pnt(0, 0, 5), 3).Shape()).Shape(),
+                 BRepPrimAPI_MakeSphere(gp_Pnt(0, 0, 5), 2.75).Shape(), 0.25});
+  out.push_back({"plate on a plate", BRepPrimAPI_MakeBox(gp_Pnt(-10, -10, 0), 20, 20, 2).Shape(),
+                 BRepPrimAPI_MakeBox(gp_Pnt(-8, -8, 2.3), 16, 16, 2).Shape(), 0.3});
+  // Cones with one half angle, the inner one's apex 0.6 up the axis: 0.6 sin(angle) apart.
+  const double r0 = 4, r1 = 1, h = 6, angle = std::atan((r0 - r1) / h);
+  const gp_Ax2 lifted(gp_Pnt(0, 0, 0.6), gp_Dir(0, 0, 1));
+  out.push_back({"cone in a cone", BRepAlgoAPI_Cut(block, BRepPrimAPI_MakeCone(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), r0, r1, h).Shape()).Shape(),
+                 BRepPrimAPI_MakeCone(lifted, r0 - 0.6 * std::tan(angle) - 0.6 * std::tan(angle), r1, h - 1.2).Shape(),
+                 0.6 * std::sin(angle)});
+  out.push_back({"tube in a tube", BRepPrimAPI_MakeTorus(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 8, 2).Shape(),
+                 BRepPrimAPI_MakeTorus(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 8, 1.6).Shape(), 0.4});
+  return out;
+}
+
+}  // namespace
+
+TEST(Continuum, FitsMeetTheTolerance) {
+  for (const Fit& f : fits()) {
+    SCOPED_TRACE(f.name);
+    const auto a = body(f.outer), b = body(f.inner);
+    const DistanceResult r = distance(*a, *b);
+    EXPECT_TRUE(r.tolerance_reached) << r.stop_reason << " [" << r.lower << ", " << r.upper << "]";
+    EXPECT_LE(r.lower, f.gap + 1e-12);
+    EXPECT_NEAR(r.upper, f.gap, r.tolerance + 1e-9);
+  }
+}
+
+TEST(Continuum, FloorsHoldOnSamplesAndAreRefusedOffAxis) {
+  // Every face pair of every fit: the floor is at or below the faces' sampled distance.
+  std::mt19937 rng(3);
+  int floors = 0;
+  for (const Fit& f : fits()) {
+    const Model ma = brep::model_from_shape(f.outer), mb = brep::model_from_shape(f.inner);
+    for (const Face& x : ma.faces)
+      for (const Face& y : mb.faces) {
+        const double floor = continuum_floor(x.analytic, kIdentity, y.analytic, kIdentity, 30, 10);
+        if (floor <= 0) continue;
+        ++floors;
+        double sampled = INFINITY;
+        for (int k = 0; k < 2000; ++k) {
+          std::uniform_real_distribution<double> su(x.surface.u_min(), x.surface.u_max()), sv(x.surface.v_min(), x.surface.v_max());
+          std::uniform_real_distribution<double> tu(y.surface.u_min(), y.surface.u_max()), tv(y.surface.v_min(), y.surface.v_max());
+          sampled = std::min(sampled, norm(evaluate(x.surface, su(rng), sv(rng)) - evaluate(y.surface, tu(rng), tv(rng))));
+        }
+        EXPECT_LE(floor, sampled + 1e-12) << f.name << " " << element_name(x) << "/" << element_name(y);
+      }
+  }
+  EXPECT_GE(floors, 5);
+  // Moved off the relation by 1e-3 (an axis shifted, tilted), nothing is constant: no floor.
+  const Model pin = brep::model_from_shape(fits()[0].inner), hole = brep::model_from_shape(fits()[0].outer);
+  const Analytic* p = nullptr;
+  const Analytic* h = nullptr;
+  for (const Face& f : pin.faces) if (f.analytic.kind == Analytic::Kind::cylinder) p = &f.analytic;
+  for (const Face& f : hole.faces) if (f.analytic.kind == Analytic::Kind::cylinder) h = &f.analytic;
+  ASSERT_TRUE(p && h);
+  EXPECT_NEAR(continuum_floor(*h, kIdentity, *p, kIdentity, 30, 10), 0.5, 1e-9);
+  const compute::Motion shifted{1, 0, 0, 0, 1, 0, 0, 0, 1, 1e-3, 0, 0};
+  EXPECT_EQ(continuum_floor(*h, kIdentity, *p, shifted, 30, 10), 0.0);
+  const double c = std::cos(1e-3), s = std::sin(1e-3);
+  const compute::Motion tilted{c, 0, s, 0, 1, 0, -s, 0, c, 0, 0, 0};
+  EXPECT_EQ(continuum_floor(*h, kIdentity, *p, tilted, 30, 10), 0.0);
+  // A point on a cylinder's axis, at a sphere's centre: its distance to the whole surface.
+  EXPECT_NEAR(point_floor(*p, kIdentity, Vec3{0, 0, 3}), 2.0, 1e-11);
+}
+
+TEST(Continuum, DecisionsAgreeWithTheInterval) {
+  // The pin in its hole (0.5 all round) decided at several minimum clearances; a far pair
+  // decided by its boxes' distance in the traversal.
+  const Fit pin = fits()[0];
+  const auto a = body(pin.outer), b = body(pin.inner);
+  const DistanceResult full = distance(*a, *b);
+  for (const double x : {0.0, 0.3, 0.5, 0.5 + 1e-3, 1.0}) {
+    DistanceRequest req;
+    req.minimum_clearance = x;
+    const DistanceResult r = distance(*a, *b, req);
+    SCOPED_TRACE(x);
+    EXPECT_LE(r.lower, full.upper + 1e-12);
+    EXPECT_GE(r.upper, full.lower - 1e-12);
+    const int expected = x - full.tolerance <= 0.5 ? 1 : -1;  // within the tolerance of 0.5: passes
+    EXPECT_EQ(r.decision, expected) << r.stop_reason << " [" << r.lower << ", " << r.upper << "]";
+  }
+  const auto far = body(BRepBuilderAPI_Transform(pin.inner, gp_Trsf(), true).Shape());
+  compute::Motion away = kIdentity;
+  away[9] = 100;
+  set_placement(*far, away);
+  DistanceRequest req;
+  req.minimum_clearance = 1;
+  const DistanceResult r = distance(*a, *far, req);
+  EXPECT_EQ(r.decision, 1);
+  EXPECT_GE(r.lower, 1.0 - r.tolerance);  // decided to within the tolerance
+  EXPECT_LE(r.lower, 100.0);
+}
+
+}  // namespace clearance::test
