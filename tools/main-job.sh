@@ -20,8 +20,9 @@ case $code in
   *) echo "clearance-check failed (exit $code)"; exit "$code" ;;
 esac
 
+# One line per model; CLEARANCE_FACES=1 lists every face as well.
 step "What Clearance makes of the bundled models"
-"$PYTHON" "$ROOT/tools/describe_models.py" --faces "$ROOT"/tests/data/*.{stp,STEP,iges}
+"$PYTHON" "$ROOT/tools/describe_models.py" ${CLEARANCE_FACES:+--faces} "$ROOT"/tests/data/*.{stp,STEP,iges}
 if [ -d "$ROOT/../shared/models" ]; then
   step "Conversion accuracy on ../shared/models"
   "$PYTHON" "$ROOT/tools/describe_models.py" --root "$ROOT/../shared/models" \

@@ -14,13 +14,15 @@ import time
 import FreeCAD
 
 from . import settings
+from .pairs import BoxResult
 
 GROUP_TYPE = "Clearance::Analysis"
 
 
 class PairResult:
-    """One analysed pair: object1, object2, the clearance.Result (None on
-    error, with the message in `error`), whether it passes the minimum
+    """One analysed pair: object1, object2, the clearance.Result (a
+    clearance.pairs.BoxResult when the parts' boxes alone show that it passes;
+    None on error, with the message in `error`), whether it passes the minimum
     clearance, and the seconds it took."""
 
     def __init__(self, object1, object2, result, minimum_clearance, seconds, error=""):
@@ -28,35 +30,51 @@ class PairResult:
         self.minimum_clearance = minimum_clearance
         status = result.status if result else "error"
         self.status = status
-        self.passes = settings.passes(status, result.lower if result else 0.0, minimum_clearance)
-        self.verdict = settings.verdict(status, result.lower if result else 0.0, minimum_clearance)
+        lower, upper = (result.lower, result.upper) if result else (0.0, None)
+        tolerance = result.tolerance if result else 0.0
+        self.passes = settings.passes(status, lower, minimum_clearance, upper, tolerance)
+        self.verdict = settings.verdict(status, lower, minimum_clearance, upper, tolerance)
+        self.at_limit = bool(result) and status == "clear" and settings.at_limit(lower, upper, minimum_clearance, tolerance)
 
     @property
     def distance(self):
+        """The certified upper bound; infinite when only the boxes were looked at."""
         return self.result.distance if self.result else float("inf")
+
+    @property
+    def measured(self):
+        """Whether the pair was measured (not passed on its parts' boxes alone)."""
+        return self.result is not None and not isinstance(self.result, BoxResult)
 
     @property
     def label(self):
         return f"{self.object1.Label} - {self.object2.Label}"
 
+    def sort_key(self):
+        """Errors last; measured pairs by distance, then box-passed pairs by their boxes' gap."""
+        return (self.result is None, not self.measured, self.distance if self.measured else self.result.lower)
+
     def as_dict(self):
-        r = self.result
+        r = self.result.as_dict() if self.result else {}
         return {"object1": self.object1.Name, "label1": self.object1.Label,
                 "object2": self.object2.Name, "label2": self.object2.Label,
-                "distance": r.distance if r else None, "lower": r.lower if r else None,
-                "upper": r.upper if r else None, "status": self.status, "passes": self.passes,
+                "distance": r.get("distance"), "lower": r.get("lower"), "upper": r.get("upper"),
+                "status": self.status, "passes": self.passes, "at_limit": self.at_limit,
                 "minimum_clearance": self.minimum_clearance,
-                "element1": r.element1 if r else None, "element2": r.element2 if r else None,
-                "point1": list(r.point1) if r else None, "point2": list(r.point2) if r else None,
-                "tolerance_reached": r.tolerance_reached if r else False,
-                "stop_reason": r.stop_reason if r else self.error, "seconds": self.seconds,
-                "warnings": r.warnings if r else []}
+                "element1": r.get("element1"), "element2": r.get("element2"),
+                "point1": r.get("point1"), "point2": r.get("point2"),
+                "tolerance_reached": r.get("tolerance_reached", False),
+                "stop_reason": r.get("stop_reason", self.error), "seconds": self.seconds,
+                "warnings": r.get("warnings", [])}
 
     def __repr__(self):
         if not self.result:
             return f"<clearance.PairResult {self.label}: error: {self.error}>"
+        if not self.measured:
+            return f"<clearance.PairResult {self.label}: clear, boxes {self.result.lower:.6g} apart>"
         return (f"<clearance.PairResult {self.label}: {self.status} {self.distance:.6g} "
-                f"[{self.result.lower:.6g}, {self.result.upper:.6g}]{'' if self.passes else ' FAIL'}>")
+                f"[{self.result.lower:.6g}, {self.result.upper:.6g}]{'' if self.passes else ' FAIL'}"
+                f"{' (at the limit)' if self.at_limit else ''}>")
 
 
 def _passive_parent(p):
@@ -113,57 +131,63 @@ def pairs_to_check(objects, against=None, exclude=()):
 
 
 def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=None, relative_tolerance=None,
-            device=None, time_limit=None, progress=None, cancel=None):
+            device=None, time_limit=None, progress=None, cancel=None, all_distances=False):
     """Certified clearance of every pair among `objects` (or of each of them
     against each of `against`), sorted by distance (errors last).
 
+    Pairs whose parts' boxes lie at least `minimum_clearance` apart (and apart at
+    all) pass without a query: their result is a clearance.pairs.BoxResult whose
+    `lower` is the boxes' gap. The others are decided at the minimum clearance
+    (clearance.distance's minimum_clearance), and those that fail are measured to
+    the tolerance. all_distances=True measures every pair to the tolerance instead.
+    A pair whose interval met the tolerance around the minimum passes, at the limit
+    (PairResult.at_limit; see clearance.settings.at_limit).
+
     exclude: objects (or names) to leave out, and (a, b) pairs to skip.
-    tolerance / relative_tolerance / device / time_limit: as clearance.distance,
-    defaulting to the preferences. progress(done, total, label) is called
-    before each pair; cancel() returning True stops the analysis (the pairs done
-    so far are returned). Each object is prepared once, whatever its pairs."""
+    tolerance / relative_tolerance / device / time_limit (seconds per pair): as
+    clearance.distance, defaulting to the preferences. progress(done, total, label)
+    is called before each measured pair; cancel() returning True stops the analysis
+    (the pairs not measured are reported with the error "not done"). Each object is
+    prepared once, and only when one of its pairs is measured."""
     from . import api
-    from .shapes import placed_input
+    from .pairs import Item, check, placed_box
+    from .shapes import placed_input, placement_motion
     objects = parts(objects)
     against = parts(against) if against is not None else None
     todo = pairs_to_check(objects, against, exclude)
     rel = relative_tolerance if relative_tolerance is not None else settings.relative_tolerance()
     device = device if device is not None else settings.device()
-    prepared = {}  # Name -> (body, placement) or the error message
+    time_limit = time_limit if time_limit is not None else settings.time_limit()
+    budget = settings.memory_budget_mb() or None
 
-    def body_of(obj):
-        if obj.Name not in prepared:
-            try:
-                found = placed_input(obj)
-                # Through the query cache: a second analysis of unchanged parts prepares nothing.
-                body = api._prepared(found[1], device, obj.Name, settings.memory_budget_mb() or None)
-                prepared[obj.Name] = (body, found[2])
-            except Exception as exc:  # noqa: BLE001 - reported per pair, the analysis goes on
-                prepared[obj.Name] = str(exc)
-        return prepared[obj.Name]
-
-    results = []
-    for k, (a, b) in enumerate(todo):
-        if cancel and cancel():
-            break
-        if progress:
-            progress(k, len(todo), f"{a.Label} - {b.Label}")
-        t0 = time.perf_counter()
-        ba, bb = body_of(a), body_of(b)
-        if isinstance(ba, str) or isinstance(bb, str):
-            error = ba if isinstance(ba, str) else bb
-            results.append(PairResult(a, b, None, minimum_clearance, 0.0, error))
+    index, items = {}, []
+    for obj in [o for pair in todo for o in pair]:
+        if obj.Name in index:
             continue
+        index[obj.Name] = len(items)
         try:
-            r = api.distance(ba[0], bb[0], tolerance=tolerance, relative_tolerance=rel, placement1=ba[1],
-                             placement2=bb[1], time_limit=time_limit, cancel=cancel,
-                             memory_budget_mb=settings.memory_budget_mb() or None)
-            results.append(PairResult(a, b, r, minimum_clearance, time.perf_counter() - t0))
-        except Exception as exc:  # noqa: BLE001
-            results.append(PairResult(a, b, None, minimum_clearance, time.perf_counter() - t0, str(exc)))
-    if progress:
-        progress(len(results), len(todo), "")
-    results.sort(key=lambda p: (p.result is None, p.distance))
+            found = placed_input(obj)
+            motion = placement_motion(found[2])
+            box = placed_box(api.holding_box(found[1]), motion)
+            # Through the query cache: a second analysis of unchanged parts prepares nothing.
+            prepare = (lambda shape, name: lambda: api._prepared(shape, device, name, budget))(found[1], obj.Name)
+            items.append(Item(obj.Name, obj.Label, box, prepare, motion))
+        except Exception as exc:  # noqa: BLE001 - reported per pair, the analysis goes on
+            broken = Item(obj.Name, obj.Label, None, None)
+            broken.error = str(exc)
+            items.append(broken)
+
+    pairs = [(index[a.Name], index[b.Name]) for a, b in todo]
+    request = {"tolerance": tolerance, "relative_tolerance": rel, "time_limit": time_limit, "cancel": cancel,
+               "memory_budget_mb": budget}
+
+    def report(done, total, failed, k):
+        if progress:
+            progress(done, total, f"{todo[k][0].Label} - {todo[k][1].Label}" if k is not None else "")
+
+    outcome = check(items, pairs, minimum_clearance, request, all_distances, progress=report, cancel=cancel)
+    results = [PairResult(a, b, r, minimum_clearance, seconds, error) for (a, b), (r, seconds, error) in zip(todo, outcome)]
+    results.sort(key=PairResult.sort_key)
     return results
 
 
@@ -241,16 +265,26 @@ def analysis_group(doc, create=True):
 
 
 def keep_in_document(results, doc, settings_from=None):
-    """Replaces the analysis group's Clearance objects with one per analysed
-    pair, holding its result (no recompute needed). One undo step. Returns the group."""
+    """Replaces the analysis group's Clearance objects with one per measured
+    pair (those passed on their boxes alone get none), holding its result (no
+    recompute needed), and keeps the table of every pair in the group's
+    `Results` (JSON; box-passed pairs counted, not listed). One undo step.
+    Returns the group."""
     from .feature import ClearancePair, is_clearance
     doc.openTransaction("Clearance analysis")
     try:
         group = analysis_group(doc)
         for old in [o for o in group.Group if is_clearance(o)]:
             doc.removeObject(old.Name)
+        if "Results" not in group.PropertiesList:
+            group.addProperty("App::PropertyString", "Results", "Analysis",
+                              "The last analysis: every measured pair (JSON), and how many passed on their boxes")
+            group.setEditorMode("Results", 1)  # read-only in the property editor
+        rows = [p.as_dict() for p in results if p.result is None or p.measured]
+        group.Results = json.dumps({"pairs": rows, "clear_by_boxes": sum(1 for p in results if p.result and not p.measured),
+                                    "failed": sum(1 for p in results if not p.passes)})
         for p in results:
-            if p.result is None:
+            if p.result is None or not p.measured:
                 continue
             fp = doc.addObject("App::FeaturePython", "Clearance")
             ClearancePair(fp)

@@ -4,7 +4,8 @@ from .core import DeviceError, InputError, _core
 from .result import Result
 from .shapes import as_point, placement_motion, resolve, to_source
 
-__all__ = ["DeviceError", "InputError", "Result", "describe", "devices", "distance", "prepare", "version"]
+__all__ = ["DeviceError", "InputError", "Result", "describe", "devices", "distance", "holding_box", "prepare",
+           "version"]
 
 # Prepared bodies of recent inputs, oldest first: (shape or path, device, side, body).
 # A shape is found again by identity (the same OCCT shape, location and orientation),
@@ -57,6 +58,20 @@ def prepare(shape, device=None, deviation_target=None, memory_budget_mb=None):
                                       "memory_budget_mb": memory_budget_mb})
 
 
+def holding_box(shape):
+    """(xmin, ymin, zmin, xmax, ymax, zmax) of a box that holds the whole shape (a
+    Part.Shape, a document object or a file) in its own frame: OCCT's geometric
+    box with the shape's tolerance, never a mesh's; None when OCCT cannot tell."""
+    kind, value = to_source(shape)
+    if kind == "file":
+        shapes = _core.read_solids_file(value)
+        boxes = [s.box for s in shapes]
+        if not boxes or any(b is None for b in boxes):
+            return None
+        return tuple(min(b[k] for b in boxes) for k in range(3)) + tuple(max(b[k] for b in boxes) for k in range(3, 6))
+    return _core.read_brep(value).box
+
+
 def _prepare(kind, value, options):
     if kind == "file":
         return _core.prepare_file(value, options)
@@ -84,7 +99,7 @@ def _prepared(obj, device, side, memory_budget_mb=None):
 
 
 def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, placement2=None, device=None,
-             overlap_volume=False, time_limit=None, cancel=None, memory_budget_mb=None):
+             overlap_volume=False, time_limit=None, cancel=None, memory_budget_mb=None, minimum_clearance=None):
     """Certified minimum distance between a and b.
 
     a, b: Part.Shape, document objects with a Shape, STEP/IGES/BREP paths,
@@ -99,10 +114,14 @@ def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, pla
     for the bodies this call prepares, and the most the query's candidate pairs
     may take (default: up to 1M refined pairs, about 128 MiB, after at most 8M
     traversal pairs, about 512 MiB); a query that reaches it
-    stops with its certified interval and stop_reason "pair cap ...". Returns a Result.
+    stops with its certified interval and stop_reason "pair cap ...".
+    minimum_clearance: asks for a decision instead of the distance: the query stops
+    as soon as its lower bound reaches it (r.decision "pass") or its upper bound falls
+    below it ("fail"), with the certified interval as it stands then (stop_reason
+    "decided"); far faster for parts far apart or interfering. Returns a Result.
     """
     request = {"tolerance": tolerance, "relative_tolerance": relative_tolerance, "time_limit": time_limit,
-               "cancel": cancel, "memory_budget_mb": memory_budget_mb}
+               "cancel": cancel, "memory_budget_mb": memory_budget_mb, "minimum_clearance": minimum_clearance}
     pa, pb = as_point(a), as_point(b)
     if pa is not None and pb is not None:
         raise TypeError("clearance.distance: at least one of a, b must be a shape")

@@ -1,101 +1,187 @@
 """clearance-check: certified clearance of CAD files, headless.
 
-  clearance-check A B              two STEP/IGES/BREP files, each one body
+  clearance-check A B [C ...]      STEP/IGES/BREP files: every solid of each is a part
   clearance-check FILE             every pair of solids in one file
-  clearance-check ASSEMBLY.FCStd   every pair of solids in a FreeCAD document
+  clearance-check FOLDER           every STEP/IGES/BREP file in it
+  clearance-check ASSEMBLY.FCStd   every pair of parts in a FreeCAD document
+
+Parts whose boxes lie at least --min-clearance apart pass without a query
+(their gap is a certified lower bound: "boxes apart"); the others are decided
+at the minimum clearance, and the failing ones measured to the tolerance.
+--all-distances measures every pair instead. A pair whose interval met the
+tolerance around the minimum passes, at the limit.
 
 Exit status: 0 when every pair meets --min-clearance (and none interferes),
-1 when one does not, 2 on an error.
+1 when one does not, 2 on an error (pairs that could not be measured included).
 """
 
 import argparse
+import fnmatch
 import json
 import os
 import sys
 import time
 
 EXIT_OK, EXIT_VIOLATION, EXIT_ERROR = 0, 1, 2
+MODEL_EXTENSIONS = (".step", ".stp", ".iges", ".igs", ".brep", ".brp")
 
 
-def _bodies_from_fcstd(path, device):
+def _parts_from_fcstd(path, device):
     sys.path.append("/usr/lib/freecad/lib")
     import FreeCAD  # noqa: F401  (before Part)
     import Part
     from . import api
+    from .analysis import parts
+    from .pairs import Item
     doc = FreeCAD.openDocument(path)
     try:
-        from .analysis import parts
-        return [(obj.Label, api._core.prepare_brep(Part.getShape(obj).exportBrepToString(), {"device": device}))
-                for obj in parts(doc) if Part.getShape(obj).Solids]
+        out = []
+        for obj in parts(doc):
+            shape = Part.getShape(obj)
+            if not shape.Solids:
+                continue
+            handle = api._core.read_brep(shape.exportBrepToString())
+            out.append(Item(obj.Name, obj.Label, handle.box, (lambda h: lambda: h.prepare({"device": device}))(handle)))
+        return out
     finally:
         FreeCAD.closeDocument(doc.Name)
 
 
-def _bodies(files, device):
+def _model_files(paths):
+    """The files named, a folder's model files in name order for a folder."""
+    out = []
+    for p in paths:
+        if os.path.isdir(p):
+            out += sorted(os.path.join(p, f) for f in os.listdir(p) if f.lower().endswith(MODEL_EXTENSIONS))
+        elif os.path.isfile(p):
+            out.append(p)
+        else:
+            raise FileNotFoundError(f"no such file: {p}")
+    return out
+
+
+def _parts(paths, device):
     from . import api
-    if len(files) == 1 and files[0].lower().endswith(".fcstd"):
-        return _bodies_from_fcstd(files[0], device)
-    if len(files) == 1:
-        solids = api._core.prepare_solids_file(files[0], {"device": device})
-        name = os.path.basename(files[0])
-        return [(f"{name}#solid{i + 1}", s) for i, s in enumerate(solids)]
-    return [(os.path.basename(f), api._core.prepare_file(f, {"device": device})) for f in files]
+    from .pairs import Item
+    if len(paths) == 1 and paths[0].lower().endswith(".fcstd"):
+        if not os.path.isfile(paths[0]):
+            raise FileNotFoundError(f"no such file: {paths[0]}")
+        return _parts_from_fcstd(paths[0], device)
+    out = []
+    for f in _model_files(paths):
+        solids = api._core.read_solids_file(f)
+        name = os.path.basename(f)
+        if not solids:  # shells or faces: the file's shape as one part
+            solids = [api._core.read_file(f)]
+        for i, s in enumerate(solids):
+            label = name if len(solids) == 1 else f"{name}#solid{i + 1}"
+            out.append(Item(label, label, s.box, (lambda h: lambda: h.prepare({"device": device}))(s)))
+    return out
+
+
+class Progress:
+    """One line on stderr, rewritten in place: pairs done, failing so far, time left."""
+
+    def __init__(self, enabled):
+        self.enabled, self.t0, self.width = enabled, time.perf_counter(), 0
+
+    def __call__(self, done, total, failed, k):
+        if not self.enabled or total == 0:
+            return
+        elapsed = time.perf_counter() - self.t0
+        left = f", about {elapsed / done * (total - done):.0f} s left" if done else ""
+        line = f"clearance-check: {done}/{total} pairs measured, {failed} failing{left}"
+        sys.stderr.write("\r" + line.ljust(self.width))
+        self.width = len(line)
+        if k is None:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="clearance-check", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("files", nargs="+", metavar="FILE", help="STEP/IGES/BREP files, or one FCStd document")
+    ap.add_argument("files", nargs="+", metavar="FILE",
+                    help="STEP/IGES/BREP files or folders of them, or one FCStd document")
     ap.add_argument("--tolerance", type=float, default=1e-6, metavar="REL",
                     help="certified tolerance relative to the pair's size (default 1e-6)")
     ap.add_argument("--absolute-tolerance", type=float, default=None, metavar="ABS",
                     help="certified tolerance in model units (overrides --tolerance)")
     ap.add_argument("--min-clearance", type=float, default=0.0, metavar="X",
-                    help="smallest acceptable distance; a pair whose certified lower bound is below fails")
+                    help="smallest acceptable distance; a pair whose certified lower bound is below fails "
+                         "(unless its interval met the tolerance around X: at the limit)")
+    ap.add_argument("--all-distances", action="store_true",
+                    help="measure every pair to the tolerance, also those whose boxes decide it")
+    ap.add_argument("--time-limit", type=float, default=None, metavar="S",
+                    help="seconds one pair may refine; its certified interval stands as it is then")
+    ap.add_argument("--exclude", action="append", default=[], metavar="NAME",
+                    help="leave out the parts whose name matches (shell pattern; repeatable)")
     ap.add_argument("--json", action="store_true", help="print JSON instead of a table")
     ap.add_argument("--device", default=None, help="compute device: cpu, opencl, opencl:N or part of a name")
+    ap.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
+                    help="a progress line on stderr (auto: when stderr is a terminal)")
     args = ap.parse_args(argv)
 
     try:
         from . import api
-        from .settings import passes
-        if len(args.files) > 2:
-            raise api.InputError("give two files, one file with several solids, or one FCStd document")
-        for f in args.files:
-            if not os.path.isfile(f):
-                raise FileNotFoundError(f"no such file: {f}")
-        bodies = _bodies(args.files, args.device)
-        if len(bodies) < 2:
-            raise api.InputError(f"{args.files[0]}: needs at least two solids to check, found {len(bodies)}")
-        request = {"tolerance": args.absolute_tolerance, "relative_tolerance": args.tolerance}
-        rows = []
-        for i in range(len(bodies)):
-            for j in range(i + 1, len(bodies)):
-                t0 = time.perf_counter()
-                r = api.Result(api._core.distance(bodies[i][1], bodies[j][1], request, False))
-                ok = passes(r.status, r.lower, args.min_clearance)
-                rows.append({"a": bodies[i][0], "b": bodies[j][0], "ok": ok, "seconds": time.perf_counter() - t0,
-                             **r.as_dict()})
+        from .pairs import BoxResult, check
+        from .settings import at_limit, passes
+        items = [p for p in _parts(args.files, args.device)
+                 if not any(fnmatch.fnmatch(p.label, pat) for pat in args.exclude)]
+        if len(items) < 2:
+            raise api.InputError(f"{' '.join(args.files)}: needs at least two parts to check, found {len(items)}")
+        pairs = [(i, j) for i in range(len(items)) for j in range(i + 1, len(items))]
+        request = {"tolerance": args.absolute_tolerance, "relative_tolerance": args.tolerance,
+                   "time_limit": args.time_limit}
+        show = args.progress == "always" or (args.progress == "auto" and sys.stderr.isatty())
+        outcome = check(items, pairs, args.min_clearance, request, args.all_distances, progress=Progress(show))
     except (OSError, ValueError, RuntimeError) as exc:
         print(f"clearance-check: error: {exc}", file=sys.stderr)
         return EXIT_ERROR
 
-    rows.sort(key=lambda r: r["distance"])
+    rows, errors = [], []
+    for (i, j), (r, seconds, error) in zip(pairs, outcome):
+        a, b = items[i].label, items[j].label
+        if r is None:
+            errors.append({"a": a, "b": b, "error": error})
+            continue
+        ok = passes(r.status, r.lower, args.min_clearance, r.upper, r.tolerance)
+        limit = r.status == "clear" and at_limit(r.lower, r.upper, args.min_clearance, r.tolerance)
+        row = {"a": a, "b": b, "ok": ok, "at_limit": limit, "seconds": seconds, "measured": not isinstance(r, BoxResult)}
+        row.update({"uv1": None, "uv2": None, "stats": {}, "face1": None, "face2": None, "t1": None, "t2": None})
+        row.update(r.as_dict())
+        rows.append(row)
+    rows.sort(key=lambda r: (not r["measured"], r["distance"] if r["measured"] else r["lower"]))
     failed = [r for r in rows if not r["ok"]]
     if args.json:
-        print(json.dumps({"min_clearance": args.min_clearance, "pairs": rows, "failed": len(failed)}, indent=2))
+        print(json.dumps({"min_clearance": args.min_clearance, "pairs": rows, "failed": len(failed),
+                          "errors": errors}, indent=2))
     else:
         print(f"{'pair':<44} {'distance':>12} {'certified interval':>29} {'status':<12} {'elements':<18} {'s':>6}  result")
         for r in rows:
+            if not r["measured"]:
+                print(f"{r['a'] + ' - ' + r['b']:<44} {'>= ' + format(r['lower'], '.6g'):>12} "
+                      f"{'[' + format(r['lower'], '.6g') + ', -]':>29} {r['status']:<12} {'boxes apart':<18} "
+                      f"{r['seconds']:6.2f}  ok")
+                continue
             interval = f"[{r['lower']:.6g}, {r['upper']:.6g}]"
             elements = f"{r['element1']}/{r['element2']}"
             note = "" if r["tolerance_reached"] else f" ({r['stop_reason']})"
+            verdict = "ok" if r["ok"] else "FAIL"
+            if r["at_limit"]:
+                verdict += " (at the limit)"
             print(f"{r['a'] + ' - ' + r['b']:<44} {r['distance']:12.6g} {interval:>29} {r['status']:<12} "
-                  f"{elements:<18} {r['seconds']:6.2f}  {'ok' if r['ok'] else 'FAIL'}{note}")
+                  f"{elements:<18} {r['seconds']:6.2f}  {verdict}{note}")
         for r in rows:
             for w in r["warnings"]:
                 print(f"warning: {r['a']} - {r['b']}: {w}")
-        print(f"{len(rows)} pairs, {len(failed)} below the minimum clearance {args.min_clearance:g} or interfering")
+        for e in errors:
+            print(f"error: {e['a']} - {e['b']}: {e['error']}")
+        boxes = sum(1 for r in rows if not r["measured"])
+        print(f"{len(rows) + len(errors)} pairs ({boxes} passed on their boxes), {len(failed)} below the minimum "
+              f"clearance {args.min_clearance:g} or interfering" + (f", {len(errors)} not measured" if errors else ""))
+    if errors:
+        return EXIT_ERROR
     return EXIT_VIOLATION if failed else EXIT_OK
 
 

@@ -196,7 +196,7 @@ class ClearancePair:
         fp.Warnings = list(r.warnings)
         for w in r.warnings:
             FreeCAD.Console.PrintWarning(f"Clearance: {fp.Label}: {w}\n")
-        fp.Passes = settings.passes(r.status, r.lower, fp.MinimumClearance.Value)
+        fp.Passes = settings.passes(r.status, r.lower, fp.MinimumClearance.Value, r.upper, r.tolerance)
         fp.Status = r.status
         fp.UpdateTime = 1000.0 * seconds
         fp.Distance = r.upper  # last: the view provider redraws on it

@@ -64,6 +64,9 @@ class Result:
         self.overlap_volume = d["overlap_volume"]
         self.tolerance_reached = d["tolerance_reached"]
         self.stop_reason = d["stop_reason"]
+        # With a minimum clearance asked for (a decision): "pass" (lower reached it),
+        # "fail" (upper fell below it), or None (the interval holds it, or none was asked).
+        self.decision = d.get("decision")
         self.theorem1_bound = d["theorem1_bound"]
         self.theorem2_bound = d["theorem2_bound"]
         self.stats = d["stats"]
@@ -77,6 +80,7 @@ class Result:
         """Plain data (for JSON)."""
         return {"distance": self.distance, "lower": self.lower, "upper": self.upper, "tolerance": self.tolerance,
                 "tolerance_reached": self.tolerance_reached, "stop_reason": self.stop_reason, "status": self.status,
+                "decision": self.decision,
                 "point1": list(self.point1), "point2": list(self.point2),
                 "element1": self.element1, "element2": self.element2, "face1": self.face1, "face2": self.face2,
                 "t1": self.t1, "t2": self.t2,

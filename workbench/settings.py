@@ -88,17 +88,28 @@ def save(device=None, relative_tolerance=None, time_limit=None, memory_budget_mb
         p.SetInt("MemoryBudgetMB", int(memory_budget_mb))
 
 
-def verdict(status, lower, minimum_clearance):
+def at_limit(lower, upper, minimum_clearance, tolerance):
+    """A fit at its specification: the certified lower bound lies below the
+    minimum clearance X by no more than the tolerance (X - tolerance <= lower < X),
+    so the distance is X to within what was asked for. Such a pair passes:
+    failing it would fail it on the last micrometre of the tolerance. (upper is
+    not needed: the lower bound alone decides; it is taken for symmetry.)"""
+    return minimum_clearance - tolerance <= lower < minimum_clearance
+
+
+def verdict(status, lower, minimum_clearance, upper=None, tolerance=0.0):
     """The colour class of a result: its status, or "under_minimum" for a clear
-    pair whose certified lower bound is below the minimum acceptable clearance."""
-    if status == "clear" and lower < minimum_clearance:
+    pair whose certified lower bound is below the minimum acceptable clearance
+    (and that is not at the limit, see at_limit)."""
+    if status == "clear" and lower < minimum_clearance and not at_limit(lower, upper, minimum_clearance, tolerance):
         return "under_minimum"
     return status
 
 
-def passes(status, lower, minimum_clearance):
+def passes(status, lower, minimum_clearance, upper=None, tolerance=0.0):
     """Whether a pair meets the minimum clearance: never for interference or
-    containment; contact passes only a minimum of 0."""
+    containment (nor for an error); contact passes only a minimum of 0; otherwise
+    when the certified lower bound reaches it, or the pair is at the limit (at_limit)."""
     if status in ("interference", "containment", "error"):
         return False
-    return lower >= minimum_clearance
+    return lower >= minimum_clearance or (status == "clear" and at_limit(lower, upper, minimum_clearance, tolerance))

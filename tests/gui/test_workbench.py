@@ -232,8 +232,12 @@ def run():
                   f"{len(rows_csv)} {len(data['pairs'])}")
             from clearance import analysis
             group = analysis.analysis_group(doc, create=False)
-            check("results kept as Clearance objects in a group", group is not None and len(group.Group) == 10,
-                  str(group and len(group.Group)))
+            measured = sum(1 for p in panel.results if p.measured)
+            kept = json.loads(group.Results) if group is not None else {}
+            check("results kept in a group: an object per measured pair, the table of all",
+                  group is not None and 0 < measured < 10 and len(group.Group) == measured
+                  and len(kept["pairs"]) == measured and kept["clear_by_boxes"] == 10 - measured,
+                  f"{group and len(group.Group)} objects, {measured} measured, {kept.get('clear_by_boxes')} by boxes")
             # Exclusions from the selection, remembered in the document; a cancelled run.
             select((doc.getObject("Rod"), "", None))
             panel.form.excludeObjects.click()

@@ -139,7 +139,15 @@ class CheckCommandTest(unittest.TestCase):
             code, out, _ = self.run_check(a, b, "--min-clearance", "5")
             self.assertEqual(code, 1)
             self.assertIn("FAIL", out)
-            code, out, _ = self.run_check(a, b, "--json", "--absolute-tolerance", "1e-7")
+            # Boxes 3 apart decide a minimum of 0 without a query; --all-distances measures.
+            code, out, _ = self.run_check(a, b, "--json")
+            self.assertEqual(code, 0)
+            pair = json.loads(out)["pairs"][0]
+            self.assertEqual((pair["status"], pair["stop_reason"], pair["distance"], pair["measured"]),
+                             ("clear", "boxes apart", None, False))
+            self.assertGreater(pair["lower"], 2.9)
+            self.assertLessEqual(pair["lower"], 3.0)
+            code, out, _ = self.run_check(a, b, "--json", "--absolute-tolerance", "1e-7", "--all-distances")
             self.assertEqual(code, 0)
             data = json.loads(out)
             pair = data["pairs"][0]
@@ -149,6 +157,28 @@ class CheckCommandTest(unittest.TestCase):
             self.assertAlmostEqual(pair["distance"], 3.0, delta=1e-6)
             self.assertLessEqual(pair["upper"] - pair["lower"], 1e-7 * 1.000001)
             self.assertEqual(data["failed"], 0)
+
+    def test_many_parts_folders_and_exclusions(self):
+        """A folder of files and a file with many solids; --exclude; a pin exactly at
+        its specification is at the limit; the progress line when asked for."""
+        with tempfile.TemporaryDirectory() as tmp:
+            plate = Part.makeBox(20, 20, 5).cut(Part.makeCylinder(2.5, 5, FreeCAD.Vector(10, 10, 0)))
+            plate.exportStep(os.path.join(tmp, "plate.step"))
+            Part.makeCylinder(2, 10, FreeCAD.Vector(10, 10, -2)).exportBrep(os.path.join(tmp, "pin.brep"))
+            Part.makeCompound([Part.makeBox(2, 2, 2, FreeCAD.Vector(40 + 5 * k, 0, 0)) for k in range(3)]).exportStep(
+                os.path.join(tmp, "blocks.step"))
+            code, out, err = self.run_check(tmp, "--min-clearance", "0.5", "--progress", "always")
+            self.assertEqual(code, 0, out + err)
+            self.assertIn("10 pairs", out)                       # 5 parts
+            self.assertIn("at the limit", out)                   # the pin: 0.5 all round
+            self.assertIn("blocks.step#solid3", out)
+            self.assertIn("pairs measured", err)
+            code, out, err = self.run_check(tmp, "--min-clearance", "0.6", "--exclude", "blocks*", "--json")
+            self.assertEqual(code, 1, err)
+            data = json.loads(out)
+            self.assertEqual(len(data["pairs"]), 1)
+            self.assertEqual(data["failed"], 1)
+            self.assertAlmostEqual(data["pairs"][0]["upper"], 0.5, delta=1e-5)
 
     def test_fcstd_assembly_and_errors(self):
         with tempfile.TemporaryDirectory() as tmp:

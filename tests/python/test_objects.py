@@ -213,6 +213,10 @@ class AnalysisTest(unittest.TestCase):
         self.assertEqual(len(results), 10)
         distances = [p.distance for p in results]
         self.assertEqual(distances, sorted(distances))
+        # Pairs whose boxes are 1 or more apart pass on them (lower: the gap), and are listed last.
+        boxed = [p for p in results if not p.measured]
+        self.assertTrue(boxed and all(p.passes and p.result.lower >= 1.0 and p.distance == float("inf") for p in boxed))
+        self.assertEqual(results[-len(boxed):], boxed)
         by = self.pairs(results)
         failing = {k for k, p in by.items() if not p.passes}
         self.assertEqual(failing, {frozenset(("Plate", "Pin")), frozenset(("Block", "Plate")),
@@ -229,7 +233,10 @@ class AnalysisTest(unittest.TestCase):
         with open(os.path.join(out, "r.csv")) as f:
             rows = list(csv.DictReader(f))
         self.assertEqual(len(rows), 10)
-        self.assertEqual(float(rows[-1]["distance"]), results[-1].distance)
+        measured = [p for p in results if p.measured]
+        self.assertEqual(float(rows[len(measured) - 1]["distance"]), measured[-1].distance)
+        self.assertEqual(rows[-1]["distance"], "")  # passed on the boxes: not measured
+        self.assertEqual(float(rows[-1]["lower"]), results[-1].result.lower)
         self.assertEqual(sum(r["passes"] == "False" for r in rows), 3)
         with open(os.path.join(out, "r.json")) as f:
             data = json.load(f)
@@ -247,17 +254,43 @@ class AnalysisTest(unittest.TestCase):
         self.assertEqual(len(against), 4)
         self.assertTrue(all(p.object1.Name == "Cap" and p.passes for p in against))
 
+    def test_decisions_and_all_distances(self):
+        """The same verdicts whether pairs are decided at the minimum or measured to the
+        tolerance; a fit exactly at its specification (the pin, 0.5 all round) passes a
+        minimum of 0.5, at the limit, and fails one a tolerance above it."""
+        for minimum in (0.0, 0.5, 1.0):
+            decided = self.pairs(clearance.analyze(self.doc.Objects, minimum_clearance=minimum, time_limit=10))
+            full = self.pairs(clearance.analyze(self.doc.Objects, minimum_clearance=minimum, time_limit=10,
+                                                all_distances=True))
+            self.assertTrue(all(p.measured for p in full.values()))
+            for k, p in full.items():
+                self.assertEqual(decided[k].passes, p.passes, (minimum, k, decided[k], p))
+                self.assertLessEqual(decided[k].result.lower, p.result.upper + 1e-9)
+        pin = self.pairs(clearance.analyze(self.doc.Objects, minimum_clearance=0.5, time_limit=30))[
+            frozenset(("Plate", "Pin"))]
+        self.assertTrue(pin.result.tolerance_reached, pin)
+        self.assertTrue(pin.passes and pin.at_limit, pin)
+        above = self.pairs(clearance.analyze(self.doc.Objects, minimum_clearance=0.5 + 1e-3, time_limit=30))[
+            frozenset(("Plate", "Pin"))]
+        self.assertFalse(above.passes, above)
+
     def test_kept_in_the_document(self):
         from clearance import analysis
         results = clearance.analyze([self.doc.getObject(n) for n in ("Block", "Rod", "Cap")])
         group = analysis.keep_in_document(results, self.doc)
-        self.assertEqual(len(group.Group), 3)
+        # The Cap's pairs pass on their boxes: counted in the table, no objects for them.
+        self.assertEqual(len(group.Group), 1)
+        table = json.loads(group.Results)
+        self.assertEqual((len(table["pairs"]), table["clear_by_boxes"], table["failed"]), (1, 2, 1))
         kept = {o.Label: o for o in group.Group}
         rod = next(o for o in kept.values() if {o.Object1[0].Name, o.Object2[0].Name} == {"Block", "Rod"})
         self.assertEqual(rod.Status, "interference")
         group.Exclusions = analysis.exclusions_to_strings(["Cap", ("Block", "Rod")])
         self.assertEqual(analysis.exclusions_from_strings(group.Exclusions), ["Cap", ("Block", "Rod")])
         # Analysing again replaces the pairs, in one undo step.
+        analysis.keep_in_document(clearance.analyze([self.doc.getObject(n) for n in ("Block", "Rod", "Cap")],
+                                                    all_distances=True), self.doc)
+        self.assertEqual(len(group.Group), 3)
         analysis.keep_in_document(results[:1], self.doc)
         self.assertEqual(len(group.Group), 1)
 

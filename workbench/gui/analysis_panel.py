@@ -138,12 +138,17 @@ class AnalysisPanel:
         table.setRowCount(len(self.results))
         for row, p in enumerate(self.results):
             r = p.result
-            cells = [p.label,
-                     f"{r.distance:.6g}" if r else "",
-                     f"[{r.lower:.6g}, {r.upper:.6g}]" if r else "",
-                     p.verdict.replace("_", " ") + ("" if p.passes else " - fails"),
-                     f"{r.element1}/{r.element2}" if r else p.error,
-                     f"{1000 * p.seconds:.0f}"]
+            if r is not None and not p.measured:  # passed on the parts' boxes alone
+                cells = [p.label, f">= {r.lower:.6g}", f"[{r.lower:.6g}, -]", p.verdict,
+                         translate("Clearance", "boxes apart"), "0"]
+            else:
+                cells = [p.label,
+                         f"{r.distance:.6g}" if r else "",
+                         f"[{r.lower:.6g}, {r.upper:.6g}]" if r else "",
+                         p.verdict.replace("_", " ") + ("" if p.passes else " - fails")
+                         + (translate("Clearance", " (at the limit)") if p.at_limit else ""),
+                         f"{r.element1}/{r.element2}" if r else p.error,
+                         f"{1000 * p.seconds:.0f}"]
             rgb = settings.color(p.verdict)
             for col, text in enumerate(cells):
                 item = QtGui.QTableWidgetItem(text)

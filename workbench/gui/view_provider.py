@@ -108,7 +108,9 @@ class ViewProviderClearance:
         if not hasattr(self, "root") or "Status" not in fp.PropertiesList:
             return
         status = fp.Status or "error"
-        kind = settings.verdict(status, fp.Lower.Value, fp.MinimumClearance.Value)
+        # The interval's own width stands for the tolerance it met (at_limit needs no more).
+        met = fp.Upper.Value - fp.Lower.Value if getattr(fp, "ToleranceReached", False) else 0.0
+        kind = settings.verdict(status, fp.Lower.Value, fp.MinimumClearance.Value, fp.Upper.Value, met)
         rgb = settings.color(kind)
         self.color.rgb.setValue(*rgb)
         p1, p2 = fp.Point1, fp.Point2

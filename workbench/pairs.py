@@ -1,0 +1,170 @@
+"""Many pairs at once, as an assembly check needs them: a broadphase over the
+parts' boxes (two boxes further apart than the minimum clearance are a
+certified pass: their gap bounds the parts' distance from below), then for
+each pair left a certified decision (the query stops as soon as its lower
+bound reaches the minimum or its upper bound falls below it), and the full
+interval only for the pairs that fail. Shared by clearance.analyze() and
+clearance-check; results come in the order of the pairs asked for.
+"""
+
+import math
+import time
+
+INF = float("inf")
+
+
+class Item:
+    """One part of a check: a name and label, a box holding it (world
+    coordinates, (xmin, ymin, zmin, xmax, ymax, zmax), or None when unknown),
+    and how to get its prepared body and placement (motion: 12 numbers, x' = R x + t)
+    when a pair needs it; preparing happens at most once."""
+
+    def __init__(self, name, label, box, prepare, motion=None):
+        self.name, self.label, self.box = name, label, box
+        self._prepare, self.motion = prepare, motion
+        self._body, self.error = None, ""
+
+    def body(self):
+        """The prepared body, or None (with the reason in `error`)."""
+        if self._body is None and not self.error:
+            try:
+                self._body = self._prepare()
+            except Exception as exc:  # noqa: BLE001 - reported per pair, the check goes on
+                self.error = str(exc) or type(exc).__name__
+        return self._body
+
+
+def placed_box(box, motion):
+    """The box holding a local box after the motion (its eight corners moved)."""
+    if box is None or motion is None:
+        return box
+    lo, hi = box[:3], box[3:]
+    xs = []
+    for c in range(8):
+        p = (hi[0] if c & 1 else lo[0], hi[1] if c & 2 else lo[1], hi[2] if c & 4 else lo[2])
+        xs.append(tuple(motion[3 * k] * p[0] + motion[3 * k + 1] * p[1] + motion[3 * k + 2] * p[2] + motion[9 + k]
+                        for k in range(3)))
+    # Grown by a hair for the rounding of the motion.
+    hair = 1e-12 * max(1.0, max(abs(v) for x in xs for v in x))
+    return tuple(min(x[k] for x in xs) - hair for k in range(3)) + tuple(max(x[k] for x in xs) + hair for k in range(3))
+
+
+def box_gap(a, b):
+    """The distance between two boxes: a lower bound of anything inside them (0 when unknown)."""
+    if a is None or b is None:
+        return 0.0
+    g = [max(0.0, a[k] - b[3 + k], b[k] - a[3 + k]) for k in range(3)]
+    return math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2])
+
+
+def decided_by_boxes(gap, minimum_clearance):
+    """Boxes apart and at least the minimum clearance apart: the pair passes. Boxes
+    that touch decide nothing, even for a minimum of 0 (the parts may interfere)."""
+    return gap > 0 and gap >= minimum_clearance
+
+
+def near_pairs(boxes, minimum_clearance):
+    """Index pairs (i < j) their boxes do not decide (decided_by_boxes): sweep and
+    prune along x, then the exact box gap. A None box is near everything."""
+    unknown = [i for i, b in enumerate(boxes) if b is None]
+    known = sorted((i for i, b in enumerate(boxes) if b is not None), key=lambda i: boxes[i][0])
+    near = set()
+    for n, i in enumerate(known):
+        bi = boxes[i]
+        for j in known[n + 1:]:
+            if decided_by_boxes(boxes[j][0] - bi[3], minimum_clearance):
+                break  # sorted by xmin: every later box starts further away along x
+            if not decided_by_boxes(box_gap(bi, boxes[j]), minimum_clearance):
+                near.add((min(i, j), max(i, j)))
+    for i in unknown:
+        for j in range(len(boxes)):
+            if j != i:
+                near.add((min(i, j), max(i, j)))
+    return near
+
+
+class BoxResult:
+    """A pair decided by its parts' boxes alone: `lower` is their gap, a
+    certified lower bound of the distance, which is not measured further."""
+
+    status = "clear"
+    upper = distance = INF
+    tolerance = 0.0
+    tolerance_reached = False
+    stop_reason = "boxes apart"
+    decision = "pass"
+    element1 = element2 = point1 = point2 = face1 = face2 = uv1 = uv2 = t1 = t2 = None
+    overlap_volume = None
+    theorem1_bound = theorem2_bound = 0.0
+    witness_offsets = (0.0, 0.0)
+
+    def __init__(self, lower):
+        self.lower = lower
+        self.warnings = []
+        self.stats = {}
+
+    def as_dict(self):
+        return {"distance": None, "lower": self.lower, "upper": None, "tolerance": None, "tolerance_reached": False,
+                "stop_reason": self.stop_reason, "status": self.status, "decision": self.decision,
+                "point1": None, "point2": None, "element1": None, "element2": None, "warnings": []}
+
+    def __repr__(self):
+        return f"<clearance.BoxResult clear: boxes {self.lower:.9g} apart>"
+
+
+def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False, progress=None, cancel=None):
+    """Checks the index pairs of `parts`: [(result, seconds, error)] in the order of
+    `pairs` (result None on an error). With all_distances the boxes decide nothing
+    and every pair is measured to the tolerance; otherwise pairs whose boxes are
+    at least `minimum_clearance` apart pass as BoxResults, the others are decided
+    at the minimum clearance, and those that fail are measured to the tolerance.
+    progress(done, total, failed, k) is called before measuring pair k (done of
+    the total pairs to measure are, `failed` of them below the minimum or
+    interfering) and once at the end with k None; cancel() returning True stops
+    (the pairs left get the error "not done")."""
+    from .api import Result, _core
+    from .settings import passes
+    request = dict(request or {})
+    out = [None] * len(pairs)
+    near = set()
+    if all_distances:
+        near = set(range(len(pairs)))
+    else:
+        boxes = [p.box for p in parts]
+        close = near_pairs(boxes, minimum_clearance) if len(pairs) > 64 else None
+        for k, (i, j) in enumerate(pairs):
+            key = (min(i, j), max(i, j))
+            if (close is not None and key not in close) or decided_by_boxes(box_gap(boxes[i], boxes[j]), minimum_clearance):
+                out[k] = (BoxResult(box_gap(boxes[i], boxes[j])), 0.0, "")
+            else:
+                near.add(k)
+    order = sorted(near)
+    failed = 0
+    for n, k in enumerate(order):
+        i, j = pairs[k]
+        if progress:
+            progress(n, len(order), failed, k)
+        if cancel and cancel():
+            for m in order[n:]:
+                out[m] = (None, 0.0, "not done (cancelled)")
+            break
+        t0 = time.perf_counter()
+        a, b = parts[i], parts[j]
+        ba, bb = a.body(), b.body()
+        if ba is None or bb is None:
+            out[k] = (None, 0.0, (a if ba is None else b).error)
+            continue
+        try:
+            ba.set_placement(a.motion or [1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0])
+            bb.set_placement(b.motion or [1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0])
+            decide = dict(request, minimum_clearance=None if all_distances else minimum_clearance)
+            r = Result(_core.distance(ba, bb, decide, False))
+            if r.decision == "fail":  # the failing pairs get their whole interval
+                r = Result(_core.distance(ba, bb, request, False))
+            out[k] = (r, time.perf_counter() - t0, "")
+            failed += not passes(r.status, r.lower, minimum_clearance, r.upper, r.tolerance)
+        except Exception as exc:  # noqa: BLE001
+            out[k] = (None, time.perf_counter() - t0, str(exc))
+    if progress:
+        progress(len(order), len(order), failed, None)
+    return out
