@@ -116,6 +116,8 @@ def main(argv=None):
                     help="seconds one pair may refine; its certified interval stands as it is then")
     ap.add_argument("--exclude", action="append", default=[], metavar="NAME",
                     help="leave out the parts whose name matches (shell pattern; repeatable)")
+    ap.add_argument("--list-boxed", action="store_true",
+                    help="list the pairs that passed on their boxes too (else they are counted)")
     ap.add_argument("--json", action="store_true", help="print JSON instead of a table")
     ap.add_argument("--device", default=None, help="compute device: cpu, opencl, opencl:N or part of a name")
     ap.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
@@ -139,11 +141,14 @@ def main(argv=None):
         print(f"clearance-check: error: {exc}", file=sys.stderr)
         return EXIT_ERROR
 
-    rows, errors = [], []
+    rows, errors, boxed = [], [], 0
     for (i, j), (r, seconds, error) in zip(pairs, outcome):
         a, b = items[i].label, items[j].label
         if r is None:
             errors.append({"a": a, "b": b, "error": error})
+            continue
+        if isinstance(r, BoxResult) and not args.list_boxed:
+            boxed += 1
             continue
         ok = passes(r.status, r.lower, args.min_clearance, r.upper, r.tolerance)
         limit = r.status == "clear" and at_limit(r.lower, r.upper, args.min_clearance, r.tolerance)
@@ -155,7 +160,8 @@ def main(argv=None):
     failed = [r for r in rows if not r["ok"]]
     if args.json:
         print(json.dumps({"min_clearance": args.min_clearance, "pairs": rows, "failed": len(failed),
-                          "errors": errors}, indent=2))
+                          "passed_on_boxes": boxed + sum(1 for r in rows if not r["measured"]), "errors": errors},
+                         indent=2))
     else:
         print(f"{'pair':<44} {'distance':>12} {'certified interval':>29} {'status':<12} {'elements':<18} {'s':>6}  result")
         for r in rows:
@@ -177,8 +183,9 @@ def main(argv=None):
                 print(f"warning: {r['a']} - {r['b']}: {w}")
         for e in errors:
             print(f"error: {e['a']} - {e['b']}: {e['error']}")
-        boxes = sum(1 for r in rows if not r["measured"])
-        print(f"{len(rows) + len(errors)} pairs ({boxes} passed on their boxes), {len(failed)} below the minimum "
+        boxes = boxed + sum(1 for r in rows if not r["measured"])
+        print(f"{len(rows) + len(errors) + boxed} pairs ({boxes} passed on their boxes"
+              + (", not listed: --list-boxed lists them" if boxed else "") + f"), {len(failed)} below the minimum "
               f"clearance {args.min_clearance:g} or interfering" + (f", {len(errors)} not measured" if errors else ""))
     if errors:
         return EXIT_ERROR

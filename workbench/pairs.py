@@ -97,11 +97,12 @@ class BoxResult:
     overlap_volume = None
     theorem1_bound = theorem2_bound = 0.0
     witness_offsets = (0.0, 0.0)
+    warnings = ()
+    stats = None
+    __slots__ = ("lower",)  # a large assembly holds hundreds of thousands of these
 
     def __init__(self, lower):
         self.lower = lower
-        self.warnings = []
-        self.stats = {}
 
     def as_dict(self):
         return {"distance": None, "lower": self.lower, "upper": None, "tolerance": None, "tolerance_reached": False,

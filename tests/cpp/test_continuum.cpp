@@ -107,6 +107,32 @@ TEST(Continuum, FloorsHoldOnSamplesAndAreRefusedOffAxis) {
   EXPECT_NEAR(point_floor(*p, kIdentity, Vec3{0, 0, 3}), 2.0, 1e-11);
 }
 
+TEST(Continuum, TriangleFloorsHoldOnSamples) {
+  // Random triangles against a plane, a cylinder and a sphere: the floor is at or below
+  // the distance of every sampled point of the triangle to the whole surface.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> c(-4, 4);
+  Analytic plane, cylinder, sphere;
+  plane.kind = Analytic::Kind::plane; plane.origin = {0.3, -0.2, 1}; plane.axis = {0, 0.6, 0.8};
+  cylinder.kind = Analytic::Kind::cylinder; cylinder.origin = {1, 0, 0}; cylinder.axis = {0, 0, 1}; cylinder.radius = 2;
+  sphere.kind = Analytic::Kind::sphere; sphere.origin = {0, 1, -1}; sphere.radius = 2.5;
+  const auto exact = [](const Analytic& a, const Vec3& q) { return point_floor(a, kIdentity, q) / (1 - 1e-12); };
+  int positive = 0;
+  for (int n = 0; n < 3000; ++n) {
+    const Vec3 t[3] = {{c(rng), c(rng), c(rng)}, {c(rng), c(rng), c(rng)}, {c(rng), c(rng), c(rng)}};
+    for (const Analytic* a : {&plane, &cylinder, &sphere}) {
+      const double floor = triangle_floor(*a, kIdentity, t);
+      positive += floor > 0;
+      for (int i = 0; i <= 12; ++i)
+        for (int j = 0; i + j <= 12; ++j) {
+          const Vec3 q = t[0] + (i / 12.0) * (t[1] - t[0]) + (j / 12.0) * (t[2] - t[0]);
+          ASSERT_LE(floor, exact(*a, q) + 1e-12);
+        }
+    }
+  }
+  EXPECT_GT(positive, 1000);
+}
+
 TEST(Continuum, DecisionsAgreeWithTheInterval) {
   // The pin in its hole (0.5 all round) decided at several minimum clearances; a far pair
   // decided by its boxes' distance in the traversal.

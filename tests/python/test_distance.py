@@ -142,6 +142,8 @@ class CheckCommandTest(unittest.TestCase):
             # Boxes 3 apart decide a minimum of 0 without a query; --all-distances measures.
             code, out, _ = self.run_check(a, b, "--json")
             self.assertEqual(code, 0)
+            self.assertEqual((json.loads(out)["pairs"], json.loads(out)["passed_on_boxes"]), ([], 1))
+            code, out, _ = self.run_check(a, b, "--json", "--list-boxed")
             pair = json.loads(out)["pairs"][0]
             self.assertEqual((pair["status"], pair["stop_reason"], pair["distance"], pair["measured"]),
                              ("clear", "boxes apart", None, False))

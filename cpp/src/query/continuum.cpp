@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "query/triangle_distance.h"
+
 namespace clearance {
 
 namespace {
@@ -92,6 +94,37 @@ double point_floor(const Analytic& a0, const compute::Motion& ma, const Vec3& p)
     }
     case Kind::none: return 0.0;
   }
+  return d * (1 - 1e-12);
+}
+
+double triangle_floor(const Analytic& a0, const compute::Motion& ma, const Vec3 tri[3]) {
+  if (a0.kind != Kind::plane && a0.kind != Kind::cylinder && a0.kind != Kind::sphere) return 0.0;
+  const Analytic a = placed(a0, ma);
+  double lo = 0, hi = 0;  // the range of the distance function over the triangle
+  if (a.kind == Kind::plane) {
+    double h[3];
+    for (int k = 0; k < 3; ++k) h[k] = dot(a.axis, tri[k] - a.origin);
+    const double hmin = std::min({h[0], h[1], h[2]}), hmax = std::max({h[0], h[1], h[2]});
+    return (hmin > 0 ? hmin : hmax < 0 ? -hmax : 0.0) * (1 - 1e-12);
+  }
+  if (a.kind == Kind::sphere) {
+    lo = point_triangle_distance(a.origin, tri[0], tri[1], tri[2]);
+    for (int k = 0; k < 3; ++k) hi = std::max(hi, norm(tri[k] - a.origin));
+  } else {  // cylinder: the triangle seen along the axis, against the axis' point
+    Vec3 q[3];
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 w = tri[k] - a.origin;
+      q[k] = w - dot(w, a.axis) * a.axis;
+      hi = std::max(hi, norm(q[k]));
+    }
+    // The axis' point inside the projected triangle: r reaches 0 there.
+    const double s0 = dot(cross(q[0], q[1]), a.axis), s1 = dot(cross(q[1], q[2]), a.axis), s2 = dot(cross(q[2], q[0]), a.axis);
+    const bool inside = (s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0);
+    lo = inside ? 0.0 : INFINITY;
+    const Vec3 zero{};
+    for (int k = 0; k < 3 && lo > 0; ++k) lo = std::min(lo, segment_segment_distance(zero, zero, q[k], q[(k + 1) % 3]));
+  }
+  const double d = lo > a.radius ? lo - a.radius : hi < a.radius ? a.radius - hi : 0.0;
   return d * (1 - 1e-12);
 }
 

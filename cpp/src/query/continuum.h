@@ -25,4 +25,11 @@ double continuum_floor(const Analytic& a, const compute::Motion& ma, const Analy
 // its distance to any face on it (a point at a sphere's centre, on a cylinder's axis).
 double point_floor(const Analytic& a, const compute::Motion& ma, const Vec3& p);
 
+// For a triangle (three placed points, a degenerate one for a segment or a point):
+// a lower bound of the distance from its points to the whole surface a (placed by
+// ma), from the range of the surface's 1-Lipschitz distance function over it (the
+// distance to a cylinder's axis, to a sphere's centre, the height above a plane);
+// 0 for other kinds. A patch within K of its triangles is that bound less K away.
+double triangle_floor(const Analytic& a, const compute::Motion& ma, const Vec3 tri[3]);
+
 }  // namespace clearance

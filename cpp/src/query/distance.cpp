@@ -329,6 +329,33 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     offer(best, d_best, make_witness(A, fa, sa, qa), make_witness(B, fb, sb, qb));
   };
 
+  // Continua (query/continuum.h): a bound that holds for a whole face pair (face -1: the
+  // query point), cached per face pair. Node pairs whose faces' bound already settles
+  // them (within the target of `upper`) leave the traversal: a continuum is not subdivided.
+  std::unordered_map<long, double> floors;
+  const double magnitude = scene_magnitude(A, B);
+  auto continuum = [&](int fa, int fb) {
+    if (fa < 0 || fb < 0) {
+      if (fa < 0 && fb < 0) return 0.0;
+      const Side& s = fa < 0 ? B : A;
+      return point_floor(s.body->model.faces[fa < 0 ? fb : fa].analytic, s.body->placement, fa < 0 ? A.point : B.point) -
+             margin;
+    }
+    const long key = long(fa) * long(B.body->model.faces.size()) + fb;
+    auto it = floors.find(key);
+    if (it != floors.end()) return it->second;
+    return floors[key] = continuum_floor(A.body->model.faces[fa].analytic, A.body->placement,
+                                         B.body->model.faces[fb].analytic, B.body->placement, size, magnitude) - margin;
+  };
+  auto has_analytic = [](const Side& s) {
+    if (!s.body) return true;
+    for (const Face& f : s.body->model.faces)
+      if (f.analytic.kind != Analytic::Kind::none) return true;
+    return false;
+  };
+  const bool continua = has_analytic(A) && has_analytic(B);
+  double settled_floor = INFINITY;  // the least bound of the node pairs their continuum settled
+
   // 1. Traversal.
   auto t0 = Clock::now();
   std::vector<int> frontier, leaf_pairs;
@@ -371,6 +398,19 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     }
     backend.compact_below(mm, frontier, compute::round_up(cutoff()), kept);
     frontier.clear();
+    if (continua) {
+      size_t n = 0;
+      for (size_t i = 0; i < kept.size(); i += 2) {
+        const double f = continuum(A.body ? A.face_of_node(kept[i]) : -1, B.body ? B.face_of_node(kept[i + 1]) : -1);
+        if (f > best.d - target) {
+          settled_floor = std::min(settled_floor, f);
+        } else {
+          kept[n++] = kept[i];
+          kept[n++] = kept[i + 1];
+        }
+      }
+      kept.resize(n);
+    }
     std::vector<int> inner;
     for (size_t i = 0; i < kept.size(); i += 2) {
       const bool la = A.children()[4 * kept[i]] < 0, lb = B.children()[4 * kept[i + 1]] < 0;
@@ -424,26 +464,22 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       }
     }
   };
-  // Continua (query/continuum.h): a bound that holds for a whole face pair, or for a
-  // point against a whole face; children keep it with their parents' bounds.
-  std::unordered_map<long, double> floors;
-  const double magnitude = scene_magnitude(A, B);
-  auto continuum = [&](const Patch& x, const Patch& y) {
-    if (x.face < 0 || y.face < 0) {
-      if (x.face < 0 && y.face < 0) return 0.0;
-      const Side& s = x.face < 0 ? B : A;
-      const Patch& on = x.face < 0 ? y : x;
-      return point_floor(s.body->model.faces[on.face].analytic, s.body->placement, x.face < 0 ? A.point : B.point) - margin;
-    }
-    const long key = long(x.face) * long(B.body->model.faces.size()) + y.face;
-    auto it = floors.find(key);
-    if (it != floors.end()) return it->second;
-    return floors[key] = continuum_floor(A.body->model.faces[x.face].analytic, A.body->placement,
-                                         B.body->model.faces[y.face].analytic, B.body->placement, size, magnitude) - margin;
+  // Each patch against the other face's whole elementary surface, if it has one.
+  auto surface_floor = [&](const Patch& x, const Patch& y) {
+    double f = 0;
+    if (y.face >= 0) f = patch_surface_floor(x, B.body->model.faces[y.face].analytic, B.body->placement);
+    if (x.face >= 0) f = std::max(f, patch_surface_floor(y, A.body->model.faces[x.face].analytic, A.body->placement));
+    return f - margin;
+  };
+  // A pair's bound: its continuum's when that settles it, else the best of all.
+  auto bound = [&](const Patch& x, const Patch& y) {
+    const double floor = continuum(x.face, y.face);
+    if (floor > cutoff() - target) return floor;
+    return std::max({patch_lower_bound(x, y, margin, cutoff()), floor, continua ? surface_floor(x, y) : 0.0});
   };
   for (size_t i = 0; i < leaf_pairs.size(); i += 2) {
     Pair p{patch_of(A, leaf_pairs[i], pa, leaf_a), patch_of(B, leaf_pairs[i + 1], pb, leaf_b), 0};
-    p.lower = std::max(patch_lower_bound(pa[p.a], pb[p.b], margin, cutoff()), continuum(pa[p.a], pb[p.b]));
+    p.lower = bound(pa[p.a], pb[p.b]);
     pairs.push_back(p);
     offer_corners(p);
   }
@@ -496,7 +532,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   for (int round = 0;; ++round) {
     // Prune, and the certified lower bound: pruned pairs lie above `upper` already.
     std::vector<Pair> live;
-    lower = std::min(cutoff(), traversal_floor);  // what the traversal gave up bounds too
+    lower = std::min({cutoff(), traversal_floor, settled_floor});  // what the traversal gave up or settled bounds too
     for (const Pair& p : pairs)
       if (p.lower <= cutoff()) { live.push_back(p); lower = std::min(lower, p.lower); }
     pairs.swap(live);
@@ -564,7 +600,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     for (size_t i = settled; i < next.size(); ++i) {
       if (i % 16 == 15 && out_of_time()) break;  // the rest keep their parents' bounds
       Pair& p = next[i];
-      p.lower = std::max(p.lower, patch_lower_bound(pa[p.a], pb[p.b], margin, cutoff()));
+      p.lower = std::max(p.lower, bound(pa[p.a], pb[p.b]));
       offer_corners(p);
     }
     next.insert(next.end(), unsplit.begin(), unsplit.end());
@@ -582,7 +618,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   // The model's interval, widened by the approximations' allowances, and never above
   // what the left-out faces' boxes allow.
   const double left_out = left_out_floor(A, B);
-  res.lower = std::min(std::max(0.0, std::min({lower, best.d, traversal_floor}) - allowance), left_out);
+  res.lower = std::min(std::max(0.0, std::min({lower, best.d, traversal_floor, settled_floor}) - allowance), left_out);
   res.upper = best.d;
   res.w1 = best.a;
   res.w2 = best.b;

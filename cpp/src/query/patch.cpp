@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "query/continuum.h"
 #include "query/triangle_distance.h"
 
 namespace clearance {
@@ -100,6 +101,19 @@ double patch_lower_bound(const Patch& a, const Patch& b, double margin, double c
     best = std::max(best, clipped - ra - rb);
   }
   return std::max(0.0, best - margin);
+}
+
+double patch_surface_floor(const Patch& p, const Analytic& s, const compute::Motion& m) {
+  if (s.kind == Analytic::Kind::none) return 0.0;
+  double low = INFINITY;
+  if (p.clip) {
+    for (const auto& t : p.clip->triangles) low = std::min(low, triangle_floor(s, m, t.data()));
+  } else {
+    const Vec3 t[2][3] = {{p.corner[0], p.corner[1], p.corner[3]}, {p.corner[0], p.corner[3], p.corner[2]}};
+    for (const auto& x : t) low = std::min(low, triangle_floor(s, m, x));
+  }
+  if (!std::isfinite(low)) return 0.0;  // no piece: the pair's other bounds say so
+  return std::max(0.0, low - p.k - (p.clip ? p.clip->radius : 0.0));
 }
 
 int split_patch(const Body& body, const Patch& p, Patch out[4]) {

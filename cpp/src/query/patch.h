@@ -39,6 +39,11 @@ Vec3 placed_point(const Body& b, int fi, double s, double t);
 // whose cheaper bounds already exceed `cutoff` skip the pieces.
 double patch_lower_bound(const Patch& a, const Patch& b, double margin, double cutoff = INFINITY);
 
+// A lower bound of the distance from the patch's surface to the whole elementary
+// surface `s` placed by `m` (query/continuum.h triangle_floor over its pieces, less
+// K and the trims' allowance); 0 when s is not a plane, cylinder or sphere.
+double patch_surface_floor(const Patch& p, const Analytic& s, const compute::Motion& m);
+
 // The four quarters of a face patch, each with K / 4 (eq. 4: K scales with the
 // cell size squared); quarters culled by the trims are left out. A free edge's
 // patch is halved along s only, a free vertex's is returned as it is.

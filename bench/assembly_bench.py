@@ -1,0 +1,99 @@
+"""Assembly benchmark: clearance-check on generated assemblies of N parts.
+
+Each cell of a grid holds one part, its neighbours 0.2 to 2 mm away: plates
+with a drilled hole and a pin 0.1 to 0.6 mm smaller in it, boxes, cylinders,
+balls. Every assembly is written as an FCStd document and checked headless
+with `clearance-check ASSEMBLY --min-clearance 1.0`, as a CI job would; the
+time includes reading the file. Prints one line per size and, with --json, the
+rows for the report.
+
+    /usr/bin/python3 bench/assembly_bench.py 100 1000 [--json OUT]
+"""
+
+import argparse
+import json
+import os
+import random
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.append("/usr/lib/freecad/lib")
+
+
+def build(n, path, seed=1):
+    """An FCStd document of about n parts on a grid (a plate and its pin count as two)."""
+    import FreeCAD
+    import Part
+    V = FreeCAD.Vector
+    rng = random.Random(seed)
+    doc = FreeCAD.newDocument("Assembly")
+    side = 12.0  # each part fits in 10 mm; gaps of 0.2 .. 2 mm between cells
+    count, k = 0, 0
+    cols = max(1, int(round(n ** 0.5)))
+    while count < n:
+        x, y = (k % cols) * side, (k // cols) * side
+        z = rng.uniform(0, 1.8)  # lifts cells against each other: gaps 0.2 .. 2
+        kind = k % 4
+        if kind == 0 and count + 2 <= n:  # a plate with a hole, and its pin
+            hole = rng.uniform(2.0, 3.0)
+            plate = Part.makeBox(10 - rng.uniform(0, 0.3), 10, 3, V(x, y, z)).cut(
+                Part.makeCylinder(hole, 3, V(x + 5, y + 5, z)))
+            doc.addObject("Part::Feature", f"Plate{k}").Shape = plate
+            pin = Part.makeCylinder(hole - rng.uniform(0.1, 0.6), 8, V(x + 5, y + 5, z - 2))
+            doc.addObject("Part::Feature", f"Pin{k}").Shape = pin
+            count += 2
+        elif kind == 1:
+            doc.addObject("Part::Feature", f"Box{k}").Shape = Part.makeBox(9.5, 9.5, 6, V(x, y, z))
+            count += 1
+        elif kind == 2:
+            doc.addObject("Part::Feature", f"Cylinder{k}").Shape = Part.makeCylinder(4.8, 7, V(x + 5, y + 5, z))
+            count += 1
+        else:
+            doc.addObject("Part::Feature", f"Ball{k}").Shape = Part.makeSphere(4.7, V(x + 5, y + 5, z + 5))
+            count += 1
+        k += 1
+    doc.recompute()
+    doc.saveAs(path)
+    FreeCAD.closeDocument(doc.Name)
+    return count
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("sizes", nargs="*", type=int, default=[100, 1000])
+    ap.add_argument("--json", default=None)
+    ap.add_argument("--min-clearance", type=float, default=1.0)
+    args = ap.parse_args()
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for n in args.sizes:
+            path = os.path.join(tmp, f"asm{n}.FCStd")
+            parts = build(n, path)
+            t0 = time.perf_counter()
+            p = subprocess.run([sys.executable, "-m", "clearance.cli", path, "--json", "--progress", "never",
+                                "--min-clearance", str(args.min_clearance)], capture_output=True, text=True)
+            seconds = time.perf_counter() - t0
+            peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0
+            if p.returncode == 2:
+                print(p.stderr, file=sys.stderr)
+                return 2
+            data = json.loads(p.stdout)
+            measured = sum(1 for r in data["pairs"] if r["measured"])
+            row = {"parts": parts, "pairs": len(data["pairs"]) + data["passed_on_boxes"], "measured": measured,
+                   "failed": data["failed"],
+                   "seconds": seconds, "peak_mib": peak,
+                   "query_seconds": sum(r["seconds"] for r in data["pairs"])}
+            rows.append(row)
+            print(f"{parts:6d} parts {row['pairs']:8d} pairs {measured:6d} measured {row['failed']:5d} failing "
+                  f"{seconds:8.1f} s end to end ({row['query_seconds']:.1f} s in queries), peak {peak:.0f} MiB", flush=True)
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(rows, f, indent=2)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
