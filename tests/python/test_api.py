@@ -92,9 +92,10 @@ class PrepareTest(unittest.TestCase):
     def test_query_memory_budget(self):
         """The candidate pairs of a query stay within memory_budget_mb: a pin in its
         hole (a continuum of minima, 0.5 all round) stops at the pair cap sooner,
-        and still returns a certified interval."""
-        plate = Part.makeBox(20, 20, 10).cut(Part.makeCylinder(2.5, 10, FreeCAD.Vector(10, 10, 0)))
-        pin = Part.makeCylinder(2.0, 10, FreeCAD.Vector(10, 10, 0))
+        and still returns a certified interval. Both as B-splines (toNurbs): as
+        cylinders, the continuum is certified whole and needs no pairs to speak of."""
+        plate = Part.makeBox(20, 20, 10).cut(Part.makeCylinder(2.5, 10, FreeCAD.Vector(10, 10, 0))).toNurbs()
+        pin = Part.makeCylinder(2.0, 10, FreeCAD.Vector(10, 10, 0)).toNurbs()
         small = clearance.distance(pin, plate, memory_budget_mb=2)
         larger = clearance.distance(pin, plate, memory_budget_mb=32)
         for r in (small, larger):

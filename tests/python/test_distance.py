@@ -169,7 +169,7 @@ class CheckCommandTest(unittest.TestCase):
             Part.makeCylinder(2, 10, FreeCAD.Vector(10, 10, -2)).exportBrep(os.path.join(tmp, "pin.brep"))
             Part.makeCompound([Part.makeBox(2, 2, 2, FreeCAD.Vector(40 + 5 * k, 0, 0)) for k in range(3)]).exportStep(
                 os.path.join(tmp, "blocks.step"))
-            code, out, err = self.run_check(tmp, "--min-clearance", "0.5", "--progress", "always")
+            code, out, err = self.run_check(tmp, "--min-clearance", "0.5", "--progress", "always", "--list-boxed")
             self.assertEqual(code, 0, out + err)
             self.assertIn("10 pairs", out)                       # 5 parts
             self.assertIn("at the limit", out)                   # the pin: 0.5 all round

@@ -268,8 +268,9 @@ class AnalysisTest(unittest.TestCase):
                 self.assertLessEqual(decided[k].result.lower, p.result.upper + 1e-9)
         pin = self.pairs(clearance.analyze(self.doc.Objects, minimum_clearance=0.5, time_limit=30))[
             frozenset(("Plate", "Pin"))]
-        self.assertTrue(pin.result.tolerance_reached, pin)
-        self.assertTrue(pin.passes and pin.at_limit, pin)
+        self.assertTrue(pin.passes and pin.at_limit, pin)  # decided: lower within the tolerance below 0.5
+        self.assertGreaterEqual(pin.result.lower, 0.5 - pin.result.tolerance)
+        self.assertLessEqual(pin.result.lower, 0.5 + 1e-12)
         above = self.pairs(clearance.analyze(self.doc.Objects, minimum_clearance=0.5 + 1e-3, time_limit=30))[
             frozenset(("Plate", "Pin"))]
         self.assertFalse(above.passes, above)
