@@ -176,7 +176,9 @@ def main(argv=None):
             verdict = "ok" if r["ok"] else "FAIL"
             if r["at_limit"]:
                 verdict += " (at the limit)"
-            print(f"{r['a'] + ' - ' + r['b']:<44} {r['distance']:12.6g} {interval:>29} {r['status']:<12} "
+            # A decided pair's upper bound is not its distance: only the interval is shown.
+            distance = f"{r['distance']:12.6g}" if r["tolerance_reached"] else f"{'-':>12}"
+            print(f"{r['a'] + ' - ' + r['b']:<44} {distance} {interval:>29} {r['status']:<12} "
                   f"{elements:<18} {r['seconds']:6.2f}  {verdict}{note}")
         for r in rows:
             for w in r["warnings"]:

@@ -108,9 +108,8 @@ class ViewProviderClearance:
         if not hasattr(self, "root") or "Status" not in fp.PropertiesList:
             return
         status = fp.Status or "error"
-        # The interval's own width stands for the tolerance it met (at_limit needs no more).
-        met = fp.Upper.Value - fp.Lower.Value if getattr(fp, "ToleranceReached", False) else 0.0
-        kind = settings.verdict(status, fp.Lower.Value, fp.MinimumClearance.Value, fp.Upper.Value, met)
+        # The object's own verdict (Passes: the at-limit rule with the tolerance it used).
+        kind = "under_minimum" if status == "clear" and not getattr(fp, "Passes", True) else status
         rgb = settings.color(kind)
         self.color.rgb.setValue(*rgb)
         p1, p2 = fp.Point1, fp.Point2

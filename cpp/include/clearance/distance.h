@@ -21,8 +21,8 @@ struct DistanceRequest {
   double time_limit = 0;              // seconds; > 0: stop refining after this long (the interval stays certified)
   // >= 0: a decision is wanted, not the distance: stop as soon as lower >= X - tolerance
   // (passes: at least X, or at X within the tolerance) or upper < X - tolerance (fails),
-  // and drop every pair that cannot take the minimum below X - tolerance. (At X within
-  // the tolerance of 0: lower > tolerance passes, touching is the classification's.)
+  // and drop every pair that cannot take the minimum below X - tolerance. (Near X = 0:
+  // lower >= 2 tolerance passes, clear of touching; touching is the classification's.)
   double minimum_clearance = -1;
   std::function<bool()> cancelled;    // polled between levels and rounds: true stops with the interval so far
 };

@@ -40,6 +40,7 @@ double inverse(const ParamSpan& sp, double u) {
 //   half_angle: s' = c sec^2 y,   s'' = c sec^2 y tan y
 //   hyperbolic: s' = c sech^2 y,  s'' = -c sech^2 y tanh y
 void inverse_derivatives(const ParamSpan& sp, double u, double& d1, double& d2) {
+  d1 = d2 = 0;
   const Frame f = frame(sp);
   const double y = 0.5 * (u - f.mu);
   switch (sp.law) {

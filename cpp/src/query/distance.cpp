@@ -278,9 +278,10 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   // on the tolerance's last micrometre) and fails once its upper bound falls below
   // that. Pairs whose lower bound reaches it, allowance added, cannot change the
   // answer and are dropped like those above `upper`.
-  // (At a minimum of 0, or within the tolerance of it: a positive distance passes, shown
-  // once the lower bound clears the tolerance; touching is the classification's to judge.)
-  const double X = req.minimum_clearance >= 0 ? std::max(req.minimum_clearance - res.tolerance, res.tolerance) : -1;
+  // (At a minimum of 0, or near it: a positive distance passes once the lower bound is
+  // twice the tolerance, clear of what the classification calls touching; touching is
+  // the classification's to judge.)
+  const double X = req.minimum_clearance >= 0 ? std::max(req.minimum_clearance - res.tolerance, 2 * res.tolerance) : -1;
   const bool deciding = X >= 0;
   const double decide_at = deciding ? X + allowance : INFINITY;
   long refinement_cap = req.max_pairs, traversal_cap = kTraversalPairFactor * req.max_pairs;
