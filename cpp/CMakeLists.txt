@@ -68,8 +68,9 @@ add_library(clearance_brep STATIC
   src/brep/classify.cpp
   src/brep/prepared_shape.cpp
   src/brep/witness_check.cpp
-  src/brep/measure.cpp)
+  src/brep/measure.cpp
+  src/brep/tessellate.cpp)
 target_include_directories(clearance_brep PUBLIC include src ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(clearance_brep PUBLIC clearance_core
   TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKShHealing
-  TKXSBase TKSTEP TKIGES TKBO TKBool)
+  TKXSBase TKSTEP TKIGES TKBO TKBool TKMesh)

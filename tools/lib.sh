@@ -15,7 +15,8 @@ PACKAGES=(
   pybind11-dev python3-dev libgtest-dev
   cmake ninja-build g++ pkg-config
   xvfb xauth                                    # GUI tests and screenshots
-  libfcl-dev python3-matplotlib                 # the benchmark's FCL peer and its report's plots
+  libfcl-dev python3-matplotlib                 # the benchmark's FCL peer; plots (benchmark, --report)
+  libxml2-utils                                 # xmllint: the JUnit schema test
 )
 
 step() { printf '\n==> %s\n' "$*"; }

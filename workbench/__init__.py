@@ -36,7 +36,7 @@ except ImportError as _missing:
 else:
     MISSING = ""
 __all__ = ["DeviceError", "InputError", "Result", "describe", "devices", "distance", "prepare", "version",
-           "make_clearance", "analyze", "export_csv", "export_json", "__version__"]
+           "make_clearance", "analyze", "keep_in_document", "export_csv", "export_json", "__version__"]
 
 
 # The document-level API needs FreeCAD: imported on first use, so that plain
@@ -51,6 +51,11 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), **options)
     return run(objects, against=against, minimum_clearance=minimum_clearance, exclude=exclude, **options)
 
 
+def keep_in_document(results, doc):
+    from .analysis import keep_in_document as keep
+    return keep(results, doc)
+
+
 def export_csv(results, path):
     from .analysis import export_csv as write
     write(results, path)
@@ -63,4 +68,5 @@ def export_json(results, path):
 
 make_clearance.__doc__ = "A Clearance object measuring a against b; see clearance.feature.make_clearance."
 analyze.__doc__ = "Certified clearance of every pair; see clearance.analysis.analyze."
+keep_in_document.__doc__ = "The analysis kept in the document (a group, its table); see clearance.analysis.keep_in_document."
 

@@ -1,6 +1,6 @@
 """Clearance analysis of many parts: every pair among the given objects, or the
 given objects against others; results sorted by distance, exported to CSV or
-JSON, and kept in the document as Clearance objects in a group that also
+JSON or an HTML report with pictures, and kept in the document as Clearance objects in a group that also
 remembers the analysis settings and exclusions.
 
     results = clearance.analyze(doc.Objects, minimum_clearance=0.5)
@@ -12,11 +12,13 @@ import json
 import time
 
 import FreeCAD
+from FreeCAD import Qt
 
 from . import settings
-from .pairs import BoxResult
+from .pairs import BoxResult, pair_row
 
 GROUP_TYPE = "Clearance::Analysis"
+QT_TRANSLATE_NOOP = Qt.QT_TRANSLATE_NOOP  # marks strings for translation; FreeCAD translates at display
 
 
 class PairResult:
@@ -55,17 +57,10 @@ class PairResult:
         return (self.result is None, not self.measured, self.distance if self.measured else self.result.lower)
 
     def as_dict(self):
-        r = self.result.as_dict() if self.result else {}
-        return {"object1": self.object1.Name, "label1": self.object1.Label,
-                "object2": self.object2.Name, "label2": self.object2.Label,
-                "distance": r.get("distance"), "lower": r.get("lower"), "upper": r.get("upper"),
-                "status": self.status, "passes": self.passes, "at_limit": self.at_limit,
-                "minimum_clearance": self.minimum_clearance,
-                "element1": r.get("element1"), "element2": r.get("element2"),
-                "point1": r.get("point1"), "point2": r.get("point2"),
-                "tolerance_reached": r.get("tolerance_reached", False),
-                "stop_reason": r.get("stop_reason", self.error), "seconds": self.seconds,
-                "warnings": r.get("warnings", [])}
+        """The pair as the reports take it (clearance.pairs.pair_row), with the objects' names."""
+        row = pair_row(self.object1.Label, self.object2.Label, self.result, self.minimum_clearance, self.seconds, self.error)
+        row.update(object1=self.object1.Name, object2=self.object2.Name)
+        return row
 
     def __repr__(self):
         if not self.result:
@@ -147,11 +142,16 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
     tolerance / relative_tolerance / device / time_limit (seconds per pair): as
     clearance.distance, defaulting to the preferences. progress(done, total, label)
     is called before each measured pair; cancel() returning True stops the analysis
-    (the pairs not measured are reported with the error "not done"). Each object is
-    prepared once, and only when one of its pairs is measured."""
+    (the pairs not measured are reported with the error "not done"). progress=True
+    shows it where the user is: the open analysis panel (whose Cancel then stops
+    it), else FreeCAD's status bar, else the console. Each object is prepared once,
+    and only when one of its pairs is measured."""
     from . import api
     from .pairs import Item, check, placed_box
     from .shapes import placed_input, placement_motion
+    if progress is True:
+        progress, shown_cancel = _progress_where_the_user_is()
+        cancel = cancel or shown_cancel
     objects = parts(objects)
     against = parts(against) if against is not None else None
     todo = pairs_to_check(objects, against, exclude)
@@ -191,6 +191,31 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
     return results
 
 
+def _progress_where_the_user_is():
+    """(progress, cancel) for progress=True: the open analysis panel's bar and
+    Cancel button, else the status bar, else a console line per tenth."""
+    if FreeCAD.GuiUp:
+        from .gui.analysis_panel import AnalysisPanel
+        panel = AnalysisPanel.current
+        if panel is not None and panel.running:
+            return panel.show_progress, panel.cancel_requested
+        import FreeCADGui
+        from PySide import QtGui
+
+        def status(done, total, label):
+            FreeCADGui.getMainWindow().statusBar().showMessage(f"Clearance analysis: {done}/{total} {label}")
+            QtGui.QApplication.processEvents()
+        return status, None
+    shown = set()
+
+    def console(done, total, label):
+        tenth = 10 * done // max(total, 1)
+        if tenth not in shown:
+            shown.add(tenth)
+            FreeCAD.Console.PrintMessage(f"Clearance analysis: {done}/{total} pairs measured\n")
+    return console, None
+
+
 CSV_COLUMNS = ["label1", "label2", "distance", "lower", "upper", "status", "passes", "minimum_clearance",
                "element1", "element2", "tolerance_reached", "stop_reason", "seconds", "object1", "object2"]
 
@@ -211,21 +236,65 @@ def export_json(results, path):
         json.dump({"pairs": rows, "failed": sum(1 for r in rows if not r["passes"])}, f, indent=2)
 
 
+def export_report(results, folder, title="Clearance analysis"):
+    """Writes folder/index.html: the table of every pair and a picture of each
+    failing pair around its closest points (clearance.html_report). Returns the page."""
+    from .html_report import write_report
+    from .shapes import placed_input
+    objects = {o.Label: o for p in results for o in (p.object1, p.object2)}
+    shapes = {}
+
+    def shape(label):  # in the document's frame, as the results' points are
+        if label not in shapes:
+            found = placed_input(objects[label])
+            s = found[1].copy()
+            s.Placement = found[2]
+            shapes[label] = s
+        return shapes[label]
+
+    def mesh(label):
+        s = shape(label)
+        points, triangles = s.tessellate(max(1e-3 * s.BoundBox.DiagonalLength, 1e-9))
+        return [(v.x, v.y, v.z) for v in points], triangles
+
+    def box(label):
+        b = shape(label).BoundBox
+        return (b.XMin, b.YMin, b.ZMin, b.XMax, b.YMax, b.ZMax)
+
+    minimum = results[0].minimum_clearance if results else 0.0
+    return write_report(folder, [p.as_dict() for p in results], minimum, mesh, box, title=title)
+
+
 class AnalysisGroup:
-    """Proxy of the group that keeps an analysis's Clearance objects and its
-    settings (App::DocumentObjectGroupPython)."""
+    """Proxy of the group that keeps an analysis's Clearance objects, its
+    settings and its table of results (App::DocumentObjectGroupPython)."""
 
     def __init__(self, fp):
         self.Type = GROUP_TYPE
         fp.Proxy = self
-        fp.addProperty("App::PropertyLength", "MinimumClearance", "Analysis", "Smallest acceptable distance")
-        fp.addProperty("App::PropertyFloat", "RelativeTolerance", "Analysis", "Certified tolerance, relative")
-        fp.addProperty("App::PropertyBool", "AgainstRest", "Analysis",
-                       "Selection against the rest of the document (else: the selection among itself)")
-        fp.addProperty("App::PropertyLinkListGlobal", "Selection", "Analysis", "The objects analysed")
-        fp.addProperty("App::PropertyStringList", "Exclusions", "Analysis",
-                       "Objects ('Name') and pairs ('Name1|Name2') left out")
+        self.ensure_properties(fp)
         fp.RelativeTolerance = settings.relative_tolerance()
+
+    @staticmethod
+    def ensure_properties(fp):
+        """Adds any property this version knows and the group lacks (older files)."""
+        for kind, name, tip in (
+                ("App::PropertyLength", "MinimumClearance", QT_TRANSLATE_NOOP("App::Property", "Smallest acceptable distance")),
+                ("App::PropertyFloat", "RelativeTolerance", QT_TRANSLATE_NOOP("App::Property", "Certified tolerance, relative")),
+                ("App::PropertyBool", "AgainstRest", QT_TRANSLATE_NOOP(
+                    "App::Property", "Selection against the rest of the document (else: the selection among itself)")),
+                ("App::PropertyLinkListGlobal", "Selection", QT_TRANSLATE_NOOP("App::Property", "The objects analysed")),
+                ("App::PropertyStringList", "Exclusions", QT_TRANSLATE_NOOP(
+                    "App::Property", "Objects ('Name') and pairs ('Name1|Name2') left out")),
+                ("App::PropertyString", "Results", QT_TRANSLATE_NOOP(
+                    "App::Property", "The last analysis: every measured pair (JSON), and how many passed on their boxes"))):
+            if name not in fp.PropertiesList:
+                fp.addProperty(kind, name, "Analysis", tip)
+        fp.setEditorMode("Results", 1)  # read-only in the property editor
+
+    def onDocumentRestored(self, fp):
+        self.Type = GROUP_TYPE
+        self.ensure_properties(fp)
 
     def dumps(self):
         return None
@@ -276,10 +345,7 @@ def keep_in_document(results, doc, settings_from=None):
         group = analysis_group(doc)
         for old in [o for o in group.Group if is_clearance(o)]:
             doc.removeObject(old.Name)
-        if "Results" not in group.PropertiesList:
-            group.addProperty("App::PropertyString", "Results", "Analysis",
-                              "The last analysis: every measured pair (JSON), and how many passed on their boxes")
-            group.setEditorMode("Results", 1)  # read-only in the property editor
+        AnalysisGroup.ensure_properties(group)
         rows = [p.as_dict() for p in results if p.result is None or p.measured]
         group.Results = json.dumps({"pairs": rows, "clear_by_boxes": sum(1 for p in results if p.result and not p.measured),
                                     "failed": sum(1 for p in results if not p.passes)})

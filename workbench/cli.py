@@ -42,6 +42,7 @@ def _parts_from_fcstd(path, device):
                 continue
             handle = api._core.read_brep(shape.exportBrepToString())
             out.append(Item(obj.Name, obj.Label, handle.box, (lambda h: lambda: h.prepare({"device": device}))(handle)))
+            out[-1].shape = handle
         return out
     finally:
         FreeCAD.closeDocument(doc.Name)
@@ -76,6 +77,7 @@ def _parts(paths, device):
         for i, s in enumerate(solids):
             label = name if len(solids) == 1 else f"{name}#solid{i + 1}"
             out.append(Item(label, label, s.box, (lambda h: lambda: h.prepare({"device": device}))(s)))
+            out[-1].shape = s  # for the report's pictures
     return out
 
 
@@ -119,6 +121,10 @@ def main(argv=None):
     ap.add_argument("--list-boxed", action="store_true",
                     help="list the pairs that passed on their boxes too (else they are counted)")
     ap.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    ap.add_argument("--junit", metavar="FILE", help="also write JUnit XML: one testcase per pair, a failure for each "
+                                                    "failing or interfering pair (for CI dashboards)")
+    ap.add_argument("--report", metavar="DIR", help="also write DIR/index.html: the table of every pair and a picture "
+                                                    "of each failing pair around its closest points")
     ap.add_argument("--device", default=None, help="compute device: cpu, opencl, opencl:N or part of a name")
     ap.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
                     help="a progress line on stderr (auto: when stderr is a terminal)")
@@ -189,9 +195,41 @@ def main(argv=None):
         print(f"{len(rows) + len(errors) + boxed} pairs ({boxes} passed on their boxes"
               + (", not listed: --list-boxed lists them" if boxed else "") + f"), {len(failed)} below the minimum "
               f"clearance {args.min_clearance:g} or interfering" + (f", {len(errors)} not measured" if errors else ""))
+    try:
+        _write_outputs(args, items, pairs, outcome)
+    except OSError as exc:
+        print(f"clearance-check: error: {exc}", file=sys.stderr)
+        return EXIT_ERROR
     if errors:
         return EXIT_ERROR
     return EXIT_VIOLATION if failed else EXIT_OK
+
+
+def _write_outputs(args, items, pairs, outcome):
+    """--junit and --report: every pair, box-passed ones included."""
+    if not args.junit and not args.report:
+        return
+    from .pairs import pair_row
+    rows = [pair_row(items[i].label, items[j].label, r, args.min_clearance, seconds, error)
+            for (i, j), (r, seconds, error) in zip(pairs, outcome)]
+    rows.sort(key=lambda r: (bool(r["error"]), not r["measured"], r["lower"] or 0.0))
+    if args.junit:
+        from .junit import write_junit
+        write_junit(args.junit, rows, args.min_clearance)
+        print(f"JUnit XML: {args.junit}", file=sys.stderr)
+    if args.report:
+        from .html_report import write_report
+        by_label = {it.label: it for it in reversed(items)}
+        meshes = {}
+
+        def mesh(label):
+            if label not in meshes:
+                meshes[label] = by_label[label].shape.tessellate(1e-3)
+            return meshes[label]
+
+        page = write_report(args.report, rows, args.min_clearance, mesh, box=lambda label: by_label[label].box,
+                            title="clearance-check " + " ".join(os.path.basename(f) for f in args.files))
+        print(f"report: {page}", file=sys.stderr)
 
 
 if __name__ == "__main__":

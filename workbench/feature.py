@@ -24,27 +24,46 @@ TYPE = "Clearance::Pair"
 QT_TRANSLATE_NOOP = Qt.QT_TRANSLATE_NOOP  # marks strings for translation; FreeCAD translates at display
 
 
-# (name, type, group, tooltip) of the result properties, all read-only.
+# (name, type, tooltip) of the result properties, all read-only; the tooltips are
+# literals inside QT_TRANSLATE_NOOP, where the translation tools find them.
 RESULTS = [
-    ("Distance", "App::PropertyDistance", "Certified upper bound: the distance between Point1 and Point2"),
-    ("Lower", "App::PropertyDistance", "Certified lower bound of the minimum distance"),
-    ("Upper", "App::PropertyDistance", "Certified upper bound of the minimum distance (= Distance)"),
-    ("Point1", "App::PropertyVectorDistance", "Closest point on the first input (global coordinates)"),
-    ("Point2", "App::PropertyVectorDistance", "Closest point on the second input (global coordinates)"),
-    ("Element1", "App::PropertyString", "Element of the first input holding Point1 (FaceN, EdgeN, VertexN)"),
-    ("Element2", "App::PropertyString", "Element of the second input holding Point2 (FaceN, EdgeN, VertexN)"),
-    ("UV1", "App::PropertyFloatList", "Parameters of Point1: (u, v) on its face, as Face.valueAt takes them"),
-    ("UV2", "App::PropertyFloatList", "Parameters of Point2: (u, v) on its face, as Face.valueAt takes them"),
-    ("Status", "App::PropertyString", "clear, contact, interference, containment, undetermined (stopped early, "
-                                     "neither contact nor a gap shown), or error"),
-    ("Passes", "App::PropertyBool", "The pair meets MinimumClearance (never with interference)"),
-    ("ToleranceReached", "App::PropertyBool", "Upper - Lower met the tolerance"),
-    ("StopReason", "App::PropertyString", "Why the refinement stopped, or the error"),
-    ("Theorem1Bound", "App::PropertyFloat", "The paper's distance bound K at the prepared resolution"),
-    ("Theorem2Bound", "App::PropertyFloat", "The paper's closest-point radius sqrt(4 K d + K^2)"),
-    ("UpdateTime", "App::PropertyFloat", "Milliseconds the last update took"),
-    ("Device", "App::PropertyString", "Compute device of the last update"),
-    ("Warnings", "App::PropertyStringList", "What the result cannot vouch for: faces left out, an invalid input"),
+    ("Distance", "App::PropertyDistance",
+     QT_TRANSLATE_NOOP("App::Property", "Certified upper bound: the distance between Point1 and Point2")),
+    ("Lower", "App::PropertyDistance",
+     QT_TRANSLATE_NOOP("App::Property", "Certified lower bound of the minimum distance")),
+    ("Upper", "App::PropertyDistance",
+     QT_TRANSLATE_NOOP("App::Property", "Certified upper bound of the minimum distance (= Distance)")),
+    ("Point1", "App::PropertyVectorDistance",
+     QT_TRANSLATE_NOOP("App::Property", "Closest point on the first input (global coordinates)")),
+    ("Point2", "App::PropertyVectorDistance",
+     QT_TRANSLATE_NOOP("App::Property", "Closest point on the second input (global coordinates)")),
+    ("Element1", "App::PropertyString",
+     QT_TRANSLATE_NOOP("App::Property", "Element of the first input holding Point1 (FaceN, EdgeN, VertexN)")),
+    ("Element2", "App::PropertyString",
+     QT_TRANSLATE_NOOP("App::Property", "Element of the second input holding Point2 (FaceN, EdgeN, VertexN)")),
+    ("UV1", "App::PropertyFloatList",
+     QT_TRANSLATE_NOOP("App::Property", "Parameters of Point1: (u, v) on its face, as Face.valueAt takes them")),
+    ("UV2", "App::PropertyFloatList",
+     QT_TRANSLATE_NOOP("App::Property", "Parameters of Point2: (u, v) on its face, as Face.valueAt takes them")),
+    ("Status", "App::PropertyString",
+     QT_TRANSLATE_NOOP("App::Property", "clear, contact, interference, containment, undetermined (stopped early, "
+                                                         "neither contact nor a gap shown), or error")),
+    ("Passes", "App::PropertyBool",
+     QT_TRANSLATE_NOOP("App::Property", "The pair meets MinimumClearance (never with interference)")),
+    ("ToleranceReached", "App::PropertyBool",
+     QT_TRANSLATE_NOOP("App::Property", "Upper - Lower met the tolerance")),
+    ("StopReason", "App::PropertyString",
+     QT_TRANSLATE_NOOP("App::Property", "Why the refinement stopped, or the error")),
+    ("Theorem1Bound", "App::PropertyFloat",
+     QT_TRANSLATE_NOOP("App::Property", "The paper's distance bound K at the prepared resolution")),
+    ("Theorem2Bound", "App::PropertyFloat",
+     QT_TRANSLATE_NOOP("App::Property", "The paper's closest-point radius sqrt(4 K d + K^2)")),
+    ("UpdateTime", "App::PropertyFloat",
+     QT_TRANSLATE_NOOP("App::Property", "Milliseconds the last update took")),
+    ("Device", "App::PropertyString",
+     QT_TRANSLATE_NOOP("App::Property", "Compute device of the last update")),
+    ("Warnings", "App::PropertyStringList",
+     QT_TRANSLATE_NOOP("App::Property", "What the result cannot vouch for: faces left out, an invalid input")),
 ]
 
 
@@ -132,7 +151,7 @@ class ClearancePair:
                QT_TRANSLATE_NOOP("App::Property", "Update while an input moves (GUI)")):
             fp.Live = True
         for name, kind, tip in RESULTS:
-            if add(kind, name, "Result", QT_TRANSLATE_NOOP("App::Property", tip)):
+            if add(kind, name, "Result", tip):
                 fp.setEditorMode(name, 1)  # read-only in the property editor
 
     # FreeCAD stores the proxy's state with the document: nothing beyond the properties.

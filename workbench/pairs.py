@@ -23,6 +23,7 @@ class Item:
         self.name, self.label, self.box = name, label, box
         self._prepare, self.motion = prepare, motion
         self._body, self.error = None, ""
+        self.shape = None  # the unprepared shape where the caller keeps it (the CLI's pictures)
 
     def body(self):
         """The prepared body, or None (with the reason in `error`)."""
@@ -111,6 +112,24 @@ class BoxResult:
 
     def __repr__(self):
         return f"<clearance.BoxResult clear: boxes {self.lower:.9g} apart>"
+
+
+def pair_row(label1, label2, result, minimum_clearance, seconds=0.0, error=""):
+    """One pair as the reports take it (JUnit, HTML, the analysis's table): labels,
+    the certified interval, the verdict at the minimum clearance, the witnesses;
+    `error` set (and `passes` False) when the pair was not measured."""
+    from .settings import at_limit, passes
+    r = result.as_dict() if result is not None else {}
+    status = r.get("status", "error")
+    lower, upper, tolerance = r.get("lower", 0.0), r.get("upper"), r.get("tolerance") or 0.0
+    return {"label1": label1, "label2": label2, "distance": r.get("distance"), "lower": r.get("lower"),
+            "upper": upper, "status": status, "passes": result is not None and passes(status, lower, minimum_clearance, upper, tolerance),
+            "at_limit": result is not None and status == "clear" and at_limit(lower, upper, minimum_clearance, tolerance),
+            "measured": result is not None and not isinstance(result, BoxResult), "minimum_clearance": minimum_clearance,
+            "element1": r.get("element1"), "element2": r.get("element2"), "point1": r.get("point1"),
+            "point2": r.get("point2"), "tolerance_reached": r.get("tolerance_reached", False),
+            "stop_reason": r.get("stop_reason", error), "seconds": seconds, "warnings": list(r.get("warnings", [])),
+            "error": error if result is None else ""}
 
 
 def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False, progress=None, cancel=None):

@@ -10,6 +10,7 @@
 #include "brep/model_from_shape.h"
 #include "clearance/distance.h"
 #include "brep/read_shape.h"
+#include "brep/tessellate.h"
 #include "clearance/body.h"
 #include "clearance/devices.h"
 #include "clearance/errors.h"
@@ -181,7 +182,19 @@ PYBIND11_MODULE(_core, m) {
             return py::make_tuple(lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
           }, "(xmin, ymin, zmin, xmax, ymax, zmax): a box that holds the whole shape, or None")
       .def("prepare", [](const TopoDS_Shape& s, const py::dict& o) { return prepare_shape(s, o); },
-           py::arg("options") = py::dict(), "The prepared body (see prepare_brep).");
+           py::arg("options") = py::dict(), "The prepared body (see prepare_brep).")
+      .def("tessellate", [](const TopoDS_Shape& s, double deflection) {
+            brep::Mesh mesh;
+            {
+              py::gil_scoped_release release;
+              mesh = brep::tessellate(s, deflection);
+            }
+            py::list points, triangles;
+            for (const Vec3& p : mesh.points) points.append(py::make_tuple(p.x, p.y, p.z));
+            for (const auto& t : mesh.triangles) triangles.append(py::make_tuple(t[0], t[1], t[2]));
+            return py::make_tuple(points, triangles);
+          }, py::arg("relative_deflection") = 1e-3,
+          "(points, triangles): a triangle mesh for pictures (deflection relative to the box diagonal); not certified.");
   m.def("read_brep", [](const std::string& brep) { return brep::read_brep_string(brep); }, py::arg("brep"));
   m.def("read_file", [](const std::string& path) { return brep::read_shape_file(path); }, py::arg("path"),
         "The whole shape of a STEP, IGES or BREP file.");

@@ -94,7 +94,49 @@ def run_command(doc, name):
     return made[0] if made else None
 
 
+def console_lines():
+    """The commands echoed in the Python console, in order."""
+    edits = [w for w in FreeCADGui.getMainWindow().findChildren(QtGui.QPlainTextEdit) if w.objectName() == "Python console"]
+    text = edits[0].toPlainText() if edits else ""
+    return [line[4:] for line in text.splitlines() if line.startswith(">>> ")]
+
+
+REPLAY = """
+import sys
+import FreeCAD
+FreeCAD.openDocument(sys.argv[-2])
+with open(sys.argv[-1]) as f:
+    lines = f.read().splitlines()
+for line in lines:
+    exec(line)
+    if line.startswith("clearance_object ="):
+        print("made", repr(clearance_object.Distance.Value), clearance_object.Status, flush=True)
+    if line.startswith("analysis_results ="):
+        print("analysis", len(analysis_results), sorted(p.status for p in analysis_results), flush=True)
+"""
+
+
+def replay_headless(doc, lines):
+    """Runs the echoed lines in freecadcmd on the saved document: what a recorded macro does."""
+    import subprocess
+    import tempfile
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, doc.Name + ".FCStd")  # the same document name as in the lines
+        doc.saveCopy(path)
+        script, macro = os.path.join(tmp, "replay.py"), os.path.join(tmp, "macro.py")
+        with open(script, "w") as f:
+            f.write(REPLAY)
+        with open(macro, "w") as f:
+            f.write("\n".join(lines))
+        p = subprocess.run(["freecadcmd", script, path, macro], capture_output=True, text=True, timeout=300)
+        return p.stdout + p.stderr
+
+
 def run():
+    # Script commands echoed in the Python console, as a user who learns the API from it sees them.
+    macro_params = FreeCAD.ParamGet("User parameter:BaseApp/Preferences/Macro")
+    echo_before = macro_params.GetBool("ScriptToPyConsole", False)
+    macro_params.SetBool("ScriptToPyConsole", True)
     try:
         check("workbench registered", "ClearanceWorkbench" in FreeCADGui.listWorkbenches(),
               ", ".join(sorted(FreeCADGui.listWorkbenches())))
@@ -198,6 +240,26 @@ def run():
             check("update time in the status bar", "Clearance updated in" in status, status)
             pin.Placement.Base = V(15, 20, -5)
             settle()
+
+            # Double-click opens the edit panel; OK applies through the console in one undo step.
+            FreeCADGui.ActiveDocument.setEdit(sc, 0)
+            settle()
+            from clearance.gui.edit_panel import EditPanel
+            editor = EditPanel.current
+            check("double-click edit opens the edit panel", editor is not None and FreeCADGui.Control.activeDialog())
+            if editor:
+                window_shot("edit-panel")
+                editor.minimum.setValue(0.6)
+                editor.accept()
+                settle()
+                check("edit: minimum clearance 0.6 applied, the 0.5 pin now fails",
+                      abs(sc.MinimumClearance.Value - 0.6) < 1e-12 and not sc.Passes and EditPanel.current is None
+                      and not FreeCADGui.Control.activeDialog(), f"{sc.MinimumClearance} {sc.Passes}")
+                check("edit echoed in the console", any(line.endswith(".MinimumClearance = 0.6") for line in console_lines()),
+                      str(console_lines()[-5:]))
+                doc.undo()
+                settle()
+                check("undo takes the edit back", sc.MinimumClearance.Value == 0 and sc.Passes, f"{sc.MinimumClearance}")
             sc.Visibility = False
 
         # The analysis panel on everything.
@@ -230,6 +292,14 @@ def run():
                 data = json.load(f)
             check("CSV and JSON exports hold every pair", len(rows_csv) == 10 and len(data["pairs"]) == 10,
                   f"{len(rows_csv)} {len(data['pairs'])}")
+            page = panel.report(os.path.join(OUT, "analysis-report"))
+            html = open(page, encoding="utf-8").read()
+            failing_with_points = sum(1 for p in panel.results if not p.passes and p.result and p.result.point1)
+            pictures = [f for f in os.listdir(os.path.dirname(page)) if f.endswith(".png")]
+            check("HTML report: every pair in its table, a picture per failing pair",
+                  html.count("<tr class=") == 10 and len(pictures) == failing_with_points > 0
+                  and all(not_blank(os.path.join(os.path.dirname(page), f)) for f in pictures),
+                  f"{html.count('<tr class=')} rows, {pictures}, {failing_with_points} failing")
             from clearance import analysis
             group = analysis.analysis_group(doc, create=False)
             measured = sum(1 for p in panel.results if p.measured)
@@ -255,6 +325,23 @@ def run():
             panel.reject()
             settle()
 
+        # Every command went through the console: the echo is the macro a recording makes,
+        # and it replays headless with the same answers.
+        lines = console_lines()
+        made = [line for line in lines if line.startswith("clearance_object = clearance.make_clearance(")]
+        analyses = [line for line in lines if line.startswith("analysis_results = clearance.analyze(")]
+        check("commands echoed in the console (4 measurements, 3 analyses)", len(made) == 4 and len(analyses) == 3,
+              "\n".join(lines[-30:]))
+        if made and analyses:
+            out = replay_headless(doc, ["import FreeCAD", "import clearance"] + made + analyses[:1])
+            got = [line.split() for line in out.splitlines() if line.startswith("made ")]
+            gui = [fc, pf, ec, sc]
+            check("the echoed commands replay headless with the same distances",
+                  len(got) == 4 and all(o is not None and abs(float(g[1]) - o.Distance.Value) < 1e-6 and g[2] == o.Status
+                                        for g, o in zip(got, gui)), out[-1500:])
+            check("the echoed analysis replays headless: 10 pairs", any(line.startswith("analysis 10 ")
+                                                                        for line in out.splitlines()), out[-1500:])
+
         # Preferences page.
         from clearance.gui.preferences_page import PreferencesPage
         page = PreferencesPage()
@@ -270,6 +357,7 @@ def run():
         page.form.hide()
     except Exception:
         check("no exception", False, traceback.format_exc())
+    macro_params.SetBool("ScriptToPyConsole", echo_before)  # the user's setting back
     report = mw_report_text()
     check("no error in the report view", "Traceback" not in report and "Clearance:" not in
           "\n".join(line for line in report.splitlines() if "rror" in line), report[-2000:])

@@ -182,6 +182,49 @@ class CheckCommandTest(unittest.TestCase):
             self.assertEqual(data["failed"], 1)
             self.assertAlmostEqual(data["pairs"][0]["upper"], 0.5, delta=1e-5)
 
+    def test_junit_and_report(self):
+        """--junit: one testcase per pair, valid against the JUnit schema, a failure with
+        the interval for each failing pair; --report: the table of every pair and a
+        picture of each failing one showing both parts and the red segment."""
+        import xml.etree.ElementTree as ET
+        with tempfile.TemporaryDirectory() as tmp:
+            plate = Part.makeBox(20, 20, 5).cut(Part.makeCylinder(2.5, 5, FreeCAD.Vector(10, 10, 0)))
+            plate.exportStep(os.path.join(tmp, "plate.step"))
+            Part.makeCylinder(2.2, 10, FreeCAD.Vector(10, 10, -2)).exportBrep(os.path.join(tmp, "pin.brep"))  # 0.3 all round
+            Part.makeBox(4, 4, 4, FreeCAD.Vector(18, 18, 3)).exportBrep(os.path.join(tmp, "block.brep"))    # cuts the plate
+            Part.makeSphere(2, FreeCAD.Vector(60, 0, 0)).exportBrep(os.path.join(tmp, "ball.brep"))          # far away
+            junit, report = os.path.join(tmp, "check.xml"), os.path.join(tmp, "report")
+            code, out, err = self.run_check(*(os.path.join(tmp, f) for f in ("plate.step", "pin.brep", "block.brep", "ball.brep")),
+                                            "--min-clearance", "0.5", "--junit", junit, "--report", report)
+            self.assertEqual(code, 1, out + err)
+            schema = os.path.join(HERE, "junit.xsd")
+            v = subprocess.run(["xmllint", "--noout", "--schema", schema, junit], capture_output=True, text=True)
+            self.assertEqual(v.returncode, 0, v.stderr)
+            suite = ET.parse(junit).getroot().find("testsuite")
+            cases = {c.get("name"): c for c in suite.findall("testcase")}
+            self.assertEqual(len(cases), 6)                      # every pair, box-passed ones included
+            failing = {n for n, c in cases.items() if c.find("failure") is not None}
+            self.assertEqual(failing, {"plate.step - pin.brep", "plate.step - block.brep"})
+            self.assertEqual(suite.get("failures"), "2")
+            message = cases["plate.step - pin.brep"].find("failure").get("message")
+            lower, upper = (float(x) for x in message.split("[")[1].split("]")[0].split(","))
+            self.assertLessEqual(lower, 0.3 + 1e-9)
+            self.assertGreaterEqual(upper, 0.3 - 1e-9)
+            self.assertEqual(cases["plate.step - block.brep"].find("failure").get("type"), "interference")
+            page = open(os.path.join(report, "index.html"), encoding="utf-8").read()
+            self.assertEqual(page.count("<tr class="), 6)
+            pictures = sorted(f for f in os.listdir(report) if f.endswith(".png"))
+            self.assertEqual(pictures, ["pair-1.png", "pair-2.png"])
+            import matplotlib.image
+            for name in pictures:
+                self.assertIn(f"src='{name}'", page)
+                rgb = matplotlib.image.imread(os.path.join(report, name))[:, :, :3]
+                r, g, b = rgb[:, :, 0], rgb[:, :, 1], rgb[:, :, 2]
+                # Both parts' colours (blue, orange) and the segment's red, not just the legend.
+                self.assertGreater(((b > r + 0.15) & (b > 0.3)).sum(), 2000, name)
+                self.assertGreater(((r > b + 0.2) & (g > 0.3) & (g < r)).sum(), 2000, name)
+                self.assertGreater(((r > 0.6) & (g < 0.2) & (b < 0.2)).sum(), 30, name)
+
     def test_fcstd_assembly_and_errors(self):
         with tempfile.TemporaryDirectory() as tmp:
             doc = FreeCAD.newDocument("ClearanceCheck")

@@ -295,6 +295,38 @@ class AnalysisTest(unittest.TestCase):
         analysis.keep_in_document(results[:1], self.doc)
         self.assertEqual(len(group.Group), 1)
 
+    def test_group_restores(self):
+        """The group reopens as itself, with its table; a file from before the table
+        (no Results property) gains it on restore."""
+        from clearance import analysis
+        group = clearance.keep_in_document(clearance.analyze([self.doc.getObject(n) for n in ("Block", "Rod")]),
+                                           self.doc)
+        group.removeProperty("Results")  # as an older version wrote it
+        path = os.path.join(tempfile.mkdtemp(), "kept.FCStd")
+        self.doc.saveAs(path)
+        FreeCAD.closeDocument(self.doc.Name)
+        self.doc = FreeCAD.openDocument(path)
+        group = analysis.analysis_group(self.doc, create=False)
+        self.assertIsNotNone(group)
+        self.assertEqual(group.Proxy.Type, analysis.GROUP_TYPE)
+        self.assertIn("Results", group.PropertiesList)
+        self.assertEqual(len(group.Group), 1)
+        clearance.keep_in_document(clearance.analyze([self.doc.getObject(n) for n in ("Block", "Rod")]), self.doc)
+        self.assertEqual(json.loads(group.Results)["failed"], 1)
+
+    def test_report_pictures(self):
+        """The analysis's HTML report: a row per pair, a picture per failing pair."""
+        from clearance import analysis
+        results = clearance.analyze(self.doc.Objects, minimum_clearance=1.0, time_limit=5)
+        folder = tempfile.mkdtemp()
+        page = open(analysis.export_report(results, folder), encoding="utf-8").read()
+        self.assertEqual(page.count("<tr class="), len(results))
+        failing = [p for p in results if not p.passes]
+        pictures = sorted(f for f in os.listdir(folder) if f.endswith(".png"))
+        self.assertEqual(len(pictures), len(failing))
+        for p in failing:
+            self.assertIn(p.label, page)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -1,7 +1,8 @@
 """The measuring commands: point to face, face clearance, solid clearance.
 Each reads the selection (containers' placements kept: paths from the
-top-level object), makes one Clearance object in one undo step, and is active
-only when the selection fits."""
+top-level object), makes one Clearance object in one undo step through the
+Python console (echoed, recorded in macros: commands/console.py), and is
+active only when the selection fits."""
 
 import FreeCAD
 from FreeCAD import Qt
@@ -54,9 +55,10 @@ def selection():
 
 
 def _make(a, b, what):
-    import clearance
+    from . import console
     try:
-        fp = clearance.make_clearance(a, b)
+        fp = console.run(f"clearance_object = clearance.make_clearance({console.expression(a)}, "
+                           f"{console.expression(b)})")["clearance_object"]
     except Exception as exc:  # noqa: BLE001 - reported, and the document is as it was
         FreeCAD.Console.PrintError(f"Clearance: {what}: {exc}\n")
         return None

@@ -2,7 +2,7 @@
 exclusions stored in the document's analysis group, a cancellable run with a
 progress bar, the results table sorted by distance, a click on a row selects
 the pair and shows its closest points, objects coloured by their worst status
-while the panel is open, and CSV / JSON export."""
+while the panel is open, CSV / JSON export and an HTML report with pictures."""
 
 import FreeCAD
 from FreeCAD import Qt
@@ -49,6 +49,7 @@ class AnalysisPanel:
         f.results.itemSelectionChanged.connect(self.show_row)
         f.exportCsv.clicked.connect(lambda: self.export_dialog("csv"))
         f.exportJson.clicked.connect(lambda: self.export_dialog("json"))
+        f.exportReport.clicked.connect(self.report_dialog)
         f.results.horizontalHeader().setStretchLastSection(True)
         f.summary.setText(translate("Clearance", "{} objects selected").format(len(self.selected))
                           if self.selected else translate("Clearance", "No selection: every part of the document"))
@@ -82,43 +83,40 @@ class AnalysisPanel:
 
     # --- running ------------------------------------------------------------
     def run(self):
-        from PySide import QtGui
+        """Runs the analysis through the Python console (echoed, recorded in a macro:
+        the clearance.analyze and keep_in_document calls that replay it headless),
+        showing its progress here."""
+        from ..commands import console
         f = self.form
         everything = analysis.parts(self.doc)
-        chosen = analysis.parts(self.selected) if self.selected else everything
-        against = [o for o in everything if o not in chosen] if f.mode.currentIndex() == 1 else None
-        minimum = f.minimumClearance.value()
-        exclude = analysis.exclusions_from_strings(self.exclusions())
+        chosen = analysis.parts(self.selected) if self.selected else None
+        against = [o for o in everything if o not in chosen] if chosen and f.mode.currentIndex() == 1 else None
+        doc = f"FreeCAD.getDocument({self.doc.Name!r})"
+        args = [console.expression(chosen) if chosen else f"{doc}.Objects"]
+        if against is not None:
+            args.append(f"against={console.expression(against)}")
+        args.append(f"minimum_clearance={f.minimumClearance.value()!r}")
+        if self.exclusions():
+            args.append(f"exclude={analysis.exclusions_from_strings(self.exclusions())!r}")
+        args += [f"relative_tolerance={self.relative_tolerance()!r}", f"time_limit={settings.time_limit() or None!r}",
+                 "progress=True"]
         self.cancelled = False
         self.running = True
-        for w in (f.run, f.exportCsv, f.exportJson):
+        for w in (f.run, f.exportCsv, f.exportJson, f.exportReport):
             w.setEnabled(False)
         f.cancel.setEnabled(True)
-
-        def progress(done, total, label):
-            f.progress.setMaximum(max(total, 1))
-            f.progress.setValue(done)
-            f.summary.setText(label)
-            QtGui.QApplication.processEvents()
-
-        def cancel():
-            QtGui.QApplication.processEvents()  # lets the Cancel button be pressed during a long pair
-            return self.cancelled
-
         try:
-            self.results = analysis.analyze(chosen, against=against, minimum_clearance=minimum, exclude=exclude,
-                                            relative_tolerance=self.relative_tolerance(),
-                                            time_limit=settings.time_limit() or None, progress=progress,
-                                            cancel=cancel)
+            self.results = console.run(f"analysis_results = clearance.analyze({', '.join(args)})",
+                                       f"clearance.keep_in_document(analysis_results, {doc})")["analysis_results"]
         except Exception as exc:  # noqa: BLE001 - reported; the document is unchanged
             FreeCAD.Console.PrintError(f"Clearance analysis: {exc}\n")
             self.results = []
         finally:
             self.running = False
-            for w in (f.run, f.exportCsv, f.exportJson):
+            for w in (f.run, f.exportCsv, f.exportJson, f.exportReport):
                 w.setEnabled(True)
             f.cancel.setEnabled(False)
-        group = analysis.keep_in_document(self.results, self.doc)
+        group = analysis.analysis_group(self.doc)
         self.doc.openTransaction("Clearance analysis settings")
         self.store_settings(group)
         self.doc.commitTransaction()
@@ -128,6 +126,18 @@ class AnalysisPanel:
         note = translate("Clearance", " (cancelled)") if self.cancelled else ""
         f.summary.setText(translate("Clearance", "{} pairs, {} failing{}").format(len(self.results), failed, note))
         FreeCAD.Console.PrintMessage(f"Clearance analysis: {len(self.results)} pairs, {failed} failing{note}\n")
+
+    def show_progress(self, done, total, label):
+        from PySide import QtGui
+        self.form.progress.setMaximum(max(total, 1))
+        self.form.progress.setValue(done)
+        self.form.summary.setText(label)
+        QtGui.QApplication.processEvents()
+
+    def cancel_requested(self):
+        from PySide import QtGui
+        QtGui.QApplication.processEvents()  # lets the Cancel button be pressed during a long pair
+        return self.cancelled
 
     def cancel(self):
         self.cancelled = True
@@ -212,6 +222,21 @@ class AnalysisPanel:
                                                     f"clearance.{kind}", pattern)
         if path:
             self.export(kind, path)
+
+    def report(self, folder):
+        page = analysis.export_report(self.results, folder, title=f"Clearance analysis of {self.doc.Label}")
+        FreeCAD.Console.PrintMessage(f"Clearance analysis: wrote {page}\n")
+        return page
+
+    def report_dialog(self):
+        from PySide import QtCore, QtGui
+        folder = QtGui.QFileDialog.getExistingDirectory(self.form, translate("Clearance", "Folder for the clearance report"))
+        if folder:
+            QtGui.QApplication.setOverrideCursor(QtGui.QCursor(QtCore.Qt.WaitCursor))
+            try:
+                self.report(folder)
+            finally:
+                QtGui.QApplication.restoreOverrideCursor()
 
     # --- task dialog ---------------------------------------------------------
     def getStandardButtons(self):

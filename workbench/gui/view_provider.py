@@ -94,6 +94,32 @@ class ViewProviderClearance:
     def claimChildren(self):
         return []
 
+    # Double-click (or Edit) opens the edit panel; other edit modes (Transform) are FreeCAD's.
+    def doubleClicked(self, vobj):
+        import FreeCADGui
+        FreeCADGui.ActiveDocument.setEdit(vobj.Object, 0)
+        return True
+
+    def setupContextMenu(self, vobj, menu):
+        from FreeCAD import Qt
+        action = menu.addAction(Qt.translate("Clearance", "Edit clearance"))
+        action.triggered.connect(lambda: self.doubleClicked(vobj))
+
+    def setEdit(self, vobj, mode=0):
+        if mode != 0:
+            return None
+        import FreeCADGui
+        from .edit_panel import EditPanel
+        FreeCADGui.Control.showDialog(EditPanel(vobj.Object))
+        return True
+
+    def unsetEdit(self, vobj, mode=0):
+        if mode != 0:
+            return None
+        import FreeCADGui
+        FreeCADGui.Control.closeDialog()
+        return True
+
     def dumps(self):
         return None
 
