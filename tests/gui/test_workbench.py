@@ -49,11 +49,40 @@ def not_blank(path):
     return len(colors) > 20
 
 
+def fit_to_parts(view, aspect, fill=0.85):
+    """Fit all, then centre the camera on the visible shapes' box and zoom until it
+    fills `fill` of an image of the given width/height (Fit all fits the box's
+    sphere to the window, which leaves a flat assembly a third of a wide picture)."""
+    from pivy import coin
+    view.fitAll()
+    settle()
+    box = FreeCAD.BoundBox()
+    for obj in FreeCAD.ActiveDocument.Objects:  # top-level objects; an App::Part's shape holds its children, placed
+        if obj.Visibility and not any(p.isDerivedFrom("App::Part") for p in obj.InList):
+            shape = Part.getShape(obj)
+            if not shape.isNull() and shape.Faces:
+                box.add(shape.BoundBox)
+    camera = view.getCameraNode()
+    if not box.isValid() or not hasattr(camera, "height"):
+        return
+    turn = camera.orientation.getValue()
+    right, up, back = (turn.multVec(coin.SbVec3f(*axis)) for axis in ((1, 0, 0), (0, 1, 0), (0, 0, 1)))
+    corners = [coin.SbVec3f(x, y, z) for x in (box.XMin, box.XMax) for y in (box.YMin, box.YMax)
+               for z in (box.ZMin, box.ZMax)]
+    across = [c.dot(right) for c in corners]
+    along = [c.dot(up) for c in corners]
+    centre = coin.SbVec3f(box.Center.x, box.Center.y, box.Center.z)
+    depth = (camera.position.getValue() - centre).dot(back)
+    camera.position.setValue(centre + back * depth)
+    # An image wider than tall shows `height` vertically and aspect * height across.
+    camera.height.setValue(max(max(along) - min(along), (max(across) - min(across)) / aspect) / fill)
+    settle()
+
+
 def view_shot(name):
     view = FreeCADGui.ActiveDocument.ActiveView
     view.viewIsometric()
-    view.fitAll()
-    settle()
+    fit_to_parts(view, 900 / 600)
     path = os.path.join(OUT, f"gui-{name}.png")
     view.saveImage(path, 900, 600, "White")
     check(f"screenshot {name} not blank", not_blank(path), path)

@@ -58,13 +58,16 @@ class ViewProviderClearance:
         self.markers = coin.SoMarkerSet()
         self.markers.markerIndex = coin.SoMarkerSet.CIRCLE_FILLED_9_9
         over.addChild(self.markers)
-        label = coin.SoSeparator()
+        # The label: text on a filled, framed background in the status colour (FreeCAD's
+        # SoFrameLabel), readable over any part's colour; left out of the view's bounding
+        # box (a screen-space label would otherwise shrink Fit all).
+        label = coin.SoType.fromName("SoSkipBoundingGroup").createInstance()
+        label.getField("mode").setValue(1)  # EXCLUDE_BBOX
         self.label_at = coin.SoTranslation()
-        font = coin.SoFont()
-        font.size = 16
-        self.text = coin.SoText2()
+        self.text = coin.SoType.fromName("SoFrameLabel").createInstance()
+        self.text.getField("size").setValue(14)
+        self.text.getField("frame").setValue(True)
         label.addChild(self.label_at)
-        label.addChild(font)
         label.addChild(self.text)
         over.addChild(label)
         vobj.addDisplayMode(self.root, "Clearance")
@@ -143,7 +146,7 @@ class ViewProviderClearance:
         if status == "error":
             self.coords.point.setNum(0)
             self.line.numVertices.setValue(0)
-            self.text.string.setValues(0, 2, ["Clearance: error", fp.StopReason[:80]])
+            self.set_label(["Clearance: error", fp.StopReason[:80]], rgb)
             return
         self.coords.point.setValues(0, 2, [[p1.x, p1.y, p1.z], [p2.x, p2.y, p2.z]])
         self.line.numVertices.setValue(2)
@@ -151,8 +154,16 @@ class ViewProviderClearance:
         self.label_at.translation.setValue(mid.x, mid.y, mid.z)
         head = f"{fp.Distance.Value:.6g} mm  {status}" + ("" if fp.Passes else "  (fails)")
         interval = f"[{fp.Lower.Value:.6g}, {fp.Upper.Value:.6g}]"
-        self.text.string.setValues(0, 2, [head, interval])
+        self.set_label([head, interval], rgb)
         self._highlight(fp, rgb)
+
+    def set_label(self, lines, rgb):
+        """The label's lines on the status colour, in black or white, whichever reads."""
+        luminance = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]
+        self.text.getField("string").setValues(0, len(lines), lines)
+        self.text.getField("string").setNum(len(lines))
+        self.text.getField("backgroundColor").setValue(*rgb)
+        self.text.getField("textColor").setValue(*((0.0, 0.0, 0.0) if luminance > 0.45 else (1.0, 1.0, 1.0)))
 
     def _highlight(self, fp, rgb):
         from pivy import coin
