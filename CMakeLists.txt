@@ -20,6 +20,11 @@ if(CLEARANCE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Two ways to install the same files (cmake/Install.cmake):
+#   component addon: `cmake --install build --component addon --prefix ~/.local/share/FreeCAD/Mod/Clearance`
+#   component deb:   `cpack --config build/CPackConfig.cmake`, the freecad-clearance .deb
+include(cmake/Install.cmake)
+
 add_subdirectory(cpp)
 if(CLEARANCE_BUILD_PYTHON)
   add_subdirectory(bindings/python)
@@ -34,11 +39,3 @@ if(CLEARANCE_BUILD_TESTS)
   add_subdirectory(fuzz)
 endif()
 
-# The FreeCAD addon: `cmake --install build --prefix ~/.local/share/FreeCAD/Mod/Clearance`
-install(FILES Init.py InitGui.py TestClearance.py package.xml LICENSE DESTINATION .)
-install(FILES tests/python/test_api.py DESTINATION clearance_tests)
-install(FILES tests/python/__init__.py DESTINATION clearance_tests)
-install(DIRECTORY tests/data DESTINATION clearance_tests)
-install(DIRECTORY Resources DESTINATION .)
-install(DIRECTORY workbench/ DESTINATION clearance
-        PATTERN "__pycache__" EXCLUDE)

@@ -17,6 +17,7 @@ PACKAGES=(
   xvfb xauth                                    # GUI tests and screenshots
   libfcl-dev python3-matplotlib                 # the benchmark's FCL peer; plots (benchmark, --report)
   libxml2-utils                                 # xmllint: the JUnit schema test
+  dpkg-dev                                      # dpkg-shlibdeps: the .deb's library dependencies
 )
 
 step() { printf '\n==> %s\n' "$*"; }
@@ -51,7 +52,7 @@ build() {
 install_addon() {
   step "Installing the workbench into $MOD_DIR"
   rm -rf "$MOD_DIR/clearance" "$MOD_DIR/clearance_tests"   # no stale modules from an older build
-  cmake --install "$BUILD" --prefix "$MOD_DIR" >/dev/null
+  cmake --install "$BUILD" --component addon --prefix "$MOD_DIR" >/dev/null
   # /usr/bin/python3 finds `import clearance` through a .pth file in its user site.
   local site
   site=$("$PYTHON" -m site --user-site)

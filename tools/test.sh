@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every test suite: C++ (CTest), Python under freecadcmd and /usr/bin/python3,
-# and the GUI under Xvfb. Installs what is missing and builds first.
+# the GUI under Xvfb, and the .deb package. Installs what is missing and builds first.
 # Ends with one line "total: N passed, M failed"; exits non-zero on any failure.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
@@ -82,6 +82,12 @@ set -e
 if [ -f "$ARTIFACTS/gui-result.txt" ]; then cat "$ARTIFACTS/gui-result.txt"; else tail -20 "$ARTIFACTS/gui.log"; fi
 count "$(grep -E '^gui: ' "$ARTIFACTS/gui-result.txt" 2>/dev/null | tail -1)" "gui"
 echo "screenshots: $ARTIFACTS/gui-workbench.png $ARTIFACTS/gui-view.png"
+
+step "The freecad-clearance .deb (build, contents, install with an empty user folder, removal)"
+set +e
+bash "$ROOT/tests/package/check_deb.sh" "$BUILD" 2>&1 | tee "$ARTIFACTS/package.log"
+set -e
+count "$(grep -E '^package: ' "$ARTIFACTS/package.log" | tail -1)" "package"
 
 echo
 if [ ${#suite_failed[@]} -gt 0 ]; then echo "failing suites: ${suite_failed[*]}"; fi
