@@ -5,6 +5,8 @@ faces and solids, for FreeCAD.
     clearance.describe(shape)      # per-face NURBS summary of a shape or file
     clearance.devices()            # compute devices found
     body = clearance.prepare(shape)  # grids, bounds, hierarchy on a device; body.summary
+    body = clearance.prepared(shape) # the same through a cache of recent inputs
+    parts = clearance.read_parts("assembly.step")  # one Shape per solid: .box, .prepare(), .tessellate()
     r = clearance.distance(a, b)   # certified [r.lower, r.upper], witnesses, status
     fp = clearance.make_clearance(obj1, (obj2, ['Face3']))  # a Clearance object in the document
     results = clearance.analyze(doc.Objects, minimum_clearance=0.5)   # every pair, sorted
@@ -14,7 +16,8 @@ Works in FreeCAD's GUI console, in freecadcmd scripts, and in /usr/bin/python3
 """
 
 try:
-    from .api import DeviceError, InputError, Result, describe, devices, distance, prepare, version
+    from .api import (Body, DeviceError, InputError, Result, Shape, describe, devices, distance, prepare, prepared,
+                      read, read_parts, version)
     __version__ = version()
 except ImportError as _missing:
     # The compiled library is missing: the package still imports, so that a document
@@ -30,12 +33,13 @@ except ImportError as _missing:
     def _unavailable(*args, **kwargs):
         raise ImportError(MISSING)
 
-    describe = devices = distance = prepare = version = _unavailable
-    Result = None
+    describe = devices = distance = prepare = prepared = read = read_parts = version = _unavailable
+    Result = Body = Shape = None
     __version__ = "unavailable"
 else:
     MISSING = ""
-__all__ = ["DeviceError", "InputError", "Result", "describe", "devices", "distance", "prepare", "version",
+__all__ = ["Body", "DeviceError", "InputError", "Result", "Shape", "describe", "devices", "distance", "prepare",
+           "prepared", "read", "read_parts", "version",
            "make_clearance", "analyze", "keep_in_document", "export_csv", "export_json", "__version__"]
 
 

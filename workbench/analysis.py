@@ -167,10 +167,12 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
         index[obj.Name] = len(items)
         try:
             found = placed_input(obj)
-            motion = placement_motion(found[2])
-            box = placed_box(api.holding_box(found[1]), motion)
-            # Through the query cache: a second analysis of unchanged parts prepares nothing.
-            prepare = (lambda shape, name: lambda: api._prepared(shape, device, name, budget))(found[1], obj.Name)
+            if found.point is not None:
+                raise api.InputError(f"clearance: '{obj.Label}' is a single point, not a part")
+            motion = placement_motion(found.placement)
+            box = placed_box(api.holding_box(found.shape), motion)
+            # Through the prepared-body cache: a second analysis of unchanged parts prepares nothing.
+            prepare = (lambda shape, name: lambda: api.prepared(shape, device, name, budget))(found.shape, obj.Name)
             items.append(Item(obj.Name, obj.Label, box, prepare, motion))
         except Exception as exc:  # noqa: BLE001 - reported per pair, the analysis goes on
             broken = Item(obj.Name, obj.Label, None, None)
@@ -247,8 +249,8 @@ def export_report(results, folder, title="Clearance analysis"):
     def shape(label):  # in the document's frame, as the results' points are
         if label not in shapes:
             found = placed_input(objects[label])
-            s = found[1].copy()
-            s.Placement = found[2]
+            s = found.shape.copy()
+            s.Placement = found.placement
             shapes[label] = s
         return shapes[label]
 

@@ -4,8 +4,11 @@ from .core import DeviceError, InputError, _core
 from .result import Result
 from .shapes import as_point, placement_motion, resolve, to_source
 
-__all__ = ["DeviceError", "InputError", "Result", "describe", "devices", "distance", "holding_box", "prepare",
-           "version"]
+__all__ = ["Body", "DeviceError", "InputError", "Result", "Shape", "describe", "devices", "distance", "holding_box",
+           "prepare", "prepared", "read", "read_parts", "version"]
+
+Body = _core.Body    # a prepared body: prepare(), prepared(), Shape.prepare()
+Shape = _core.Shape  # an OCCT shape read in, not yet prepared: read(), read_parts()
 
 # Prepared bodies of recent inputs, oldest first: (shape or path, device, side, body).
 # A shape is found again by identity (the same OCCT shape, location and orientation),
@@ -64,8 +67,7 @@ def holding_box(shape):
     box with the shape's tolerance, never a mesh's; None when OCCT cannot tell."""
     kind, value = to_source(shape)
     if kind == "file":
-        shapes = _core.read_solids_file(value)
-        boxes = [s.box for s in shapes]
+        boxes = [s.box for s in read_parts(value)]
         if not boxes or any(b is None for b in boxes):
             return None
         return tuple(min(b[k] for b in boxes) for k in range(3)) + tuple(max(b[k] for b in boxes) for k in range(3, 6))
@@ -78,13 +80,32 @@ def _prepare(kind, value, options):
     return _core.prepare_brep(value.exportBrepToString(), options)
 
 
-def _prepared(obj, device, side, memory_budget_mb=None):
-    """A prepared body for obj (a prepared body itself, or anything prepare() takes),
-    cached per (device, side, budget): `side` tells apart two inputs of one shape."""
+def read(source):
+    """The whole shape of a Part.Shape, a document object or a STEP/IGES/BREP file,
+    read into the core and not yet prepared: a Shape with `.box`, `.prepare(options)`
+    and `.tessellate()` (a mesh for pictures)."""
+    kind, value = to_source(source)
+    if kind == "file":
+        return _core.read_file(value)
+    return _core.read_brep(value)
+
+
+def read_parts(path):
+    """The parts of a STEP/IGES/BREP file as Shapes (see read()): one per solid, in
+    file order, or the whole shape when it has no solid (shells, faces)."""
+    return _core.read_solids_file(path) or [_core.read_file(path)]
+
+
+def prepared(obj, device=None, key=None, memory_budget_mb=None):
+    """A prepared body for obj (a Body itself, or anything prepare() takes), from a
+    cache of the last 32: the same shape (same OCCT shape, location and orientation,
+    or the same path) asked for with the same device, key and budget is prepared
+    once, so moving a part costs a refit only. `key` tells apart uses that must not
+    share a body (the two inputs of one query, two parts of one shape)."""
     if isinstance(obj, _core.Body):
         return obj
     kind, value = resolve(obj)
-    key = (device, side, memory_budget_mb)
+    key = (device, key, memory_budget_mb)
     for source, k, body in _CACHE:
         if k == key and (source == value if kind == "file" else not isinstance(source, str) and source.isEqual(value)):
             return body
@@ -105,8 +126,8 @@ def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, pla
     a, b: Part.Shape, document objects with a Shape, STEP/IGES/BREP paths,
     prepared bodies (prepare()), or points (FreeCAD.Vector or 3-tuples; not both).
     tolerance: absolute; default relative_tolerance (1e-6) times the diagonal of
-    both bodies' box. placement1/2 (FreeCAD.Placement) move a/b on top of their
-    own placement without re-preparing them. overlap_volume: compute the common
+    both bodies' box. placement1/2 (FreeCAD.Placement, or the 12 numbers of
+    x' = R x + t) move a/b on top of their own placement without re-preparing them. overlap_volume: compute the common
     volume of interfering solids. time_limit (seconds) and cancel (a callable
     returning True to stop, polled between refinement rounds) end the query
     early: the interval is still certified, tolerance_reached is False and
@@ -120,17 +141,17 @@ def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, pla
     below it ("fail"), with the certified interval as it stands then (stop_reason
     "decided"); far faster for parts far apart or interfering. Returns a Result.
     """
-    request = {"tolerance": tolerance, "relative_tolerance": relative_tolerance, "time_limit": time_limit,
-               "cancel": cancel, "memory_budget_mb": memory_budget_mb, "minimum_clearance": minimum_clearance}
+    request = _core.Request(tolerance=tolerance, relative_tolerance=relative_tolerance, time_limit=time_limit,
+                            minimum_clearance=minimum_clearance, memory_budget_mb=memory_budget_mb, cancel=cancel)
     pa, pb = as_point(a), as_point(b)
     if pa is not None and pb is not None:
         raise TypeError("clearance.distance: at least one of a, b must be a shape")
     if pa is not None or pb is not None:
         point, other, placement = (pa, b, placement2) if pa is not None else (pb, a, placement1)
-        body = _prepared(other, device, "b", memory_budget_mb)
+        body = prepared(other, device, "b", memory_budget_mb)
         body.set_placement(placement_motion(placement))
         return Result(_core.distance_point(point, body, request), swap=pa is None)
-    ba, bb = _prepared(a, device, "a", memory_budget_mb), _prepared(b, device, "b", memory_budget_mb)
+    ba, bb = prepared(a, device, "a", memory_budget_mb), prepared(b, device, "b", memory_budget_mb)
     if ba is bb:
         raise ValueError("clearance.distance: a and b are the same prepared body; prepare the second one separately")
     ba.set_placement(placement_motion(placement1))

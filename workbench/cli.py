@@ -40,7 +40,7 @@ def _parts_from_fcstd(path, device):
             shape = Part.getShape(obj)
             if not shape.Solids:
                 continue
-            handle = api._core.read_brep(shape.exportBrepToString())
+            handle = api.read(shape)
             out.append(Item(obj.Name, obj.Label, handle.box, (lambda h: lambda: h.prepare({"device": device}))(handle)))
             out[-1].shape = handle
         return out
@@ -70,10 +70,8 @@ def _parts(paths, device):
         return _parts_from_fcstd(paths[0], device)
     out = []
     for f in _model_files(paths):
-        solids = api._core.read_solids_file(f)
+        solids = api.read_parts(f)  # one per solid; shells or faces: the file's shape as one part
         name = os.path.basename(f)
-        if not solids:  # shells or faces: the file's shape as one part
-            solids = [api._core.read_file(f)]
         for i, s in enumerate(solids):
             label = name if len(solids) == 1 else f"{name}#solid{i + 1}"
             out.append(Item(label, label, s.box, (lambda h: lambda: h.prepare({"device": device}))(s)))

@@ -176,9 +176,9 @@ class ClearancePair:
                 raise ValueError("Object2 is empty")
             return (point.x, point.y, point.z), None
         found = placed_input(obj, subs)
-        if found[0] == "point":
-            return found[1], None
-        return found[1], found[2]
+        if found.point is not None:
+            return found.point, None
+        return found.shape, found.placement
 
     def execute(self, fp):
         t0 = time.perf_counter()

@@ -142,7 +142,7 @@ def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False
     the total pairs to measure are, `failed` of them below the minimum or
     interfering) and once at the end with k None; cancel() returning True stops
     (the pairs left get the error "not done")."""
-    from .api import Result, _core
+    from .api import distance
     from .settings import passes
     request = dict(request or {})
     out = [None] * len(pairs)
@@ -175,12 +175,11 @@ def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False
             out[k] = (None, 0.0, (a if ba is None else b).error)
             continue
         try:
-            ba.set_placement(a.motion or [1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0])
-            bb.set_placement(b.motion or [1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0])
-            decide = dict(request, minimum_clearance=None if all_distances else minimum_clearance)
-            r = Result(_core.distance(ba, bb, decide, False))
+            placed = {"placement1": a.motion, "placement2": b.motion}
+            minimum = None if all_distances else minimum_clearance
+            r = distance(ba, bb, minimum_clearance=minimum, **placed, **request)
             if r.decision == "fail":  # the failing pairs get their whole interval
-                r = Result(_core.distance(ba, bb, request, False))
+                r = distance(ba, bb, **placed, **request)
             out[k] = (r, time.perf_counter() - t0, "")
             failed += not passes(r.status, r.lower, minimum_clearance, r.upper, r.tolerance)
         except Exception as exc:  # noqa: BLE001

@@ -9,11 +9,11 @@ def _vector(t):
         return tuple(t)
 
 
-def _element(d, k):
+def _element(w):
     """The most specific element holding a witness: VertexN, else EdgeN, else FaceN (None for a point)."""
-    for kind in ("vertex", "edge", "face"):
-        if d.get(kind + k):
-            return f"{kind.capitalize()}{d[kind + k]}"
+    for kind, n in (("Vertex", w.vertex_id), ("Edge", w.edge_id), ("Face", w.face_id)):
+        if n:
+            return f"{kind}{n}"
     return None
 
 
@@ -40,40 +40,37 @@ class Result:
     allowance, or a trim polyline's deviation from a curved trim).
     """
 
-    def __init__(self, d, swap=False):
-        if swap:  # the query ran as (b, a)
-            d = dict(d)
-            for x, y in (("point1", "point2"), ("face1", "face2"), ("uv1", "uv2"), ("edge1", "edge2"), ("t1", "t2"),
-                         ("vertex1", "vertex2")):
-                d[x], d[y] = d[y], d[x]
-        self.lower = d["lower"]
-        self.upper = d["upper"]
-        self.distance = d["upper"]
-        self.tolerance = d["tolerance"]
-        self.point1 = _vector(d["point1"])
-        self.point2 = _vector(d["point2"])
-        self.element1 = _element(d, "1")
-        self.element2 = _element(d, "2")
-        self.face1 = f"Face{d['face1']}" if d["face1"] else None   # the face the witness lies on
-        self.face2 = f"Face{d['face2']}" if d["face2"] else None
-        self.uv1 = tuple(d["uv1"]) if d["face1"] else None         # as face1's valueAt(u, v) takes them
-        self.uv2 = tuple(d["uv2"]) if d["face2"] else None
-        self.t1 = d["t1"] if d["edge1"] else None                  # as element1's valueAt(t) takes it, on an edge
-        self.t2 = d["t2"] if d["edge2"] else None
-        self.status = d["status"]
-        self.overlap_volume = d["overlap_volume"]
-        self.tolerance_reached = d["tolerance_reached"]
-        self.stop_reason = d["stop_reason"]
+    def __init__(self, m, swap=False):
+        """m: the core's Measurement (clearance._core); swap: the query ran as (b, a)."""
+        w1, w2 = (m.witness2, m.witness1) if swap else (m.witness1, m.witness2)
+        self.lower = m.lower
+        self.upper = m.upper
+        self.distance = m.upper
+        self.tolerance = m.tolerance
+        self.point1 = _vector(w1.point)
+        self.point2 = _vector(w2.point)
+        self.element1 = _element(w1)
+        self.element2 = _element(w2)
+        self.face1 = f"Face{w1.face_id}" if w1.face_id else None   # the face the witness lies on
+        self.face2 = f"Face{w2.face_id}" if w2.face_id else None
+        self.uv1 = tuple(w1.uv) if w1.face_id else None            # as face1's valueAt(u, v) takes them
+        self.uv2 = tuple(w2.uv) if w2.face_id else None
+        self.t1 = w1.t if w1.edge_id else None                     # as element1's valueAt(t) takes it, on an edge
+        self.t2 = w2.t if w2.edge_id else None
+        self.status = m.status
+        self.overlap_volume = m.overlap_volume
+        self.tolerance_reached = m.tolerance_reached
+        self.stop_reason = m.stop_reason
         # With a minimum clearance asked for (a decision): "pass" (lower reached it),
         # "fail" (upper fell below it), or None (the interval holds it, or none was asked).
-        self.decision = d.get("decision")
-        self.theorem1_bound = d["theorem1_bound"]
-        self.theorem2_bound = d["theorem2_bound"]
-        self.stats = d["stats"]
-        self.warnings = list(d.get("warnings", []))  # faces left out, approximated faces, an invalid input shape
+        self.decision = m.decision
+        self.theorem1_bound = m.theorem1_bound
+        self.theorem2_bound = m.theorem2_bound
+        self.stats = m.stats
+        self.warnings = list(m.warnings)  # faces left out, approximated faces, an invalid input shape
         # How far each witness of the model lay from its element of the shape before it was
         # moved onto it: an approximated face's allowance, a trim polyline's deviation.
-        offsets = tuple(d.get("witness_offsets", (0.0, 0.0)))
+        offsets = tuple(m.witness_offsets)
         self.witness_offsets = offsets[::-1] if swap else offsets
 
     def as_dict(self):

@@ -6,8 +6,18 @@ or BREP file. Shapes cross into C++ as BREP strings.
 """
 
 import os
+from typing import NamedTuple, Optional
 
 from .core import InputError
+
+
+class PlacedInput(NamedTuple):
+    """What a document object measures: a shape in its own frame and the placement
+    that puts it in the document (global = placement * shape), or a single point
+    (global coordinates; shape and placement None)."""
+    shape: object = None        # Part.Shape
+    placement: object = None    # FreeCAD.Placement
+    point: Optional[tuple] = None
 
 
 def _is_shape(obj):
@@ -66,13 +76,17 @@ def as_point(obj):
 
 
 def placement_motion(placement):
-    """A FreeCAD.Placement (or Matrix) as the 12 numbers of x' = R x + t."""
+    """A FreeCAD.Placement (or Matrix, or the 12 numbers themselves) as the 12
+    numbers of x' = R x + t: R row-major, then t."""
     if placement is None:
         return [1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0]
-    m = placement.toMatrix() if hasattr(placement, "toMatrix") else placement
-    if not hasattr(m, "A11"):
-        raise TypeError(f"clearance: expected a FreeCAD.Placement, got {type(placement).__name__}")
-    out = [m.A11, m.A12, m.A13, m.A21, m.A22, m.A23, m.A31, m.A32, m.A33, m.A14, m.A24, m.A34]
+    if isinstance(placement, (list, tuple)) and len(placement) == 12:
+        out = [float(v) for v in placement]
+    else:
+        m = placement.toMatrix() if hasattr(placement, "toMatrix") else placement
+        if not hasattr(m, "A11"):
+            raise TypeError(f"clearance: expected a FreeCAD.Placement, got {type(placement).__name__}")
+        out = [m.A11, m.A12, m.A13, m.A21, m.A22, m.A23, m.A31, m.A32, m.A33, m.A14, m.A24, m.A34]
     if any(v != v or v in (float("inf"), float("-inf")) for v in out):
         raise InputError("clearance: the placement has a NaN or infinite number")
     return out
@@ -96,9 +110,8 @@ def _sub_shape(obj, sub):
 
 
 def placed_input(obj, subs=()):
-    """What a document object (or its sub-elements, e.g. ['Face3']) measures, as
-    ('shape', local shape, placement) with global = placement * local, or
-    ('point', (x, y, z)) for a single vertex. Container placements (App::Part,
+    """What a document object (or its sub-elements, e.g. ['Face3']) measures, as a
+    PlacedInput: a local shape and its placement, or the point of a single vertex. Container placements (App::Part,
     App::Link) are applied: subs may be paths such as 'Part.Box.Face3' from the
     top-level object. The placement is split off so that moving the object
     leaves the local shape, and so its prepared body, unchanged."""
@@ -111,7 +124,7 @@ def placed_input(obj, subs=()):
         if vertex.isNull() or not vertex.Vertexes:
             raise InputError(f"clearance: '{label}' has no {subs[0]}")
         p = vertex.Vertexes[0].Point
-        return "point", (p.x, p.y, p.z)
+        return PlacedInput(point=(p.x, p.y, p.z))
     parts = [_sub_shape(obj, s) for s in subs] if subs else [_sub_shape(obj, "")]
     for s, name in zip(parts, subs or [""]):
         if s.isNull():
@@ -120,5 +133,5 @@ def placed_input(obj, subs=()):
         shape = parts[0]
         placement = shape.Placement
         shape.Placement = FreeCAD.Placement()
-        return "shape", shape, placement
-    return "shape", Part.makeCompound(parts), FreeCAD.Placement()
+        return PlacedInput(shape, placement)
+    return PlacedInput(Part.makeCompound(parts), FreeCAD.Placement())

@@ -3,7 +3,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <TopExp_Explorer.hxx>
+#include <optional>
+
 
 #include "brep/holding_box.h"
 #include "brep/measure.h"
@@ -74,20 +75,6 @@ PrepareOptions options_from(const py::dict& d) {
   return o;
 }
 
-py::dict body_summary(const BodySummary& s) {
-  py::dict t;
-  t["plan"] = s.times.plan; t["grid"] = s.times.grid; t["classify"] = s.times.classify;
-  t["leaves"] = s.times.leaves; t["hierarchy"] = s.times.hierarchy; t["voxels"] = s.times.voxels;
-  t["resident"] = s.times.resident; t["total"] = s.times.total;
-  py::dict d;
-  d["faces"] = s.faces; d["cells"] = s.cells; d["inside_cells"] = s.inside_cells;
-  d["boundary_cells"] = s.boundary_cells; d["outside_cells"] = s.outside_cells; d["nodes"] = s.nodes;
-  d["grid_points"] = s.grid_points; d["occupied_voxels"] = s.occupied_voxels; d["memory_bytes"] = s.memory_bytes;
-  d["deviation_target"] = s.deviation_target; d["max_k_dist"] = s.max_k_dist; d["device"] = s.device;
-  d["times"] = t;
-  return d;
-}
-
 using brep::PreparedShape;
 
 std::shared_ptr<PreparedShape> prepare_shape(const TopoDS_Shape& shape, const py::dict& options) {
@@ -96,20 +83,24 @@ std::shared_ptr<PreparedShape> prepare_shape(const TopoDS_Shape& shape, const py
   return brep::prepare_shape(shape, o);
 }
 
-DistanceRequest request_from(const py::dict& d) {
+py::tuple vec(const Vec3& v) { return py::make_tuple(v.x, v.y, v.z); }
+
+std::optional<double> unset_below_zero(double x) { return x < 0 ? std::nullopt : std::optional<double>(x); }
+
+// The request as Python passes it: keyword arguments, None for "the default".
+DistanceRequest make_request(std::optional<double> tolerance, double relative_tolerance, std::optional<double> time_limit,
+                             std::optional<double> minimum_clearance, std::optional<long> max_pairs,
+                             std::optional<double> memory_budget_mb, const py::object& cancel) {
   DistanceRequest r;
-  if (d.contains("tolerance") && !d["tolerance"].is_none()) r.tolerance = d["tolerance"].cast<double>();
-  if (d.contains("relative_tolerance") && !d["relative_tolerance"].is_none())
-    r.relative_tolerance = d["relative_tolerance"].cast<double>();
-  if (d.contains("time_limit") && !d["time_limit"].is_none()) r.time_limit = d["time_limit"].cast<double>();
-  if (d.contains("minimum_clearance") && !d["minimum_clearance"].is_none())
-    r.minimum_clearance = d["minimum_clearance"].cast<double>();
-  if (d.contains("max_pairs") && !d["max_pairs"].is_none()) r.max_pairs = d["max_pairs"].cast<long>();
-  if (d.contains("memory_budget_mb") && !d["memory_budget_mb"].is_none())
-    r.memory_budget = d["memory_budget_mb"].cast<double>() * (1 << 20);
-  if (d.contains("cancel") && !d["cancel"].is_none()) {
+  if (tolerance) r.tolerance = *tolerance;
+  r.relative_tolerance = relative_tolerance;
+  if (time_limit) r.time_limit = *time_limit;
+  if (minimum_clearance) r.minimum_clearance = *minimum_clearance;
+  if (max_pairs) r.max_pairs = *max_pairs;
+  if (memory_budget_mb) r.memory_budget = *memory_budget_mb * (1 << 20);
+  if (!cancel.is_none()) {
     // Called between rounds with the GIL released around the query: take it back for the call.
-    py::function f = d["cancel"].cast<py::function>();
+    py::function f = cancel.cast<py::function>();
     r.cancelled = [f]() {
       py::gil_scoped_acquire gil;
       return f().cast<bool>();
@@ -118,39 +109,19 @@ DistanceRequest request_from(const py::dict& d) {
   return r;
 }
 
-py::tuple vec(const Vec3& v) { return py::make_tuple(v.x, v.y, v.z); }
-
-py::dict result_dict(const brep::Measurement& m) {
-  const DistanceResult& r = m.distance;
-  const brep::Classification& c = m.classification;
+py::dict stats_dict(const DistanceStats& s) {
   py::dict st;
-  st["pairs_per_level"] = r.stats.pairs_per_level;
-  st["leaf_pairs"] = r.stats.leaf_pairs;
-  st["candidate_face_pairs"] = r.stats.candidate_face_pairs;
-  st["refinement_rounds"] = r.stats.refinements;
-  st["time_voxels"] = r.stats.t_voxels;
-  st["time_traverse"] = r.stats.t_traverse;
-  st["time_refine"] = r.stats.t_refine;
-  st["time_polish"] = r.stats.t_polish;
-  st["time_total"] = r.stats.t_total;
-  st["device"] = r.stats.device;
-  py::dict d;
-  d["lower"] = r.lower; d["upper"] = r.upper; d["tolerance"] = r.tolerance;
-  d["tolerance_reached"] = r.tolerance_reached; d["stop_reason"] = r.stop_reason;
-  d["decision"] = r.decision > 0 ? py::cast("pass") : r.decision < 0 ? py::cast("fail") : py::none();
-  d["theorem1_bound"] = r.theorem1_bound; d["theorem2_bound"] = r.theorem2_bound;
-  d["point1"] = vec(r.w1.point); d["point2"] = vec(r.w2.point);
-  d["face1"] = r.w1.face_id; d["face2"] = r.w2.face_id;
-  d["edge1"] = r.w1.edge_id; d["edge2"] = r.w2.edge_id;
-  d["vertex1"] = r.w1.vertex_id; d["vertex2"] = r.w2.vertex_id;
-  d["t1"] = r.w1.t; d["t2"] = r.w2.t;
-  d["uv1"] = py::make_tuple(r.w1.uv.x, r.w1.uv.y); d["uv2"] = py::make_tuple(r.w2.uv.x, r.w2.uv.y);
-  d["status"] = c.status;
-  d["overlap_volume"] = c.overlap_volume >= 0 ? py::cast(c.overlap_volume) : py::none();
-  d["stats"] = st;
-  d["witness_offsets"] = py::make_tuple(m.check.offset[0], m.check.offset[1]);
-  d["warnings"] = m.warnings;
-  return d;
+  st["pairs_per_level"] = s.pairs_per_level;
+  st["leaf_pairs"] = s.leaf_pairs;
+  st["candidate_face_pairs"] = s.candidate_face_pairs;
+  st["refinement_rounds"] = s.refinements;
+  st["time_voxels"] = s.t_voxels;
+  st["time_traverse"] = s.t_traverse;
+  st["time_refine"] = s.t_refine;
+  st["time_polish"] = s.t_polish;
+  st["time_total"] = s.t_total;
+  st["device"] = s.device;
+  return st;
 }
 
 }  // namespace
@@ -161,8 +132,71 @@ PYBIND11_MODULE(_core, m) {
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
   py::register_exception<DeviceError>(m, "DeviceError", PyExc_RuntimeError);
 
+  py::class_<PrepareTimes>(m, "PrepareTimes", "Seconds per stage of a preparation.")
+      .def_readonly("plan", &PrepareTimes::plan).def_readonly("grid", &PrepareTimes::grid)
+      .def_readonly("classify", &PrepareTimes::classify).def_readonly("leaves", &PrepareTimes::leaves)
+      .def_readonly("hierarchy", &PrepareTimes::hierarchy).def_readonly("voxels", &PrepareTimes::voxels)
+      .def_readonly("resident", &PrepareTimes::resident).def_readonly("total", &PrepareTimes::total);
+  py::class_<BodySummary>(m, "BodySummary", "What a prepared body holds: faces, cells by trim class, memory, stage times.")
+      .def_readonly("faces", &BodySummary::faces).def_readonly("cells", &BodySummary::cells)
+      .def_readonly("inside_cells", &BodySummary::inside_cells).def_readonly("boundary_cells", &BodySummary::boundary_cells)
+      .def_readonly("outside_cells", &BodySummary::outside_cells).def_readonly("nodes", &BodySummary::nodes)
+      .def_readonly("grid_points", &BodySummary::grid_points).def_readonly("occupied_voxels", &BodySummary::occupied_voxels)
+      .def_readonly("memory_bytes", &BodySummary::memory_bytes)
+      .def_readonly("deviation_target", &BodySummary::deviation_target, "absolute, after any relaxation for the memory budget")
+      .def_readonly("max_k_dist", &BodySummary::max_k_dist, "the largest K_dist of a kept cell")
+      .def_readonly("device", &BodySummary::device).def_readonly("times", &BodySummary::times)
+      .def("__repr__", [](const BodySummary& s) {
+        return "<clearance.BodySummary " + std::to_string(s.faces) + " faces, " + std::to_string(s.cells) + " cells, " +
+               std::to_string(s.memory_bytes >> 10) + " KiB, " + s.device + ">";
+      });
+
+  py::class_<DistanceRequest>(m, "Request", "What a distance query is asked: tolerance, limits, a decision, cancellation.")
+      .def(py::init(&make_request), py::arg("tolerance") = py::none(), py::arg("relative_tolerance") = 1e-6,
+           py::arg("time_limit") = py::none(), py::arg("minimum_clearance") = py::none(), py::arg("max_pairs") = py::none(),
+           py::arg("memory_budget_mb") = py::none(), py::arg("cancel") = py::none())
+      .def_property_readonly("tolerance", [](const DistanceRequest& r) { return unset_below_zero(r.tolerance); },
+                             "absolute; None: relative_tolerance times the size of both bodies' box")
+      .def_readonly("relative_tolerance", &DistanceRequest::relative_tolerance)
+      .def_property_readonly("time_limit", [](const DistanceRequest& r) {
+        return r.time_limit > 0 ? std::optional<double>(r.time_limit) : std::nullopt; })
+      .def_property_readonly("minimum_clearance", [](const DistanceRequest& r) { return unset_below_zero(r.minimum_clearance); })
+      .def_readonly("max_pairs", &DistanceRequest::max_pairs);
+
+  py::class_<Witness>(m, "Witness", "A closest point: where it is, and the element of the input shape that holds it.")
+      .def_property_readonly("point", [](const Witness& w) { return vec(w.point); }, "global coordinates")
+      .def_readonly("face_id", &Witness::face_id, "FaceN of the input shape; 0 for a query point")
+      .def_property_readonly("uv", [](const Witness& w) { return py::make_tuple(w.uv.x, w.uv.y); },
+                             "the face's parameters, as Face.valueAt(u, v) takes them")
+      .def_readonly("edge_id", &Witness::edge_id, "EdgeN when the point is on that edge, else 0")
+      .def_readonly("t", &Witness::t, "its edge parameter, as Edge.valueAt(t) takes it")
+      .def_readonly("vertex_id", &Witness::vertex_id, "VertexN when the point is that vertex, else 0");
+
+  py::class_<brep::Measurement>(m, "Measurement",
+                                "A certified distance query's answer: lower <= distance <= upper, the witnesses, the class.")
+      .def_property_readonly("lower", [](const brep::Measurement& x) { return x.distance.lower; })
+      .def_property_readonly("upper", [](const brep::Measurement& x) { return x.distance.upper; })
+      .def_property_readonly("tolerance", [](const brep::Measurement& x) { return x.distance.tolerance; })
+      .def_property_readonly("tolerance_reached", [](const brep::Measurement& x) { return x.distance.tolerance_reached; })
+      .def_property_readonly("stop_reason", [](const brep::Measurement& x) { return x.distance.stop_reason; })
+      .def_property_readonly("decision", [](const brep::Measurement& x) -> py::object {
+        const int d = x.distance.decision;
+        return d > 0 ? py::cast("pass") : d < 0 ? py::cast("fail") : py::none(); })
+      .def_property_readonly("theorem1_bound", [](const brep::Measurement& x) { return x.distance.theorem1_bound; })
+      .def_property_readonly("theorem2_bound", [](const brep::Measurement& x) { return x.distance.theorem2_bound; })
+      .def_property_readonly("witness1", [](const brep::Measurement& x) { return x.distance.w1; })
+      .def_property_readonly("witness2", [](const brep::Measurement& x) { return x.distance.w2; })
+      .def_property_readonly("status", [](const brep::Measurement& x) { return x.classification.status; })
+      .def_property_readonly("overlap_volume", [](const brep::Measurement& x) {
+        return unset_below_zero(x.classification.overlap_volume); })
+      .def_property_readonly("witness_offsets", [](const brep::Measurement& x) {
+        return py::make_tuple(x.check.offset[0], x.check.offset[1]); })
+      .def_property_readonly("warnings", [](const brep::Measurement& x) { return x.warnings; })
+      .def_property_readonly("stats", [](const brep::Measurement& x) { return stats_dict(x.distance.stats); },
+                             "time per stage, pairs per hierarchy level, candidate face pairs, device");
+
   py::class_<PreparedShape, std::shared_ptr<PreparedShape>>(m, "Body", "A prepared body: grids, bounds, hierarchy and voxels on a compute device.")
-      .def_property_readonly("summary", [](const PreparedShape& p) { return body_summary(summarize(*p.body)); })
+      .def_property_readonly("summary", [](const PreparedShape& p) { return summarize(*p.body); })
       .def("set_placement", [](PreparedShape& p, const std::array<double, 12>& motion) { set_placement(*p.body, motion); },
            py::arg("motion"), "Refits the boxes for x' = R x + t: R row-major (9 numbers), then t (3).")
       .def("__repr__", [](const PreparedShape& p) {
@@ -198,40 +232,18 @@ PYBIND11_MODULE(_core, m) {
   m.def("read_brep", [](const std::string& brep) { return brep::read_brep_string(brep); }, py::arg("brep"));
   m.def("read_file", [](const std::string& path) { return brep::read_shape_file(path); }, py::arg("path"),
         "The whole shape of a STEP, IGES or BREP file.");
-  m.def("read_solids_file", [](const std::string& path) {
-        std::vector<TopoDS_Shape> out;
-        const TopoDS_Shape s = brep::read_shape_file(path);
-        for (TopExp_Explorer e(s, TopAbs_SOLID); e.More(); e.Next()) out.push_back(e.Current());
-        return out;
-      }, py::arg("path"), "The solids of a STEP, IGES or BREP file, in file order.");
-  m.def("solid_count_file", [](const std::string& path) {
-        int n = 0;
-        for (TopExp_Explorer e(brep::read_shape_file(path), TopAbs_SOLID); e.More(); e.Next()) ++n;
-        return n;
-      }, py::arg("path"));
-  m.def("prepare_solids_file", [](const std::string& path, const py::dict& o) {
-        std::vector<std::shared_ptr<PreparedShape>> out;
-        for (TopExp_Explorer e(brep::read_shape_file(path), TopAbs_SOLID); e.More(); e.Next()) out.push_back(prepare_shape(e.Current(), o));
-        return out;
-      }, py::arg("path"), py::arg("options") = py::dict(), "One prepared body per solid of the file.");
-  m.def("distance", [](const std::shared_ptr<PreparedShape>& a, const std::shared_ptr<PreparedShape>& b, const py::dict& req, bool volume) {
-        const DistanceRequest rq = request_from(req);  // reads Python objects: before the GIL goes
-        brep::Measurement r;
-        {
-          py::gil_scoped_release release;
-          r = brep::measure(*a, *b, rq, volume);
-        }
-        return result_dict(r);
-      }, py::arg("a"), py::arg("b"), py::arg("request") = py::dict(), py::arg("overlap_volume") = false);
-  m.def("distance_point", [](const std::array<double, 3>& p, const std::shared_ptr<PreparedShape>& b, const py::dict& req) {
-        const DistanceRequest rq = request_from(req);  // reads Python objects: before the GIL goes
-        brep::Measurement r;
-        {
-          py::gil_scoped_release release;
-          r = brep::measure(Vec3{p[0], p[1], p[2]}, *b, rq);
-        }
-        return result_dict(r);
-      }, py::arg("point"), py::arg("b"), py::arg("request") = py::dict());
+  m.def("read_solids_file", [](const std::string& path) { return brep::solids_of(brep::read_shape_file(path)); },
+        py::arg("path"), "The solids of a STEP, IGES or BREP file, in file order.");
+  m.def("distance", [](const std::shared_ptr<PreparedShape>& a, const std::shared_ptr<PreparedShape>& b,
+                       const DistanceRequest& request, bool volume) {
+        py::gil_scoped_release release;
+        return brep::measure(*a, *b, request, volume);
+      }, py::arg("a"), py::arg("b"), py::arg("request") = DistanceRequest{}, py::arg("overlap_volume") = false);
+  m.def("distance_point", [](const std::array<double, 3>& p, const std::shared_ptr<PreparedShape>& b,
+                             const DistanceRequest& request) {
+        py::gil_scoped_release release;
+        return brep::measure(Vec3{p[0], p[1], p[2]}, *b, request);
+      }, py::arg("point"), py::arg("b"), py::arg("request") = DistanceRequest{});
 
   m.def("describe_brep", [](const std::string& brep) { return model_summary(brep::model_from_shape(brep::read_brep_string(brep))); },
         py::arg("brep"), "Per-face summary of a shape given as a BREP string.");

@@ -74,20 +74,69 @@ class DescribeTest(unittest.TestCase):
             FreeCAD.closeDocument(doc.Name)
 
 
+class TypedCoreTest(unittest.TestCase):
+    """The compiled module's request, answer, witness and body summary are classes
+    with named, typed fields; the public API reads and caches without it."""
+
+    def test_request_measurement_witness_summary(self):
+        from clearance import _core
+        rq = _core.Request(tolerance=1e-7, minimum_clearance=0.5, time_limit=3)
+        self.assertEqual((rq.tolerance, rq.minimum_clearance, rq.time_limit, rq.relative_tolerance), (1e-7, 0.5, 3.0, 1e-6))
+        self.assertEqual((_core.Request().tolerance, _core.Request().minimum_clearance), (None, None))
+        with self.assertRaises(TypeError):
+            _core.Request(tolerance="fine")
+        a = clearance.read(Part.makeBox(1, 1, 1)).prepare()
+        b = clearance.read(Part.makeBox(1, 1, 1, FreeCAD.Vector(3, 0.5, 0.5))).prepare()
+        self.assertIsInstance(a, clearance.Body)
+        self.assertIsInstance(a.summary, _core.BodySummary)
+        self.assertEqual(a.summary.faces, 6)
+        self.assertGreater(a.summary.times.total, 0)
+        m = _core.distance(a, b, _core.Request(tolerance=1e-9))
+        self.assertIsInstance(m, _core.Measurement)
+        self.assertIsInstance(m.witness1, _core.Witness)
+        self.assertLessEqual(m.lower, 2.0)
+        self.assertAlmostEqual(m.upper, 2.0, delta=1e-9)
+        self.assertEqual((m.status, m.decision, m.overlap_volume), ("clear", None, None))
+        self.assertAlmostEqual(m.witness1.point[0], 1.0, delta=1e-12)
+        self.assertAlmostEqual(m.witness2.point[0], 3.0, delta=1e-12)
+        self.assertGreater(m.witness1.face_id, 0)
+        r = clearance.Result(m)
+        self.assertEqual((r.point1[0], r.face1), (m.witness1.point[0], f"Face{m.witness1.face_id}"))
+        decided = _core.distance(a, b, _core.Request(minimum_clearance=1.0))
+        self.assertEqual(decided.decision, "pass")
+
+    def test_public_reading_and_cache(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "three.step")
+            Part.makeCompound([Part.makeBox(1, 1, 1, FreeCAD.Vector(3 * k, 0, 0)) for k in range(3)]).exportStep(path)
+            parts = clearance.read_parts(path)
+            self.assertEqual(len(parts), 3)
+            self.assertTrue(all(isinstance(p, clearance.Shape) for p in parts))
+            self.assertAlmostEqual(parts[2].box[0], 6.0, delta=1e-6)
+            shell = os.path.join(tmp, "shell.brep")
+            Part.makeBox(1, 1, 1).Shells[0].exportBrep(shell)
+            self.assertEqual(len(clearance.read_parts(shell)), 1)  # no solid: the whole shape
+        box = Part.makeBox(2, 2, 2)
+        first = clearance.prepared(box, device="cpu")
+        self.assertIs(clearance.prepared(box, device="cpu"), first)           # the same shape: prepared once
+        self.assertIsNot(clearance.prepared(box, device="cpu", key="other"), first)
+        self.assertIs(clearance.prepared(first), first)
+
+
 class PrepareTest(unittest.TestCase):
     def test_prepare_summary(self):
         plate = Part.makeBox(40, 30, 5).cut(Part.makeCylinder(8, 20, FreeCAD.Vector(20, 15, -5)))
         for device in ("cpu", None):
             body = clearance.prepare(plate, device=device)
             s = body.summary
-            self.assertEqual(s["faces"], len(plate.Faces))
-            self.assertEqual(s["cells"], s["inside_cells"] + s["boundary_cells"] + s["outside_cells"])
-            self.assertGreater(s["outside_cells"], 0)        # cells inside the hole are culled
-            self.assertGreater(s["boundary_cells"], 0)
-            self.assertGreater(s["memory_bytes"], 0)
-            self.assertGreater(s["times"]["total"], 0)
+            self.assertEqual(s.faces, len(plate.Faces))
+            self.assertEqual(s.cells, s.inside_cells + s.boundary_cells + s.outside_cells)
+            self.assertGreater(s.outside_cells, 0)        # cells inside the hole are culled
+            self.assertGreater(s.boundary_cells, 0)
+            self.assertGreater(s.memory_bytes, 0)
+            self.assertGreater(s.times.total, 0)
             self.assertIn("faces", repr(body))
-        self.assertEqual(clearance.prepare(plate, device="cpu").summary["device"], "CPU backend")
+        self.assertEqual(clearance.prepare(plate, device="cpu").summary.device, "CPU backend")
 
     def test_query_memory_budget(self):
         """The candidate pairs of a query stay within memory_budget_mb: a pin in its
@@ -111,11 +160,11 @@ class PrepareTest(unittest.TestCase):
         cyl = Part.makeCylinder(5, 10)
         coarse = clearance.prepare(cyl, device="cpu", deviation_target=1e-2).summary
         fine = clearance.prepare(cyl, device="cpu", deviation_target=1e-4).summary
-        self.assertGreater(fine["cells"], coarse["cells"])
-        self.assertLessEqual(fine["max_k_dist"], fine["deviation_target"] * 1.0001)
+        self.assertGreater(fine.cells, coarse.cells)
+        self.assertLessEqual(fine.max_k_dist, fine.deviation_target * 1.0001)
         small = clearance.prepare(cyl, device="cpu", deviation_target=1e-4, memory_budget_mb=0.5).summary
-        self.assertLess(small["cells"], fine["cells"])       # the grid coarsened to fit the budget
-        self.assertLessEqual(small["memory_bytes"], 0.5 * 2 ** 20 * 1.5)
+        self.assertLess(small.cells, fine.cells)       # the grid coarsened to fit the budget
+        self.assertLessEqual(small.memory_bytes, 0.5 * 2 ** 20 * 1.5)
 
     def test_placement_refit(self):
         body = clearance.prepare(Part.makeBox(1, 1, 1), device="cpu")

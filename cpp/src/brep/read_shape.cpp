@@ -218,4 +218,10 @@ TopoDS_Shape read_brep_string(const std::string& brep) {
   return shape;
 }
 
+std::vector<TopoDS_Shape> solids_of(const TopoDS_Shape& shape) {
+  std::vector<TopoDS_Shape> out;
+  for (TopExp_Explorer e(shape, TopAbs_SOLID); e.More(); e.Next()) out.push_back(e.Current());
+  return out;
+}
+
 }  // namespace clearance::brep
