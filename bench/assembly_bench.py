@@ -7,7 +7,7 @@ with `clearance-check ASSEMBLY --min-clearance 1.0`, as a CI job would; the
 time includes reading the file. Prints one line per size and, with --json, the
 rows for the report.
 
-    /usr/bin/python3 bench/assembly_bench.py 100 1000 [--json OUT]
+    /usr/bin/python3 bench/assembly_bench.py 100 1000 [--jobs 1,2] [--json OUT]
 """
 
 import argparse
@@ -61,34 +61,44 @@ def build(n, path, seed=1):
     return count
 
 
+def check(path, minimum, jobs):
+    """clearance-check on the document: its row, or None on an error (printed)."""
+    t0 = time.perf_counter()
+    p = subprocess.run([sys.executable, "-m", "clearance.cli", path, "--json", "--progress", "never",
+                        "--min-clearance", str(minimum), "--jobs", jobs], capture_output=True, text=True)
+    seconds = time.perf_counter() - t0
+    if p.returncode == 2:
+        print(p.stderr, file=sys.stderr)
+        return None
+    data = json.loads(p.stdout)
+    return {"jobs": int(jobs), "pairs": len(data["pairs"]) + data["passed_on_boxes"],
+            "measured": sum(1 for r in data["pairs"] if r["measured"]), "failed": data["failed"], "seconds": seconds,
+            # the largest child so far: this run's unless an earlier one was larger
+            "peak_mib": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0,
+            "query_seconds": sum(r["seconds"] for r in data["pairs"])}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("sizes", nargs="*", type=int, default=[100, 1000])
     ap.add_argument("--json", default=None)
     ap.add_argument("--min-clearance", type=float, default=1.0)
+    ap.add_argument("--jobs", default="1", help="clearance-check --jobs; several, comma-separated, run side by side")
     args = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for n in args.sizes:
             path = os.path.join(tmp, f"asm{n}.FCStd")
             parts = build(n, path)
-            t0 = time.perf_counter()
-            p = subprocess.run([sys.executable, "-m", "clearance.cli", path, "--json", "--progress", "never",
-                                "--min-clearance", str(args.min_clearance)], capture_output=True, text=True)
-            seconds = time.perf_counter() - t0
-            peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0
-            if p.returncode == 2:
-                print(p.stderr, file=sys.stderr)
-                return 2
-            data = json.loads(p.stdout)
-            measured = sum(1 for r in data["pairs"] if r["measured"])
-            row = {"parts": parts, "pairs": len(data["pairs"]) + data["passed_on_boxes"], "measured": measured,
-                   "failed": data["failed"],
-                   "seconds": seconds, "peak_mib": peak,
-                   "query_seconds": sum(r["seconds"] for r in data["pairs"])}
-            rows.append(row)
-            print(f"{parts:6d} parts {row['pairs']:8d} pairs {measured:6d} measured {row['failed']:5d} failing "
-                  f"{seconds:8.1f} s end to end ({row['query_seconds']:.1f} s in queries), peak {peak:.0f} MiB", flush=True)
+            for jobs in args.jobs.split(","):
+                row = check(path, args.min_clearance, jobs)
+                if row is None:
+                    return 2
+                row["parts"] = parts
+                rows.append(row)
+                print(f"{parts:6d} parts {row['pairs']:8d} pairs {row['measured']:6d} measured {row['failed']:5d} "
+                      f"failing  --jobs {jobs}: {row['seconds']:8.1f} s end to end ({row['query_seconds']:.1f} s in "
+                      f"queries), peak {row['peak_mib']:.0f} MiB", flush=True)
     if args.json:
         with open(args.json, "w") as f:
             json.dump(rows, f, indent=2)

@@ -126,7 +126,7 @@ def pairs_to_check(objects, against=None, exclude=()):
 
 
 def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=None, relative_tolerance=None,
-            device=None, time_limit=None, progress=None, cancel=None, all_distances=False):
+            device=None, time_limit=None, progress=None, cancel=None, all_distances=False, jobs=1):
     """Certified clearance of every pair among `objects` (or of each of them
     against each of `against`), sorted by distance (errors last).
 
@@ -145,7 +145,9 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
     (the pairs not measured are reported with the error "not done"). progress=True
     shows it where the user is: the open analysis panel (whose Cancel then stops
     it), else FreeCAD's status bar, else the console. Each object is prepared once,
-    and only when one of its pairs is measured."""
+    and only when one of its pairs is measured. jobs > 1 measures that many pairs
+    at once (threads; same results, same order); progress and cancel are then
+    called from this thread as pairs finish."""
     from . import api
     from .pairs import Item, check, placed_box
     from .shapes import placed_input, placement_motion
@@ -180,14 +182,16 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
             items.append(broken)
 
     pairs = [(index[a.Name], index[b.Name]) for a, b in todo]
-    request = {"tolerance": tolerance, "relative_tolerance": rel, "time_limit": time_limit, "cancel": cancel,
+    # With jobs > 1 the queries run on other threads: cancel (which may touch the GUI) is polled here, between pairs.
+    request = {"tolerance": tolerance, "relative_tolerance": rel, "time_limit": time_limit,
+               "cancel": cancel if jobs <= 1 else None,
                "memory_budget_mb": budget}
 
     def report(done, total, failed, k):
         if progress:
             progress(done, total, f"{todo[k][0].Label} - {todo[k][1].Label}" if k is not None else "")
 
-    outcome = check(items, pairs, minimum_clearance, request, all_distances, progress=report, cancel=cancel)
+    outcome = check(items, pairs, minimum_clearance, request, all_distances, progress=report, cancel=cancel, jobs=jobs)
     results = [PairResult(a, b, r, minimum_clearance, seconds, error) for (a, b), (r, seconds, error) in zip(todo, outcome)]
     results.sort(key=PairResult.sort_key)
     return results

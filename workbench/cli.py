@@ -114,6 +114,9 @@ def main(argv=None):
                     help="measure every pair to the tolerance, also those whose boxes decide it")
     ap.add_argument("--time-limit", type=float, default=None, metavar="S",
                     help="seconds one pair may refine; its certified interval stands as it is then")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, metavar="N",
+                    help="measure N pairs at once (threads; default: one per core); the results are the same as "
+                         "with one, in the same order")
     ap.add_argument("--exclude", action="append", default=[], metavar="NAME",
                     help="leave out the parts whose name matches (shell pattern; repeatable)")
     ap.add_argument("--list-boxed", action="store_true",
@@ -140,7 +143,10 @@ def main(argv=None):
         request = {"tolerance": args.absolute_tolerance, "relative_tolerance": args.tolerance,
                    "time_limit": args.time_limit}
         show = args.progress == "always" or (args.progress == "auto" and sys.stderr.isatty())
-        outcome = check(items, pairs, args.min_clearance, request, args.all_distances, progress=Progress(show))
+        if args.jobs < 1:
+            raise ValueError(f"--jobs must be at least 1, not {args.jobs}")
+        outcome = check(items, pairs, args.min_clearance, request, args.all_distances, progress=Progress(show),
+                        jobs=args.jobs)
     except (OSError, ValueError, RuntimeError) as exc:
         print(f"clearance-check: error: {exc}", file=sys.stderr)
         return EXIT_ERROR

@@ -8,6 +8,7 @@ clearance-check; results come in the order of the pairs asked for.
 """
 
 import math
+import threading
 import time
 
 INF = float("inf")
@@ -22,16 +23,22 @@ class Item:
     def __init__(self, name, label, box, prepare, motion=None):
         self.name, self.label, self.box = name, label, box
         self._prepare, self.motion = prepare, motion
-        self._body, self.error = None, ""
+        self._body, self.error, self._lock = None, "", threading.Lock()
         self.shape = None  # the unprepared shape where the caller keeps it (the CLI's pictures)
 
     def body(self):
-        """The prepared body, or None (with the reason in `error`)."""
-        if self._body is None and not self.error:
-            try:
-                self._body = self._prepare()
-            except Exception as exc:  # noqa: BLE001 - reported per pair, the check goes on
-                self.error = str(exc) or type(exc).__name__
+        """The prepared body, placed at the item's motion, or None (with the reason in
+        `error`). The placement is set once, here: a check's queries then only read
+        the body, so pairs sharing it can run at once (check(jobs=N))."""
+        with self._lock:
+            if self._body is None and not self.error:
+                try:
+                    from .shapes import placement_motion
+                    body = self._prepare()
+                    body.set_placement(placement_motion(self.motion))
+                    self._body = body
+                except Exception as exc:  # noqa: BLE001 - reported per pair, the check goes on
+                    self.error = str(exc) or type(exc).__name__
         return self._body
 
 
@@ -132,16 +139,20 @@ def pair_row(label1, label2, result, minimum_clearance, seconds=0.0, error=""):
             "error": error if result is None else ""}
 
 
-def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False, progress=None, cancel=None):
+def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False, progress=None, cancel=None,
+          jobs=1):
     """Checks the index pairs of `parts`: [(result, seconds, error)] in the order of
     `pairs` (result None on an error). With all_distances the boxes decide nothing
     and every pair is measured to the tolerance; otherwise pairs whose boxes are
     at least `minimum_clearance` apart pass as BoxResults, the others are decided
     at the minimum clearance, and those that fail are measured to the tolerance.
-    progress(done, total, failed, k) is called before measuring pair k (done of
-    the total pairs to measure are, `failed` of them below the minimum or
-    interfering) and once at the end with k None; cancel() returning True stops
-    (the pairs left get the error "not done")."""
+    progress(done, total, failed, k) is called as pairs are measured (done of the
+    total pairs to measure are, `failed` of them below the minimum or interfering;
+    k the pair measured next, or just measured with jobs > 1) and once at the end
+    with k None; cancel() returning True stops (the pairs left get the error "not
+    done"). jobs > 1 measures that many pairs at once on a pool of threads (the
+    core releases the GIL; each part's body is prepared and placed once, then
+    only read); the results are the same as with one, in the same order."""
     from .api import distance
     from .settings import passes
     request = dict(request or {})
@@ -159,31 +170,55 @@ def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False
             else:
                 near.add(k)
     order = sorted(near)
-    failed = 0
-    for n, k in enumerate(order):
-        i, j = pairs[k]
-        if progress:
-            progress(n, len(order), failed, k)
-        if cancel and cancel():
-            for m in order[n:]:
-                out[m] = (None, 0.0, "not done (cancelled)")
-            break
+
+    def measure(k):
         t0 = time.perf_counter()
-        a, b = parts[i], parts[j]
+        a, b = parts[pairs[k][0]], parts[pairs[k][1]]
         ba, bb = a.body(), b.body()
         if ba is None or bb is None:
-            out[k] = (None, 0.0, (a if ba is None else b).error)
-            continue
+            return None, 0.0, (a if ba is None else b).error
         try:
-            placed = {"placement1": a.motion, "placement2": b.motion}
-            minimum = None if all_distances else minimum_clearance
-            r = distance(ba, bb, minimum_clearance=minimum, **placed, **request)
+            # The placements the bodies already have (Item.body): setting them changes nothing.
+            placed = dict(request, placement1=a.motion, placement2=b.motion)
+            r = distance(ba, bb, minimum_clearance=None if all_distances else minimum_clearance, **placed)
             if r.decision == "fail":  # the failing pairs get their whole interval
-                r = distance(ba, bb, **placed, **request)
-            out[k] = (r, time.perf_counter() - t0, "")
-            failed += not passes(r.status, r.lower, minimum_clearance, r.upper, r.tolerance)
-        except Exception as exc:  # noqa: BLE001
-            out[k] = (None, time.perf_counter() - t0, str(exc))
+                r = distance(ba, bb, **placed)
+            return r, time.perf_counter() - t0, ""
+        except Exception as exc:  # noqa: BLE001 - reported per pair, the check goes on
+            return None, time.perf_counter() - t0, str(exc)
+
+    def fails(result):
+        r = result[0]
+        return r is not None and not passes(r.status, r.lower, minimum_clearance, r.upper, r.tolerance)
+
+    failed = 0
+    if jobs <= 1:
+        for n, k in enumerate(order):
+            if progress:
+                progress(n, len(order), failed, k)
+            if cancel and cancel():
+                for m in order[n:]:
+                    out[m] = (None, 0.0, "not done (cancelled)")
+                break
+            out[k] = measure(k)
+            failed += fails(out[k])
+    else:
+        from concurrent.futures import ThreadPoolExecutor, as_completed
+        with ThreadPoolExecutor(max_workers=jobs) as pool:
+            running = {pool.submit(measure, k): k for k in order}
+            for n, done in enumerate(as_completed(running)):
+                k = running[done]
+                out[k] = done.result()
+                failed += fails(out[k])
+                if progress:
+                    progress(n + 1, len(order), failed, k)
+                if cancel and cancel():
+                    for f in running:
+                        f.cancel()
+                    break
+        for k in order:
+            if out[k] is None:
+                out[k] = (None, 0.0, "not done (cancelled)")
     if progress:
         progress(len(order), len(order), failed, None)
     return out

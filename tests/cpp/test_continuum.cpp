@@ -133,6 +133,71 @@ TEST(Continuum, TriangleFloorsHoldOnSamples) {
   EXPECT_GT(positive, 1000);
 }
 
+TEST(Continuum, RegionFloorsHoldOnTheTrimmedRegion) {
+  // A plate's top face with a hole (radius 2.5 at (3, 4)) and a cylinder's cap (a disk,
+  // radius 2 at the origin) against cylinders normal to them and spheres: the floor is
+  // at or below the distance of every sampled point of the exact region to the whole
+  // surface, and tight where the axis is the hole's (a pin: R - r) or the cap's.
+  const TopoDS_Shape plate = BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(gp_Pnt(-5, -5, 0), 16, 16, 5).Shape(),
+                                             BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(3, 4, -1), gp_Dir(0, 0, 1)), 2.5, 8).Shape()).Shape();
+  const TopoDS_Shape disk = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 2, 5).Shape();
+  auto top = [](const Model& m) -> const Face& {
+    for (const Face& f : m.faces)
+      if (f.analytic.kind == Analytic::Kind::plane && std::fabs(evaluate(f.surface, f.surface.u_min(), f.surface.v_min()).z - 5) < 1e-9)
+        return f;
+    throw std::runtime_error("no top face");
+  };
+  const Model pm = brep::model_from_shape(plate), dm = brep::model_from_shape(disk);
+  struct Case {
+    const Face* face;
+    bool (*in)(double x, double y);  // the exact region at z = 5
+    Analytic other;
+    double expect;  // the tight value, or -1
+  };
+  auto cylinder = [](double x, double y, double r) {
+    Analytic a; a.kind = Analytic::Kind::cylinder; a.origin = {x, y, -3}; a.axis = {0, 0, 1}; a.radius = r; return a;
+  };
+  auto sphere = [](double x, double y, double z, double r) {
+    Analytic a; a.kind = Analytic::Kind::sphere; a.origin = {x, y, z}; a.radius = r; return a;
+  };
+  auto in_plate = [](double x, double y) { return std::hypot(x - 3, y - 4) >= 2.5 && std::fabs(x - 3) <= 8 && std::fabs(y - 3) <= 8; };
+  auto in_disk = [](double x, double y) { return std::hypot(x, y) <= 2; };
+  const std::vector<Case> cases = {
+      {&top(pm), in_plate, cylinder(3, 4, 2.0), 0.5},           // the pin
+      {&top(pm), in_plate, cylinder(3.3, 4, 2.0), -1},          // off its axis
+      {&top(pm), in_plate, cylinder(3, 4, 2.6), -1},            // larger than the hole
+      {&top(pm), in_plate, sphere(3, 4, 6.5, 1.0), std::hypot(1.5, 2.5) - 1.0},  // a ball over the hole
+      {&top(pm), in_plate, sphere(2, 4.5, 7.0, 1.0), -1},
+      {&top(dm), in_disk, cylinder(0, 0, 2.4), 0.4},            // a ring around the cap
+      {&top(dm), in_disk, cylinder(0.2, 0.1, 2.4), -1},
+      {&top(dm), in_disk, sphere(0, 0, 9, 1.5), 4 - 1.5},
+  };
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-5, 11);
+  int positive = 0;
+  for (size_t n = 0; n < cases.size(); ++n) {
+    const Case& c = cases[n];
+    const double floor = region_floor(*c.face, kIdentity, c.other, kIdentity, 30, 20);
+    positive += floor > 0;
+    double sampled = INFINITY;
+    for (int k = 0; k < 200000; ++k) {
+      const double x = u(rng), y = u(rng);
+      if (!c.in(x, y)) continue;
+      const Vec3 p{x, y, 5};
+      const double d = c.other.kind == Analytic::Kind::sphere ? std::fabs(norm(p - c.other.origin) - c.other.radius)
+                                                              : std::fabs(std::hypot(x - c.other.origin.x, y - c.other.origin.y) - c.other.radius);
+      sampled = std::min(sampled, d);
+    }
+    EXPECT_LE(floor, sampled + 1e-12) << "case " << n;
+    if (c.expect >= 0) EXPECT_NEAR(floor, c.expect, 1e-9) << "case " << n;
+  }
+  EXPECT_GE(positive, 6);
+  // A tilted axis has no radial distance in the plane: no floor.
+  Analytic tilted = cylinder(3, 4, 2.0);
+  tilted.axis = {std::sin(1e-3), 0, std::cos(1e-3)};
+  EXPECT_EQ(region_floor(top(pm), kIdentity, tilted, kIdentity, 30, 20), 0.0);
+}
+
 TEST(Continuum, DecisionsAgreeWithTheInterval) {
   // The pin in its hole (0.5 all round) decided at several minimum clearances; a far pair
   // decided by its boxes' distance in the traversal.

@@ -182,6 +182,31 @@ class CheckCommandTest(unittest.TestCase):
             self.assertEqual(data["failed"], 1)
             self.assertAlmostEqual(data["pairs"][0]["upper"], 0.5, delta=1e-5)
 
+    def test_jobs_give_the_serial_answers(self):
+        """--jobs 4 runs pairs at once on bodies shared between pairs (a plate with
+        three pins and its neighbours): every pair's answer equals the serial run's."""
+        with tempfile.TemporaryDirectory() as tmp:
+            holes = [(5, 5, 2.5), (15, 5, 2.0), (10, 14, 3.0)]
+            plate = Part.makeBox(20, 20, 4)
+            for x, y, r in holes:
+                plate = plate.cut(Part.makeCylinder(r, 4, FreeCAD.Vector(x, y, 0)))
+            plate.exportStep(os.path.join(tmp, "plate.step"))
+            for n, (x, y, r) in enumerate(holes):
+                Part.makeCylinder(r - 0.1 * (n + 1), 8, FreeCAD.Vector(x, y, -2)).exportBrep(os.path.join(tmp, f"pin{n}.brep"))
+            Part.makeBox(5, 5, 5, FreeCAD.Vector(20.5, 0, 0)).exportBrep(os.path.join(tmp, "block.brep"))
+            Part.makeSphere(2, FreeCAD.Vector(10, 10, 6.2)).exportBrep(os.path.join(tmp, "ball.brep"))
+            runs = []
+            for jobs in ("1", "4"):
+                code, out, err = self.run_check(tmp, "--min-clearance", "0.5", "--json", "--jobs", jobs, "--all-distances")
+                self.assertEqual(code, 1, err)
+                runs.append({(p["a"], p["b"]): (p["status"], p["lower"], p["upper"], p["element1"], p["element2"],
+                                                p["point1"], p["point2"]) for p in json.loads(out)["pairs"]})
+            self.assertEqual(len(runs[0]), 15)
+            self.assertEqual(runs[0], runs[1])
+            code, _, err = self.run_check(tmp, "--jobs", "0")
+            self.assertEqual(code, 2)
+            self.assertIn("--jobs", err)
+
     def test_junit_and_report(self):
         """--junit: one testcase per pair, valid against the JUnit schema, a failure with
         the interval for each failing pair; --report: the table of every pair and a

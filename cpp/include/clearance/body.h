@@ -51,6 +51,8 @@ class Body;  // defined in cpp/src/query/body.h
 std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options = {});
 BodySummary summarize(const Body& body);
 // Places the body: x' = R x + t (R row-major in m[0..8], t in m[9..11]); refits its boxes.
+// The placement it already has changes nothing, so queries on one body may run
+// concurrently as long as nobody moves it meanwhile.
 void set_placement(Body& body, const std::array<double, 12>& motion);
 
 }  // namespace clearance

@@ -21,6 +21,11 @@ struct TrimLoop {
   bool outer = false;        // the face's outer wire (others are holes)
   double deviation = 0.0;    // max distance polyline <-> exact pcurve, in (s, t): a proven bound (brep/chord_bound.h)
   bool proven = true;        // false where a pcurve's deviation is only measured on probes (an offset pcurve)
+  // Segments on a circle in (s, t) (a hole drilled in a plane): arc[i] >= 0 indexes
+  // `circles` for segment i, whose exact curve is that circle's short arc between the
+  // segment's ends; -1 otherwise. Empty when no segment is. A circle is (s, t, radius).
+  std::vector<int> arc;
+  std::vector<Vec3> circles;
 };
 
 // One use of an edge by a face: the edge as a curve on the face.

@@ -3,8 +3,10 @@
 #include <BRepTools.hxx>
 #include <BRepTools_WireExplorer.hxx>
 #include <BRep_Tool.hxx>
+#include <Geom2d_Circle.hxx>
 #include <Geom2d_Curve.hxx>
 #include <Geom2d_Line.hxx>
+#include <Geom2d_TrimmedCurve.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
@@ -53,11 +55,23 @@ struct Sampler {
   }
 };
 
+// The circle (s, t, radius) a pcurve lies on, where our parameters are the face's own
+// (an identity map keeps circles circles); false otherwise.
+bool pcurve_circle(Handle(Geom2d_Curve) curve, const ParamMap& map, Vec3& circle) {
+  if (!map.u.spans.empty() || !map.v.spans.empty()) return false;
+  while (curve->IsKind(STANDARD_TYPE(Geom2d_TrimmedCurve))) curve = Handle(Geom2d_TrimmedCurve)::DownCast(curve)->BasisCurve();
+  const Handle(Geom2d_Circle) c = Handle(Geom2d_Circle)::DownCast(curve);
+  if (c.IsNull()) return false;
+  circle = {c->Location().X(), c->Location().Y(), c->Radius()};
+  return true;
+}
+
 EdgeUse sample_edge(const TopoDS_Edge& edge, const TopoDS_Face& face, const ParamMap& map,
-                    double tolerance, int edge_id, bool& straight, bool& proven) {
+                    double tolerance, int edge_id, bool& straight, bool& proven, bool& on_circle, Vec3& circle) {
   double first, last;
   const Handle(Geom2d_Curve) curve = BRep_Tool::CurveOnSurface(edge, face, first, last);
   if (curve.IsNull()) throw InputError("Edge" + std::to_string(edge_id) + " has no curve on the face (pcurve)");
+  on_circle = pcurve_circle(curve, map, circle);
   EdgeUse e;
   e.edge_id = edge_id;
   e.seam = BRep_Tool::IsClosed(edge, face);
@@ -107,11 +121,16 @@ void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge
     // Oriented polylines of the wire's edges, in the direction the wire runs.
     std::vector<std::vector<Vec2>> pieces;
     std::vector<uint8_t> piece_exact;  // the piece's polyline is its pcurve (straight in (s, t))
+    std::vector<int> piece_arc;        // the piece's circle in loop.circles, or -1
     TrimLoop loop;
     loop.outer = wire.IsSame(outer);
     for (const TopoDS_Edge& edge : wire_edges(wire, face)) {
-      bool straight = false, proven = true;
-      EdgeUse e = sample_edge(edge, face, out.param_map, tolerance, edge_ids.FindIndex(edge), straight, proven);
+      bool straight = false, proven = true, on_circle = false;
+      Vec3 circle;
+      EdgeUse e = sample_edge(edge, face, out.param_map, tolerance, edge_ids.FindIndex(edge), straight, proven,
+                              on_circle, circle);
+      piece_arc.push_back(on_circle ? int(loop.circles.size()) : -1);
+      if (on_circle) loop.circles.push_back(circle);
       loop.proven = loop.proven && proven;
       // The edge's FORWARD vertex sits at its first parameter, the REVERSED one at its last.
       e.vertex_first = vertex_ids.FindIndex(TopExp::FirstVertex(edge, false));
@@ -130,6 +149,7 @@ void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge
     used[0] = true;
     loop.points = pieces[0];
     loop.exact.assign(pieces[0].size() - 1, piece_exact[0]);
+    loop.arc.assign(pieces[0].size() - 1, piece_arc[0]);
     for (size_t n = 1; n < pieces.size(); ++n) {
       const Vec2 end = loop.points.back();
       size_t best = 0;
@@ -146,15 +166,22 @@ void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge
       if (flip) std::reverse(piece.begin(), piece.end());
       loop.deviation = std::max(loop.deviation, best_d);
       loop.exact.push_back(best_d == 0 ? piece_exact[cur] : 0);  // the joint to this piece
+      loop.arc.push_back(best_d == 0 ? piece_arc[cur] : -1);
       loop.points.insert(loop.points.end(), piece.begin() + 1, piece.end());
       loop.exact.insert(loop.exact.end(), piece.size() - 2, piece_exact[cur]);
+      loop.arc.insert(loop.arc.end(), piece.size() - 2, piece_arc[cur]);
     }
     loop.deviation = std::max(loop.deviation, dist(loop.points.back(), loop.points.front()));
-    if (loop.points.size() > 1 && dist(loop.points.back(), loop.points.front()) == 0) {
+    // A closed wire's ends meet, up to the rounding of its pcurve's parameter (a full circle).
+    const Vec2 end = loop.points.back();
+    const double rounding = 1e-13 * std::max({1.0, std::fabs(end.x), std::fabs(end.y)});
+    if (loop.points.size() > 1 && dist(end, loop.points.front()) <= rounding) {
       loop.points.pop_back();  // the closing segment is then the last piece's last one
     } else {
       loop.exact.push_back(0);  // a gap closed by a straight segment: not on the face's edge
+      loop.arc.push_back(-1);
     }
+    if (loop.circles.empty()) loop.arc.clear();
     if (loop.outer) out.loops.insert(out.loops.begin(), std::move(loop));
     else out.loops.push_back(std::move(loop));
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "clearance/nurbs.h"
 #include "query/triangle_distance.h"
 
 namespace clearance {
@@ -126,6 +127,110 @@ double triangle_floor(const Analytic& a0, const compute::Motion& ma, const Vec3 
   }
   const double d = lo > a.radius ? lo - a.radius : hi < a.radius ? a.radius - hi : 0.0;
   return d * (1 - 1e-12);
+}
+
+namespace {
+
+// Even-odd crossings of the ray from q along +s with a closed polygon.
+int crossings(const std::vector<Vec2>& poly, const Vec2& q) {
+  int n = 0;
+  for (size_t i = 0, m = poly.size(); i < m; ++i) {
+    const Vec2 &a = poly[i], &b = poly[(i + 1) % m];
+    if ((a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y)) ++n;
+  }
+  return n;
+}
+
+}  // namespace
+
+double region_floor(const Face& f, const compute::Motion& mf, const Analytic& other0, const compute::Motion& mo,
+                    double scale, double magnitude) {
+  const NurbsSurface& S = f.surface;
+  if (f.analytic.kind != Kind::plane || f.free_edge || f.free_vertex) return 0.0;
+  if (other0.kind != Kind::cylinder && other0.kind != Kind::sphere) return 0.0;
+  if (S.degree_u != 1 || S.degree_v != 1 || S.count_u != 2 || S.count_v != 2 || S.rational) return 0.0;
+  for (const TrimLoop& l : f.loops)
+    if (!l.proven || l.points.size() < 3) return 0.0;
+  const Analytic plane = placed(f.analytic, mf), other = placed(other0, mo);
+  // The face's map (s, t) -> P is affine: P00 + (s - s0) U + (t - t0) V, placed.
+  auto at = [&](double u, double v) {
+    const Vec3 p = evaluate(S, u, v);
+    return rotate(mf, p) + Vec3{mf[9], mf[10], mf[11]};
+  };
+  const double s0 = S.u_min(), s1 = S.u_max(), t0 = S.v_min(), t1 = S.v_max();
+  const Vec3 p00 = at(s0, t0), U = (1 / (s1 - s0)) * (at(s1, t0) - p00), V = (1 / (t1 - t0)) * (at(s0, t1) - p00);
+  if (!(norm(at(s1, t1) - (p00 + (s1 - s0) * U + (t1 - t0) * V)) <= 1e-12 * (scale + magnitude))) return 0.0;
+  // The centre of the other surface's distance function, in the plane: a sphere's
+  // centre projected, or where a cylinder's axis, normal to the plane, meets it.
+  const Vec3 n = plane.axis;
+  double h = 0, slack = 1e-12 * (scale + magnitude);
+  Vec3 c = other.origin - dot(other.origin - plane.origin, n) * n;
+  if (other.kind == Kind::sphere) {
+    h = std::fabs(dot(other.origin - plane.origin, n));
+  } else {
+    const double tilt = norm(cross(other.axis, n));
+    if (!(tilt <= 1e-9)) return 0.0;  // a slanted axis: its distance is not radial in the plane
+    slack += tilt * (scale + magnitude + norm(other.origin));  // the distance function's drift over the face
+  }
+  // c in (s, t): U, V span the plane.
+  const double uu = dot(U, U), uv = dot(U, V), vv = dot(V, V), det = uu * vv - uv * uv;
+  if (!(det > 0)) return 0.0;
+  const Vec3 w = c - p00;
+  const Vec2 q{s0 + (vv * dot(w, U) - uv * dot(w, V)) / det, t0 + (uu * dot(w, V) - uv * dot(w, U)) / det};
+  // The region: inside the loops (even-odd), or the whole rectangle without loops.
+  struct Loop {
+    std::vector<Vec2> points;
+    const TrimLoop* trim;
+  };
+  std::vector<Loop> loops;
+  double deviation = 0;
+  for (const TrimLoop& l : f.loops) {
+    loops.push_back({l.points, &l});
+    deviation = std::max(deviation, l.deviation);
+  }
+  if (loops.empty()) loops.push_back({{{s0, t0}, {s1, t0}, {s1, t1}, {s0, t1}}, nullptr});
+  const double stretch = deviation * (std::sqrt(uu) + std::sqrt(vv));  // a polyline's deviation, in the plane
+  // Circles in (s, t) stay circles in the plane where the map is conformal.
+  const bool conformal = std::fabs(uu - vv) <= 1e-12 * uu && std::fabs(uv) <= 1e-12 * uu;
+  auto in_plane = [&](Vec2 st) { return p00 + (st.x - s0) * U + (st.y - t0) * V; };
+  int inside = 0;
+  double rho_min = INFINITY, rho_max = 0;  // distances from c over the region's boundary
+  for (const Loop& loop : loops) {
+    inside += crossings(loop.points, q);
+    const TrimLoop* l = loop.trim;
+    for (size_t i = 0, m = loop.points.size(); i < m; ++i) {
+      const Vec3 a = in_plane(loop.points[i]), b = in_plane(loop.points[(i + 1) % m]);
+      const int arc = l && i < l->arc.size() ? l->arc[i] : -1;
+      if (arc >= 0 && conformal) {
+        // The exact curve is the short arc of a circle from a to b: the distance from c
+        // over it is least (greatest) towards (away from) c when the arc spans that
+        // direction, else at an end.
+        const Vec3 centre = in_plane({l->circles[arc].x, l->circles[arc].y});
+        const double radius = l->circles[arc].z * std::sqrt(uu), d = norm(c - centre);
+        const Vec3 ea = a - centre, eb = b - centre;
+        auto spans = [&](const Vec3& x) {
+          const double side = dot(cross(ea, eb), n);
+          return dot(cross(ea, x), n) * side >= 0 && dot(cross(x, eb), n) * side >= 0 && dot(x, ea + eb) > 0;
+        };
+        const double ends_min = std::min(norm(a - c), norm(b - c)), ends_max = std::max(norm(a - c), norm(b - c));
+        rho_min = std::min(rho_min, d == 0 || spans(c - centre) ? std::fabs(d - radius) : ends_min);
+        rho_max = std::max(rho_max, d == 0 || !spans(centre - c) ? ends_max : d + radius);
+        continue;
+      }
+      const bool exact = l && i < l->exact.size() && l->exact[i];  // a straight pcurve: the segment itself
+      const double grow = exact ? 0.0 : stretch;
+      rho_min = std::min(rho_min, segment_segment_distance(c, c, a, b) - grow);
+      rho_max = std::max(rho_max, std::max(norm(a - c), norm(b - c)) + grow);
+    }
+  }
+  // The polygon's parity is the region's wherever c is farther from the boundary than
+  // the polylines stray.
+  if (inside % 2 || rho_min <= stretch) rho_min = 0.0;
+  // The distance function over the region: rho for a cylinder, hypot(h, rho) for a sphere.
+  const double lo = other.kind == Kind::sphere ? std::hypot(h, rho_min) : rho_min;
+  const double hi = other.kind == Kind::sphere ? std::hypot(h, rho_max) : rho_max;
+  const double d = lo > other.radius ? lo - other.radius : hi < other.radius ? other.radius - hi : 0.0;
+  return std::max(0.0, d - slack) * (1 - 1e-12);
 }
 
 }  // namespace clearance

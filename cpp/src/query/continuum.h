@@ -32,4 +32,15 @@ double point_floor(const Analytic& a, const compute::Motion& ma, const Vec3& p);
 // 0 for other kinds. A patch within K of its triangles is that bound less K away.
 double triangle_floor(const Analytic& a, const compute::Motion& ma, const Vec3 tri[3]);
 
+// For a planar face with its trims (an affine NURBS plane: degree 1, 2 x 2 poles)
+// against a whole sphere, or a cylinder whose axis is normal to the plane (a pin
+// through a plate's hole): the distance to the sphere's centre, or to the axis, is
+// 1-Lipschitz and its range over the trimmed region follows from the trim polygon
+// (grown by its proven deviation): the region's least and greatest distance to
+// the centre's foot. Its distance to the surface's value (the radius) bounds the
+// face pair from below: the hole's rim settles at R - r, not cell by cell. 0 for
+// other kinds.
+double region_floor(const Face& plane, const compute::Motion& mp, const Analytic& other, const compute::Motion& mo,
+                    double scale, double magnitude);
+
 }  // namespace clearance

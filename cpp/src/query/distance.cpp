@@ -345,8 +345,11 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     const long key = long(fa) * long(B.body->model.faces.size()) + fb;
     auto it = floors.find(key);
     if (it != floors.end()) return it->second;
-    return floors[key] = continuum_floor(A.body->model.faces[fa].analytic, A.body->placement,
-                                         B.body->model.faces[fb].analytic, B.body->placement, size, magnitude) - margin;
+    const Face &x = A.body->model.faces[fa], &y = B.body->model.faces[fb];
+    const auto &ma = A.body->placement, &mb = B.body->placement;
+    return floors[key] = std::max({continuum_floor(x.analytic, ma, y.analytic, mb, size, magnitude),
+                                   region_floor(x, ma, y.analytic, mb, size, magnitude),
+                                   region_floor(y, mb, x.analytic, ma, size, magnitude)}) - margin;
   };
   auto has_analytic = [](const Side& s) {
     if (!s.body) return true;

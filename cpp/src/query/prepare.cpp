@@ -202,6 +202,9 @@ bool fall_back_to_cpu(Body& body, const std::string& why) {
 BodySummary summarize(const Body& body) { return body.summary; }
 
 void set_placement(Body& body, const std::array<double, 12>& motion) {
+  // Where it already is, the body is left untouched: no refit, and no write that a
+  // query running on it from another thread could see (a batch of pairs shares bodies).
+  if (motion == body.placement && !body.placed.empty()) return;
   // A placement is a rigid motion: finite, and R orthonormal with det +1 (to rounding).
   for (double x : motion)
     if (!std::isfinite(x)) throw InputError("the placement has a NaN or infinite number");
