@@ -62,6 +62,21 @@ ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 set -e
 count_ctest "$ARTIFACTS/ctest-sanitize.log" "c++ (sanitizers)"
 
+# Queries from many threads on shared bodies (clearance-check --jobs) under
+# ThreadSanitizer: the concurrency tests only, on the CPU backend (PoCL's and
+# OCCT's own code is not instrumented; the rest of the suite is single-threaded
+# per query and runs under ASan above).
+step "C++ concurrency tests under TSan ($BUILD-tsan)"
+TSAN=$BUILD-tsan
+[ -f "$TSAN/CMakeCache.txt" ] || cmake -S "$ROOT" -B "$TSAN" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCLEARANCE_SANITIZE_THREAD=ON -DCLEARANCE_BUILD_PYTHON=OFF -DCLEARANCE_BUILD_BENCH=OFF > "$ARTIFACTS/tsan-configure.log"
+set +e
+cmake --build "$TSAN" --target clearance_tests -j "$(nproc)" > "$ARTIFACTS/tsan-build.log" 2>&1 || tail -30 "$ARTIFACTS/tsan-build.log"
+CLEARANCE_TSAN=1 TSAN_OPTIONS=halt_on_error=1 ctest --test-dir "$TSAN" --output-on-failure -R "^Concurrency\\." 2>&1 \
+  | tee "$ARTIFACTS/ctest-tsan.log"
+set -e
+count_ctest "$ARTIFACTS/ctest-tsan.log" "c++ (thread sanitizer)"
+
 # Python suites run from a scratch folder so that nothing in the checkout shadows the installed package.
 step "Python tests under freecadcmd"
 set +e

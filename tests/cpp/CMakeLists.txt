@@ -17,6 +17,7 @@ add_executable(clearance_tests
   test_no_opencl.cpp
   test_distance.cpp
   test_continuum.cpp
+  test_concurrency.cpp
   test_voxel_pairing.cpp)
 target_link_libraries(clearance_tests PRIVATE clearance_brep GTest::gtest_main
   TKPrim TKBO TKFillet TKOffset TKBool)
