@@ -18,6 +18,7 @@ PACKAGES=(
   libfcl-dev python3-matplotlib                 # the benchmark's FCL peer; plots (benchmark, --report)
   libxml2-utils                                 # xmllint: the JUnit schema test
   dpkg-dev                                      # dpkg-shlibdeps: the .deb's library dependencies
+  python3-distributed                           # Dask: clearance-check --scheduler and its test cluster
 )
 
 step() { printf '\n==> %s\n' "$*"; }

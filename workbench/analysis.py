@@ -126,7 +126,7 @@ def pairs_to_check(objects, against=None, exclude=()):
 
 
 def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=None, relative_tolerance=None,
-            device=None, time_limit=None, progress=None, cancel=None, all_distances=False, jobs=1):
+            device=None, time_limit=None, progress=None, cancel=None, all_distances=False, jobs=1, client=None):
     """Certified clearance of every pair among `objects` (or of each of them
     against each of `against`), sorted by distance (errors last).
 
@@ -147,7 +147,9 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
     it), else FreeCAD's status bar, else the console. Each object is prepared once,
     and only when one of its pairs is measured. jobs > 1 measures that many pairs
     at once (threads; same results, same order); progress and cancel are then
-    called from this thread as pairs finish."""
+    called from this thread as pairs finish. client: a Dask distributed Client;
+    the pairs are then measured on its cluster (clearance.cluster), with the same
+    answers, and cancel is not polled."""
     from . import api
     from .pairs import Item, check, placed_box
     from .shapes import placed_input, placement_motion
@@ -176,6 +178,8 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
             # Through the prepared-body cache: a second analysis of unchanged parts prepares nothing.
             prepare = (lambda shape, name: lambda: api.prepared(shape, device, name, budget))(found.shape, obj.Name)
             items.append(Item(obj.Name, obj.Label, box, prepare, motion))
+            if client is not None:  # what travels to the cluster: the local shape
+                items[-1].shape = api.read(found.shape)
         except Exception as exc:  # noqa: BLE001 - reported per pair, the analysis goes on
             broken = Item(obj.Name, obj.Label, None, None)
             broken.error = str(exc)
@@ -191,7 +195,13 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
         if progress:
             progress(done, total, f"{todo[k][0].Label} - {todo[k][1].Label}" if k is not None else "")
 
-    outcome = check(items, pairs, minimum_clearance, request, all_distances, progress=report, cancel=cancel, jobs=jobs)
+    if client is not None:
+        from . import cluster
+        outcome = cluster.check(client, items, pairs, [it.shape for it in items], minimum_clearance, request,
+                                all_distances, progress=report, device=device)
+    else:
+        outcome = check(items, pairs, minimum_clearance, request, all_distances, progress=report, cancel=cancel,
+                        jobs=jobs)
     results = [PairResult(a, b, r, minimum_clearance, seconds, error) for (a, b), (r, seconds, error) in zip(todo, outcome)]
     results.sort(key=PairResult.sort_key)
     return results

@@ -117,6 +117,9 @@ def main(argv=None):
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, metavar="N",
                     help="measure N pairs at once (threads; default: one per core); the results are the same as "
                          "with one, in the same order")
+    ap.add_argument("--scheduler", metavar="ADDRESS",
+                    help="measure the pairs on a Dask distributed cluster (tcp://HOST:PORT of its dask-scheduler); "
+                         "the answers are those of a local run")
     ap.add_argument("--exclude", action="append", default=[], metavar="NAME",
                     help="leave out the parts whose name matches (shell pattern; repeatable)")
     ap.add_argument("--list-boxed", action="store_true",
@@ -145,8 +148,17 @@ def main(argv=None):
         show = args.progress == "always" or (args.progress == "auto" and sys.stderr.isatty())
         if args.jobs < 1:
             raise ValueError(f"--jobs must be at least 1, not {args.jobs}")
-        outcome = check(items, pairs, args.min_clearance, request, args.all_distances, progress=Progress(show),
-                        jobs=args.jobs)
+        if args.scheduler:
+            from . import cluster
+            client = cluster.connect(args.scheduler)
+            try:
+                outcome = cluster.check(client, items, pairs, [it.shape for it in items], args.min_clearance, request,
+                                        args.all_distances, progress=Progress(show), device=args.device)
+            finally:
+                client.close()
+        else:
+            outcome = check(items, pairs, args.min_clearance, request, args.all_distances, progress=Progress(show),
+                            jobs=args.jobs)
     except (OSError, ValueError, RuntimeError) as exc:
         print(f"clearance-check: error: {exc}", file=sys.stderr)
         return EXIT_ERROR

@@ -139,6 +139,45 @@ def pair_row(label1, label2, result, minimum_clearance, seconds=0.0, error=""):
             "error": error if result is None else ""}
 
 
+def broadphase(parts, pairs, minimum_clearance, all_distances):
+    """(out, near): out[k] is (BoxResult, 0, "") for each pair k its parts' boxes
+    decide (None for the others), near the indices k of the pairs left to measure,
+    in order. With all_distances the boxes decide nothing."""
+    out = [None] * len(pairs)
+    if all_distances:
+        return out, list(range(len(pairs)))
+    boxes = [p.box for p in parts]
+    close = near_pairs(boxes, minimum_clearance) if len(pairs) > 64 else None
+    near = []
+    for k, (i, j) in enumerate(pairs):
+        gap = box_gap(boxes[i], boxes[j])
+        if (close is not None and (min(i, j), max(i, j)) not in close) or decided_by_boxes(gap, minimum_clearance):
+            out[k] = (BoxResult(gap), 0.0, "")
+        else:
+            near.append(k)
+    return out, near
+
+
+def measure_pair(a, b, request, minimum_clearance, all_distances):
+    """One near pair of Items: (result, seconds, error). Decided at the minimum
+    clearance (or measured to the tolerance with all_distances), and measured to
+    the tolerance when it fails."""
+    from .api import distance
+    t0 = time.perf_counter()
+    ba, bb = a.body(), b.body()
+    if ba is None or bb is None:
+        return None, 0.0, (a if ba is None else b).error
+    try:
+        # The placements the bodies already have (Item.body): setting them changes nothing.
+        placed = dict(request, placement1=a.motion, placement2=b.motion)
+        r = distance(ba, bb, minimum_clearance=None if all_distances else minimum_clearance, **placed)
+        if r.decision == "fail":  # the failing pairs get their whole interval
+            r = distance(ba, bb, **placed)
+        return r, time.perf_counter() - t0, ""
+    except Exception as exc:  # noqa: BLE001 - reported per pair, the check goes on
+        return None, time.perf_counter() - t0, str(exc)
+
+
 def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False, progress=None, cancel=None,
           jobs=1):
     """Checks the index pairs of `parts`: [(result, seconds, error)] in the order of
@@ -153,39 +192,12 @@ def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False
     done"). jobs > 1 measures that many pairs at once on a pool of threads (the
     core releases the GIL; each part's body is prepared and placed once, then
     only read); the results are the same as with one, in the same order."""
-    from .api import distance
     from .settings import passes
     request = dict(request or {})
-    out = [None] * len(pairs)
-    near = set()
-    if all_distances:
-        near = set(range(len(pairs)))
-    else:
-        boxes = [p.box for p in parts]
-        close = near_pairs(boxes, minimum_clearance) if len(pairs) > 64 else None
-        for k, (i, j) in enumerate(pairs):
-            key = (min(i, j), max(i, j))
-            if (close is not None and key not in close) or decided_by_boxes(box_gap(boxes[i], boxes[j]), minimum_clearance):
-                out[k] = (BoxResult(box_gap(boxes[i], boxes[j])), 0.0, "")
-            else:
-                near.add(k)
-    order = sorted(near)
+    out, order = broadphase(parts, pairs, minimum_clearance, all_distances)
 
     def measure(k):
-        t0 = time.perf_counter()
-        a, b = parts[pairs[k][0]], parts[pairs[k][1]]
-        ba, bb = a.body(), b.body()
-        if ba is None or bb is None:
-            return None, 0.0, (a if ba is None else b).error
-        try:
-            # The placements the bodies already have (Item.body): setting them changes nothing.
-            placed = dict(request, placement1=a.motion, placement2=b.motion)
-            r = distance(ba, bb, minimum_clearance=None if all_distances else minimum_clearance, **placed)
-            if r.decision == "fail":  # the failing pairs get their whole interval
-                r = distance(ba, bb, **placed)
-            return r, time.perf_counter() - t0, ""
-        except Exception as exc:  # noqa: BLE001 - reported per pair, the check goes on
-            return None, time.perf_counter() - t0, str(exc)
+        return measure_pair(parts[pairs[k][0]], parts[pairs[k][1]], request, minimum_clearance, all_distances)
 
     def fails(result):
         r = result[0]

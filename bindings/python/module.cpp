@@ -4,6 +4,9 @@
 #include <pybind11/stl.h>
 
 #include <optional>
+#include <sstream>
+
+#include <BRepTools.hxx>
 
 
 #include "brep/holding_box.h"
@@ -217,6 +220,16 @@ PYBIND11_MODULE(_core, m) {
           }, "(xmin, ymin, zmin, xmax, ymax, zmax): a box that holds the whole shape, or None")
       .def("prepare", [](const TopoDS_Shape& s, const py::dict& o) { return prepare_shape(s, o); },
            py::arg("options") = py::dict(), "The prepared body (see prepare_brep).")
+      .def("to_brep", [](const TopoDS_Shape& s) {
+            std::ostringstream out;
+            BRepTools::Write(s, out);
+            return out.str();
+          }, "The shape as a BREP string (what read_brep reads back): to send it to another process.")
+      .def(py::pickle([](const TopoDS_Shape& s) {  // a shape travels as its BREP text (a Dask worker's part)
+            std::ostringstream out;
+            BRepTools::Write(s, out);
+            return py::make_tuple(out.str());
+          }, [](const py::tuple& t) { return brep::read_brep_string(t[0].cast<std::string>()); }))
       .def("tessellate", [](const TopoDS_Shape& s, double deflection) {
             brep::Mesh mesh;
             {
