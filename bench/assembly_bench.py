@@ -7,7 +7,7 @@ with `clearance-check ASSEMBLY --min-clearance 1.0`, as a CI job would; the
 time includes reading the file. Prints one line per size and, with --json, the
 rows for the report.
 
-    /usr/bin/python3 bench/assembly_bench.py 100 1000 [--jobs 1,2] [--json OUT]
+    /usr/bin/python3 bench/assembly_bench.py 100 1000 [--jobs 1,2] [--dask-workers 2] [--json OUT]
 """
 
 import argparse
@@ -61,21 +61,53 @@ def build(n, path, seed=1):
     return count
 
 
-def check(path, minimum, jobs):
+def check(path, minimum, jobs, scheduler=None):
     """clearance-check on the document: its row, or None on an error (printed)."""
     t0 = time.perf_counter()
+    extra = ["--scheduler", scheduler] if scheduler else []
     p = subprocess.run([sys.executable, "-m", "clearance.cli", path, "--json", "--progress", "never",
-                        "--min-clearance", str(minimum), "--jobs", jobs], capture_output=True, text=True)
+                        "--min-clearance", str(minimum), "--jobs", jobs] + extra, capture_output=True, text=True)
     seconds = time.perf_counter() - t0
     if p.returncode == 2:
         print(p.stderr, file=sys.stderr)
         return None
     data = json.loads(p.stdout)
-    return {"jobs": int(jobs), "pairs": len(data["pairs"]) + data["passed_on_boxes"],
+    return {"jobs": int(jobs), "scheduler": bool(scheduler), "pairs": len(data["pairs"]) + data["passed_on_boxes"],
+            "answers": sorted((r["a"], r["b"], r["status"], r["lower"], r["upper"]) for r in data["pairs"]),
             "measured": sum(1 for r in data["pairs"] if r["measured"]), "failed": data["failed"], "seconds": seconds,
             # the largest child so far: this run's unless an earlier one was larger
             "peak_mib": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0,
             "query_seconds": sum(r["seconds"] for r in data["pairs"])}
+
+
+class LocalCluster:
+    """A Dask scheduler and `workers` worker processes (one thread each) on loopback."""
+
+    def __init__(self, workers):
+        import socket
+        from distributed import Client
+        with socket.socket() as s:
+            s.bind(("127.0.0.1", 0))
+            port = s.getsockname()[1]
+        self.address = f"tcp://127.0.0.1:{port}"
+        quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
+        self.processes = [subprocess.Popen(["dask-scheduler", "--host", "127.0.0.1", "--port", str(port),
+                                            "--no-dashboard"], **quiet)]
+        self.processes += [subprocess.Popen(["dask-worker", self.address, "--nthreads", "1", "--memory-limit", "4GB",
+                                             "--no-dashboard"], **quiet) for _ in range(workers)]
+        self.client = Client(self.address, timeout=60)
+        self.client.wait_for_workers(workers, timeout=120)
+
+    def peak_mib(self):
+        """The largest worker's peak resident memory."""
+        import resource as r
+        return max(self.client.run(lambda: r.getrusage(r.RUSAGE_SELF).ru_maxrss / 1024.0).values())
+
+    def close(self):
+        self.client.close()
+        for p in self.processes:
+            p.terminate()
+            p.wait(timeout=30)
 
 
 def main():
@@ -84,6 +116,8 @@ def main():
     ap.add_argument("--json", default=None)
     ap.add_argument("--min-clearance", type=float, default=1.0)
     ap.add_argument("--jobs", default="1", help="clearance-check --jobs; several, comma-separated, run side by side")
+    ap.add_argument("--dask-workers", type=int, default=0,
+                    help="also check on a local Dask cluster of that many worker processes, against the first --jobs run")
     args = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -99,9 +133,25 @@ def main():
                 print(f"{parts:6d} parts {row['pairs']:8d} pairs {row['measured']:6d} measured {row['failed']:5d} "
                       f"failing  --jobs {jobs}: {row['seconds']:8.1f} s end to end ({row['query_seconds']:.1f} s in "
                       f"queries), peak {row['peak_mib']:.0f} MiB", flush=True)
+            if args.dask_workers:
+                cluster = LocalCluster(args.dask_workers)
+                try:
+                    row = check(path, args.min_clearance, "1", cluster.address)
+                    if row is None:
+                        return 2
+                    row.update(parts=parts, workers=args.dask_workers, worker_peak_mib=cluster.peak_mib())
+                finally:
+                    cluster.close()
+                same = row["answers"] == rows[-1]["answers"]
+                row["same_as_local"] = same
+                rows.append(row)
+                print(f"{parts:6d} parts {row['pairs']:8d} pairs {row['measured']:6d} measured {row['failed']:5d} "
+                      f"failing  Dask, {args.dask_workers} workers: {row['seconds']:8.1f} s end to end, worker peak "
+                      f"{row['worker_peak_mib']:.0f} MiB, answers {'identical to' if same else 'DIFFERENT from'} the "
+                      f"local run", flush=True)
     if args.json:
         with open(args.json, "w") as f:
-            json.dump(rows, f, indent=2)
+            json.dump([{k: v for k, v in r.items() if k != "answers"} for r in rows], f, indent=2)
     return 0
 
 

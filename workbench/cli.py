@@ -136,13 +136,19 @@ def main(argv=None):
 
     try:
         from . import api
-        from .pairs import BoxResult, check
+        from .pairs import BoxResult, check, near_pairs
         from .settings import at_limit, passes
         items = [p for p in _parts(args.files, args.device)
                  if not any(fnmatch.fnmatch(p.label, pat) for pat in args.exclude)]
         if len(items) < 2:
             raise api.InputError(f"{' '.join(args.files)}: needs at least two parts to check, found {len(items)}")
-        pairs = [(i, j) for i in range(len(items)) for j in range(i + 1, len(items))]
+        n = len(items)
+        every = args.all_distances or args.list_boxed or args.junit or args.report  # outputs that list every pair
+        if every:
+            pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
+        else:  # the pairs the boxes leave, found without listing the others (10,000 parts: 50 million pairs)
+            pairs = sorted(near_pairs([it.box for it in items], args.min_clearance))
+        boxed_unlisted = n * (n - 1) // 2 - len(pairs)
         request = {"tolerance": args.absolute_tolerance, "relative_tolerance": args.tolerance,
                    "time_limit": args.time_limit}
         show = args.progress == "always" or (args.progress == "auto" and sys.stderr.isatty())
@@ -163,7 +169,7 @@ def main(argv=None):
         print(f"clearance-check: error: {exc}", file=sys.stderr)
         return EXIT_ERROR
 
-    rows, errors, boxed = [], [], 0
+    rows, errors, boxed = [], [], boxed_unlisted
     for (i, j), (r, seconds, error) in zip(pairs, outcome):
         a, b = items[i].label, items[j].label
         if r is None:

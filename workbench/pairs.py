@@ -41,6 +41,11 @@ class Item:
                     self.error = str(exc) or type(exc).__name__
         return self._body
 
+    def release(self):
+        """Drops the prepared body (its last pair is done): memory follows the pairs in flight."""
+        with self._lock:
+            self._body = None
+
 
 def placed_box(box, motion):
     """The box holding a local box after the motion (its eight corners moved)."""
@@ -191,13 +196,28 @@ def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False
     with k None; cancel() returning True stops (the pairs left get the error "not
     done"). jobs > 1 measures that many pairs at once on a pool of threads (the
     core releases the GIL; each part's body is prepared and placed once, then
-    only read); the results are the same as with one, in the same order."""
+    only read); the results are the same as with one, in the same order. A
+    part's body is dropped after its last pair."""
     from .settings import passes
     request = dict(request or {})
     out, order = broadphase(parts, pairs, minimum_clearance, all_distances)
 
+    # Pairs left per part: a part's body goes when its last pair is done (1000 parts of
+    # 0.7 MiB each need not all be held at once).
+    left = {}
+    for k in order:
+        for i in pairs[k]:
+            left[i] = left.get(i, 0) + 1
+    counting = threading.Lock()
+
     def measure(k):
-        return measure_pair(parts[pairs[k][0]], parts[pairs[k][1]], request, minimum_clearance, all_distances)
+        result = measure_pair(parts[pairs[k][0]], parts[pairs[k][1]], request, minimum_clearance, all_distances)
+        with counting:
+            for i in pairs[k]:
+                left[i] -= 1
+                if left[i] == 0:
+                    parts[i].release()
+        return result
 
     def fails(result):
         r = result[0]
