@@ -80,6 +80,21 @@ def check(path, minimum, jobs, scheduler=None):
             "query_seconds": sum(r["seconds"] for r in data["pairs"])}
 
 
+def naive(path):
+    """OCCT's distToShape over every pair of the document's parts, uncertified: (seconds, failing at 1 mm)."""
+    import FreeCAD
+    import Part
+    doc = FreeCAD.openDocument(path)
+    try:
+        t0 = time.perf_counter()
+        shapes = [Part.getShape(o) for o in doc.Objects if o.TypeId == "Part::Feature"]
+        below = sum(1 for i in range(len(shapes)) for j in range(i + 1, len(shapes))
+                    if shapes[i].distToShape(shapes[j])[0] < 1.0)
+        return time.perf_counter() - t0, below
+    finally:
+        FreeCAD.closeDocument(doc.Name)
+
+
 class LocalCluster:
     """A Dask scheduler and `workers` worker processes (one thread each) on loopback."""
 
@@ -116,6 +131,7 @@ def main():
     ap.add_argument("--json", default=None)
     ap.add_argument("--min-clearance", type=float, default=1.0)
     ap.add_argument("--jobs", default="1", help="clearance-check --jobs; several, comma-separated, run side by side")
+    ap.add_argument("--naive", action="store_true", help="also time a distToShape loop over every pair (100 parts: minutes)")
     ap.add_argument("--dask-workers", type=int, default=0,
                     help="also check on a local Dask cluster of that many worker processes, against the first --jobs run")
     args = ap.parse_args()
@@ -133,6 +149,11 @@ def main():
                 print(f"{parts:6d} parts {row['pairs']:8d} pairs {row['measured']:6d} measured {row['failed']:5d} "
                       f"failing  --jobs {jobs}: {row['seconds']:8.1f} s end to end ({row['query_seconds']:.1f} s in "
                       f"queries), peak {row['peak_mib']:.0f} MiB", flush=True)
+            if args.naive:
+                seconds, below = naive(path)
+                rows.append({"parts": parts, "naive_distToShape_seconds": seconds, "naive_below_minimum": below})
+                print(f"{parts:6d} parts  distToShape on every pair (uncertified): {seconds:8.1f} s, {below} below "
+                      f"{args.min_clearance:g}", flush=True)
             if args.dask_workers:
                 cluster = LocalCluster(args.dask_workers)
                 try:
