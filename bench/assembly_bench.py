@@ -77,7 +77,8 @@ def check(path, minimum, jobs, scheduler=None):
             "measured": sum(1 for r in data["pairs"] if r["measured"]), "failed": data["failed"], "seconds": seconds,
             # the largest child so far: this run's unless an earlier one was larger
             "peak_mib": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0,
-            "query_seconds": sum(r["seconds"] for r in data["pairs"])}
+            "query_seconds": sum(r["seconds"] for r in data["pairs"]),
+            "stages": data.get("stage_seconds", {}), "mib_per_part": data.get("prepared_mib_per_part")}
 
 
 def naive(path):
@@ -93,6 +94,31 @@ def naive(path):
         return time.perf_counter() - t0, below
     finally:
         FreeCAD.closeDocument(doc.Name)
+
+
+def plot(rows, path):
+    """Seconds end to end and pairs measured against parts, log-log, per --jobs."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=100)
+    local = [r for r in rows if "jobs" in r and not r.get("scheduler")]
+    for jobs in sorted({r["jobs"] for r in local}):
+        pts = sorted((r["parts"], r["seconds"]) for r in local if r["jobs"] == jobs)
+        ax.loglog(*zip(*pts), "o-", label=f"clearance-check --jobs {jobs}, seconds")
+    dask = sorted((r["parts"], r["seconds"]) for r in rows if r.get("scheduler"))
+    if dask:
+        ax.loglog(*zip(*dask), "s--", label="on a 2-worker Dask cluster, seconds")
+    pts = sorted({(r["parts"], r["measured"]) for r in local})
+    ax.loglog(*zip(*pts), "^:", color="grey", label="pairs measured (left by the broadphase)")
+    pairs = sorted({(r["parts"], r["pairs"]) for r in local})
+    ax.loglog(*zip(*pairs), "x:", color="lightgrey", label="pairs in all")
+    ax.set_xlabel("parts")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("Assembly check: time grows with the near pairs, not with all pairs")
+    fig.tight_layout()
+    fig.savefig(path)
 
 
 class LocalCluster:
@@ -131,6 +157,9 @@ def main():
     ap.add_argument("--json", default=None)
     ap.add_argument("--min-clearance", type=float, default=1.0)
     ap.add_argument("--jobs", default="1", help="clearance-check --jobs; several, comma-separated, run side by side")
+    ap.add_argument("--plot", default=None, help="a PNG of time and measured pairs against the number of parts")
+    ap.add_argument("--with", dest="earlier", action="append", default=[], metavar="JSON",
+                    help="rows of an earlier run (its --json) to plot and write with these (a 10,000-part run)")
     ap.add_argument("--naive", action="store_true", help="also time a distToShape loop over every pair (100 parts: minutes)")
     ap.add_argument("--dask-workers", type=int, default=0,
                     help="also check on a local Dask cluster of that many worker processes, against the first --jobs run")
@@ -147,8 +176,12 @@ def main():
                 row["parts"] = parts
                 rows.append(row)
                 print(f"{parts:6d} parts {row['pairs']:8d} pairs {row['measured']:6d} measured {row['failed']:5d} "
-                      f"failing  --jobs {jobs}: {row['seconds']:8.1f} s end to end ({row['query_seconds']:.1f} s in "
-                      f"queries), peak {row['peak_mib']:.0f} MiB", flush=True)
+                      f"failing  --jobs {jobs}: {row['seconds']:8.1f} s end to end, peak {row['peak_mib']:.0f} MiB", flush=True)
+                st = row["stages"]
+                print(f"         stages: reading {st.get('read', 0):.1f} s, broadphase {st.get('broadphase', 0):.2f} s, "
+                      f"pairs {st.get('pairs', 0):.1f} s (of which preparing {st.get('prepare_cpu', 0):.1f} s of CPU, "
+                      f"queries {row['query_seconds'] - st.get('prepare_cpu', 0):.1f} s), "
+                      f"{row['mib_per_part'] or 0:.2f} MiB per prepared part", flush=True)
             if args.naive:
                 seconds, below = naive(path)
                 rows.append({"parts": parts, "naive_distToShape_seconds": seconds, "naive_below_minimum": below})
@@ -170,6 +203,11 @@ def main():
                       f"failing  Dask, {args.dask_workers} workers: {row['seconds']:8.1f} s end to end, worker peak "
                       f"{row['worker_peak_mib']:.0f} MiB, answers {'identical to' if same else 'DIFFERENT from'} the "
                       f"local run", flush=True)
+    for path in args.earlier:
+        with open(path) as f:
+            rows += json.load(f)
+    if args.plot:
+        plot(rows, args.plot)
     if args.json:
         with open(args.json, "w") as f:
             json.dump([{k: v for k, v in r.items() if k != "answers"} for r in rows], f, indent=2)

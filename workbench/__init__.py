@@ -40,7 +40,7 @@ else:
     MISSING = ""
 __all__ = ["Body", "DeviceError", "InputError", "Result", "Shape", "describe", "devices", "distance", "prepare",
            "prepared", "read", "read_parts", "version",
-           "make_clearance", "analyze", "keep_in_document", "export_csv", "export_json", "__version__"]
+           "make_clearance", "analyze", "keep_in_document", "export_csv", "export_report", "export_json", "__version__"]
 
 
 # The document-level API needs FreeCAD: imported on first use, so that plain
@@ -55,9 +55,14 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), **options)
     return run(objects, against=against, minimum_clearance=minimum_clearance, exclude=exclude, **options)
 
 
-def keep_in_document(results, doc):
+def keep_in_document(results, doc, objects="measured"):
     from .analysis import keep_in_document as keep
-    return keep(results, doc)
+    return keep(results, doc, objects=objects)
+
+
+def export_report(results, folder, title="Clearance analysis"):
+    from .analysis import export_report as write
+    return write(results, folder, title=title)
 
 
 def export_csv(results, path):
@@ -72,5 +77,6 @@ def export_json(results, path):
 
 make_clearance.__doc__ = "A Clearance object measuring a against b; see clearance.feature.make_clearance."
 analyze.__doc__ = "Certified clearance of every pair; see clearance.analysis.analyze."
+export_report.__doc__ = "An HTML report with a picture of each failing pair; see clearance.analysis.export_report."
 keep_in_document.__doc__ = "The analysis kept in the document (a group, its table); see clearance.analysis.keep_in_document."
 

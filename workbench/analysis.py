@@ -349,12 +349,14 @@ def analysis_group(doc, create=True):
     return group
 
 
-def keep_in_document(results, doc, settings_from=None):
+def keep_in_document(results, doc, objects="measured"):
     """Replaces the analysis group's Clearance objects with one per measured
-    pair (those passed on their boxes alone get none), holding its result (no
-    recompute needed), and keeps the table of every pair in the group's
-    `Results` (JSON; box-passed pairs counted, not listed). One undo step.
-    Returns the group."""
+    pair (those passed on their boxes alone get none; objects="failing": only
+    the pairs that fail; "none": no objects), holding its result (no recompute
+    needed), and keeps the table of every pair in the group's `Results` (JSON;
+    box-passed pairs counted, not listed). One undo step. Returns the group."""
+    if objects not in ("measured", "failing", "none"):
+        raise ValueError(f"keep_in_document: objects is 'measured', 'failing' or 'none', not {objects!r}")
     from .feature import ClearancePair, is_clearance
     doc.openTransaction("Clearance analysis")
     try:
@@ -366,7 +368,7 @@ def keep_in_document(results, doc, settings_from=None):
         group.Results = json.dumps({"pairs": rows, "clear_by_boxes": sum(1 for p in results if p.result and not p.measured),
                                     "failed": sum(1 for p in results if not p.passes)})
         for p in results:
-            if p.result is None or not p.measured:
+            if p.result is None or not p.measured or objects == "none" or (objects == "failing" and p.passes):
                 continue
             fp = doc.addObject("App::FeaturePython", "Clearance")
             ClearancePair(fp)

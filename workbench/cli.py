@@ -134,6 +134,7 @@ def main(argv=None):
                     help="a progress line on stderr (auto: when stderr is a terminal)")
     args = ap.parse_args(argv)
 
+    started = time.perf_counter()
     try:
         from . import api
         from .pairs import BoxResult, check, near_pairs
@@ -142,13 +143,17 @@ def main(argv=None):
                  if not any(fnmatch.fnmatch(p.label, pat) for pat in args.exclude)]
         if len(items) < 2:
             raise api.InputError(f"{' '.join(args.files)}: needs at least two parts to check, found {len(items)}")
+        times = {"read": time.perf_counter() - started}
         n = len(items)
+        t0 = time.perf_counter()
         every = args.all_distances or args.list_boxed or args.junit or args.report  # outputs that list every pair
         if every:
             pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
         else:  # the pairs the boxes leave, found without listing the others (10,000 parts: 50 million pairs)
             pairs = sorted(near_pairs([it.box for it in items], args.min_clearance))
         boxed_unlisted = n * (n - 1) // 2 - len(pairs)
+        times["broadphase"] = time.perf_counter() - t0
+        t0 = time.perf_counter()
         request = {"tolerance": args.absolute_tolerance, "relative_tolerance": args.tolerance,
                    "time_limit": args.time_limit}
         show = args.progress == "always" or (args.progress == "auto" and sys.stderr.isatty())
@@ -169,6 +174,10 @@ def main(argv=None):
         print(f"clearance-check: error: {exc}", file=sys.stderr)
         return EXIT_ERROR
 
+    times["pairs"] = time.perf_counter() - t0
+    prepared = [it for it in items if it.memory_bytes]
+    # Preparing happens inside the pairs' work (a part when its first pair needs it): its share, summed over threads.
+    times["prepare_cpu"] = sum(it.prepare_seconds for it in items)
     rows, errors, boxed = [], [], boxed_unlisted
     for (i, j), (r, seconds, error) in zip(pairs, outcome):
         a, b = items[i].label, items[j].label
@@ -188,8 +197,10 @@ def main(argv=None):
     failed = [r for r in rows if not r["ok"]]
     if args.json:
         print(json.dumps({"min_clearance": args.min_clearance, "pairs": rows, "failed": len(failed),
-                          "passed_on_boxes": boxed + sum(1 for r in rows if not r["measured"]), "errors": errors},
-                         indent=2))
+                          "passed_on_boxes": boxed + sum(1 for r in rows if not r["measured"]), "errors": errors,
+                          "stage_seconds": times, "prepared_parts": len(prepared),
+                          "prepared_mib_per_part": (sum(it.memory_bytes for it in prepared) / len(prepared) / 2 ** 20
+                                                    if prepared else None)}, indent=2))
     else:
         print(f"{'pair':<44} {'distance':>12} {'certified interval':>29} {'status':<12} {'elements':<18} {'s':>6}  result")
         for r in rows:

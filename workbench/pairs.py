@@ -24,6 +24,7 @@ class Item:
         self.name, self.label, self.box = name, label, box
         self._prepare, self.motion = prepare, motion
         self._body, self.error, self._lock = None, "", threading.Lock()
+        self.prepare_seconds, self.memory_bytes = 0.0, 0  # what preparing it took (the benchmark's stages)
         self.shape = None  # the unprepared shape where the caller keeps it (the CLI's pictures)
 
     def body(self):
@@ -34,8 +35,11 @@ class Item:
             if self._body is None and not self.error:
                 try:
                     from .shapes import placement_motion
+                    t0 = time.perf_counter()
                     body = self._prepare()
                     body.set_placement(placement_motion(self.motion))
+                    self.prepare_seconds += time.perf_counter() - t0
+                    self.memory_bytes = max(self.memory_bytes, body.summary.memory_bytes)
                     self._body = body
                 except Exception as exc:  # noqa: BLE001 - reported per pair, the check goes on
                     self.error = str(exc) or type(exc).__name__

@@ -294,6 +294,16 @@ class AnalysisTest(unittest.TestCase):
         self.assertEqual(len(group.Group), 3)
         analysis.keep_in_document(results[:1], self.doc)
         self.assertEqual(len(group.Group), 1)
+        # Objects for the failing pairs only, or none: the table stays whole.
+        every = clearance.analyze([self.doc.getObject(n) for n in ("Plate", "Pin", "Block")], minimum_clearance=0.3,
+                                  all_distances=True)
+        clearance.keep_in_document(every, self.doc, objects="failing")
+        self.assertEqual(len(group.Group), sum(1 for p in every if not p.passes))
+        self.assertEqual(len(group.Group), 1)  # the block on the plate; the pin's 0.5 passes 0.3
+        clearance.keep_in_document(every, self.doc, objects="none")
+        self.assertEqual((len(group.Group), len(json.loads(group.Results)["pairs"])), (0, 3))
+        with self.assertRaises(ValueError):
+            clearance.keep_in_document(every, self.doc, objects="some")
 
     def test_group_restores(self):
         """The group reopens as itself, with its table; a file from before the table
