@@ -98,6 +98,40 @@ double point_floor(const Analytic& a0, const compute::Motion& ma, const Vec3& p)
   return d * (1 - 1e-12);
 }
 
+bool nearest_on_surface(const Analytic& a0, const compute::Motion& ma, const Vec3& q, Vec3& out) {
+  const Analytic a = placed(a0, ma);
+  auto unit = [](const Vec3& v, Vec3& u) {
+    const double n = norm(v);
+    if (!(n > 0)) return false;
+    u = (1 / n) * v;
+    return true;
+  };
+  Vec3 u;
+  switch (a.kind) {
+    case Kind::plane: out = q - dot(q - a.origin, a.axis) * a.axis; return true;
+    case Kind::sphere:
+      if (!unit(q - a.origin, u)) return false;
+      out = a.origin + a.radius * u;
+      return true;
+    case Kind::cylinder: {
+      const Vec3 foot = a.origin + dot(q - a.origin, a.axis) * a.axis;
+      if (!unit(q - foot, u)) return false;
+      out = foot + a.radius * u;
+      return true;
+    }
+    case Kind::torus: {  // the nearest point of the core circle, then out along the minor radius
+      const Vec3 w = q - a.origin, flat = w - dot(w, a.axis) * a.axis;
+      Vec3 r;
+      if (!unit(flat, r)) return false;
+      const Vec3 core = a.origin + a.radius * r;
+      if (!unit(q - core, u)) return false;
+      out = core + a.minor * u;
+      return true;
+    }
+    default: return false;
+  }
+}
+
 double triangle_floor(const Analytic& a0, const compute::Motion& ma, const Vec3 tri[3]) {
   if (a0.kind != Kind::plane && a0.kind != Kind::cylinder && a0.kind != Kind::sphere) return 0.0;
   const Analytic a = placed(a0, ma);
@@ -195,6 +229,10 @@ double region_floor(const Face& f, const compute::Motion& mf, const Analytic& ot
   auto in_plane = [&](Vec2 st) { return p00 + (st.x - s0) * U + (st.y - t0) * V; };
   int inside = 0;
   double rho_min = INFINITY, rho_max = 0;  // distances from c over the region's boundary
+  // The distance function over the region: rho for a cylinder, hypot(h, rho) for a sphere.
+  auto value = [&](double rho) { return other.kind == Kind::sphere ? std::hypot(h, rho) : rho; };
+  // Once the range holds the radius, the bound is 0 whatever the other segments do.
+  auto spans_radius = [&] { return value(std::max(rho_min, 0.0)) <= other.radius && value(rho_max) >= other.radius; };
   for (const Loop& loop : loops) {
     inside += crossings(loop.points, q);
     const TrimLoop* l = loop.trim;
@@ -215,20 +253,20 @@ double region_floor(const Face& f, const compute::Motion& mf, const Analytic& ot
         const double ends_min = std::min(norm(a - c), norm(b - c)), ends_max = std::max(norm(a - c), norm(b - c));
         rho_min = std::min(rho_min, d == 0 || spans(c - centre) ? std::fabs(d - radius) : ends_min);
         rho_max = std::max(rho_max, d == 0 || !spans(centre - c) ? ends_max : d + radius);
+        if (spans_radius()) return 0.0;
         continue;
       }
       const bool exact = l && i < l->exact.size() && l->exact[i];  // a straight pcurve: the segment itself
       const double grow = exact ? 0.0 : stretch;
       rho_min = std::min(rho_min, segment_segment_distance(c, c, a, b) - grow);
       rho_max = std::max(rho_max, std::max(norm(a - c), norm(b - c)) + grow);
+      if (spans_radius()) return 0.0;
     }
   }
   // The polygon's parity is the region's wherever c is farther from the boundary than
   // the polylines stray.
   if (inside % 2 || rho_min <= stretch) rho_min = 0.0;
-  // The distance function over the region: rho for a cylinder, hypot(h, rho) for a sphere.
-  const double lo = other.kind == Kind::sphere ? std::hypot(h, rho_min) : rho_min;
-  const double hi = other.kind == Kind::sphere ? std::hypot(h, rho_max) : rho_max;
+  const double lo = value(rho_min), hi = value(rho_max);
   const double d = lo > other.radius ? lo - other.radius : hi < other.radius ? other.radius - hi : 0.0;
   return std::max(0.0, d - slack) * (1 - 1e-12);
 }

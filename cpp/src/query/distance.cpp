@@ -358,6 +358,25 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     return false;
   };
   const bool continua = has_analytic(A) && has_analytic(B);
+  // A continuum's own witnesses: the point of B's surface straight across from A's
+  // representative is a closest point of the continuum; polished onto B's face and
+  // inside its trims, the pair is at the floor's distance, so the upper bound meets
+  // the floor at once (grid points of two coaxial faces seldom face each other).
+  const long nb_faces = B.body ? long(B.body->model.faces.size()) : 1;
+  std::unordered_map<long, int> witness_tries;
+  auto continuum_witness = [&](int na, int nb) {
+    Vec3 qa, qb, across;
+    int fa, fb;
+    Vec2 sa, sb;
+    if (!A.rep(na, qa, fa, sa) || !B.rep(nb, qb, fb, sb) || fa < 0 || fb < 0) return;
+    const Face& face = B.body->model.faces[fb];
+    if (!nearest_on_surface(face.analytic, B.body->placement, qa, across)) return;
+    PolishPoint fixed{nullptr, -1, {}, across};
+    PolishPoint other{B.body, fb, sb, qb};
+    polish_pair(fixed, other);
+    if (on_face(face, other.st))
+      offer(best, norm(qa - other.point), make_witness(A, fa, sa, qa), make_witness(B, fb, other.st, other.point));
+  };
   double settled_floor = INFINITY;  // the least bound of the node pairs their continuum settled
 
   // 1. Traversal.
@@ -405,7 +424,10 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     if (continua) {
       size_t n = 0;
       for (size_t i = 0; i < kept.size(); i += 2) {
-        const double f = continuum(A.body ? A.face_of_node(kept[i]) : -1, B.body ? B.face_of_node(kept[i + 1]) : -1);
+        const int fa = A.body ? A.face_of_node(kept[i]) : -1, fb = B.body ? B.face_of_node(kept[i + 1]) : -1;
+        const double f = continuum(fa, fb);
+        if (f > 0 && !(f > best.d - target) && fa >= 0 && fb >= 0 && witness_tries[long(fa) * nb_faces + fb]++ < 4)
+          continuum_witness(kept[i], kept[i + 1]);
         if (f > best.d - target) {
           settled_floor = std::min(settled_floor, f);
         } else {
