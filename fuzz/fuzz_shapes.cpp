@@ -56,6 +56,7 @@
 #include "query/body.h"
 
 #include "bytes.h"
+#include "../tests/cpp/spiked_plane.h"
 
 using namespace clearance;
 
@@ -106,19 +107,7 @@ TopoDS_Shape face(Bytes& in) {
     }
     case 3: {
       const double w = std::pow(10.0, in.in(-6, -1)), span = std::pow(10.0, in.in(-6, -1)), at = in.in(0.1, 0.8);
-      TColgp_Array1OfPnt sp(1, 5);
-      sp(1) = gp_Pnt(10, 10, 0); sp(2) = gp_Pnt(5 + w, 10, 0); sp(3) = gp_Pnt(5, in.in(11, 40), 0);
-      sp(4) = gp_Pnt(5 - w, 10, 0); sp(5) = gp_Pnt(0, 10, 0);
-      TColStd_Array1OfReal k(1, 5);
-      TColStd_Array1OfInteger m(1, 5);
-      const double knots[5] = {0, at, at + span, at + 2 * span, 1};
-      for (int i = 1; i <= 5; ++i) { k(i) = knots[i - 1]; m(i) = i == 1 || i == 5 ? 2 : 1; }
-      BRepBuilderAPI_MakeWire wire;
-      wire.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(10, 0, 0)).Edge());
-      wire.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(10, 0, 0), gp_Pnt(10, 10, 0)).Edge());
-      wire.Add(BRepBuilderAPI_MakeEdge(new Geom_BSplineCurve(sp, k, m, 1)).Edge());
-      wire.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 10, 0), gp_Pnt(0, 0, 0)).Edge());
-      return BRepBuilderAPI_MakeFace(wire.Wire(), true).Face();
+      return test::spiked_plane(w, in.in(11, 40), at, span);
     }
     case 4: {
       TColgp_Array2OfPnt p(1, 4, 1, 4);

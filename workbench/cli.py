@@ -26,13 +26,18 @@ EXIT_OK, EXIT_VIOLATION, EXIT_ERROR = 0, 1, 2
 MODEL_EXTENSIONS = (".step", ".stp", ".iges", ".igs", ".brep", ".brp")
 
 
+def _item(name, label, shape, device):
+    """A part of the check: a clearance.Shape, prepared when a pair first needs it."""
+    from .pairs import Item
+    return Item(name, label, shape.box, lambda: shape.prepare({"device": device}), shape=shape)
+
+
 def _parts_from_fcstd(path, device):
     sys.path.append("/usr/lib/freecad/lib")
     import FreeCAD  # noqa: F401  (before Part)
     import Part
     from . import api
     from .analysis import parts
-    from .pairs import Item
     doc = FreeCAD.openDocument(path)
     try:
         out = []
@@ -40,9 +45,7 @@ def _parts_from_fcstd(path, device):
             shape = Part.getShape(obj)
             if not shape.Solids:
                 continue
-            handle = api.read(shape)
-            out.append(Item(obj.Name, obj.Label, handle.box, (lambda h: lambda: h.prepare({"device": device}))(handle)))
-            out[-1].shape = handle
+            out.append(_item(obj.Name, obj.Label, api.read(shape), device))
         return out
     finally:
         FreeCAD.closeDocument(doc.Name)
@@ -63,7 +66,6 @@ def _model_files(paths):
 
 def _parts(paths, device):
     from . import api
-    from .pairs import Item
     if len(paths) == 1 and paths[0].lower().endswith(".fcstd"):
         if not os.path.isfile(paths[0]):
             raise FileNotFoundError(f"no such file: {paths[0]}")
@@ -74,8 +76,7 @@ def _parts(paths, device):
         name = os.path.basename(f)
         for i, s in enumerate(solids):
             label = name if len(solids) == 1 else f"{name}#solid{i + 1}"
-            out.append(Item(label, label, s.box, (lambda h: lambda: h.prepare({"device": device}))(s)))
-            out[-1].shape = s  # for the report's pictures
+            out.append(_item(label, label, s, device))
     return out
 
 
@@ -137,8 +138,7 @@ def main(argv=None):
     started = time.perf_counter()
     try:
         from . import api
-        from .pairs import BoxResult, check, near_pairs
-        from .settings import at_limit, passes
+        from .pairs import check, near_pairs, pair_row
         items = [p for p in _parts(args.files, args.device)
                  if not any(fnmatch.fnmatch(p.label, pat) for pat in args.exclude)]
         if len(items) < 2:
@@ -178,21 +178,14 @@ def main(argv=None):
     prepared = [it for it in items if it.memory_bytes]
     # Preparing happens inside the pairs' work (a part when its first pair needs it): its share, summed over threads.
     times["prepare_cpu"] = sum(it.prepare_seconds for it in items)
-    rows, errors, boxed = [], [], boxed_unlisted
-    for (i, j), (r, seconds, error) in zip(pairs, outcome):
-        a, b = items[i].label, items[j].label
-        if r is None:
-            errors.append({"a": a, "b": b, "error": error})
-            continue
-        if isinstance(r, BoxResult) and not args.list_boxed:
-            boxed += 1
-            continue
-        ok = passes(r.status, r.lower, args.min_clearance, r.upper, r.tolerance)
-        limit = r.status == "clear" and at_limit(r.lower, r.upper, args.min_clearance, r.tolerance)
-        row = {"a": a, "b": b, "ok": ok, "at_limit": limit, "seconds": seconds, "measured": not isinstance(r, BoxResult)}
-        row.update({"uv1": None, "uv2": None, "stats": {}, "face1": None, "face2": None, "t1": None, "t2": None})
-        row.update(r.as_dict())
-        rows.append(row)
+    every_row = [pair_row(items[i].label, items[j].label, r, args.min_clearance, seconds, error)
+                 for (i, j), (r, seconds, error) in zip(pairs, outcome)]
+    errors = [{"a": r["label1"], "b": r["label2"], "error": r["error"]} for r in every_row if r["error"]]
+    # The JSON's and the table's rows: measured pairs, and box-passed ones with --list-boxed.
+    rows = [{"a": r["label1"], "b": r["label2"], "ok": r["passes"],
+             **{k: v for k, v in r.items() if k not in ("label1", "label2", "passes", "error")}}
+            for r in every_row if not r["error"] and (r["measured"] or args.list_boxed)]
+    boxed = boxed_unlisted + sum(1 for r in every_row if not r["error"] and not r["measured"] and not args.list_boxed)
     rows.sort(key=lambda r: (not r["measured"], r["distance"] if r["measured"] else r["lower"]))
     failed = [r for r in rows if not r["ok"]]
     if args.json:
@@ -229,7 +222,7 @@ def main(argv=None):
               + (", not listed: --list-boxed lists them" if boxed else "") + f"), {len(failed)} below the minimum "
               f"clearance {args.min_clearance:g} or interfering" + (f", {len(errors)} not measured" if errors else ""))
     try:
-        _write_outputs(args, items, pairs, outcome)
+        _write_outputs(args, items, every_row)
     except OSError as exc:
         print(f"clearance-check: error: {exc}", file=sys.stderr)
         return EXIT_ERROR
@@ -238,14 +231,11 @@ def main(argv=None):
     return EXIT_VIOLATION if failed else EXIT_OK
 
 
-def _write_outputs(args, items, pairs, outcome):
+def _write_outputs(args, items, rows):
     """--junit and --report: every pair, box-passed ones included."""
     if not args.junit and not args.report:
         return
-    from .pairs import pair_row
-    rows = [pair_row(items[i].label, items[j].label, r, args.min_clearance, seconds, error)
-            for (i, j), (r, seconds, error) in zip(pairs, outcome)]
-    rows.sort(key=lambda r: (bool(r["error"]), not r["measured"], r["lower"] or 0.0))
+    rows = sorted(rows, key=lambda r: (bool(r["error"]), not r["measured"], r["lower"] or 0.0))
     if args.junit:
         from .junit import write_junit
         write_junit(args.junit, rows, args.min_clearance)

@@ -14,7 +14,7 @@ be run is reported as not done, pair by pair.
 import collections
 import threading
 
-from .pairs import broadphase
+from .pairs import broadphase, failing
 
 # Prepared bodies on this worker process: part key -> body, most recently used last.
 _BODIES = collections.OrderedDict()
@@ -93,7 +93,6 @@ def check(client, parts, pairs, shapes, minimum_clearance=0.0, request=None, all
                               pure=False)] = s
     done = failed = 0
     total = len(near)
-    from .settings import passes
     for future in as_completed(futures):
         s = futures[future]
         try:
@@ -102,7 +101,7 @@ def check(client, parts, pairs, shapes, minimum_clearance=0.0, request=None, all
             rows = [(k, None, 0.0, f"not done (cluster: {exc})") for k, _, _ in s]
         for k, r, seconds, error in rows:
             out[k] = (r, seconds, error)
-            failed += r is not None and not passes(r.status, r.lower, minimum_clearance, r.upper, r.tolerance)
+            failed += failing(r, minimum_clearance)
         done += len(s)
         if progress:
             progress(done, total, failed, s[-1][0])

@@ -20,12 +20,12 @@ class Item:
     and how to get its prepared body and placement (motion: 12 numbers, x' = R x + t)
     when a pair needs it; preparing happens at most once."""
 
-    def __init__(self, name, label, box, prepare, motion=None):
+    def __init__(self, name, label, box, prepare, motion=None, shape=None):
         self.name, self.label, self.box = name, label, box
         self._prepare, self.motion = prepare, motion
         self._body, self.error, self._lock = None, "", threading.Lock()
         self.prepare_seconds, self.memory_bytes = 0.0, 0  # what preparing it took (the benchmark's stages)
-        self.shape = None  # the unprepared shape where the caller keeps it (the CLI's pictures)
+        self.shape = shape  # the unprepared clearance.Shape, where known (pictures, a cluster's workers)
 
     def body(self):
         """The prepared body, placed at the item's motion, or None (with the reason in
@@ -130,22 +130,35 @@ class BoxResult:
         return f"<clearance.BoxResult clear: boxes {self.lower:.9g} apart>"
 
 
+# What a pair's row holds when its result does not say (a pair passed on its boxes, or not measured).
+_BLANK_ROW = {"distance": None, "lower": None, "upper": None, "tolerance": None, "tolerance_reached": False,
+              "stop_reason": "", "status": "error", "decision": None, "point1": None, "point2": None,
+              "element1": None, "element2": None, "face1": None, "face2": None, "uv1": None, "uv2": None,
+              "t1": None, "t2": None, "overlap_volume": None, "stats": {}, "warnings": []}
+
+
 def pair_row(label1, label2, result, minimum_clearance, seconds=0.0, error=""):
-    """One pair as the reports take it (JUnit, HTML, the analysis's table): labels,
-    the certified interval, the verdict at the minimum clearance, the witnesses;
-    `error` set (and `passes` False) when the pair was not measured."""
+    """One pair as every table takes it (clearance-check's JSON, JUnit, HTML, the
+    analysis's table): the labels, the result's fields (Result.as_dict), the verdict
+    at the minimum clearance; `error` set (and `passes` False) when the pair was
+    not measured."""
     from .settings import at_limit, passes
-    r = result.as_dict() if result is not None else {}
-    status = r.get("status", "error")
-    lower, upper, tolerance = r.get("lower", 0.0), r.get("upper"), r.get("tolerance") or 0.0
-    return {"label1": label1, "label2": label2, "distance": r.get("distance"), "lower": r.get("lower"),
-            "upper": upper, "status": status, "passes": result is not None and passes(status, lower, minimum_clearance, upper, tolerance),
-            "at_limit": result is not None and status == "clear" and at_limit(lower, upper, minimum_clearance, tolerance),
-            "measured": result is not None and not isinstance(result, BoxResult), "minimum_clearance": minimum_clearance,
-            "element1": r.get("element1"), "element2": r.get("element2"), "point1": r.get("point1"),
-            "point2": r.get("point2"), "tolerance_reached": r.get("tolerance_reached", False),
-            "stop_reason": r.get("stop_reason", error), "seconds": seconds, "warnings": list(r.get("warnings", [])),
-            "error": error if result is None else ""}
+    row = dict(_BLANK_ROW)
+    row.update(result.as_dict() if result is not None else {"stop_reason": error})
+    status, lower, upper, tolerance = row["status"], row["lower"], row["upper"], row["tolerance"] or 0.0
+    row.update(label1=label1, label2=label2, minimum_clearance=minimum_clearance, seconds=seconds,
+               passes=result is not None and passes(status, lower, minimum_clearance, upper, tolerance),
+               at_limit=result is not None and status == "clear" and at_limit(lower, upper, minimum_clearance, tolerance),
+               measured=result is not None and not isinstance(result, BoxResult),
+               warnings=list(row["warnings"]), error=error if result is None else "")
+    return row
+
+
+def failing(result, minimum_clearance):
+    """A measured result below the minimum clearance or interfering (None: not measured)."""
+    from .settings import passes
+    return result is not None and not passes(result.status, result.lower, minimum_clearance, result.upper,
+                                             result.tolerance)
 
 
 def broadphase(parts, pairs, minimum_clearance, all_distances):
@@ -155,12 +168,10 @@ def broadphase(parts, pairs, minimum_clearance, all_distances):
     out = [None] * len(pairs)
     if all_distances:
         return out, list(range(len(pairs)))
-    boxes = [p.box for p in parts]
-    close = near_pairs(boxes, minimum_clearance) if len(pairs) > 64 else None
     near = []
     for k, (i, j) in enumerate(pairs):
-        gap = box_gap(boxes[i], boxes[j])
-        if (close is not None and (min(i, j), max(i, j)) not in close) or decided_by_boxes(gap, minimum_clearance):
+        gap = box_gap(parts[i].box, parts[j].box)
+        if decided_by_boxes(gap, minimum_clearance):
             out[k] = (BoxResult(gap), 0.0, "")
         else:
             near.append(k)
@@ -202,7 +213,6 @@ def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False
     core releases the GIL; each part's body is prepared and placed once, then
     only read); the results are the same as with one, in the same order. A
     part's body is dropped after its last pair."""
-    from .settings import passes
     request = dict(request or {})
     out, order = broadphase(parts, pairs, minimum_clearance, all_distances)
 
@@ -224,8 +234,7 @@ def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False
         return result
 
     def fails(result):
-        r = result[0]
-        return r is not None and not passes(r.status, r.lower, minimum_clearance, r.upper, r.tolerance)
+        return failing(result[0], minimum_clearance)
 
     failed = 0
     if jobs <= 1:

@@ -1,4 +1,5 @@
 #include "models.h"
+#include "spiked_plane.h"
 
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
@@ -174,20 +175,7 @@ std::vector<NamedShape> generated_shapes() {
   out.push_back({"revolution_parabola", face_of(new Geom_SurfaceOfRevolution(parabola, gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1))), 0.2, 4.5, -3, 2.5)});
   Handle(Geom_Curve) offset = new Geom_OffsetCurve(meridian, 0.6, gp_Dir(0, 1, 0));
   out.push_back({"extrusion_offset_curve", face_of(new Geom_SurfaceOfLinearExtrusion(offset, gp_Dir(0, 1, 0.1)), 0.1, 0.9, 0, 6)});
-  {
-    TColgp_Array1OfPnt sp(1, 5);
-    sp(1) = gp_Pnt(10, 10, 0); sp(2) = gp_Pnt(5.0001, 10, 0); sp(3) = gp_Pnt(5, 30, 0); sp(4) = gp_Pnt(4.9999, 10, 0); sp(5) = gp_Pnt(0, 10, 0);
-    TColStd_Array1OfReal sk(1, 5);
-    TColStd_Array1OfInteger sm(1, 5);
-    const double knots[5] = {0, 0.5, 0.50001, 0.50002, 1};
-    for (int i = 1; i <= 5; ++i) { sk(i) = knots[i - 1]; sm(i) = i == 1 || i == 5 ? 2 : 1; }
-    BRepBuilderAPI_MakeWire w;
-    w.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(10, 0, 0)).Edge());
-    w.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(10, 0, 0), gp_Pnt(10, 10, 0)).Edge());
-    w.Add(BRepBuilderAPI_MakeEdge(new Geom_BSplineCurve(sp, sk, sm, 1)).Edge());
-    w.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 10, 0), gp_Pnt(0, 0, 0)).Edge());
-    out.push_back({"plane_with_spike", BRepBuilderAPI_MakeFace(w.Wire(), true).Face()});
-  }
+  out.push_back({"plane_with_spike", spiked_plane(1e-4, 30, 0.5, 1e-5)});
   return out;
 }
 

@@ -9,20 +9,30 @@
 
 namespace clearance::test {
 
-TEST(ParamMap, HalfAngleLawIsTheArcAngle) {
-  // A unit circle arc from -a to a as a rational quadratic (weights 1, cos a, 1),
-  // embedded as a degree 2x1 surface with knots [-a, a] in s.
-  const double a = 1.1;
+namespace {
+
+// A conic arc over s in [-h, h] as one rational quadratic (end poles P[0], P[2], the
+// tangents' meeting point P[1] with weight w), extruded along z as a degree 2x1 surface.
+NurbsSurface conic_strip(double h, const Vec3 P[3], double w) {
   NurbsSurface s;
   s.degree_u = 2; s.degree_v = 1; s.count_u = 3; s.count_v = 2;
-  s.knots_u = {-a, -a, -a, a, a, a};
+  s.knots_u = {-h, -h, -h, h, h, h};
   s.knots_v = {0, 0, 1, 1};
-  const double w = std::cos(a);
-  const Vec3 P[3] = {{std::cos(a), -std::sin(a), 0}, {1 / std::cos(a), 0, 0}, {std::cos(a), std::sin(a), 0}};
   const double W[3] = {1, w, 1};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 2; ++j) s.poles.push_back({W[i] * P[i].x, W[i] * P[i].y, W[i] * j, W[i]});
   s.rational = true;
+  return s;
+}
+
+}  // namespace
+
+TEST(ParamMap, HalfAngleLawIsTheArcAngle) {
+  // A unit circle arc from -a to a as a rational quadratic (weights 1, cos a, 1),
+  // embedded as a degree 2x1 surface with knots [-a, a] in s.
+  const double a = 1.1;
+  const Vec3 P[3] = {{std::cos(a), -std::sin(a), 0}, {1 / std::cos(a), 0, 0}, {std::cos(a), std::sin(a), 0}};
+  const NurbsSurface s = conic_strip(a, P, std::cos(a));
   ParamMap1D map{{{-a, a, -a, a, ParamLaw::half_angle}}};
   for (int k = 0; k <= 20; ++k) {
     const double t = -a + 2 * a * k / 20;
@@ -45,17 +55,9 @@ TEST(ParamMap, HyperbolicLawIsTheHyperbolasParameter) {
   // x = a cosh u, y = b sinh u for u in [-h, h], as OCCT converts it: one rational
   // quadratic arc with weights 1, cosh h, 1 (Convert_HyperbolaToBSplineCurve).
   const double h = 1.3, a = 3, b = 2;
-  NurbsSurface s;
-  s.degree_u = 2; s.degree_v = 1; s.count_u = 3; s.count_v = 2;
-  s.knots_u = {-h, -h, -h, h, h, h};
-  s.knots_v = {0, 0, 1, 1};
-  const double w = std::cosh(h);
   // The middle pole: where the end tangents meet, (a / cosh h, 0).
   const Vec3 P[3] = {{a * std::cosh(h), -b * std::sinh(h), 0}, {a / std::cosh(h), 0, 0}, {a * std::cosh(h), b * std::sinh(h), 0}};
-  const double W[3] = {1, w, 1};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 2; ++j) s.poles.push_back({W[i] * P[i].x, W[i] * P[i].y, W[i] * j, W[i]});
-  s.rational = true;
+  const NurbsSurface s = conic_strip(h, P, std::cosh(h));
   ParamMap1D map{{{-h, h, -h, h, ParamLaw::hyperbolic}}};
   for (int k = 0; k <= 20; ++k) {
     const double t = -h + 2 * h * k / 20;

@@ -362,7 +362,9 @@ def run():
         check("commands echoed in the console (4 measurements, 3 analyses)", len(made) == 4 and len(analyses) == 3,
               "\n".join(lines[-30:]))
         if made and analyses:
-            out = replay_headless(doc, ["import FreeCAD", "import clearance"] + made + analyses[:1])
+            imports = [line for line in lines if line in ("import FreeCAD", "import clearance")]
+            check("the console echo imports clearance", "import clearance" in imports, str(lines[:10]))
+            out = replay_headless(doc, imports + made + analyses[:1])
             got = [line.split() for line in out.splitlines() if line.startswith("made ")]
             gui = [fc, pf, ec, sc]
             check("the echoed commands replay headless with the same distances",

@@ -25,8 +25,8 @@ def expression(value):
 def run(*lines):
     """Runs the lines in the console's namespace (echoed, recorded); returns that
     namespace, where the lines' variables are. Raises what the lines raise."""
-    FreeCADGui.doCommand("import FreeCAD")
-    FreeCADGui.doCommand("import clearance")
+    for module in ("FreeCAD", "clearance"):  # imported once per session, as FreeCAD's own commands do
+        FreeCADGui.addModule(module)
     for line in lines:
         FreeCADGui.doCommand(line)
     import __main__
