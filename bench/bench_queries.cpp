@@ -4,7 +4,8 @@
 // paper's surfaces (Table 1, Table 3, the Fig. 16 sweep), real solid pairs in
 // random placements (Table 5) and a moving-part sequence. Writes JSON for
 // bench/report.py, which draws the plots and writes the report.
-// Usage: clearance_query_bench --json OUT.json [--quick]
+// Usage: clearance_query_bench --json OUT.json [--quick] [--only TEXT] [--ours]
+//   --only TEXT  the cases whose name contains TEXT; --ours  our methods only (profiling)
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_Copy.hxx>
 #include <BRepExtrema_DistShapeShape.hxx>
@@ -300,12 +301,15 @@ std::string num(double x) {
 
 int main(int argc, char** argv) {
   std::string json = "build/bench/results.json";
-  bool quick = false;
+  bool quick = false, ours_only = false;
+  std::string only;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json = argv[++i];
     else if (!std::strcmp(argv[i], "--quick")) quick = true;
+    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
+    else if (!std::strcmp(argv[i], "--ours")) ours_only = true;
     else {
-      std::fprintf(stderr, "usage: clearance_query_bench [--json OUT.json] [--quick]\n");
+      std::fprintf(stderr, "usage: clearance_query_bench [--json OUT.json] [--quick] [--only TEXT] [--ours]\n");
       return 2;
     }
   }
@@ -343,6 +347,9 @@ int main(int argc, char** argv) {
     cases.push_back({"moving part: " + p.filename().string() + ", 200 placements", "moving", shape, shape, path, 1000, 1});
   }
 
+  if (!only.empty())
+    cases.erase(std::remove_if(cases.begin(), cases.end(), [&](const Case& c) { return c.name.find(only) == std::string::npos; }),
+                cases.end());
   const double peak = measure_peak_flops();
   std::ostringstream js;
   js << "{\"peak_gflops\": " << num(peak / 1e9) << ", \"relative_tolerance\": " << num(rel_tol) << ", \"cases\": [";
@@ -362,15 +369,17 @@ int main(int argc, char** argv) {
         std::printf("  ours on %s: %s\n", d, e.what());
       }
     }
-    if (c.kind != "moving") {
+    if (c.kind != "moving" && !ours_only) {
       runs.push_back(run_brep(c, false));
       runs.push_back(run_brep(c, true));
     }
-    runs.push_back(run_fcl(c, 1e-3, "fcl-coarse"));
-    runs.push_back(run_fcl(c, 1e-4, "fcl-fine"));
+    if (!ours_only) {
+      runs.push_back(run_fcl(c, 1e-3, "fcl-coarse"));
+      runs.push_back(run_fcl(c, 1e-4, "fcl-fine"));
+    }
     // Dense sampling at the first placement of each non-moving case: another verified upper bound.
     double dense = NAN;
-    if (c.kind == "surfaces" || c.kind == "sweep") dense = dense_sampling(c.a, c.b, c.placements[0], quick ? 60 : 150);
+    if ((c.kind == "surfaces" || c.kind == "sweep") && !ours_only) dense = dense_sampling(c.a, c.b, c.placements[0], quick ? 60 : 150);
     for (const MethodRun& r : runs)
       std::printf("  %-16s cold %9.4f s  warm median %9.5f s  first value %.9g\n", r.method.c_str(), r.cold,
                   median([&] { std::vector<double> w; for (const Sample& s : r.samples) if (!std::isnan(s.warm)) w.push_back(s.warm); return w; }()),

@@ -17,6 +17,7 @@ add_library(clearance_core STATIC
   src/query/voxel_occupancy.cpp
   src/query/prepare.cpp
   src/query/triangle_distance.cpp
+  src/query/convex_distance.cpp
   src/query/patch.cpp
   src/query/continuum.cpp
   src/query/trim_clip.cpp

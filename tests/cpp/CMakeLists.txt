@@ -11,6 +11,7 @@ add_executable(clearance_tests
   test_input_errors.cpp
   test_devices.cpp
   test_compute_primitives.cpp
+  test_convex_distance.cpp
   test_enclosure.cpp
   test_cell_trims.cpp
   test_device_faults.cpp

@@ -112,7 +112,7 @@ void check_clips(const Checked& m, Counts& n) {
         ++n.clip_points;
         const Vec3 x = evaluate(face.surface, st.x, st.y);
         double d = INFINITY;
-        for (const auto& t : clip.triangles) d = std::min(d, point_triangle_distance(x, t[0], t[1], t[2]));
+        clip.each_triangle([&](const Vec3* t) { d = std::min(d, point_triangle_distance(x, t[0], t[1], t[2])); });
         if (d > k + clip.radius + 1e-9 * body.model.size && ++n.clip_misses <= 3)
           ADD_FAILURE() << m.name << " Face" << face.id << ": inside point " << d << " from the clipped cell (K " << k
                         << ", radius " << clip.radius << ") at (" << st.x << ", " << st.y << ") in cell [" << us[i] << ", "

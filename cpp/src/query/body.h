@@ -1,6 +1,8 @@
 // The prepared body's arrays (see clearance/body.h), for the queries and tests.
 #pragma once
 
+#include <array>
+
 #include "clearance/body.h"
 #include "compute/backend.h"
 #include "query/trim_clip.h"
@@ -38,6 +40,7 @@ class Body {
   std::vector<int> voxel_faces;          // indices into model.faces
 
   std::vector<std::vector<TrimSegment>> trim_segments;  // per face: its trim polygon, for clipping boundary patches
+  std::vector<std::array<double, 4>> domains;  // per face: its trims' parameter box s0, s1, t0, t1 (face_domain)
 
   // The largest Face::allowance (approximated surfaces): a query's bounds are those of
   // the model, and the shape lies within this of it.

@@ -26,9 +26,8 @@ Eval eval(const PolishPoint& q) {
 
 void clamp_to_face(PolishPoint& q) {
   if (!q.body) return;
-  double s0, s1, t0, t1;
-  face_domain(q.body->model.faces[q.face], s0, s1, t0, t1);
-  q.st = {std::clamp(q.st.x, s0, s1), std::clamp(q.st.y, t0, t1)};
+  const auto& d = q.body->domains[q.face];  // face_domain, made once per body
+  q.st = {std::clamp(q.st.x, d[0], d[1]), std::clamp(q.st.y, d[2], d[3])};
 }
 
 // Solves the n x n system A x = b (n <= 4) by Gaussian elimination with pivoting.

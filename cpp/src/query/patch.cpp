@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "query/continuum.h"
+#include "query/convex_distance.h"
 #include "query/triangle_distance.h"
 
 namespace clearance {
@@ -56,7 +57,7 @@ double projected_gap(const Patch& a, const Patch& b, const Vec3& n) {
 bool clip_patch(const Body& body, Patch& p) {
   if (p.inside || p.face < 0) return true;
   p.clip = std::make_shared<const TrimClip>(clip_to_trims(body.trim_segments[p.face], p.s0, p.s1, p.t0, p.t1, p.corner));
-  return !p.clip->triangles.empty();
+  return !p.clip->empty();
 }
 
 double patch_lower_bound(const Patch& a, const Patch& b, double margin, double cutoff) {
@@ -85,17 +86,26 @@ double patch_lower_bound(const Patch& a, const Patch& b, double margin, double c
   for (const Vec3& n : axes) best = std::max(best, projected_gap(a, b, n));
   // Boundary patches: the same over their pieces inside the trims.
   if ((a.clip || b.clip) && best - margin <= cutoff) {  // the costly part, only where it can matter
-    if ((a.clip && a.clip->triangles.empty()) || (b.clip && b.clip->triangles.empty())) return INFINITY;
-    // A patch's pieces: its clipped triangles, or its two whole ones.
+    if ((a.clip && a.clip->empty()) || (b.clip && b.clip->empty())) return INFINITY;
+    // A patch's pieces: its clipped convex polygons, or its two whole triangles. Two
+    // pieces' distance from their hulls in linear time (convex_gap), to a hair of the
+    // scene's rounding; where that does not converge, from their fans' triangles.
     auto each_piece = [](const Patch& p, const Vec3 (&t)[2][3], const auto& f) {
-      if (p.clip)
-        for (const auto& x : p.clip->triangles) f(x.data());
+      if (p.clip) p.clip->each_piece(f);
       else
-        for (const auto& x : t) f(x);
+        for (const auto& x : t) f(x, 3);
     };
+    const double hair = 100 * margin;
     double clipped = INFINITY;
-    each_piece(a, ta, [&](const Vec3* x) {
-      each_piece(b, tb, [&](const Vec3* y) { clipped = std::min(clipped, triangle_triangle_distance(x, y)); });
+    each_piece(a, ta, [&](const Vec3* x, int nx) {
+      each_piece(b, tb, [&](const Vec3* y, int ny) {
+        const ConvexGap g = convex_gap(x, nx, y, ny, hair);
+        if (g.lower >= clipped) return;
+        if (g.upper - g.lower <= hair) { clipped = g.lower; return; }
+        each_fan_triangle(x, nx, [&](const Vec3* tx) {
+          each_fan_triangle(y, ny, [&](const Vec3* ty) { clipped = std::min(clipped, triangle_triangle_distance(tx, ty)); });
+        });
+      });
     });
     const double ra = a.k + (a.clip ? a.clip->radius : 0), rb = b.k + (b.clip ? b.clip->radius : 0);
     best = std::max(best, clipped - ra - rb);
@@ -107,7 +117,7 @@ double patch_surface_floor(const Patch& p, const Analytic& s, const compute::Mot
   if (s.kind == Analytic::Kind::none) return 0.0;
   double low = INFINITY;
   if (p.clip) {
-    for (const auto& t : p.clip->triangles) low = std::min(low, triangle_floor(s, m, t.data()));
+    p.clip->each_triangle([&](const Vec3* t) { low = std::min(low, triangle_floor(s, m, t)); });
   } else {
     const Vec3 t[2][3] = {{p.corner[0], p.corner[1], p.corner[3]}, {p.corner[0], p.corner[3], p.corner[2]}};
     for (const auto& x : t) low = std::min(low, triangle_floor(s, m, x));

@@ -172,7 +172,11 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
   body->model = std::move(model);
   for (const Face& f : body->model.faces) body->allowance = std::max(body->allowance, f.allowance);
   lay_out_body(body->model, plans, body->tables, body->grids);
-  for (const Face& f : body->model.faces) body->trim_segments.push_back(trim_segments(f));
+  for (const Face& f : body->model.faces) {
+    body->trim_segments.push_back(trim_segments(f));
+    std::array<double, 4>& d = body->domains.emplace_back();
+    face_domain(f, d[0], d[1], d[2], d[3]);
+  }
   body->summary.deviation_target = target;
   times.plan = seconds_since(t0);
 

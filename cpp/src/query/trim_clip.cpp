@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace clearance {
 
@@ -97,8 +98,12 @@ TrimClip clip_to_trims(const std::vector<TrimSegment>& segs, double s0, double s
     const double r = std::fabs(cross(q[0], q[1], q[2])) / per;
     const Vec2 I{(side[0] * q[0].x + side[1] * q[1].x + side[2] * q[2].x) / per,
                  (side[0] * q[0].y + side[1] * q[1].y + side[2] * q[2].y) / per};
+    auto add_piece = [&](std::initializer_list<Vec3> vertices) {
+      out.points.insert(out.points.end(), vertices);
+      out.ends.push_back(int(out.points.size()));
+    };
     if (!(r > 0)) {  // a degenerate cell: its whole triangle stands for it
-      out.triangles.push_back({X[0], X[1], X[2]});
+      add_piece({X[0], X[1], X[2]});
       continue;
     }
     std::vector<const Seg*> near;
@@ -123,7 +128,7 @@ TrimClip clip_to_trims(const std::vector<TrimSegment>& segs, double s0, double s
       delta = std::max(delta, grown);  // a curved segment near: grow by its deviation and look again
     }
     if (!settled) {
-      out.triangles.push_back({X[0], X[1], X[2]});
+      add_piece({X[0], X[1], X[2]});
       continue;
     }
     // The polygonal region inside T is bounded by pieces of T's edges and of trim
@@ -154,11 +159,8 @@ TrimClip clip_to_trims(const std::vector<TrimSegment>& segs, double s0, double s
       const Vec3 js = (m11 / det) * e1 - (m10 / det) * e2, jt = (-m01 / det) * e1 + (m00 / det) * e2;
       out.radius = std::max(out.radius, delta * std::sqrt(dot(js, js) + dot(jt, jt)) * (1 + 1e-9));
     }
-    const std::vector<Vec2> h = hull(v);
-    if (h.size() == 1) out.triangles.push_back({L(h[0]), L(h[0]), L(h[0])});
-    else if (h.size() == 2) out.triangles.push_back({L(h[0]), L(h[1]), L(h[1])});
-    else
-      for (size_t k = 1; k + 1 < h.size(); ++k) out.triangles.push_back({L(h[0]), L(h[k]), L(h[k + 1])});
+    for (const Vec2& c : hull(v)) out.points.push_back(L(c));  // an affine image of a convex polygon is one
+    out.ends.push_back(int(out.points.size()));
   }
   return out;
 }
