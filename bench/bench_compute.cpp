@@ -1,12 +1,15 @@
 // Compute-layer benchmark: preparation time per stage for the models in
 // tests/data and ../shared/models, refit time, and box-pair min/max
 // throughput on each backend against the measured arithmetic peak.
-// Usage: clearance_bench [--repeats N] [--models-only | --pairs-only]
+// Also how tight the deviation bound K is: K over the deviation sampled in each
+// cell, per surface type.
+// Usage: clearance_bench [--repeats N] [--models-only | --pairs-only | --tightness-only]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -95,6 +98,48 @@ void bench_models(int repeats) {
   }
 }
 
+// K over the sampled deviation |S - L| (7 x 7 points per cell, L the cell's two
+// triangles), per cell whose deviation is not at rounding level, grouped by the
+// original surface type: the median and the 90th percentile over all models.
+void bench_tightness() {
+  std::map<std::string, std::vector<double>> ratios;
+  for (const std::string& path : model_files()) {
+    const auto body = prepare(brep::model_from_shape(brep::read_shape_file(path)), PrepareOptions{});
+    const auto& t = body->tables;
+    for (size_t fi = 0; fi < t.faces.size(); ++fi) {
+      const auto& f = t.faces[fi];
+      const Face& face = body->model.faces[fi];
+      const int cells = f.nu * f.nv, step = std::max(1, cells / 200);  // at most about 200 cells a face
+      for (int c = 0; c < cells; c += step) {
+        const int i = c / f.nv, j = c % f.nv;
+        if (body->classes[f.cell + c] == CELL_OUTSIDE) continue;
+        const double u0 = t.lines[f.lines_u + i], u1 = t.lines[f.lines_u + i + 1];
+        const double v0 = t.lines[f.lines_v + j], v1 = t.lines[f.lines_v + j + 1];
+        auto grid = [&](int a, int b) {
+          const double* q = body->points.data() + 3 * (f.grid + (i + a) * (f.nv + 1) + j + b);
+          return Vec3{q[0], q[1], q[2]};
+        };
+        const Vec3 p00 = grid(0, 0), p10 = grid(1, 0), p01 = grid(0, 1), p11 = grid(1, 1);
+        double dev = 0;
+        for (int x = 0; x <= 6; ++x)
+          for (int y = 0; y <= 6; ++y) {
+            const double a = x / 6.0, b = y / 6.0;
+            const Vec3 l = a >= b ? p00 + a * (p10 - p00) + b * (p11 - p10) : p00 + b * (p01 - p00) + a * (p11 - p01);
+            dev = std::max(dev, norm(evaluate(face.surface, u0 + a * (u1 - u0), v0 + b * (v1 - v0)) - l));
+          }
+        const double k = body->k[4 * (f.cell + c) + 3];
+        if (dev > 1e-12 * body->model.size) ratios[face.surface_type].push_back(k / dev);
+      }
+    }
+  }
+  std::printf("\nDeviation bound K over the sampled deviation, per cell (all models; 1 = exact)\n");
+  std::printf("%-22s %9s %9s %9s\n", "surface", "cells", "median", "90%");
+  for (auto& [type, r] : ratios) {
+    std::sort(r.begin(), r.end());
+    std::printf("%-22s %9zu %9.2f %9.2f\n", type.c_str(), r.size(), r[r.size() / 2], r[r.size() * 9 / 10]);
+  }
+}
+
 void bench_pairs(int repeats) {
   const double peak = bench::measure_peak_flops();
   std::printf("\nArithmetic peak (measured, FMA loop, all threads, float): %.1f GFLOP/s\n", peak / 1e9);
@@ -133,19 +178,21 @@ void bench_pairs(int repeats) {
 
 int main(int argc, char** argv) {
   int repeats = 5;
-  bool models = true, pairs = true;
+  bool models = true, pairs = true, tightness = true;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--models-only")) pairs = false;
-    else if (!std::strcmp(argv[i], "--pairs-only")) models = false;
+    else if (!std::strcmp(argv[i], "--models-only")) pairs = tightness = false;
+    else if (!std::strcmp(argv[i], "--pairs-only")) models = tightness = false;
+    else if (!std::strcmp(argv[i], "--tightness-only")) models = pairs = false;
     else {
-      std::fprintf(stderr, "usage: clearance_bench [--repeats N] [--models-only | --pairs-only]\n");
+      std::fprintf(stderr, "usage: clearance_bench [--repeats N] [--models-only | --pairs-only | --tightness-only]\n");
       return 2;
     }
   }
   try {
     if (pairs) bench_pairs(repeats);
     if (models) bench_models(repeats);
+    if (tightness) bench_tightness();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "clearance_bench: %s\n", e.what());
     return 2;

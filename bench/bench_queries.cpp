@@ -88,6 +88,7 @@ struct Sample {
   bool reached = true;     // our tolerance met
   std::string stop;
   std::map<std::string, double> stages;
+  std::map<std::string, double> counters;  // ours: leaf pairs, pairs bounded, refinement rounds
   std::vector<long> levels;
 };
 
@@ -140,6 +141,8 @@ MethodRun run_ours(const Case& c, const std::string& device, double rel_tol) {
     s.stages = {{"voxels", r.stats.t_voxels}, {"traverse", r.stats.t_traverse}, {"refine", r.stats.t_refine},
                 {"polish", r.stats.t_polish}, {"total", r.stats.t_total}};
     s.levels = r.stats.pairs_per_level;
+    s.counters = {{"leaf_pairs", double(r.stats.leaf_pairs)}, {"pairs_bounded", double(r.stats.pairs_bounded)},
+                  {"refinements", double(r.stats.refinements)}};
     out.samples.push_back(s);
   }
   return out;
@@ -401,6 +404,9 @@ int main(int argc, char** argv) {
            << ", \"stop\": " << json_str(s.stop) << ", \"stages\": {";
         bool first = true;
         for (const auto& [k, v] : s.stages) { js << (first ? "" : ", ") << json_str(k) << ": " << num(v); first = false; }
+        js << "}, \"counters\": {";
+        first = true;
+        for (const auto& [k, v] : s.counters) { js << (first ? "" : ", ") << json_str(k) << ": " << num(v); first = false; }
         js << "}, \"levels\": [";
         for (size_t li = 0; li < s.levels.size(); ++li) js << (li ? ", " : "") << s.levels[li];
         js << "]}";

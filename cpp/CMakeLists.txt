@@ -9,6 +9,7 @@ add_library(clearance_core STATIC
   src/nurbs/knot_insertion.cpp
   src/model/param_map.cpp
   src/model/trim_loops.cpp
+  src/model/elementary_bounds.cpp
   src/compute/devices.cpp
   src/compute/select.cpp
   src/compute/cpu/cpu_backend.cpp

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "compute_util.h"
+#include "model/elementary_bounds.h"
 
 namespace clearance::test {
 
@@ -70,7 +71,8 @@ void check_model(const std::string& name, const Model& model, PrepareOptions opt
   // K against the reference, rounded up; leaf boxes contain the double corner box grown by K_axis.
   for (size_t fi = 0; fi < b.model.faces.size(); ++fi) {
     const auto& f = b.tables.faces[fi];
-    const auto spans = second_derivative_bounds(b.model.faces[fi].surface);
+    auto spans = second_derivative_bounds(b.model.faces[fi].surface);
+    tighten_elementary_bounds(b.model.faces[fi], spans);  // as plan_grid does
     for (int i = 0; i < f.nu; ++i)
       for (int j = 0; j < f.nv; ++j) {
         const int c = f.cell + i * f.nv + j;

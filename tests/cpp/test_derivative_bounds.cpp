@@ -2,14 +2,18 @@
 // derivatives, in both norms, on random rational and polynomial surfaces.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "clearance/nurbs.h"
+#include "compute_util.h"
+#include "model/elementary_bounds.h"
 #include "models.h"
 
 namespace clearance::test {
 
 namespace {
-void check_bounds(const NurbsSurface& s, int samples, int& checked) {
-  for (const SpanBounds& b : second_derivative_bounds(s)) {
+void check_bounds(const NurbsSurface& s, const std::vector<SpanBounds>& pieces, int samples, int& checked) {
+  for (const SpanBounds& b : pieces) {
     for (int i = 0; i <= samples; ++i)
       for (int j = 0; j <= samples; ++j) {
         // Stay inside the open span: at its ends the one-sided derivative of the neighbour applies.
@@ -36,7 +40,10 @@ void check_bounds(const NurbsSurface& s, int samples, int& checked) {
 TEST(DerivativeBounds, HoldOnRandomSurfaces) {
   std::mt19937 rng(11);
   int checked = 0;
-  for (int n = 0; n < 400; ++n) check_bounds(random_surface(rng, 7, n % 2 == 0), 12, checked);
+  for (int n = 0; n < 400; ++n) {
+    const NurbsSurface s = random_surface(rng, 7, n % 2 == 0);
+    check_bounds(s, second_derivative_bounds(s), 12, checked);
+  }
   EXPECT_GT(checked, 100000);
 }
 
@@ -108,8 +115,48 @@ TEST(DerivativeBounds, PiecesTightenUnevenRationalBounds) {
     for (int j = 0; j <= 100; ++j) sampled = std::max(sampled, norm(evaluate_derivatives(s, i / 100.0, j / 100.0).duu));
   EXPECT_LE(worst, 0.25 * whole.norm_uu) << "pieces " << worst << ", span " << whole.norm_uu << ", sampled " << sampled;
   int checked = 0;
-  check_bounds(s, 40, checked);
+  check_bounds(s, pieces, 40, checked);
   EXPECT_GT(checked, 1000);
+}
+
+// The closed forms of the cylinders, cones, spheres and tori of the generated and
+// bundled models hold against the exact derivatives, and are tight: over the pieces,
+// the median bound is within 1.5x of the largest sampled |S_ss|, where the control
+// net's is looser.
+TEST(DerivativeBounds, ElementarySurfacesInClosedForm) {
+  int checked = 0, faces = 0;
+  std::vector<double> closed, net;  // bound over the sampled maximum, per piece
+  for (const auto& [name, model] : test_models(false))
+    for (const Face& face : model.faces) {
+      if (face.analytic.kind == Analytic::Kind::none || face.analytic.kind == Analytic::Kind::plane) continue;
+      SCOPED_TRACE(name + " Face" + std::to_string(face.id));
+      const std::vector<SpanBounds> coarse = second_derivative_bounds(face.surface);
+      std::vector<SpanBounds> tight = coarse;
+      tighten_elementary_bounds(face, tight);
+      check_bounds(face.surface, tight, 8, checked);
+      ++faces;
+      for (size_t i = 0; i < tight.size(); ++i) {
+        const SpanBounds& b = tight[i];
+        double most = 0;
+        for (int x = 0; x <= 8; ++x)
+          for (int y = 0; y <= 8; ++y)
+            most = std::max(most, norm(evaluate_derivatives(face.surface, b.u0 + (b.u1 - b.u0) * (0.001 + 0.998 * x / 8),
+                                                            b.v0 + (b.v1 - b.v0) * (0.001 + 0.998 * y / 8)).duu));
+        if (most > 0) {
+          closed.push_back(b.norm_uu / most);
+          net.push_back(coarse[i].norm_uu / most);
+        }
+      }
+    }
+  EXPECT_GT(faces, 10);
+  EXPECT_GT(checked, 10000);
+  ASSERT_FALSE(closed.empty());
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  EXPECT_LE(median(closed), 1.5);
+  EXPECT_LT(median(closed), median(net));
 }
 
 }  // namespace clearance::test

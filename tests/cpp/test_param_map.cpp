@@ -68,31 +68,66 @@ TEST(ParamMap, HyperbolicLawIsTheHyperbolasParameter) {
   }
 }
 
-TEST(ParamMap, InverseDerivativeBoundsHold) {
-  // |ds/du| and |d2s/du2| of the inverse maps against finite differences, over random intervals.
-  const std::vector<ParamMap1D> maps = {
+// The maps of the derivative-bound tests: identity, affine and half-angle spans mixed,
+// half-angle joints, and the hyperbolic law.
+const std::vector<ParamMap1D>& test_maps() {
+  static const std::vector<ParamMap1D> maps = {
       ParamMap1D{},
       ParamMap1D{{{0, 1, 0, 2, ParamLaw::affine}, {1, 3, 2, 2.5, ParamLaw::half_angle}, {3, 4, 2.5, 4, ParamLaw::affine}}},
       ParamMap1D{{{-1, 1, -1.4, 1.4, ParamLaw::half_angle}, {1, 3, 1.4, 4.2, ParamLaw::half_angle}}},
       ParamMap1D{{{-2, 2, -2.5, 2.5, ParamLaw::hyperbolic}}}};
-  for (const ParamMap1D& m : maps) {
-    for (int trial = 0; trial < 200; ++trial) {
-      const double u0 = -2.4 + 0.02 * trial, u1 = u0 + 0.3 + 0.01 * (trial % 37);
-      double d1, d2;
-      bool smooth;
-      m.inverse_derivative_bounds(u0, u1, d1, d2, smooth);
-      const double e = 1e-4;
-      for (int k = 1; k < 50; ++k) {
-        const double u = u0 + (u1 - u0) * k / 50;
-        const double f1 = (m.from_original(u + e) - m.from_original(u - e)) / (2 * e);
-        EXPECT_LE(std::fabs(f1), d1 * (1 + 1e-6) + 1e-9);
-        if (smooth) {
-          const double f2 = (m.from_original(u + e) - 2 * m.from_original(u) + m.from_original(u - e)) / (e * e);
-          EXPECT_LE(std::fabs(f2), d2 * (1 + 1e-4) + 1e-4);
-        }
+  return maps;
+}
+
+// bounds(x0, x1, d1, d2, smooth) against finite differences of f over intervals
+// sliding across [lo, hi].
+template <class F, class B>
+void expect_derivative_bounds(const F& f, const B& bounds, double lo = -2.4, double hi = 2.0) {
+  for (int trial = 0; trial < 200; ++trial) {
+    const double w = (hi - lo) / 15 * (1 + (trial % 37) / 30.0);
+    const double x0 = lo + 1e-3 + (hi - lo - w - 2e-3) * trial / 200, x1 = x0 + w;
+    double d1, d2;
+    bool smooth;
+    bounds(x0, x1, d1, d2, smooth);
+    const double e = 1e-4;
+    for (int k = 1; k < 50; ++k) {
+      const double x = x0 + (x1 - x0) * k / 50;
+      const double f1 = (f(x + e) - f(x - e)) / (2 * e);
+      EXPECT_LE(std::fabs(f1), d1 * (1 + 1e-6) + 1e-9) << "at " << x;
+      if (smooth) {
+        const double f2 = (f(x + e) - 2 * f(x) + f(x - e)) / (e * e);
+        EXPECT_LE(std::fabs(f2), d2 * (1 + 1e-4) + 1e-4) << "at " << x;
       }
     }
   }
+}
+
+TEST(ParamMap, InverseDerivativeBoundsHold) {
+  // |ds/du| and |d2s/du2| of the inverse maps.
+  for (const ParamMap1D& m : test_maps())
+    expect_derivative_bounds([&](double u) { return m.from_original(u); },
+                             [&](double a, double b, double& d1, double& d2, bool& sm) { m.inverse_derivative_bounds(a, b, d1, d2, sm); });
+}
+
+TEST(ParamMap, DerivativeBoundsHold) {
+  // |du/ds| and |d2u/ds2| of the maps (the elementary surfaces' closed-form K), and tight:
+  // on one span, within 1% of the largest finite difference.
+  for (const ParamMap1D& m : test_maps())  // within the spans: the hyperbolic law ends at its span's ends
+    expect_derivative_bounds([&](double x) { return m.to_original(x); },
+                             [&](double a, double b, double& d1, double& d2, bool& sm) { m.derivative_bounds(a, b, d1, d2, sm); },
+                             m.spans.empty() ? -2.4 : m.spans.front().s0, m.spans.empty() ? 2.0 : m.spans.back().s1);
+  const ParamMap1D arc{{{-1, 1, -0.7, 0.7, ParamLaw::half_angle}}};
+  double d1, d2, f1 = 0, f2 = 0;
+  bool smooth;
+  arc.derivative_bounds(-1, 1, d1, d2, smooth);
+  for (int k = 0; k <= 200; ++k) {
+    const double x = -1 + k / 100.0, e = 1e-4;
+    f1 = std::max(f1, std::fabs(arc.to_original(x + e) - arc.to_original(x - e)) / (2 * e));
+    f2 = std::max(f2, std::fabs(arc.to_original(x + e) - 2 * arc.to_original(x) + arc.to_original(x - e)) / (e * e));
+  }
+  EXPECT_TRUE(smooth);
+  EXPECT_LE(d1, 1.01 * f1);
+  EXPECT_LE(d2, 1.01 * f2);
 }
 
 }  // namespace clearance::test

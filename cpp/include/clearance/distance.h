@@ -43,6 +43,7 @@ struct DistanceStats {
   long leaf_pairs = 0;                // leaf pairs entering the refinement
   long candidate_face_pairs = 0;      // face pairs after the voxel stage
   int refinements = 0;                // rounds of the refinement
+  long pairs_bounded = 0;             // patch pairs whose lower bound was computed (leaf pairs and their splits)
   double t_voxels = 0, t_traverse = 0, t_refine = 0, t_polish = 0, t_total = 0;  // seconds
   std::string device;
 };

@@ -37,6 +37,8 @@ struct ParamMap1D {
   // (rounded up). `smooth` is false when ds/du jumps at a span joint inside the
   // interval, where d2 says nothing of the bend: the caller must not rely on it.
   void inverse_derivative_bounds(double u0, double u1, double& d1, double& d2, bool& smooth) const;
+  // The same for the map itself over s in [s0, s1]: d1 >= |du/ds|, d2 >= |d2u/ds2|.
+  void derivative_bounds(double s0, double s1, double& d1, double& d2, bool& smooth) const;
 };
 
 struct ParamMap {

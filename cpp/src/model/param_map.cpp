@@ -63,6 +63,31 @@ void inverse_derivatives(const ParamSpan& sp, double u, double& d1, double& d2) 
   }
 }
 
+// |du/ds| and |d2u/ds2| of one span's map at s. With x = (s - ms) / hs and g = tan or tanh of hu / 2:
+//   half_angle: u' = 2 g / (hs (1 + x^2 g^2)),  u'' = -4 g^3 x / (hs^2 (1 + x^2 g^2)^2)
+//   hyperbolic: u' = 2 g / (hs (1 - x^2 g^2)),  u'' =  4 g^3 x / (hs^2 (1 - x^2 g^2)^2)
+void forward_derivatives(const ParamSpan& sp, double s, double& d1, double& d2) {
+  const Frame f = frame(sp);
+  const double x = (s - f.ms) / f.hs;
+  switch (sp.law) {
+    case ParamLaw::affine:
+      d1 = std::fabs(f.hu / f.hs);
+      d2 = 0;
+      return;
+    case ParamLaw::half_angle:
+    case ParamLaw::hyperbolic: {
+      const bool circle = sp.law == ParamLaw::half_angle;
+      const double g = circle ? std::tan(0.5 * f.hu) : std::tanh(0.5 * f.hu);
+      const double q = circle ? 1 + x * x * g * g : 1 - x * x * g * g;
+      d1 = std::fabs(2 * g / (f.hs * q));
+      d2 = std::fabs(4 * g * g * g * x / (f.hs * f.hs * q * q));
+      return;
+    }
+  }
+  d1 = 1;
+  d2 = 0;
+}
+
 // The span that holds x (by s or by u); outside the range, the end span extends.
 template <class Key>
 const ParamSpan& locate(const std::vector<ParamSpan>& spans, double x, Key key) {
@@ -115,6 +140,43 @@ void ParamMap1D::inverse_derivative_bounds(double u0, double u1, double& d1, dou
     }
     double e1, e2;
     inverse_derivatives(sp, b, e1, e2);
+    last_d1 = e1;
+  }
+  d1 *= 1 + 1e-12;
+  d2 *= 1 + 1e-12;
+}
+
+void ParamMap1D::derivative_bounds(double s0, double s1, double& d1, double& d2, bool& smooth) const {
+  d1 = spans.empty() ? 1 : 0;
+  d2 = 0;
+  smooth = true;
+  if (spans.empty()) return;
+  if (s1 < s0) std::swap(s0, s1);
+  double last_d1 = -1;
+  for (size_t k = 0; k < spans.size(); ++k) {
+    const ParamSpan& sp = spans[k];
+    const double lo = k == 0 ? -INFINITY : sp.s0, hi = k + 1 == spans.size() ? INFINITY : sp.s1;
+    if (s1 < lo || s0 > hi) continue;
+    const double a = std::max(s0, lo), b = std::min(s1, hi);
+    // |u'| is monotone in |x| on a span, |u''| too but for the half-angle law's, which
+    // peaks at |x| = 1 / (sqrt(3) tan(hu / 2)): the ends, the centre and that point.
+    const Frame f = frame(sp);
+    const double g = std::fabs(std::tan(0.5 * f.hu));
+    const double peak = g > 0 ? f.hs / (std::sqrt(3.0) * g) : 0.0;
+    const double probes[5] = {a, b, std::clamp(f.ms, a, b), std::clamp(f.ms + peak, a, b), std::clamp(f.ms - peak, a, b)};
+    for (double s : probes) {
+      double x1, x2;
+      forward_derivatives(sp, s, x1, x2);
+      d1 = std::max(d1, x1);
+      d2 = std::max(d2, x2);
+    }
+    if (last_d1 >= 0 && a > s0) {  // a joint inside the interval: does u' agree from both sides?
+      double x1, x2;
+      forward_derivatives(sp, a, x1, x2);
+      if (std::fabs(x1 - last_d1) > 1e-9 * std::max(x1, last_d1)) smooth = false;
+    }
+    double e1, e2;
+    forward_derivatives(sp, b, e1, e2);
     last_d1 = e1;
   }
   d1 *= 1 + 1e-12;

@@ -499,6 +499,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   };
   // A pair's bound: its continuum's when that settles it, else the best of all.
   auto bound = [&](const Patch& x, const Patch& y) {
+    ++res.stats.pairs_bounded;
     const double floor = continuum(x.face, y.face);
     if (floor > cutoff() - target) return floor;
     return std::max({patch_lower_bound(x, y, margin, cutoff()), floor, continua ? surface_floor(x, y) : 0.0});

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/elementary_bounds.h"
+
 namespace clearance {
 
 namespace {
@@ -78,6 +80,7 @@ GridPlan plan_grid(const Face& face, double target, double max_extent, int min_c
   const NurbsSurface& s = face.surface;
   GridPlan plan;
   plan.spans = second_derivative_bounds(s);
+  tighten_elementary_bounds(face, plan.spans);
   // The pieces' breakpoints (a tensor grid, u-major): every u0 and v0, and the last ends.
   for (const SpanBounds& b : plan.spans) { plan.span_us.push_back(b.u0); plan.span_vs.push_back(b.v0); }
   if (!plan.spans.empty()) { plan.span_us.push_back(plan.spans.back().u1); plan.span_vs.push_back(plan.spans.back().v1); }
