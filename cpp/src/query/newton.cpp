@@ -10,7 +10,7 @@ namespace clearance {
 namespace {
 
 struct Eval {
-  Vec3 p, du, dv;
+  Vec3 p, du, dv, duu, duv, dvv;
 };
 
 Vec3 rotate(const compute::Motion& m, const Vec3& v) {
@@ -18,10 +18,11 @@ Vec3 rotate(const compute::Motion& m, const Vec3& v) {
 }
 
 Eval eval(const PolishPoint& q) {
-  if (!q.body) return {q.point, {}, {}};
+  if (!q.body) return {q.point, {}, {}, {}, {}, {}};
   const SurfaceDerivatives d = evaluate_derivatives(q.body->model.faces[q.face].surface, q.st.x, q.st.y);
   const auto& m = q.body->placement;
-  return {rotate(m, d.p) + Vec3{m[9], m[10], m[11]}, rotate(m, d.du), rotate(m, d.dv)};
+  return {rotate(m, d.p) + Vec3{m[9], m[10], m[11]}, rotate(m, d.du), rotate(m, d.dv),
+          rotate(m, d.duu), rotate(m, d.duv), rotate(m, d.dvv)};
 }
 
 void clamp_to_face(PolishPoint& q) {
@@ -59,21 +60,35 @@ double polish_pair(PolishPoint& a, PolishPoint& b, int iterations) {
   Eval ea = eval(a), eb = eval(b);
   double f = dot(ea.p - eb.p, ea.p - eb.p), lambda = 1e-9;
   for (int it = 0; it < iterations; ++it) {
-    // Unknowns: (s_a, t_a) when a is a surface, (s_b, t_b) when b is.
+    // Unknowns: (s_a, t_a) when a is a surface, (s_b, t_b) when b is. The Hessian of
+    // |r|^2 / 2, r = a - b, is J^T J plus r against each side's second derivatives:
+    // Gauss-Newton alone overshoots along a curved surface by about its distance over
+    // its radius (a point 18 from a cylinder of radius 2: a step ten times too long),
+    // and damping then crawls; with the curvature term, Newton steps straight there.
     Vec3 J[4];
+    double C[4][4] = {};  // the curvature term
     int n = 0;
-    if (a.body) { J[n++] = ea.du; J[n++] = ea.dv; }
-    if (b.body) { J[n++] = -1.0 * eb.du; J[n++] = -1.0 * eb.dv; }
-    if (n == 0) break;
     const Vec3 r = ea.p - eb.p;
+    if (a.body) {
+      C[n][n] = dot(r, ea.duu); C[n][n + 1] = C[n + 1][n] = dot(r, ea.duv); C[n + 1][n + 1] = dot(r, ea.dvv);
+      J[n++] = ea.du; J[n++] = ea.dv;
+    }
+    if (b.body) {
+      C[n][n] = -dot(r, eb.duu); C[n][n + 1] = C[n + 1][n] = -dot(r, eb.duv); C[n + 1][n + 1] = -dot(r, eb.dvv);
+      J[n++] = -1.0 * eb.du; J[n++] = -1.0 * eb.dv;
+    }
+    if (n == 0) break;
     double A[4][4], g[4], x[4];
     double scale = 0;
     for (int i = 0; i < n; ++i) scale = std::max(scale, dot(J[i], J[i]));
     for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) A[i][j] = dot(J[i], J[j]);
-      // Marquardt's scaling: each unknown damped by its own curvature, so that the
-      // step does not depend on the parameters' scale (knots over [0, 1e5] or [0, 1]).
-      A[i][i] += lambda * (A[i][i] > 1e-300 * scale ? A[i][i] : (scale > 0 ? scale : 1.0));
+      const double jj = dot(J[i], J[i]);
+      for (int j = 0; j < n; ++j) A[i][j] = dot(J[i], J[j]) + C[i][j];
+      // Marquardt's scaling: each unknown damped by its own J^T J, so that the step does
+      // not depend on the parameters' scale (knots over [0, 1e5] or [0, 1]). Where the
+      // curvature makes the Hessian indefinite (a saddle), damping grows until the step
+      // goes down.
+      A[i][i] += lambda * (jj > 1e-300 * scale ? jj : (scale > 0 ? scale : 1.0));
       g[i] = -dot(J[i], r);
     }
     if (!solve(n, A, g, x)) break;
