@@ -3,6 +3,7 @@ find_package(OpenCASCADE CONFIG REQUIRED)
 
 add_executable(clearance_tests
   models.cpp
+  fits.cpp
   test_nurbs_eval.cpp
   test_derivative_bounds.cpp
   test_param_map.cpp
