@@ -8,8 +8,11 @@ set_source_files_properties(peak_flops.cpp PROPERTIES COMPILE_OPTIONS "-march=na
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl)
-add_executable(clearance_query_bench bench_queries.cpp paper_surfaces.cpp peak_flops.cpp)
-target_link_libraries(clearance_query_bench PRIVATE clearance_brep TKMesh PkgConfig::FCL)
+# The continuum tests' fits are measured too (tests/cpp/fits.h).
+add_executable(clearance_query_bench bench_queries.cpp paper_surfaces.cpp peak_flops.cpp
+  ${PROJECT_SOURCE_DIR}/tests/cpp/fits.cpp)
+target_include_directories(clearance_query_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/cpp)
+target_link_libraries(clearance_query_bench PRIVATE clearance_brep TKMesh TKPrim TKBO PkgConfig::FCL)
 
 foreach(t clearance_bench clearance_query_bench)
   target_compile_definitions(${t} PRIVATE

@@ -14,6 +14,7 @@
 #include <Geom_Surface.hxx>
 #include <gp_Ax1.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <Poly_Triangulation.hxx>
@@ -45,6 +46,7 @@
 #include "brep/model_from_shape.h"
 #include "brep/read_shape.h"
 #include "clearance/distance.h"
+#include "fits.h"
 #include "paper_surfaces.h"
 #include "query/body.h"
 
@@ -333,6 +335,24 @@ int main(int argc, char** argv) {
     const TopoDS_Shape shape = brep::read_shape_file(p.string());
     cases.push_back({std::string(s.file) + " vs moved copy", "solids", shape, shape,
                      random_placements(shape, quick ? 2 : s.placements, 7), s.brep_every, 3});
+  }
+  // Fits along a continuum of closest points (tests/cpp/fits.h), as they are fitted.
+  for (const clearance::test::Fit& f : clearance::test::fits())
+    cases.push_back({std::string("fit: ") + f.name, "fit", f.outer, f.inner, {gp_Trsf()}, 1, 3});
+  {  // Contact and interference: the answer is 0, to be decided fast.
+    const TopoDS_Shape box = BRepPrimAPI_MakeBox(10, 10, 10).Shape();
+    gp_Trsf beside, into;
+    beside.SetTranslation(gp_Vec(10, 2, 3));  // face to face
+    into.SetTranslation(gp_Vec(7, 2, 3));     // 3 deep
+    cases.push_back({"contact: box against a box, face to face", "contact", box, box, {beside}, 1, 3});
+    cases.push_back({"interference: box into a box", "contact", box, box, {into}, 1, 3});
+    const fs::path crank = shared / "OCCT/CrankArm.brep";
+    if (fs::exists(crank)) {
+      const TopoDS_Shape shape = brep::read_shape_file(crank.string());
+      gp_Trsf shift;
+      shift.SetTranslation(gp_Vec(0.01 * shape_size(shape), 0, 0));
+      cases.push_back({"interference: CrankArm.brep into its copy moved 1%", "contact", shape, shape, {shift}, 1, 3});
+    }
   }
   {  // moving part: CrankArm (or the bundled bracket) along a path of 200 placements
     fs::path p = shared / "OCCT/CrankArm.brep";

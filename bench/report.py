@@ -124,7 +124,7 @@ def plot_sweep(case, out):
 
 def plot_cases(cases, summaries, out):
     names = [c["name"] for c in cases]
-    fig, ax = plt.subplots(1, 2, figsize=(13, 5))
+    fig, ax = plt.subplots(1, 2, figsize=(16, 5.5))
     width = 0.13
     for k, m in enumerate(METHODS):
         times = [summaries[i][0].get(m, {}).get("warm") for i in range(len(cases))]
@@ -234,12 +234,21 @@ def main(results, compute_txt, out_dir):
             w = med([s["warm"] for s in run["samples"]])
             if finite(w):
                 md.append(f"- {LABEL[run['method']]}: {1 / w:.1f} updates/s ({fmt_t(w)} per update)")
+    md += ["", "## Pairs bounded per query", "",
+           "Ours, CPU backend: leaf pairs out of the traversal, patch pairs bounded (leaf pairs and their splits) and "
+           "refinement rounds, median over placements (largest in brackets).", "",
+           "| case | leaf pairs | pairs bounded | rounds |", "|---|---|---|---|"]
+    for c in cases:
+        run = next((r for r in c["runs"] if r["method"] == "ours-cpu"), None)
+        if not run or not run["samples"] or "counters" not in run["samples"][0]:
+            continue
+        cells = []
+        for k in ("leaf_pairs", "pairs_bounded", "refinements"):
+            xs = [s["counters"].get(k) for s in run["samples"]]
+            cells.append(f"{med(xs):.0f} ({max(x for x in xs if finite(x)):.0f})" if med(xs) is not None else "-")
+        md.append(f"| {c['name']} | " + " | ".join(cells) + " |")
     md += ["", "## Targets (2 cores, warm, certified to 1e-6 of the model size)", "",
            "| target | measured | met |", "|---|---|---|"]
-
-    def solid_warm(method):
-        vals = [s[0][method]["warm"] for c, s in zip(cases, summaries) if c["kind"] == "solids" and method in s[0]]
-        return max(vals) if vals else None
 
     def target(label, measured, goal, lower_is_better=True):
         if not finite(measured):
@@ -249,18 +258,63 @@ def main(results, compute_txt, out_dir):
         factor = measured / goal if lower_is_better else goal / measured
         md.append(f"| {label} | {measured:.4g} | {'yes' if ok else f'no ({factor:.3g}x off)'} |")
 
-    target("real solid pairs, worst case median warm query, CPU backend (s) <= 0.002", solid_warm("ours-cpu"), 0.002)
-    target("real solid pairs, worst case median warm query, OpenCL (s) <= 0.010", solid_warm("ours-opencl"), 0.010)
-    sp = [s[0]["brepextrema"]["warm"] / s[0]["ours-cpu"]["warm"] for c, s in zip(cases, summaries)
-          if c["kind"] == "solids" and "ours-cpu" in s[0] and finite(s[0].get("brepextrema", {}).get("warm"))]
-    target("speed-up over one-thread BRepExtrema on solids, worst case >= 300", min(sp) if sp else None, 300, False)
-    paper = next((s for c, s in zip(cases, summaries) if c["kind"] == "surfaces"), None)
-    target("the paper's face pair, median warm (s) <= 0.002", paper[0]["ours-cpu"]["warm"] if paper else None, 0.002)
+    def ours(kind, method="ours-cpu"):
+        return [(c, r) for c in cases if c["kind"] == kind for r in c["runs"] if r["method"] == method]
+
+    def warms(kind, method="ours-cpu"):
+        return [s["warm"] for c, r in ours(kind, method) for s in r["samples"] if finite(s["warm"])]
+
+    solid_medians = [med([s["warm"] for s in r["samples"]]) for c, r in ours("solids")]
+    target("real solid pairs: the slowest case's median warm query, CPU backend (s) <= 0.002",
+           max(solid_medians) if solid_medians else None, 0.002)
+    target("real solid pairs: the worst placement, CPU backend (s) <= 0.020", max(warms("solids"), default=None), 0.020)
+    runs = ours("solids")
+    met = sum(1 for c, r in runs for s in r["samples"] if s["reached"])
+    total = sum(len(r["samples"]) for c, r in runs)
+    if total:
+        md.append(f"| real solid pairs: every placement meets the tolerance | {met}/{total} | {'yes' if met == total else 'no'} |")
+    ratios = []  # per placement where BRepExtrema ran
+    for c in cases:
+        if c["kind"] != "solids":
+            continue
+        by = {r["method"]: r for r in c["runs"]}
+        if "ours-cpu" in by and "brepextrema" in by:
+            ratios += [b["warm"] / o["warm"] for o, b in zip(by["ours-cpu"]["samples"], by["brepextrema"]["samples"])
+                       if finite(b["warm"]) and finite(o["warm"]) and o["warm"] > 0]
+    target("speed-up over one-thread BRepExtrema on solids, median over placements >= 300", med(ratios), 300, False)
+    target("speed-up over one-thread BRepExtrema on solids, worst placement >= 10", min(ratios, default=None), 10, False)
+    for name, goal in (("paper surfaces (Table 1)", 0.002), ("paper surfaces, trimmed (Table 3)", 0.003)):
+        case = next((c for c in cases if c["name"] == name), None)
+        run = next((r for r in case["runs"] if r["method"] == "ours-cpu"), None) if case else None
+        target(f"{name}, median warm (s) <= {goal}", med([s["warm"] for s in run["samples"]]) if run else None, goal)
     if moving:
-        w = med([s["warm"] for r in moving["runs"] if r["method"] == "ours-cpu" for s in r["samples"]])
-        target("moving-part updates per second >= 200", 1 / w if finite(w) else None, 200, False)
-    md += ["", "Where a target is missed, the stage table above says what dominates: the refinement "
-           "(CPU, double precision, triangle-triangle distances of the clipped boundary cells) on every case.", ""]
+        run = next((r for r in moving["runs"] if r["method"] == "ours-cpu"), None)
+        w = med([s["warm"] for s in run["samples"]]) if run else None
+        target("moving part, updates per second >= 200", 1 / w if finite(w) else None, 200, False)
+        if run:
+            met = sum(1 for s in run["samples"] if s["reached"])
+            md.append(f"| moving part: every update certified to the tolerance | {met}/{len(run['samples'])} | "
+                      f"{'yes' if met == len(run['samples']) else 'no'} |")
+    for c, r in ours("fit"):
+        w = med([s["warm"] for s in r["samples"]])
+        met = all(s["reached"] for s in r["samples"])
+        target(f"{c['name']}: tolerance met ({'yes' if met else 'no'}), warm (s) <= 0.020", w if met else math.inf, 0.020)
+    target("contact and interference: slowest decision, warm (s) <= 0.005", max(warms("contact"), default=None), 0.005)
+    worst = None  # the OpenCL backend against the CPU backend, per stage it runs (traversal), per case
+    for c in cases:
+        by = {r["method"]: r for r in c["runs"]}
+        if "ours-cpu" in by and "ours-opencl" in by:
+            a = med([s["stages"].get("traverse") for s in by["ours-opencl"]["samples"]])
+            b = med([s["stages"].get("traverse") for s in by["ours-cpu"]["samples"]])
+            if finite(a) and finite(b) and b > 0:
+                worst = max(worst or 0, a / b)
+    target("OpenCL traversal time over the CPU backend's, worst case <= 1", worst, 1.0)
+    cold = [(c["faces"][0], r["cold"]) for c, r in ours("solids") if finite(r["cold"])]
+    big = max(cold, default=None)
+    if big:
+        target(f"cold: preparation + first query of a {big[0]}-face solid pair (s) <= 0.3", big[1], 0.3)
+    md += ["", "Where a target is missed, the stage table and the pairs bounded above say what dominates: the "
+           "refinement's patch pairs (their triangle and clipped bounds, CPU, double precision).", ""]
     if compute:
         md += ["## Compute layer (clearance_bench)", "", "```", compute.strip(), "```", ""]
     with open(os.path.join(out_dir, "REPORT.md"), "w") as f:

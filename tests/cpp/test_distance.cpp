@@ -58,10 +58,21 @@ gp_Pnt occt_point(const Placed& p, const Witness& w) {
   return BRep_Tool::Surface(f)->Value(w.uv.x, w.uv.y);
 }
 
+// The witness lies in OCCT's face: the model's face is trimmed by polylines within
+// their loop's deviation of the exact pcurves (clearance/model.h), so a witness of the
+// model lies inside OCCT's face or that close to its edge (brep/witness_check.h moves
+// it onto the face for the user).
 bool occt_inside(const Placed& p, const Witness& w) {
   TopTools_IndexedMapOfShape faces;
   TopExp::MapShapes(p.shape, TopAbs_FACE, faces);
-  const TopAbs_State s = BRepClass_FaceClassifier(TopoDS::Face(faces(w.face_id)), gp_Pnt2d(w.uv.x, w.uv.y), 1e-6).State();
+  const Face& f = p.body->model.faces[w.face];
+  double deviation = 0;
+  for (const TrimLoop& l : f.loops) deviation = std::max(deviation, l.deviation);
+  // (s, t) to (u, v): the map's stretch over the face (1 for planes and B-splines).
+  const Vec2 a = f.param_map.to_original({w.st.x - 1e-6, w.st.y - 1e-6}), b = f.param_map.to_original({w.st.x + 1e-6, w.st.y + 1e-6});
+  const double stretch = std::max(std::fabs(b.x - a.x), std::fabs(b.y - a.y)) / 2e-6;
+  const double tol = std::max(1e-6, 1.01 * deviation * stretch);
+  const TopAbs_State s = BRepClass_FaceClassifier(TopoDS::Face(faces(w.face_id)), gp_Pnt2d(w.uv.x, w.uv.y), tol).State();
   return s == TopAbs_IN || s == TopAbs_ON;
 }
 
@@ -92,11 +103,11 @@ void check_result(const std::string& name, const DistanceResult& r, const Placed
   // The witnesses lie on the original faces at the returned (u, v), inside them.
   const double scale = 1e-9 * (1 + b.body->model.size);
   EXPECT_LE(dist(r.w2.point, occt_point(b, r.w2)), scale);
-  EXPECT_TRUE(occt_inside(b, r.w2));
+  EXPECT_TRUE(occt_inside(b, r.w2)) << "Face" << r.w2.face_id << " at (" << r.w2.uv.x << ", " << r.w2.uv.y << ")";
   expect_on_edge(b, r.w2);
   if (a) {
     EXPECT_LE(dist(r.w1.point, occt_point(*a, r.w1)), scale);
-    EXPECT_TRUE(occt_inside(*a, r.w1));
+    EXPECT_TRUE(occt_inside(*a, r.w1)) << "Face" << r.w1.face_id << " at (" << r.w1.uv.x << ", " << r.w1.uv.y << ")";
     expect_on_edge(*a, r.w1);
     double value = brep_extrema;
     if (std::isnan(value)) {

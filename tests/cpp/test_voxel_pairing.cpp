@@ -60,4 +60,28 @@ TEST(VoxelPairing, CandidatesHoldEveryCloseFacePair) {
   EXPECT_GT(pruned, 0) << "the voxel stage pruned nothing";
 }
 
+// The query with voxel pairing first (DistanceRequest::voxel_face_pairs = 0, as for
+// bodies of more than a thousand faces each) certifies the same distance as the one
+// that sends every root pair to the hierarchy.
+TEST(VoxelPairing, QueriesThroughTheVoxelStageAgree) {
+  const auto shapes = generated_shapes();
+  std::vector<TopoDS_Shape> picks;
+  for (const auto& s : shapes)
+    if (s.name == "filleted_block" || s.name == "block_with_hole") picks.push_back(s.shape);
+  ASSERT_EQ(picks.size(), 2u);
+  auto a = prepare_on(brep::model_from_shape(picks[0]), "cpu"), b = prepare_on(brep::model_from_shape(picks[1]), "cpu");
+  std::mt19937 rng(5);
+  DistanceRequest voxels;
+  voxels.voxel_face_pairs = 0;
+  for (int k = 0; k < 4; ++k) {
+    set_placement(*b, random_motion(rng, 40));
+    const DistanceResult direct = distance(*a, *b), staged = distance(*a, *b, voxels);
+    EXPECT_GT(staged.stats.t_voxels, 0);
+    EXPECT_EQ(direct.stats.t_voxels, 0);
+    EXPECT_TRUE(staged.tolerance_reached && direct.tolerance_reached);
+    EXPECT_LE(staged.lower, direct.upper);
+    EXPECT_LE(direct.lower, staged.upper);
+  }
+}
+
 }  // namespace clearance::test

@@ -86,13 +86,27 @@ class ClusterTest(unittest.TestCase):
             (p["a"], p["b"]): (p["status"], p["lower"], p["upper"], p["element1"], p["element2"], p["point1"],
                                p["point2"], p["measured"]) for p in data["pairs"]}
 
+    def assertSameAnswers(self, remote, local):
+        """The verdicts and elements exactly, the bounds to 1e-12, the witnesses to 1e-6 of the parts: a
+        worker gets its parts through a BREP round trip, which may move their geometry in the last bits,
+        and a witness on a continuum of closest points (a pin in its hole) may then slide along it."""
+        (fr, pr, rr), (fl, pl, rl) = self.answers(remote), self.answers(local)
+        self.assertEqual((fr, pr, rr.keys()), (fl, pl, rl.keys()))
+        for key, r in rr.items():
+            l = rl[key]
+            self.assertEqual((r[0], r[3], r[4], r[7]), (l[0], l[3], l[4], l[7]), key)
+            for k in (1, 2):
+                self.assertAlmostEqual(r[k], l[k], delta=1e-12 * (1 + abs(l[k])), msg=key)
+            for k in (5, 6):
+                self.assertLess(max(abs(a - b) for a, b in zip(r[k], l[k])), 1e-6 * 30, key)  # the parts span 30 mm
+
     def test_check_on_the_cluster_equals_the_local_run(self):
         for args in (("--min-clearance", "0.5"), ("--min-clearance", "0.5", "--all-distances")):
             code, local, err = self.run_check(*args)
             self.assertEqual(code, 1, err)
             code, remote, err = self.run_check(*args, "--scheduler", self.address)
             self.assertEqual(code, 1, err)
-            self.assertEqual(self.answers(remote), self.answers(local))
+            self.assertSameAnswers(remote, local)
             self.assertGreaterEqual(len(self.answers(local)[2]), 6)
 
     def test_analysis_on_the_cluster_equals_the_local_run(self):
@@ -128,7 +142,7 @@ class ClusterTest(unittest.TestCase):
             time.sleep(0.2)
         code, remote, err = self.run_check("--min-clearance", "0.5", "--scheduler", self.address)
         self.assertEqual(code, 1, err)
-        self.assertEqual(self.answers(remote), self.answers(local))
+        self.assertSameAnswers(remote, local)
 
 
 if __name__ == "__main__":

@@ -25,6 +25,11 @@ struct DistanceRequest {
   // lower >= 2 tolerance passes, clear of touching; touching is the classification's.)
   double minimum_clearance = -1;
   std::function<bool()> cancelled;    // polled between levels and rounds: true stops with the interval so far
+  // Above this many face pairs, voxel pairing (paper sec. 5.4) picks the candidate face
+  // pairs first; up to it, all root pairs go to the hierarchy in one launch, which is
+  // cheaper: a box pair costs about 10 ns on a CPU core, so 163 x 163 faces
+  // (NIST_MBE_PMI_5) take 1-2 ms there against 8-12 ms of voxel pairing.
+  long voxel_face_pairs = 1 << 20;
 };
 
 struct Witness {

@@ -40,9 +40,6 @@ constexpr double kBytesPerRefinedPair = 128, kBytesPerTraversalPair = 64;
 // Beyond this many voxel pairs the voxel stage stops pruning (all face pairs go on):
 // the hierarchy prunes those faster than more voxel levels would.
 constexpr long kVoxelPairCap = 1 << 18;
-// Up to this many face pairs the root pairs go to the hierarchy in one launch:
-// cheaper than building the voxel pyramids (tens of ms on a CPU).
-constexpr long kVoxelMinFacePairs = 1 << 12;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -384,7 +381,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   std::vector<int> frontier, leaf_pairs;
   const auto ra = A.roots(), rb = B.roots();
   if (ra.empty() || rb.empty()) throw InputError("a body has no face left inside its trims");
-  if (A.body && B.body && long(ra.size()) * long(rb.size()) > kVoxelMinFacePairs) {
+  if (A.body && B.body && long(ra.size()) * long(rb.size()) > req.voxel_face_pairs) {
     // Voxel pairing first (sec. 5.4), pruned against the best distance of the faces' real points.
     const auto tv = Clock::now();
     std::vector<int> roots;
@@ -517,15 +514,47 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       if (p.lower < low) { low = p.lower; theorem_k = pa[p.a].k + pb[p.b].k; }
   }
 
-  // Moves q to the edge sample nearest to it: a point of the exact pcurve, so of the
-  // face's edge (name_element names it when it is the final witness).
-  auto snap_to_edge = [](const Face& f, PolishPoint& q) {
-    double d = INFINITY;
-    for (const EdgeUse& e : f.edges)
-      for (const Vec2& st : e.st) {
-        const double x = std::hypot(st.x - q.st.x, st.y - q.st.y);
-        if (x < d) { d = x; q.st = st; }
+  // Moves `off` onto its face's boundary, to the point nearest `other` near where it
+  // left the face: the trim polygon's segment nearest to it in (s, t) and that segment's
+  // neighbours, searched along the exact ones (straight pcurves: every point is the
+  // edge's) by golden section, at the end points (samples of the exact pcurve) on the
+  // others. Every candidate is a point of the face's edge.
+  auto to_boundary = [](const Side& side, PolishPoint& off, const Vec3& other) {
+    const std::vector<TrimSegment>& segs = side.body->trim_segments[off.face];
+    if (segs.empty()) return false;
+    auto seg_distance = [&](const TrimSegment& g) {
+      const double lx = g.b.x - g.a.x, ly = g.b.y - g.a.y, len2 = lx * lx + ly * ly;
+      const double f = len2 > 0 ? std::clamp(((off.st.x - g.a.x) * lx + (off.st.y - g.a.y) * ly) / len2, 0.0, 1.0) : 0.0;
+      return std::hypot(off.st.x - g.a.x - f * lx, off.st.y - g.a.y - f * ly);
+    };
+    size_t k = 0;
+    double near = INFINITY;
+    for (size_t n = 0; n < segs.size(); ++n)
+      if (const double d = seg_distance(segs[n]); d < near) { near = d; k = n; }
+    double best_d = INFINITY;
+    Vec2 best_st = off.st;
+    auto at = [&](const TrimSegment& g, double f) { return Vec2{g.a.x + f * (g.b.x - g.a.x), g.a.y + f * (g.b.y - g.a.y)}; };
+    auto gap = [&](Vec2 st) { return norm(placed_point(*side.body, off.face, st.x, st.y) - other); };
+    auto consider = [&](Vec2 st) {
+      if (const double d = gap(st); d < best_d) { best_d = d; best_st = st; }
+    };
+    for (size_t n = k ? k - 1 : 0; n <= std::min(k + 1, segs.size() - 1); ++n) {
+      const TrimSegment& g = segs[n];
+      consider(g.a);
+      consider(g.b);
+      if (g.deviation != 0) continue;
+      double lo = 0, hi = 1;  // golden section on the straight segment
+      constexpr double r = 0.6180339887498949;
+      double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo), f1 = gap(at(g, x1)), f2 = gap(at(g, x2));
+      for (int it = 0; it < 40 && hi - lo > 1e-12; ++it) {
+        if (f1 < f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - r * (hi - lo); f1 = gap(at(g, x1)); }
+        else { lo = x1; x1 = x2; f1 = f2; x2 = lo + r * (hi - lo); f2 = gap(at(g, x2)); }
       }
+      consider(at(g, f1 < f2 ? x1 : x2));
+    }
+    off.st = best_st;
+    off.point = placed_point(*side.body, off.face, off.st.x, off.st.y);
+    return true;
   };
   auto polish = [&](const Pair& p) {
     const auto t1 = Clock::now();
@@ -535,19 +564,24 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     double d = polish_pair(qa, qb);
     bool ok_a = !A.body || on_face(A.body->model.faces[qa.face], qa.st);
     bool ok_b = !B.body || on_face(B.body->model.faces[qb.face], qb.st);
-    // A point that left its face's trims goes to the nearest trim vertex (a point of
-    // the face's edge); the other side is then polished against it.
+    // A point that left its face's trims goes onto the face's boundary, to the point
+    // nearest the other side's (to_boundary), and the other side is polished against
+    // it; a few turns of the two find the closest points of an edge and a face.
     for (int pass = 0; pass < 2 && !(ok_a && ok_b); ++pass) {
       const bool fix_a = !ok_a;
       PolishPoint& off = fix_a ? qa : qb;
       PolishPoint& other = fix_a ? qb : qa;
       const Side& side = fix_a ? A : B;
       const Side& other_side = fix_a ? B : A;
-      snap_to_edge(side.body->model.faces[off.face], off);
-      off.point = placed_point(*side.body, off.face, off.st.x, off.st.y);
-      PolishPoint fixed{nullptr, off.face, off.st, off.point};
-      d = polish_pair(fixed, other);
-      const bool other_ok = !other_side.body || on_face(other_side.body->model.faces[other.face], other.st);
+      bool other_ok = false;
+      for (int turn = 0; turn < 4; ++turn) {
+        if (!to_boundary(side, off, other.point)) break;
+        PolishPoint fixed{nullptr, off.face, off.st, off.point};
+        const double before = d;
+        d = polish_pair(fixed, other);
+        other_ok = !other_side.body || on_face(other_side.body->model.faces[other.face], other.st);
+        if (!other_ok || !(d < before * (1 - 1e-12))) break;
+      }
       ok_a = fix_a ? true : other_ok;
       ok_b = fix_a ? other_ok : true;
     }
