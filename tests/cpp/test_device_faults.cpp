@@ -60,7 +60,9 @@ TEST(DeviceFaults, MidQueryFaultFallsBack) {
   set_placement(*db, m);
   set_placement(*cb, m);
   testing::internal::CaptureStderr();
-  const DistanceResult x = distance(*da, *db);
+  DistanceRequest on_device;
+  on_device.device_min_pairs = 0;  // every level on the device, so that the fault is met
+  const DistanceResult x = distance(*da, *db, on_device);
   const std::string notice = testing::internal::GetCapturedStderr();
   EXPECT_NE(notice.find("CL_OUT_OF_RESOURCES"), std::string::npos) << notice;
   EXPECT_NE(notice.find("using the CPU backend"), std::string::npos) << notice;
@@ -76,7 +78,7 @@ TEST(DeviceFaults, MidQueryFaultFallsBack) {
   EXPECT_EQ(distance(*da, *db).upper, distance(*ca, *cb).upper);
   // A body whose OpenCL device was asked for by name reports the fault.
   const auto oa = prepare_on(a, "opencl");
-  EXPECT_THROW(distance(*oa, *cb), DeviceError);
+  EXPECT_THROW(distance(*oa, *cb, on_device), DeviceError);
 }
 
 }  // namespace clearance::test

@@ -30,6 +30,11 @@ struct DistanceRequest {
   // cheaper: a box pair costs about 10 ns on a CPU core, so 163 x 163 faces
   // (NIST_MBE_PMI_5) take 1-2 ms there against 8-12 ms of voxel pairing.
   long voxel_face_pairs = 1 << 20;
+  // Traversal levels of fewer node pairs run on the CPU backend whatever the bodies'
+  // device: a device launch costs more than they do (PoCL: 0.2-1 ms a launch; the CPU
+  // backend bounds about 1e8 box pairs a second). The answers are the same (the same
+  // element functions). 0: every level on the bodies' device.
+  long device_min_pairs = 1 << 16;
 };
 
 struct Witness {

@@ -17,6 +17,7 @@
 #include "clearance/distance.h"
 #include "clearance/errors.h"
 #include "clearance/trims.h"
+#include "compute/select.h"
 #include "query/body.h"
 #include "query/continuum.h"
 #include "query/newton.h"
@@ -257,6 +258,10 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   const Body* any = A.body ? A.body : B.body;
   const std::shared_ptr<compute::Backend> held = any->backend;  // kept alive if a fallback swaps it
   compute::Backend& backend = *held;
+  const std::shared_ptr<compute::Backend> host = compute::select_backend("cpu");  // small levels (device_min_pairs)
+  auto level_backend = [&](size_t pairs) -> compute::Backend& {
+    return long(pairs) < req.device_min_pairs ? *host : backend;
+  };
   DistanceResult res;
   res.stats.device = backend.name();
   const double size = scene_size(A, B);
@@ -376,6 +381,79 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   };
   double settled_floor = INFINITY;  // the least bound of the node pairs their continuum settled
 
+  // Moves `off` onto its face's boundary, to the point nearest `other` near where it
+  // left the face: the trim polygon's segment nearest to it in (s, t) and that segment's
+  // neighbours, searched along the exact ones (straight pcurves: every point is the
+  // edge's) by golden section, at the end points (samples of the exact pcurve) on the
+  // others. Every candidate is a point of the face's edge.
+  auto to_boundary = [](const Side& side, PolishPoint& off, const Vec3& other) {
+    const std::vector<TrimSegment>& segs = side.body->trim_segments[off.face];
+    if (segs.empty()) return false;
+    auto seg_distance = [&](const TrimSegment& g) {
+      const double lx = g.b.x - g.a.x, ly = g.b.y - g.a.y, len2 = lx * lx + ly * ly;
+      const double f = len2 > 0 ? std::clamp(((off.st.x - g.a.x) * lx + (off.st.y - g.a.y) * ly) / len2, 0.0, 1.0) : 0.0;
+      return std::hypot(off.st.x - g.a.x - f * lx, off.st.y - g.a.y - f * ly);
+    };
+    size_t k = 0;
+    double near = INFINITY;
+    for (size_t n = 0; n < segs.size(); ++n)
+      if (const double d = seg_distance(segs[n]); d < near) { near = d; k = n; }
+    double best_d = INFINITY;
+    Vec2 best_st = off.st;
+    auto at = [&](const TrimSegment& g, double f) { return Vec2{g.a.x + f * (g.b.x - g.a.x), g.a.y + f * (g.b.y - g.a.y)}; };
+    auto gap = [&](Vec2 st) { return norm(placed_point(*side.body, off.face, st.x, st.y) - other); };
+    auto consider = [&](Vec2 st) {
+      if (const double d = gap(st); d < best_d) { best_d = d; best_st = st; }
+    };
+    for (size_t n = k ? k - 1 : 0; n <= std::min(k + 1, segs.size() - 1); ++n) {
+      const TrimSegment& g = segs[n];
+      consider(g.a);
+      consider(g.b);
+      if (g.deviation != 0) continue;
+      double lo = 0, hi = 1;  // golden section on the straight segment
+      constexpr double r = 0.6180339887498949;
+      double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo), f1 = gap(at(g, x1)), f2 = gap(at(g, x2));
+      for (int it = 0; it < 40 && hi - lo > 1e-12; ++it) {
+        if (f1 < f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - r * (hi - lo); f1 = gap(at(g, x1)); }
+        else { lo = x1; x1 = x2; f1 = f2; x2 = lo + r * (hi - lo); f2 = gap(at(g, x2)); }
+      }
+      consider(at(g, f1 < f2 ? x1 : x2));
+    }
+    off.st = best_st;
+    off.point = placed_point(*side.body, off.face, off.st.x, off.st.y);
+    return true;
+  };
+  // Newton from (qa, qb) (query/newton.h), offered as witnesses when both end on their faces.
+  auto polish_from = [&](PolishPoint qa, PolishPoint qb) {
+    const auto t1 = Clock::now();
+    double d = polish_pair(qa, qb);
+    bool ok_a = !A.body || on_face(A.body->model.faces[qa.face], qa.st);
+    bool ok_b = !B.body || on_face(B.body->model.faces[qb.face], qb.st);
+    // A point that left its face's trims goes onto the face's boundary, to the point
+    // nearest the other side's (to_boundary), and the other side is polished against
+    // it; a few turns of the two find the closest points of an edge and a face.
+    for (int pass = 0; pass < 2 && !(ok_a && ok_b); ++pass) {
+      const bool fix_a = !ok_a;
+      PolishPoint& off = fix_a ? qa : qb;
+      PolishPoint& other = fix_a ? qb : qa;
+      const Side& side = fix_a ? A : B;
+      const Side& other_side = fix_a ? B : A;
+      bool other_ok = false;
+      for (int turn = 0; turn < 4; ++turn) {
+        if (!to_boundary(side, off, other.point)) break;
+        PolishPoint fixed{nullptr, off.face, off.st, off.point};
+        const double before = d;
+        d = polish_pair(fixed, other);
+        other_ok = !other_side.body || on_face(other_side.body->model.faces[other.face], other.st);
+        if (!other_ok || !(d < before * (1 - 1e-12))) break;
+      }
+      ok_a = fix_a ? true : other_ok;
+      ok_b = fix_a ? other_ok : true;
+    }
+    if (ok_a && ok_b) offer(best, d, make_witness(A, qa.face, qa.st, qa.point), make_witness(B, qb.face, qb.st, qb.point));
+    res.stats.t_polish += since(t1);
+  };
+
   // 1. Traversal.
   auto t0 = Clock::now();
   std::vector<int> frontier, leaf_pairs;
@@ -404,8 +482,20 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   std::string traversal_reason;       // and why it gave them up
   while (!frontier.empty()) {
     res.stats.pairs_per_level.push_back(long(frontier.size() / 2));
-    backend.box_pairs_minmax(A.boxes(), B.boxes(), frontier, mm);
+    compute::Backend& here = level_backend(frontier.size() / 2);
+    here.box_pairs_minmax(A.boxes(), B.boxes(), frontier, mm);
     offer_reps(frontier, &mm);
+    // Boxes that touch within the target: likely contact or interference. Newton from the
+    // real points under the nearest pair finds where the faces meet, and the query stops
+    // at once (below) instead of refining down to the leaves.
+    if (!mm.empty() && best.d > target) {
+      const size_t at = size_t(std::min_element(mm.begin(), mm.end(), [](const MinMax& x, const MinMax& y) { return x.min < y.min; }) - mm.begin());
+      Vec3 qa, qb;
+      int fa, fb;
+      Vec2 sa, sb;
+      if (mm[at].min <= target && A.rep(frontier[2 * at], qa, fa, sa) && B.rep(frontier[2 * at + 1], qb, fb, sb))
+        polish_from({A.body, fa, sa, qa}, {B.body, fb, sb, qb});
+    }
     // Touching within the target, or a decision already failed: nothing below 0 to find,
     // or nothing more to know. The frontier's box distances bound the rest from below.
     if (best.d <= target || decided(INFINITY) < 0) {
@@ -416,7 +506,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       res.stop_reason = traversal_reason = best.d <= target ? "tolerance met" : "decided";
       break;
     }
-    backend.compact_below(mm, frontier, compute::round_up(cutoff()), kept);
+    here.compact_below(mm, frontier, compute::round_up(cutoff()), kept);
     frontier.clear();
     if (continua) {
       size_t n = 0;
@@ -441,7 +531,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       else inner.insert(inner.end(), {kept[i], kept[i + 1]});
     }
     if (inner.empty()) break;
-    backend.expand_pairs(A.children(), B.children(), inner, expanded);
+    level_backend(inner.size() / 2).expand_pairs(A.children(), B.children(), inner, expanded);
     for (size_t i = 0; i < expanded.size(); i += 2)
       if (expanded[i] >= 0) frontier.insert(frontier.end(), {expanded[i], expanded[i + 1]});
     const char* why = long(frontier.size() / 2) > traversal_cap ? "pair cap in the traversal"
@@ -449,7 +539,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     if (why) {
       // Dropping the frontier would drop candidates: its box distances bound the result from below.
       res.stop_reason = traversal_reason = why;
-      backend.box_pairs_minmax(A.boxes(), B.boxes(), frontier, mm);
+      level_backend(frontier.size() / 2).box_pairs_minmax(A.boxes(), B.boxes(), frontier, mm);
       for (const MinMax& x : mm) traversal_floor = std::min(traversal_floor, double(x.min));
       break;
     }
@@ -514,79 +604,12 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       if (p.lower < low) { low = p.lower; theorem_k = pa[p.a].k + pb[p.b].k; }
   }
 
-  // Moves `off` onto its face's boundary, to the point nearest `other` near where it
-  // left the face: the trim polygon's segment nearest to it in (s, t) and that segment's
-  // neighbours, searched along the exact ones (straight pcurves: every point is the
-  // edge's) by golden section, at the end points (samples of the exact pcurve) on the
-  // others. Every candidate is a point of the face's edge.
-  auto to_boundary = [](const Side& side, PolishPoint& off, const Vec3& other) {
-    const std::vector<TrimSegment>& segs = side.body->trim_segments[off.face];
-    if (segs.empty()) return false;
-    auto seg_distance = [&](const TrimSegment& g) {
-      const double lx = g.b.x - g.a.x, ly = g.b.y - g.a.y, len2 = lx * lx + ly * ly;
-      const double f = len2 > 0 ? std::clamp(((off.st.x - g.a.x) * lx + (off.st.y - g.a.y) * ly) / len2, 0.0, 1.0) : 0.0;
-      return std::hypot(off.st.x - g.a.x - f * lx, off.st.y - g.a.y - f * ly);
-    };
-    size_t k = 0;
-    double near = INFINITY;
-    for (size_t n = 0; n < segs.size(); ++n)
-      if (const double d = seg_distance(segs[n]); d < near) { near = d; k = n; }
-    double best_d = INFINITY;
-    Vec2 best_st = off.st;
-    auto at = [&](const TrimSegment& g, double f) { return Vec2{g.a.x + f * (g.b.x - g.a.x), g.a.y + f * (g.b.y - g.a.y)}; };
-    auto gap = [&](Vec2 st) { return norm(placed_point(*side.body, off.face, st.x, st.y) - other); };
-    auto consider = [&](Vec2 st) {
-      if (const double d = gap(st); d < best_d) { best_d = d; best_st = st; }
-    };
-    for (size_t n = k ? k - 1 : 0; n <= std::min(k + 1, segs.size() - 1); ++n) {
-      const TrimSegment& g = segs[n];
-      consider(g.a);
-      consider(g.b);
-      if (g.deviation != 0) continue;
-      double lo = 0, hi = 1;  // golden section on the straight segment
-      constexpr double r = 0.6180339887498949;
-      double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo), f1 = gap(at(g, x1)), f2 = gap(at(g, x2));
-      for (int it = 0; it < 40 && hi - lo > 1e-12; ++it) {
-        if (f1 < f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - r * (hi - lo); f1 = gap(at(g, x1)); }
-        else { lo = x1; x1 = x2; f1 = f2; x2 = lo + r * (hi - lo); f2 = gap(at(g, x2)); }
-      }
-      consider(at(g, f1 < f2 ? x1 : x2));
-    }
-    off.st = best_st;
-    off.point = placed_point(*side.body, off.face, off.st.x, off.st.y);
-    return true;
-  };
-  auto polish = [&](const Pair& p) {
-    const auto t1 = Clock::now();
+
+
+  auto polish = [&](const Pair& p) {  // from the centres of a patch pair
     const Patch &x = pa[p.a], &y = pb[p.b];
-    PolishPoint qa{A.body, x.face, {0.5 * (x.s0 + x.s1), 0.5 * (x.t0 + x.t1)}, A.point};
-    PolishPoint qb{B.body, y.face, {0.5 * (y.s0 + y.s1), 0.5 * (y.t0 + y.t1)}, B.point};
-    double d = polish_pair(qa, qb);
-    bool ok_a = !A.body || on_face(A.body->model.faces[qa.face], qa.st);
-    bool ok_b = !B.body || on_face(B.body->model.faces[qb.face], qb.st);
-    // A point that left its face's trims goes onto the face's boundary, to the point
-    // nearest the other side's (to_boundary), and the other side is polished against
-    // it; a few turns of the two find the closest points of an edge and a face.
-    for (int pass = 0; pass < 2 && !(ok_a && ok_b); ++pass) {
-      const bool fix_a = !ok_a;
-      PolishPoint& off = fix_a ? qa : qb;
-      PolishPoint& other = fix_a ? qb : qa;
-      const Side& side = fix_a ? A : B;
-      const Side& other_side = fix_a ? B : A;
-      bool other_ok = false;
-      for (int turn = 0; turn < 4; ++turn) {
-        if (!to_boundary(side, off, other.point)) break;
-        PolishPoint fixed{nullptr, off.face, off.st, off.point};
-        const double before = d;
-        d = polish_pair(fixed, other);
-        other_ok = !other_side.body || on_face(other_side.body->model.faces[other.face], other.st);
-        if (!other_ok || !(d < before * (1 - 1e-12))) break;
-      }
-      ok_a = fix_a ? true : other_ok;
-      ok_b = fix_a ? other_ok : true;
-    }
-    if (ok_a && ok_b) offer(best, d, make_witness(A, qa.face, qa.st, qa.point), make_witness(B, qb.face, qb.st, qb.point));
-    res.stats.t_polish += since(t1);
+    polish_from({A.body, x.face, {0.5 * (x.s0 + x.s1), 0.5 * (x.t0 + x.t1)}, A.point},
+                {B.body, y.face, {0.5 * (y.s0 + y.s1), 0.5 * (y.t0 + y.t1)}, B.point});
   };
 
   double lower = 0;

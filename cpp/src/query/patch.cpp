@@ -66,24 +66,27 @@ double patch_lower_bound(const Patch& a, const Patch& b, double margin, double c
   box_of(b, blo, bhi);
   const Vec3 gap{std::max({0.0, alo.x - bhi.x, blo.x - ahi.x}), std::max({0.0, alo.y - bhi.y, blo.y - ahi.y}),
                  std::max({0.0, alo.z - bhi.z, blo.z - ahi.z})};
-  const double box = norm(gap);
+  double best = norm(gap);
+  // Separating axes: both bodies' frames (flat faces stay flat there) and the centres' direction.
+  Vec3 ca, cb;
+  for (int i = 0; i < 4; ++i) { ca += 0.25 * a.corner[i]; cb += 0.25 * b.corner[i]; }
+  Vec3 axes[7];
+  int naxes = 0;
+  for (const compute::Motion* m : {a.frame, b.frame})
+    if (m)
+      for (int j = 0; j < 3; ++j) axes[naxes++] = {(*m)[j], (*m)[3 + j], (*m)[6 + j]};
+  const Vec3 d = cb - ca;
+  if (norm(d) > 0) axes[naxes++] = (1.0 / norm(d)) * d;
+  for (int k = 0; k < naxes; ++k) best = std::max(best, projected_gap(a, b, axes[k]));
+  // Above the cutoff already: the pair goes, whatever its triangles say.
+  if (best - margin > cutoff) return best - margin;
   // Triangles (c0, c1, c3) and (c0, c3, c2): the same diagonal as the leaf kernels' interpolant.
   const Vec3 ta[2][3] = {{a.corner[0], a.corner[1], a.corner[3]}, {a.corner[0], a.corner[3], a.corner[2]}};
   const Vec3 tb[2][3] = {{b.corner[0], b.corner[1], b.corner[3]}, {b.corner[0], b.corner[3], b.corner[2]}};
   double tri = INFINITY;
   for (const auto& x : ta)
     for (const auto& y : tb) tri = std::min(tri, triangle_triangle_distance(x, y));
-  double best = std::max(box, tri - a.k - b.k);
-  // Separating axes: both bodies' frames (flat faces stay flat there) and the centres' direction.
-  Vec3 ca, cb;
-  for (int i = 0; i < 4; ++i) { ca += 0.25 * a.corner[i]; cb += 0.25 * b.corner[i]; }
-  std::vector<Vec3> axes;
-  for (const compute::Motion* m : {a.frame, b.frame})
-    if (m)
-      for (int j = 0; j < 3; ++j) axes.push_back({(*m)[j], (*m)[3 + j], (*m)[6 + j]});
-  const Vec3 d = cb - ca;
-  if (norm(d) > 0) axes.push_back((1.0 / norm(d)) * d);
-  for (const Vec3& n : axes) best = std::max(best, projected_gap(a, b, n));
+  best = std::max(best, tri - a.k - b.k);
   // Boundary patches: the same over their pieces inside the trims.
   if ((a.clip || b.clip) && best - margin <= cutoff) {  // the costly part, only where it can matter
     if ((a.clip && a.clip->empty()) || (b.clip && b.clip->empty())) return INFINITY;
