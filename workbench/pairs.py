@@ -114,6 +114,7 @@ class BoxResult:
     overlap_volume = None
     theorem1_bound = theorem2_bound = 0.0
     witness_offsets = (0.0, 0.0)
+    model_tolerance = None
     warnings = ()
     stats = None
     __slots__ = ("lower",)  # a large assembly holds hundreds of thousands of these
@@ -134,7 +135,7 @@ class BoxResult:
 _BLANK_ROW = {"distance": None, "lower": None, "upper": None, "tolerance": None, "tolerance_reached": False,
               "stop_reason": "", "status": "error", "decision": None, "point1": None, "point2": None,
               "element1": None, "element2": None, "face1": None, "face2": None, "uv1": None, "uv2": None,
-              "t1": None, "t2": None, "overlap_volume": None, "stats": {}, "warnings": []}
+              "t1": None, "t2": None, "overlap_volume": None, "model_tolerance": None, "stats": {}, "warnings": []}
 
 
 def pair_row(label1, label2, result, minimum_clearance, seconds=0.0, error=""):

@@ -35,6 +35,9 @@ class Result:
     `warnings`: what the result cannot vouch for (faces that could not be
     converted and were left out, faces approximated because they have no exact
     NURBS form, an input failing OCCT's validity check).
+    `model_tolerance`: the shapes' own tolerance (OCCT's, of the vertex, edge or
+    face each witness lies on; the larger of the two): the model's edges may lie
+    that far from its faces there. A tolerance asked for below it gets a warning.
     `witness_offsets`: how far each witness of the NURBS model lay from its face
     of the original shape before it was moved onto it (an approximated face's
     allowance, or a trim polyline's deviation from a curved trim).
@@ -68,6 +71,7 @@ class Result:
         self.theorem2_bound = m.theorem2_bound
         self.stats = m.stats
         self.warnings = list(m.warnings)  # faces left out, approximated faces, an invalid input shape
+        self.model_tolerance = m.model_tolerance
         # How far each witness of the model lay from its element of the shape before it was
         # moved onto it: an approximated face's allowance, a trim polyline's deviation.
         offsets = tuple(m.witness_offsets)
@@ -84,7 +88,8 @@ class Result:
                 "uv1": list(self.uv1) if self.uv1 else None, "uv2": list(self.uv2) if self.uv2 else None,
                 "overlap_volume": self.overlap_volume,
                 "theorem1_bound": self.theorem1_bound, "theorem2_bound": self.theorem2_bound, "stats": self.stats,
-                "witness_offsets": list(self.witness_offsets), "warnings": self.warnings}
+                "witness_offsets": list(self.witness_offsets), "model_tolerance": self.model_tolerance,
+                "warnings": self.warnings}
 
     def __repr__(self):
         reach = "" if self.tolerance_reached else f", {self.stop_reason}"

@@ -195,6 +195,8 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("witness_offsets", [](const brep::Measurement& x) {
         return py::make_tuple(x.check.offset[0], x.check.offset[1]); })
       .def_property_readonly("warnings", [](const brep::Measurement& x) { return x.warnings; })
+      .def_property_readonly("model_tolerance", [](const brep::Measurement& x) { return x.model_tolerance; },
+                             "the shapes' own (OCCT) tolerance at the witnesses' elements, the larger of the two")
       .def_property_readonly("stats", [](const brep::Measurement& x) { return stats_dict(x.distance.stats); },
                              "time per stage, pairs per hierarchy level, candidate face pairs, device");
 

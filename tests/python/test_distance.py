@@ -70,6 +70,24 @@ class DistanceTest(unittest.TestCase):
         check(self, r, 34 ** 0.5, (box,))
         self.assertTrue(r.element1.startswith("Edge"), r.element1)
 
+    def test_model_tolerance(self):
+        """The shapes' own tolerance at the witnesses is reported, and a tolerance asked for below it is
+        warned about: the certificate is of the faces as given."""
+        box = Part.makeBox(10, 10, 10)
+        loose = Part.makeBox(10, 10, 10, FreeCAD.Vector(12, 0, 0))
+        loose.fixTolerance(0.01)  # OCCT's tolerance of every vertex, edge and face: 0.01
+        r = clearance.distance(box, box.copy().translated(FreeCAD.Vector(12, 0, 0)))
+        self.assertLess(r.model_tolerance, 1e-6)
+        self.assertEqual(r.warnings, [])
+        r = clearance.distance(box, loose)
+        self.assertAlmostEqual(r.model_tolerance, 0.01, delta=1e-12)
+        self.assertEqual(len(r.warnings), 1, r.warnings)
+        self.assertIn("own tolerance", r.warnings[0])
+        self.assertEqual(r.as_dict()["model_tolerance"], r.model_tolerance)
+        r = clearance.distance(box, loose, tolerance=0.05)  # coarser than the model: nothing to warn of
+        self.assertEqual(r.warnings, [])
+        self.assertAlmostEqual(r.distance, 2.0, delta=0.05)
+
     def test_placements_and_prepared_bodies(self):
         box, ball = Part.makeBox(10, 10, 10), Part.makeSphere(3, FreeCAD.Vector(20, 5, 5))
         moved = FreeCAD.Placement(FreeCAD.Vector(-5, 0, 0), FreeCAD.Rotation())

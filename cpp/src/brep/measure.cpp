@@ -1,9 +1,40 @@
 #include "brep/measure.h"
 
+#include <BRep_Tool.hxx>
+#include <TopoDS.hxx>
+
+#include <algorithm>
+#include <cstdio>
+
 #include "brep/free_elements.h"
 #include "query/body.h"
 
 namespace clearance::brep {
+
+namespace {
+
+// OCCT's tolerance of the element the witness lies on: its vertex, else its edge, else its face.
+double element_tolerance(const PreparedShape& s, const Witness& w) {
+  if (w.vertex_id && w.vertex_id <= s.vertices.Extent()) return BRep_Tool::Tolerance(TopoDS::Vertex(s.vertices(w.vertex_id)));
+  if (w.edge_id && w.edge_id <= s.edges.Extent()) return BRep_Tool::Tolerance(TopoDS::Edge(s.edges(w.edge_id)));
+  if (w.face_id && w.face_id <= s.faces.Extent()) return BRep_Tool::Tolerance(TopoDS::Face(s.faces(w.face_id)));
+  return 0;
+}
+
+void note_model_tolerance(const PreparedShape* a, const PreparedShape& b, Measurement& m) {
+  m.model_tolerance = std::max(a ? element_tolerance(*a, m.distance.w1) : 0.0, element_tolerance(b, m.distance.w2));
+  if (m.distance.tolerance < m.model_tolerance) {
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "the shapes' own tolerance at the closest points (%.3g, OCCT's edge and vertex tolerances) exceeds "
+                  "the tolerance asked for (%.3g): the interval is certified for the faces as given; the model's edges "
+                  "may lie that far from them",
+                  m.model_tolerance, m.distance.tolerance);
+    m.warnings.push_back(line);
+  }
+}
+
+}  // namespace
 
 Measurement measure(const PreparedShape& a, const PreparedShape& b, const DistanceRequest& request, bool want_volume) {
   Measurement m;
@@ -14,6 +45,7 @@ Measurement measure(const PreparedShape& a, const PreparedShape& b, const Distan
   m.classification = classify(&a, b, m.distance, want_volume);
   for (const PreparedShape* s : {&a, &b})
     for (const std::string& x : s->warnings) m.warnings.push_back((s == &a ? "first: " : "second: ") + x);
+  note_model_tolerance(&a, b, m);
   return m;
 }
 
@@ -24,6 +56,7 @@ Measurement measure(const Vec3& point, const PreparedShape& b, const DistanceReq
   m.check = check_witnesses(nullptr, b, m.distance);
   m.classification = classify(nullptr, b, m.distance, false);
   m.warnings = b.warnings;
+  note_model_tolerance(nullptr, b, m);
   return m;
 }
 

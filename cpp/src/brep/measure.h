@@ -17,6 +17,11 @@ struct Measurement {
   Classification classification;
   WitnessCheck check;
   std::vector<std::string> warnings;  // "first: ..." / "second: ..." for a body pair
+  // The shapes' own tolerance at the witnesses (OCCT's, BRep_Tool::Tolerance of the
+  // vertex, edge or face each lies on; the larger of the two): how far the shape's
+  // edges may lie from its faces there. The certificate is of the faces as given; a
+  // requested tolerance below this is finer than the model itself (a warning says so).
+  double model_tolerance = 0;
 };
 
 Measurement measure(const PreparedShape& a, const PreparedShape& b, const DistanceRequest& request, bool want_volume);
