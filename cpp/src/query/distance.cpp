@@ -544,11 +544,12 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       break;
     }
   }
-  res.stats.t_traverse = since(t0) - res.stats.t_voxels;
+  res.stats.t_traverse = since(t0) - res.stats.t_voxels - res.stats.t_polish;  // its contact polishes are the polish stage's
   res.stats.leaf_pairs = long(leaf_pairs.size() / 2);
 
   // 2. Refinement of patch pairs.
   t0 = Clock::now();
+  const double polish_in_traversal = res.stats.t_polish;  // contact polishes (above): not the refinement's
   std::vector<Patch> pa, pb;  // patches of each side
   std::unordered_map<int, int> leaf_a, leaf_b;
   struct Pair {
@@ -697,7 +698,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     polish(*it);
     if (best.d - lower <= target) res.stop_reason = "tolerance met";
   }
-  res.stats.t_refine = since(t0) - res.stats.t_polish;
+  res.stats.t_refine = since(t0) - (res.stats.t_polish - polish_in_traversal);
 
   // The model's interval, widened by the approximations' allowances, and never above
   // what the left-out faces' boxes allow.
