@@ -87,6 +87,7 @@ void bench_models(int repeats) {
         total.push_back(s.times.total);
         compute::Motion m{0, -1, 0, 1, 0, 0, 0, 0, 1, 10, 20, 30};
         set_placement(*body, m);  // warm the refit kernels
+        m[9] = 11;                // a placement that differs: an unchanged one is not refit
         const double t0 = now();
         set_placement(*body, m);
         refit.push_back(now() - t0);
