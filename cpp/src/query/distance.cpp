@@ -430,25 +430,31 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     bool ok_a = !A.body || on_face(A.body->model.faces[qa.face], qa.st);
     bool ok_b = !B.body || on_face(B.body->model.faces[qb.face], qb.st);
     // A point that left its face's trims goes onto the face's boundary, to the point
-    // nearest the other side's (to_boundary), and the other side is polished against
-    // it; a few turns of the two find the closest points of an edge and a face.
-    for (int pass = 0; pass < 2 && !(ok_a && ok_b); ++pass) {
-      const bool fix_a = !ok_a;
-      PolishPoint& off = fix_a ? qa : qb;
-      PolishPoint& other = fix_a ? qb : qa;
-      const Side& side = fix_a ? A : B;
-      const Side& other_side = fix_a ? B : A;
-      bool other_ok = false;
-      for (int turn = 0; turn < 4; ++turn) {
-        if (!to_boundary(side, off, other.point)) break;
-        PolishPoint fixed{nullptr, off.face, off.st, off.point};
-        const double before = d;
-        d = polish_pair(fixed, other);
-        other_ok = !other_side.body || on_face(other_side.body->model.faces[other.face], other.st);
-        if (!other_ok || !(d < before * (1 - 1e-12))) break;
+    // nearest the other side's (to_boundary). Then each side in turn is polished against
+    // the other held fixed, or, where that leaves its face, walked along its boundary:
+    // a few turns find the closest points of an edge and a face, or of two edges.
+    if (!(ok_a && ok_b)) {
+      if (!ok_a) ok_a = to_boundary(A, qa, qb.point);
+      if (!ok_b) ok_b = to_boundary(B, qb, qa.point);
+      d = norm(qa.point - qb.point);
+      for (int turn = 0; turn < 6 && ok_a && ok_b; ++turn) {
+        const double start = d;
+        for (int k = 0; k < 2; ++k) {
+          PolishPoint& mover = k ? qa : qb;
+          const PolishPoint& held = k ? qb : qa;
+          const Side& side = k ? A : B;
+          if (!side.body) continue;
+          PolishPoint moved = mover;
+          PolishPoint fixed{nullptr, held.face, held.st, held.point};
+          double dn = polish_pair(fixed, moved);
+          if (!on_face(side.body->model.faces[moved.face], moved.st)) {
+            if (!to_boundary(side, moved, held.point)) continue;
+            dn = norm(moved.point - held.point);
+          }
+          if (dn < d) { mover = moved; d = dn; }
+        }
+        if (!(d < start * (1 - 1e-12))) break;
       }
-      ok_a = fix_a ? true : other_ok;
-      ok_b = fix_a ? other_ok : true;
     }
     if (ok_a && ok_b) offer(best, d, make_witness(A, qa.face, qa.st, qa.point), make_witness(B, qb.face, qb.st, qb.point));
     res.stats.t_polish += since(t1);
@@ -607,11 +613,14 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
 
 
 
-  auto polish = [&](const Pair& p) {  // from the centres of a patch pair
-    const Patch &x = pa[p.a], &y = pb[p.b];
-    polish_from({A.body, x.face, {0.5 * (x.s0 + x.s1), 0.5 * (x.t0 + x.t1)}, A.point},
-                {B.body, y.face, {0.5 * (y.s0 + y.s1), 0.5 * (y.t0 + y.t1)}, B.point});
+  // From the centres of a patch pair, within the patches grown by half their size each way.
+  auto near_patch = [](const Side& s, const Patch& x) {
+    PolishPoint q{s.body, x.face, {0.5 * (x.s0 + x.s1), 0.5 * (x.t0 + x.t1)}, s.point};
+    const double hs = 0.5 * (x.s1 - x.s0), ht = 0.5 * (x.t1 - x.t0);
+    q.s0 = x.s0 - hs; q.s1 = x.s1 + hs; q.t0 = x.t0 - ht; q.t1 = x.t1 + ht;
+    return q;
   };
+  auto polish = [&](const Pair& p) { polish_from(near_patch(A, pa[p.a]), near_patch(B, pb[p.b])); };
 
   double lower = 0;
   for (int round = 0;; ++round) {

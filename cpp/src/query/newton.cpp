@@ -28,7 +28,8 @@ Eval eval(const PolishPoint& q) {
 void clamp_to_face(PolishPoint& q) {
   if (!q.body) return;
   const auto& d = q.body->domains[q.face];  // face_domain, made once per body
-  q.st = {std::clamp(q.st.x, d[0], d[1]), std::clamp(q.st.y, d[2], d[3])};
+  const double s0 = std::max(d[0], q.s0), s1 = std::min(d[1], q.s1), t0 = std::max(d[2], q.t0), t1 = std::min(d[3], q.t1);
+  q.st = {std::clamp(q.st.x, s0, std::max(s0, s1)), std::clamp(q.st.y, t0, std::max(t0, t1))};
 }
 
 // Solves the n x n system A x = b (n <= 4) by Gaussian elimination with pivoting.

@@ -3,6 +3,8 @@
 // candidate only: the caller verifies both points against the trims.
 #pragma once
 
+#include <cmath>
+
 #include "clearance/vec.h"
 #include "query/body.h"
 
@@ -14,6 +16,10 @@ struct PolishPoint {
   Vec2 st;
   Vec3 point;                  // placed
   double t = 0;
+  // Where Newton may go, within the face's trim box: a patch pair's polish stays near its
+  // patches (from their centres, the whole face's box lets it run off to a far critical
+  // point of the face, a seam or a domain edge, where the local minimum lies elsewhere).
+  double s0 = -INFINITY, s1 = INFINITY, t0 = -INFINITY, t1 = INFINITY;
 };
 
 // Improves a and b in place; returns their distance.
