@@ -168,7 +168,10 @@ MethodRun run_brep(const Case& c, bool multi) {
       const double dt = now() - q0;
       if (d.IsDone() && d.NbSolution() > 0) {
         s.value = d.Value();
-        s.verified = true;  // its points lie on the shapes (checked in the report's oracle column)
+        // Its points lie on the shapes (checked in the report's oracle column), but where one
+        // solid lies inside the other it answers 0 for the volumes (InnerSolution), which is
+        // not the distance of the boundaries we measure (a tube in a tube): no oracle there.
+        s.verified = !d.InnerSolution();
       }
       s.warm = s.warm_min = s.warm_max = dt;  // no state to warm: every query is a cold one
       if (std::isnan(out.cold)) out.cold = dt;
