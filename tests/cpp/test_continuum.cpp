@@ -27,6 +27,34 @@ std::shared_ptr<Body> body(const TopoDS_Shape& s) { return prepare_on(brep::mode
 
 }  // namespace
 
+// nearest_on_surface: the point it gives lies on the whole surface, at the surface's
+// distance from q (point_floor is that distance for every kind), for the planes,
+// cylinders, spheres, tori and cones of the fits, at random points and placements.
+TEST(Continuum, NearestPointsOnEveryKind) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-15, 15);
+  int kinds = 0, checked = 0;
+  for (const Fit& f : fits())
+    for (const TopoDS_Shape& shape : {f.outer, f.inner}) {
+      const Model m = brep::model_from_shape(shape);
+      for (const Face& face : m.faces) {
+        if (face.analytic.kind == Analytic::Kind::none) continue;
+        kinds |= 1 << int(face.analytic.kind);
+        for (int k = 0; k < 50; ++k) {
+          const compute::Motion mo = random_motion(rng, 10);
+          const Vec3 q{u(rng), u(rng), u(rng)};
+          Vec3 out;
+          if (!nearest_on_surface(face.analytic, mo, q, out)) continue;
+          ++checked;
+          EXPECT_NEAR(point_floor(face.analytic, mo, out), 0.0, 1e-9) << f.name;
+          EXPECT_NEAR(norm(q - out), point_floor(face.analytic, mo, q), 1e-9) << f.name;
+        }
+      }
+    }
+  EXPECT_EQ(kinds, 0b111110);  // plane, cylinder, sphere, cone, torus
+  EXPECT_GT(checked, 500);
+}
+
 TEST(Continuum, FitsMeetTheTolerance) {
   for (const Fit& f : fits()) {
     SCOPED_TRACE(f.name);
@@ -129,6 +157,9 @@ TEST(Continuum, RegionFloorsHoldOnTheTrimmedRegion) {
   auto sphere = [](double x, double y, double z, double r) {
     Analytic a; a.kind = Analytic::Kind::sphere; a.origin = {x, y, z}; a.radius = r; return a;
   };
+  auto cone = [](double x, double y, double z, int nappe, double angle) {
+    Analytic a; a.kind = Analytic::Kind::cone; a.origin = {x, y, z}; a.axis = {0, 0, 1}; a.angle = angle; a.nappe = nappe; return a;
+  };
   auto in_plate = [](double x, double y) { return std::hypot(x - 3, y - 4) >= 2.5 && std::fabs(x - 3) <= 8 && std::fabs(y - 3) <= 8; };
   auto in_disk = [](double x, double y) { return std::hypot(x, y) <= 2; };
   const std::vector<Case> cases = {
@@ -140,6 +171,9 @@ TEST(Continuum, RegionFloorsHoldOnTheTrimmedRegion) {
       {&top(dm), in_disk, cylinder(0, 0, 2.4), 0.4},            // a ring around the cap
       {&top(dm), in_disk, cylinder(0.2, 0.1, 2.4), -1},
       {&top(dm), in_disk, sphere(0, 0, 9, 1.5), 4 - 1.5},
+      {&top(pm), in_plate, cone(3, 4, 2, 1, M_PI / 6), 2.5 * std::cos(M_PI / 6) - 3 * std::sin(M_PI / 6)},  // a cone in the hole
+      {&top(pm), in_plate, cone(3.2, 4, 2, 1, M_PI / 6), -1},
+      {&top(dm), in_disk, cone(0, 0, 9, -1, M_PI / 6), 4 * std::sin(M_PI / 6) - 2 * std::cos(M_PI / 6)},  // the cap in a conical hole
   };
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-5, 11);
@@ -153,14 +187,19 @@ TEST(Continuum, RegionFloorsHoldOnTheTrimmedRegion) {
       const double x = u(rng), y = u(rng);
       if (!c.in(x, y)) continue;
       const Vec3 p{x, y, 5};
-      const double d = c.other.kind == Analytic::Kind::sphere ? std::fabs(norm(p - c.other.origin) - c.other.radius)
-                                                              : std::fabs(std::hypot(x - c.other.origin.x, y - c.other.origin.y) - c.other.radius);
+      double d = c.other.kind == Analytic::Kind::sphere ? std::fabs(norm(p - c.other.origin) - c.other.radius)
+                                                        : std::fabs(std::hypot(x - c.other.origin.x, y - c.other.origin.y) - c.other.radius);
+      if (c.other.kind == Analytic::Kind::cone) {  // to the nappe: across the generator, or to the apex
+        const Vec3 w = p - c.other.origin;
+        const double z = w.z, rho = std::hypot(w.x, w.y), a = c.other.angle, n = c.other.nappe;
+        d = rho * std::sin(a) + n * z * std::cos(a) > 0 ? std::fabs(rho * std::cos(a) - n * z * std::sin(a)) : norm(w);
+      }
       sampled = std::min(sampled, d);
     }
     EXPECT_LE(floor, sampled + 1e-12) << "case " << n;
     if (c.expect >= 0) EXPECT_NEAR(floor, c.expect, 1e-9) << "case " << n;
   }
-  EXPECT_GE(positive, 6);
+  EXPECT_GE(positive, 8);
   // A tilted axis has no radial distance in the plane: no floor.
   Analytic tilted = cylinder(3, 4, 2.0);
   tilted.axis = {std::sin(1e-3), 0, std::cos(1e-3)};

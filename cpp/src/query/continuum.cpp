@@ -128,6 +128,16 @@ bool nearest_on_surface(const Analytic& a0, const compute::Motion& ma, const Vec
       out = core + a.minor * u;
       return true;
     }
+    case Kind::cone: {  // the foot on the generator in q's half-plane through the axis
+      const Vec3 w = q - a.origin;
+      Vec3 r;
+      if (!unit(w - dot(w, a.axis) * a.axis, r)) return false;  // on the axis
+      const Vec3 g = std::sin(a.angle) * r + (a.nappe * std::cos(a.angle)) * a.axis;  // unit, away from the apex
+      const double t = dot(w, g);
+      if (!(t > 0)) return false;  // nearest the apex, or across it: no single nearest point on the nappe
+      out = a.origin + t * g;
+      return true;
+    }
     default: return false;
   }
 }
@@ -181,7 +191,7 @@ double region_floor(const Face& f, const compute::Motion& mf, const Analytic& ot
                     double scale, double magnitude) {
   const NurbsSurface& S = f.surface;
   if (f.analytic.kind != Kind::plane || f.free_edge || f.free_vertex) return 0.0;
-  if (other0.kind != Kind::cylinder && other0.kind != Kind::sphere) return 0.0;
+  if (other0.kind != Kind::cylinder && other0.kind != Kind::sphere && other0.kind != Kind::cone) return 0.0;
   if (S.degree_u != 1 || S.degree_v != 1 || S.count_u != 2 || S.count_v != 2 || S.rational) return 0.0;
   for (const TrimLoop& l : f.loops)
     if (!l.proven || l.points.size() < 3) return 0.0;
@@ -195,10 +205,11 @@ double region_floor(const Face& f, const compute::Motion& mf, const Analytic& ot
   const Vec3 p00 = at(s0, t0), U = (1 / (s1 - s0)) * (at(s1, t0) - p00), V = (1 / (t1 - t0)) * (at(s0, t1) - p00);
   if (!(norm(at(s1, t1) - (p00 + (s1 - s0) * U + (t1 - t0) * V)) <= 1e-12 * (scale + magnitude))) return 0.0;
   // The centre of the other surface's distance function, in the plane: a sphere's
-  // centre projected, or where a cylinder's axis, normal to the plane, meets it.
+  // centre projected, or where a cylinder's or a cone's axis, normal to the plane, meets it.
   const Vec3 n = plane.axis;
   double h = 0, slack = 1e-12 * (scale + magnitude);
   Vec3 c = other.origin - dot(other.origin - plane.origin, n) * n;
+  const double z = dot(c - other.origin, other.axis);  // a cone: the plane's height above its apex
   if (other.kind == Kind::sphere) {
     h = std::fabs(dot(other.origin - plane.origin, n));
   } else {
@@ -229,10 +240,17 @@ double region_floor(const Face& f, const compute::Motion& mf, const Analytic& ot
   auto in_plane = [&](Vec2 st) { return p00 + (st.x - s0) * U + (st.y - t0) * V; };
   int inside = 0;
   double rho_min = INFINITY, rho_max = 0;  // distances from c over the region's boundary
-  // The distance function over the region: rho for a cylinder, hypot(h, rho) for a sphere.
-  auto value = [&](double rho) { return other.kind == Kind::sphere ? std::hypot(h, rho) : rho; };
-  // Once the range holds the radius, the bound is 0 whatever the other segments do.
-  auto spans_radius = [&] { return value(std::max(rho_min, 0.0)) <= other.radius && value(rho_max) >= other.radius; };
+  // The 1-Lipschitz function over the region, increasing in rho, and its value on the
+  // surface: rho and the radius for a cylinder, hypot(h, rho) and the radius for a
+  // sphere, the offset across the generators rho cos(a) - n z sin(a) and 0 for a cone.
+  auto value = [&](double rho) {
+    if (other.kind == Kind::sphere) return std::hypot(h, rho);
+    if (other.kind == Kind::cone) return rho * std::cos(other.angle) - other.nappe * z * std::sin(other.angle);
+    return rho;
+  };
+  const double level = other.kind == Kind::cone ? 0.0 : other.radius;
+  // Once the range holds the level, the bound is 0 whatever the other segments do.
+  auto spans_radius = [&] { return value(std::max(rho_min, 0.0)) <= level && value(rho_max) >= level; };
   for (const Loop& loop : loops) {
     inside += crossings(loop.points, q);
     const TrimLoop* l = loop.trim;
@@ -267,7 +285,7 @@ double region_floor(const Face& f, const compute::Motion& mf, const Analytic& ot
   // the polylines stray.
   if (inside % 2 || rho_min <= stretch) rho_min = 0.0;
   const double lo = value(rho_min), hi = value(rho_max);
-  const double d = lo > other.radius ? lo - other.radius : hi < other.radius ? other.radius - hi : 0.0;
+  const double d = lo > level ? lo - level : hi < level ? level - hi : 0.0;
   return std::max(0.0, d - slack) * (1 - 1e-12);
 }
 

@@ -33,14 +33,16 @@ double point_floor(const Analytic& a, const compute::Motion& ma, const Vec3& p);
 double triangle_floor(const Analytic& a, const compute::Motion& ma, const Vec3 tri[3]);
 
 // The point of the whole surface a (placed by ma) nearest to q: the foot on a plane,
-// straight out from a cylinder's axis, a sphere's centre or a torus' core circle;
-// false for a cone, or where q is on the axis or centre (no single nearest point).
+// straight out from a cylinder's axis, a sphere's centre or a torus' core circle, on a
+// cone's generator in q's half-plane (its face's nappe); false where q is on the axis
+// or centre, or nearest a cone's apex (no single nearest point).
 // On a continuum, the point across from a point of one face is a closest point.
 bool nearest_on_surface(const Analytic& a, const compute::Motion& ma, const Vec3& q, Vec3& out);
 
 // For a planar face with its trims (an affine NURBS plane: degree 1, 2 x 2 poles)
-// against a whole sphere, or a cylinder whose axis is normal to the plane (a pin
-// through a plate's hole): the distance to the sphere's centre, or to the axis, is
+// against a whole sphere, or a cylinder or cone whose axis is normal to the plane (a
+// pin through a plate's hole, a cone's end disk in a conical hole): the distance to
+// the sphere's centre, to the axis, or the offset across the cone's generators, is
 // 1-Lipschitz and its range over the trimmed region follows from the trim polygon
 // (grown by its proven deviation): the region's least and greatest distance to
 // the centre's foot. Its distance to the surface's value (the radius) bounds the

@@ -367,17 +367,28 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   const long nb_faces = B.body ? long(B.body->model.faces.size()) : 1;
   std::unordered_map<long, int> witness_tries;
   auto continuum_witness = [&](int na, int nb) {
-    Vec3 qa, qb, across;
+    Vec3 qa, qb;
     int fa, fb;
     Vec2 sa, sb;
     if (!A.rep(na, qa, fa, sa) || !B.rep(nb, qb, fb, sb) || fa < 0 || fb < 0) return;
-    const Face& face = B.body->model.faces[fb];
-    if (!nearest_on_surface(face.analytic, B.body->placement, qa, across)) return;
-    PolishPoint fixed{nullptr, -1, {}, across};
-    PolishPoint other{B.body, fb, sb, qb};
-    polish_pair(fixed, other);
-    if (on_face(face, other.st))
-      offer(best, norm(qa - other.point), make_witness(A, fa, sa, qa), make_witness(B, fb, other.st, other.point));
+    // From one side's point to the other's surface straight across, polished onto that
+    // face: A's point first, then B's (the foot of a point of the wider face may lie
+    // beyond the narrower one, a cone in a longer cone).
+    for (int k = 0; k < 2; ++k) {
+      const Side& to = k ? A : B;
+      const Vec3& from = k ? qb : qa;
+      const int ft = k ? fa : fb;
+      const Face& face = to.body->model.faces[ft];
+      Vec3 across;
+      if (!nearest_on_surface(face.analytic, to.body->placement, from, across)) continue;
+      PolishPoint fixed{nullptr, -1, {}, across};
+      PolishPoint other{to.body, ft, k ? sa : sb, k ? qa : qb};
+      polish_pair(fixed, other);
+      if (!on_face(face, other.st)) continue;
+      if (k) offer(best, norm(qb - other.point), make_witness(A, fa, other.st, other.point), make_witness(B, fb, sb, qb));
+      else offer(best, norm(qa - other.point), make_witness(A, fa, sa, qa), make_witness(B, fb, other.st, other.point));
+      return;
+    }
   };
   double settled_floor = INFINITY;  // the least bound of the node pairs their continuum settled
 
