@@ -74,17 +74,32 @@ std::vector<TopoDS_Shape> pieces(const TopoDS_Shape& s) {
   return out;
 }
 
+// The world box of a prepared body's faces: the union of its placed hierarchy roots
+// (outward-rounded, grown by K), so it holds the whole shape.
+Bnd_Box hull_of(const PreparedShape& s) {
+  Bnd_Box b;
+  for (const FaceGrid& g : s.body->grids) {
+    const compute::Box& r = s.body->placed[g.level_offset.back()];
+    if (!compute::box_is_empty(r)) b.Update(r.lo[0], r.lo[1], r.lo[2], r.hi[0], r.hi[1], r.hi[2]);
+  }
+  return b;
+}
+
 // Apart (the surfaces farther than tol): does a piece of `inner` lie inside a solid of
 // `outer`? Each piece is wholly inside or wholly outside, since no boundary crosses:
-// one point of it decides, and only for pieces whose box lies in that solid's box.
-bool contains_a_piece(const TopoDS_Shape& outer, const TopoDS_Shape& inner, double tol) {
+// one point of it decides, and only for pieces whose box lies in that solid's box. A
+// piece whose point lies outside `outer_hull` (a box holding all of `outer`) cannot be
+// inside: then no box is computed (OCCT's boxes of curved faces cost milliseconds, a
+// moving part pays them at every update).
+bool contains_a_piece(const TopoDS_Shape& outer, const Bnd_Box& outer_hull, const TopoDS_Shape& inner, double tol) {
   std::vector<std::pair<TopoDS_Shape, Bnd_Box>> solids;
-  for (TopExp_Explorer e(outer, TopAbs_SOLID); e.More(); e.Next()) solids.push_back({e.Current(), box_of(e.Current())});
-  if (solids.empty()) return false;
   for (const TopoDS_Shape& piece : pieces(inner)) {
-    const Bnd_Box pb = box_of(piece);
     gp_Pnt p;
-    if (!point_of(piece, p)) continue;
+    if (!point_of(piece, p) || (!outer_hull.IsVoid() && outer_hull.IsOut(p))) continue;
+    if (solids.empty())
+      for (TopExp_Explorer e(outer, TopAbs_SOLID); e.More(); e.Next()) solids.push_back({e.Current(), box_of(e.Current())});
+    if (solids.empty()) return false;
+    const Bnd_Box pb = box_of(piece);
     for (const auto& [solid, sb] : solids)
       if (box_within(pb, sb) && inside_solid(solid, p, tol)) return true;
   }
@@ -181,7 +196,8 @@ Classification classify_pair(const PreparedShape* a, const PreparedShape& b, con
   }
   double volume = -1;
   if (!touching) {
-    const bool contained = (solid_b && contains_a_piece(sb, sa, tol)) || (solid_a && contains_a_piece(sa, sb, tol));
+    const bool contained = (solid_b && contains_a_piece(sb, hull_of(b), sa, tol)) ||
+                           (solid_a && contains_a_piece(sa, hull_of(*a), sb, tol));
     c.status = contained ? "containment" : "clear";
     if (contained && want_volume && solid_a && solid_b) {
       BRepAlgoAPI_Common common(sa, sb);
