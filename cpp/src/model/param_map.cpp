@@ -108,79 +108,74 @@ double ParamMap1D::from_original(double u) const {
   return inverse(locate(spans, u, [](const ParamSpan& sp) { return sp.u0; }), u);
 }
 
-void ParamMap1D::inverse_derivative_bounds(double u0, double u1, double& d1, double& d2, bool& smooth) const {
+namespace {
+
+// The bounds of |f'| and |f''| over x in [x0, x1] for a function given per span:
+// f' and f'' at x (derivatives), the span's range in x (range) and where on it,
+// besides its ends and centre, |f''| may peak (peak: an offset from the centre).
+// Every span the interval meets counts, the end spans extended as the maps extend
+// them; `smooth` is false where f' jumps at a joint inside the interval.
+template <class Range, class Derivatives, class Peak>
+void bound_over_spans(const std::vector<ParamSpan>& spans, double x0, double x1, Range range, Derivatives derivatives,
+                      Peak peak, double& d1, double& d2, bool& smooth) {
   d1 = spans.empty() ? 1 : 0;
   d2 = 0;
   smooth = true;
   if (spans.empty()) return;
-  if (u1 < u0) std::swap(u0, u1);
-  // Every span the interval meets, the end spans extended as from_original extends them.
+  if (x1 < x0) std::swap(x0, x1);
   double last_d1 = -1;
   for (size_t k = 0; k < spans.size(); ++k) {
     const ParamSpan& sp = spans[k];
-    const double lo = k == 0 ? -INFINITY : sp.u0, hi = k + 1 == spans.size() ? INFINITY : sp.u1;
-    if (u1 < lo || u0 > hi) continue;
-    const double a = std::max(u0, lo), b = std::min(u1, hi);
-    // On one span |s'| and |s''| are monotone in |y| but for the hyperbolic s'', which
-    // peaks at |tanh y| = 1/sqrt(3): the ends, the centre and that point cover the maxima.
-    const Frame f = frame(sp);
-    const double peak = 2 * std::atanh(1 / std::sqrt(3.0));
-    double probes[5] = {a, b, std::clamp(f.mu, a, b), std::clamp(f.mu + peak, a, b), std::clamp(f.mu - peak, a, b)};
-    for (double u : probes) {
-      double x1, x2;
-      inverse_derivatives(sp, u, x1, x2);
-      d1 = std::max(d1, x1);
-      d2 = std::max(d2, x2);
+    double lo, hi, centre;
+    range(sp, lo, hi, centre);
+    if (k == 0) lo = -INFINITY;
+    if (k + 1 == spans.size()) hi = INFINITY;
+    if (x1 < lo || x0 > hi) continue;
+    const double a = std::max(x0, lo), b = std::min(x1, hi), off = peak(sp);
+    const double probes[5] = {a, b, std::clamp(centre, a, b), std::clamp(centre + off, a, b), std::clamp(centre - off, a, b)};
+    for (double x : probes) {
+      double e1, e2;
+      derivatives(sp, x, e1, e2);
+      d1 = std::max(d1, e1);
+      d2 = std::max(d2, e2);
     }
-    // A joint inside the interval: does s' agree from both sides?
-    if (last_d1 >= 0 && a > u0) {
-      double x1, x2;
-      inverse_derivatives(sp, a, x1, x2);
-      if (std::fabs(x1 - last_d1) > 1e-9 * std::max(x1, last_d1)) smooth = false;
+    if (last_d1 >= 0 && a > x0) {  // a joint inside the interval: does f' agree from both sides?
+      double e1, e2;
+      derivatives(sp, a, e1, e2);
+      if (std::fabs(e1 - last_d1) > 1e-9 * std::max(e1, last_d1)) smooth = false;
     }
     double e1, e2;
-    inverse_derivatives(sp, b, e1, e2);
+    derivatives(sp, b, e1, e2);
     last_d1 = e1;
   }
   d1 *= 1 + 1e-12;
   d2 *= 1 + 1e-12;
 }
 
+}  // namespace
+
+void ParamMap1D::inverse_derivative_bounds(double u0, double u1, double& d1, double& d2, bool& smooth) const {
+  // On one span |s'| and |s''| are monotone in |y| but for the hyperbolic s'', which
+  // peaks at |tanh y| = 1/sqrt(3).
+  bound_over_spans(
+      spans, u0, u1,
+      [](const ParamSpan& sp, double& lo, double& hi, double& c) { lo = sp.u0; hi = sp.u1; c = frame(sp).mu; },
+      inverse_derivatives, [](const ParamSpan&) { return 2 * std::atanh(1 / std::sqrt(3.0)); }, d1, d2, smooth);
+}
+
 void ParamMap1D::derivative_bounds(double s0, double s1, double& d1, double& d2, bool& smooth) const {
-  d1 = spans.empty() ? 1 : 0;
-  d2 = 0;
-  smooth = true;
-  if (spans.empty()) return;
-  if (s1 < s0) std::swap(s0, s1);
-  double last_d1 = -1;
-  for (size_t k = 0; k < spans.size(); ++k) {
-    const ParamSpan& sp = spans[k];
-    const double lo = k == 0 ? -INFINITY : sp.s0, hi = k + 1 == spans.size() ? INFINITY : sp.s1;
-    if (s1 < lo || s0 > hi) continue;
-    const double a = std::max(s0, lo), b = std::min(s1, hi);
-    // |u'| is monotone in |x| on a span, |u''| too but for the half-angle law's, which
-    // peaks at |x| = 1 / (sqrt(3) tan(hu / 2)): the ends, the centre and that point.
-    const Frame f = frame(sp);
-    const double g = std::fabs(std::tan(0.5 * f.hu));
-    const double peak = g > 0 ? f.hs / (std::sqrt(3.0) * g) : 0.0;
-    const double probes[5] = {a, b, std::clamp(f.ms, a, b), std::clamp(f.ms + peak, a, b), std::clamp(f.ms - peak, a, b)};
-    for (double s : probes) {
-      double x1, x2;
-      forward_derivatives(sp, s, x1, x2);
-      d1 = std::max(d1, x1);
-      d2 = std::max(d2, x2);
-    }
-    if (last_d1 >= 0 && a > s0) {  // a joint inside the interval: does u' agree from both sides?
-      double x1, x2;
-      forward_derivatives(sp, a, x1, x2);
-      if (std::fabs(x1 - last_d1) > 1e-9 * std::max(x1, last_d1)) smooth = false;
-    }
-    double e1, e2;
-    forward_derivatives(sp, b, e1, e2);
-    last_d1 = e1;
-  }
-  d1 *= 1 + 1e-12;
-  d2 *= 1 + 1e-12;
+  // |u'| is monotone in |x| on a span, |u''| too but for the half-angle law's, which
+  // peaks at |x| = 1 / (sqrt(3) tan(hu / 2)).
+  bound_over_spans(
+      spans, s0, s1,
+      [](const ParamSpan& sp, double& lo, double& hi, double& c) { lo = sp.s0; hi = sp.s1; c = frame(sp).ms; },
+      forward_derivatives,
+      [](const ParamSpan& sp) {
+        const Frame f = frame(sp);
+        const double g = std::fabs(std::tan(0.5 * f.hu));
+        return g > 0 ? f.hs / (std::sqrt(3.0) * g) : 0.0;
+      },
+      d1, d2, smooth);
 }
 
 }  // namespace clearance
