@@ -34,6 +34,12 @@ double tilt(const Vec3& a, const Vec3& b, double& s) {
 // Distance from point p to the line through o along unit d.
 double to_line(const Vec3& p, const Vec3& o, const Vec3& d) { return norm(cross(p - o, d)); }
 
+// A cone's signed offset across its generators at distance rho from the axis and
+// height z above the apex: 1-Lipschitz, 0 on the face's nappe.
+double cone_offset(const Analytic& a, double rho, double z) {
+  return rho * std::cos(a.angle) - a.nappe * z * std::sin(a.angle);
+}
+
 }  // namespace
 
 double continuum_floor(const Analytic& a0, const compute::Motion& ma, const Analytic& b0, const compute::Motion& mb,
@@ -90,7 +96,7 @@ double point_floor(const Analytic& a0, const compute::Motion& ma, const Vec3& p)
     }
     case Kind::cone: {  // the 1-Lipschitz offset h, 0 on the face's nappe
       const double z = dot(a.axis, p - a.origin), rho = to_line(p, a.origin, a.axis);
-      d = std::fabs(rho * std::cos(a.angle) - a.nappe * z * std::sin(a.angle));
+      d = std::fabs(cone_offset(a, rho, z));
       break;
     }
     case Kind::none: return 0.0;
@@ -245,12 +251,12 @@ double region_floor(const Face& f, const compute::Motion& mf, const Analytic& ot
   // sphere, the offset across the generators rho cos(a) - n z sin(a) and 0 for a cone.
   auto value = [&](double rho) {
     if (other.kind == Kind::sphere) return std::hypot(h, rho);
-    if (other.kind == Kind::cone) return rho * std::cos(other.angle) - other.nappe * z * std::sin(other.angle);
+    if (other.kind == Kind::cone) return cone_offset(other, rho, z);
     return rho;
   };
   const double level = other.kind == Kind::cone ? 0.0 : other.radius;
   // Once the range holds the level, the bound is 0 whatever the other segments do.
-  auto spans_radius = [&] { return value(std::max(rho_min, 0.0)) <= level && value(rho_max) >= level; };
+  auto spans_level = [&] { return value(std::max(rho_min, 0.0)) <= level && value(rho_max) >= level; };
   for (const Loop& loop : loops) {
     inside += crossings(loop.points, q);
     const TrimLoop* l = loop.trim;
@@ -271,14 +277,14 @@ double region_floor(const Face& f, const compute::Motion& mf, const Analytic& ot
         const double ends_min = std::min(norm(a - c), norm(b - c)), ends_max = std::max(norm(a - c), norm(b - c));
         rho_min = std::min(rho_min, d == 0 || spans(c - centre) ? std::fabs(d - radius) : ends_min);
         rho_max = std::max(rho_max, d == 0 || !spans(centre - c) ? ends_max : d + radius);
-        if (spans_radius()) return 0.0;
+        if (spans_level()) return 0.0;
         continue;
       }
       const bool exact = l && i < l->exact.size() && l->exact[i];  // a straight pcurve: the segment itself
       const double grow = exact ? 0.0 : stretch;
       rho_min = std::min(rho_min, segment_segment_distance(c, c, a, b) - grow);
       rho_max = std::max(rho_max, std::max(norm(a - c), norm(b - c)) + grow);
-      if (spans_radius()) return 0.0;
+      if (spans_level()) return 0.0;
     }
   }
   // The polygon's parity is the region's wherever c is farther from the boundary than

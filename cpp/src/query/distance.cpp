@@ -258,7 +258,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   const Body* any = A.body ? A.body : B.body;
   const std::shared_ptr<compute::Backend> held = any->backend;  // kept alive if a fallback swaps it
   compute::Backend& backend = *held;
-  const std::shared_ptr<compute::Backend> host = compute::select_backend("cpu");  // small levels (device_min_pairs)
+  static const std::shared_ptr<compute::Backend> host = compute::select_backend("cpu");  // small levels (device_min_pairs)
   auto level_backend = [&](size_t pairs) -> compute::Backend& {
     return long(pairs) < req.device_min_pairs ? *host : backend;
   };
@@ -371,103 +371,31 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     int fa, fb;
     Vec2 sa, sb;
     if (!A.rep(na, qa, fa, sa) || !B.rep(nb, qb, fb, sb) || fa < 0 || fb < 0) return;
-    // From one side's point to the other's surface straight across, polished onto that
-    // face: A's point first, then B's (the foot of a point of the wider face may lie
-    // beyond the narrower one, a cone in a longer cone).
-    for (int k = 0; k < 2; ++k) {
-      const Side& to = k ? A : B;
-      const Vec3& from = k ? qb : qa;
-      const int ft = k ? fa : fb;
-      const Face& face = to.body->model.faces[ft];
-      Vec3 across;
-      if (!nearest_on_surface(face.analytic, to.body->placement, from, across)) continue;
-      PolishPoint fixed{nullptr, -1, {}, across};
-      PolishPoint other{to.body, ft, k ? sa : sb, k ? qa : qb};
-      polish_pair(fixed, other);
-      if (!on_face(face, other.st)) continue;
-      if (k) offer(best, norm(qb - other.point), make_witness(A, fa, other.st, other.point), make_witness(B, fb, sb, qb));
-      else offer(best, norm(qa - other.point), make_witness(A, fa, sa, qa), make_witness(B, fb, other.st, other.point));
-      return;
-    }
+    // The point of `to`'s surface straight across from `from`, polished onto its face.
+    auto across = [](const Side& to, int face, Vec2 st, Vec3 q, const Vec3& from, PolishPoint& out) {
+      const Face& f = to.body->model.faces[face];
+      PolishPoint foot{nullptr, -1, {}, {}};
+      if (!nearest_on_surface(f.analytic, to.body->placement, from, foot.point)) return false;
+      out = {to.body, face, st, q};
+      polish_pair(foot, out);
+      return on_face(f, out.st);
+    };
+    // A's point first, then B's: the foot of a point of the wider face may lie beyond
+    // the narrower one (a cone in a longer cone).
+    PolishPoint p;
+    if (across(B, fb, sb, qb, qa, p))
+      offer(best, norm(qa - p.point), make_witness(A, fa, sa, qa), make_witness(B, fb, p.st, p.point));
+    else if (across(A, fa, sa, qa, qb, p))
+      offer(best, norm(qb - p.point), make_witness(A, fa, p.st, p.point), make_witness(B, fb, sb, qb));
   };
   double settled_floor = INFINITY;  // the least bound of the node pairs their continuum settled
 
-  // Moves `off` onto its face's boundary, to the point nearest `other` near where it
-  // left the face: the trim polygon's segment nearest to it in (s, t) and that segment's
-  // neighbours, searched along the exact ones (straight pcurves: every point is the
-  // edge's) by golden section, at the end points (samples of the exact pcurve) on the
-  // others. Every candidate is a point of the face's edge.
-  auto to_boundary = [](const Side& side, PolishPoint& off, const Vec3& other) {
-    const std::vector<TrimSegment>& segs = side.body->trim_segments[off.face];
-    if (segs.empty()) return false;
-    auto seg_distance = [&](const TrimSegment& g) {
-      const double lx = g.b.x - g.a.x, ly = g.b.y - g.a.y, len2 = lx * lx + ly * ly;
-      const double f = len2 > 0 ? std::clamp(((off.st.x - g.a.x) * lx + (off.st.y - g.a.y) * ly) / len2, 0.0, 1.0) : 0.0;
-      return std::hypot(off.st.x - g.a.x - f * lx, off.st.y - g.a.y - f * ly);
-    };
-    size_t k = 0;
-    double near = INFINITY;
-    for (size_t n = 0; n < segs.size(); ++n)
-      if (const double d = seg_distance(segs[n]); d < near) { near = d; k = n; }
-    double best_d = INFINITY;
-    Vec2 best_st = off.st;
-    auto at = [&](const TrimSegment& g, double f) { return Vec2{g.a.x + f * (g.b.x - g.a.x), g.a.y + f * (g.b.y - g.a.y)}; };
-    auto gap = [&](Vec2 st) { return norm(placed_point(*side.body, off.face, st.x, st.y) - other); };
-    auto consider = [&](Vec2 st) {
-      if (const double d = gap(st); d < best_d) { best_d = d; best_st = st; }
-    };
-    for (size_t n = k ? k - 1 : 0; n <= std::min(k + 1, segs.size() - 1); ++n) {
-      const TrimSegment& g = segs[n];
-      consider(g.a);
-      consider(g.b);
-      if (g.deviation != 0) continue;
-      double lo = 0, hi = 1;  // golden section on the straight segment
-      constexpr double r = 0.6180339887498949;
-      double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo), f1 = gap(at(g, x1)), f2 = gap(at(g, x2));
-      for (int it = 0; it < 40 && hi - lo > 1e-12; ++it) {
-        if (f1 < f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - r * (hi - lo); f1 = gap(at(g, x1)); }
-        else { lo = x1; x1 = x2; f1 = f2; x2 = lo + r * (hi - lo); f2 = gap(at(g, x2)); }
-      }
-      consider(at(g, f1 < f2 ? x1 : x2));
-    }
-    off.st = best_st;
-    off.point = placed_point(*side.body, off.face, off.st.x, off.st.y);
-    return true;
-  };
-  // Newton from (qa, qb) (query/newton.h), offered as witnesses when both end on their faces.
+  // Newton from (qa, qb), both kept on their faces (query/newton.h), offered as witnesses.
   auto polish_from = [&](PolishPoint qa, PolishPoint qb) {
     const auto t1 = Clock::now();
-    double d = polish_pair(qa, qb);
-    bool ok_a = !A.body || on_face(A.body->model.faces[qa.face], qa.st);
-    bool ok_b = !B.body || on_face(B.body->model.faces[qb.face], qb.st);
-    // A point that left its face's trims goes onto the face's boundary, to the point
-    // nearest the other side's (to_boundary). Then each side in turn is polished against
-    // the other held fixed, or, where that leaves its face, walked along its boundary:
-    // a few turns find the closest points of an edge and a face, or of two edges.
-    if (!(ok_a && ok_b)) {
-      if (!ok_a) ok_a = to_boundary(A, qa, qb.point);
-      if (!ok_b) ok_b = to_boundary(B, qb, qa.point);
-      d = norm(qa.point - qb.point);
-      for (int turn = 0; turn < 6 && ok_a && ok_b; ++turn) {
-        const double start = d;
-        for (int k = 0; k < 2; ++k) {
-          PolishPoint& mover = k ? qa : qb;
-          const PolishPoint& held = k ? qb : qa;
-          const Side& side = k ? A : B;
-          if (!side.body) continue;
-          PolishPoint moved = mover;
-          PolishPoint fixed{nullptr, held.face, held.st, held.point};
-          double dn = polish_pair(fixed, moved);
-          if (!on_face(side.body->model.faces[moved.face], moved.st)) {
-            if (!to_boundary(side, moved, held.point)) continue;
-            dn = norm(moved.point - held.point);
-          }
-          if (dn < d) { mover = moved; d = dn; }
-        }
-        if (!(d < start * (1 - 1e-12))) break;
-      }
-    }
-    if (ok_a && ok_b) offer(best, d, make_witness(A, qa.face, qa.st, qa.point), make_witness(B, qb.face, qb.st, qb.point));
+    double d;
+    if (polish_on_faces(qa, qb, d))
+      offer(best, d, make_witness(A, qa.face, qa.st, qa.point), make_witness(B, qb.face, qb.st, qb.point));
     res.stats.t_polish += since(t1);
   };
 

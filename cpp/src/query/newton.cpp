@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "clearance/trims.h"
 #include "query/grid_plan.h"
+#include "query/patch.h"
 
 namespace clearance {
 
@@ -113,6 +115,81 @@ double polish_pair(PolishPoint& a, PolishPoint& b, int iterations) {
   a.point = ea.p;
   b.point = eb.p;
   return std::sqrt(f);
+}
+
+namespace {
+
+bool on_its_face(const PolishPoint& q) { return !q.body || on_face(q.body->model.faces[q.face], q.st); }
+
+// Moves `off` onto its face's boundary, to the point nearest `other`, near where it left
+// the face: the trim polygon's segment nearest to it in (s, t) and that segment's
+// neighbours. Every candidate is a point of the face's edge.
+bool to_boundary(PolishPoint& off, const Vec3& other) {
+  const std::vector<TrimSegment>& segs = off.body->trim_segments[off.face];
+  if (segs.empty()) return false;
+  auto seg_distance = [&](const TrimSegment& g) {
+    const double lx = g.b.x - g.a.x, ly = g.b.y - g.a.y, len2 = lx * lx + ly * ly;
+    const double f = len2 > 0 ? std::clamp(((off.st.x - g.a.x) * lx + (off.st.y - g.a.y) * ly) / len2, 0.0, 1.0) : 0.0;
+    return std::hypot(off.st.x - g.a.x - f * lx, off.st.y - g.a.y - f * ly);
+  };
+  size_t k = 0;
+  double near = INFINITY;
+  for (size_t n = 0; n < segs.size(); ++n)
+    if (const double d = seg_distance(segs[n]); d < near) { near = d; k = n; }
+  double best_d = INFINITY;
+  Vec2 best_st = off.st;
+  auto at = [](const TrimSegment& g, double f) { return Vec2{g.a.x + f * (g.b.x - g.a.x), g.a.y + f * (g.b.y - g.a.y)}; };
+  auto gap = [&](Vec2 st) { return norm(placed_point(*off.body, off.face, st.x, st.y) - other); };
+  auto consider = [&](Vec2 st) {
+    if (const double d = gap(st); d < best_d) { best_d = d; best_st = st; }
+  };
+  for (size_t n = k ? k - 1 : 0; n <= std::min(k + 1, segs.size() - 1); ++n) {
+    const TrimSegment& g = segs[n];
+    consider(g.a);
+    consider(g.b);
+    if (g.deviation != 0) continue;
+    double lo = 0, hi = 1;  // golden section on the straight segment
+    constexpr double r = 0.6180339887498949;
+    double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo), f1 = gap(at(g, x1)), f2 = gap(at(g, x2));
+    for (int it = 0; it < 40 && hi - lo > 1e-12; ++it) {
+      if (f1 < f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - r * (hi - lo); f1 = gap(at(g, x1)); }
+      else { lo = x1; x1 = x2; f1 = f2; x2 = lo + r * (hi - lo); f2 = gap(at(g, x2)); }
+    }
+    consider(at(g, f1 < f2 ? x1 : x2));
+  }
+  off.st = best_st;
+  off.point = placed_point(*off.body, off.face, off.st.x, off.st.y);
+  return true;
+}
+
+}  // namespace
+
+bool polish_on_faces(PolishPoint& a, PolishPoint& b, double& d) {
+  d = polish_pair(a, b);
+  bool ok_a = on_its_face(a), ok_b = on_its_face(b);
+  if (ok_a && ok_b) return true;
+  if (!ok_a) ok_a = to_boundary(a, b.point);
+  if (!ok_b) ok_b = to_boundary(b, a.point);
+  if (!(ok_a && ok_b)) return false;
+  d = norm(a.point - b.point);
+  for (int turn = 0; turn < 6; ++turn) {
+    const double start = d;
+    for (int k = 0; k < 2; ++k) {
+      PolishPoint& mover = k ? a : b;
+      const PolishPoint& held = k ? b : a;
+      if (!mover.body) continue;
+      PolishPoint moved = mover;
+      PolishPoint fixed{nullptr, held.face, held.st, held.point};
+      double dn = polish_pair(fixed, moved);
+      if (!on_its_face(moved)) {
+        if (!to_boundary(moved, held.point)) continue;
+        dn = norm(moved.point - held.point);
+      }
+      if (dn < d) { mover = moved; d = dn; }
+    }
+    if (!(d < start * (1 - 1e-12))) break;
+  }
+  return true;
 }
 
 }  // namespace clearance

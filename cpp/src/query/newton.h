@@ -1,6 +1,7 @@
 // Newton polish (Levenberg-Marquardt on the exact surfaces) of a candidate
-// closest-point pair, kept inside each face's parameter box. The result is a
-// candidate only: the caller verifies both points against the trims.
+// closest-point pair, kept inside each face's parameter box (polish_pair: a
+// candidate only, the caller verifies both points against the trims), and the same
+// kept on both faces (polish_on_faces: the witness search of the queries).
 #pragma once
 
 #include <cmath>
@@ -24,5 +25,14 @@ struct PolishPoint {
 
 // Improves a and b in place; returns their distance.
 double polish_pair(PolishPoint& a, PolishPoint& b, int iterations = 30);
+
+// polish_pair, then both points kept on their faces: a point that left its face's trims
+// goes onto the face's boundary, to the point nearest the other's (along straight
+// pcurves, whose every point is the edge's, by golden section; at the polyline's
+// vertices, samples of the exact pcurve, elsewhere). Then each side in turn is polished
+// against the other held fixed, or walked along its boundary where that leaves its face:
+// a few turns find the closest points of an edge and a face, or of two edges. True when
+// both end on their faces (a query point always is); d is then their distance.
+bool polish_on_faces(PolishPoint& a, PolishPoint& b, double& d);
 
 }  // namespace clearance

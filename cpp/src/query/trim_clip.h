@@ -52,12 +52,10 @@ struct TrimClip {
     for (size_t k = 0, at = 0; k < ends.size(); at = size_t(ends[k++])) f(points.data() + at, int(ends[k] - at));
   }
   // f(const Vec3 triangle[3]) for the triangles of each piece's fan.
-  template <class F> void each_triangle(F&& f) const;
+  template <class F> void each_triangle(F&& f) const {
+    each_piece([&](const Vec3* p, int n) { each_fan_triangle(p, n, f); });
+  }
 };
-
-template <class F> void TrimClip::each_triangle(F&& f) const {
-  each_piece([&](const Vec3* p, int n) { each_fan_triangle(p, n, f); });
-}
 
 // segs: the patch's face's trim_segments; (s0, s1, t0, t1) its rectangle; corner: its four
 // placed corner points (s0,t0), (s1,t0), (s0,t1), (s1,t1), whose triangles
