@@ -305,6 +305,12 @@ std::string num(double x) {
   return b;
 }
 
+std::string json_object(const std::map<std::string, double>& m) {
+  std::string out = "{";
+  for (const auto& [k, v] : m) out += (out.size() > 1 ? ", " : "") + json_str(k) + ": " + num(v);
+  return out + "}";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -424,13 +430,8 @@ int main(int argc, char** argv) {
         js << (si ? "," : "") << "{\"value\": " << num(s.value) << ", \"lower\": " << num(s.lower) << ", \"upper\": " << num(s.upper)
            << ", \"warm\": " << num(s.warm) << ", \"warm_min\": " << num(s.warm_min) << ", \"warm_max\": " << num(s.warm_max)
            << ", \"verified\": " << (s.verified ? "true" : "false") << ", \"reached\": " << (s.reached ? "true" : "false")
-           << ", \"stop\": " << json_str(s.stop) << ", \"stages\": {";
-        bool first = true;
-        for (const auto& [k, v] : s.stages) { js << (first ? "" : ", ") << json_str(k) << ": " << num(v); first = false; }
-        js << "}, \"counters\": {";
-        first = true;
-        for (const auto& [k, v] : s.counters) { js << (first ? "" : ", ") << json_str(k) << ": " << num(v); first = false; }
-        js << "}, \"levels\": [";
+           << ", \"stop\": " << json_str(s.stop) << ", \"stages\": " << json_object(s.stages)
+           << ", \"counters\": " << json_object(s.counters) << ", \"levels\": [";
         for (size_t li = 0; li < s.levels.size(); ++li) js << (li ? ", " : "") << s.levels[li];
         js << "]}";
       }

@@ -258,8 +258,15 @@ def main(results, compute_txt, out_dir):
         factor = measured / goal if lower_is_better else goal / measured
         md.append(f"| {label} | {measured:.4g} | {'yes' if ok else f'no ({factor:.3g}x off)'} |")
 
+    def run_of(case, method):
+        return next((r for r in case["runs"] if r["method"] == method), None) if case else None
+
     def ours(kind, method="ours-cpu"):
-        return [(c, r) for c in cases if c["kind"] == kind for r in c["runs"] if r["method"] == method]
+        return [(c, run_of(c, method)) for c in cases if c["kind"] == kind and run_of(c, method)]
+
+    def all_met(label, samples):
+        met = sum(1 for s in samples if s["reached"])
+        md.append(f"| {label} | {met}/{len(samples)} | {'yes' if met == len(samples) else 'no'} |")
 
     def warms(kind, method="ours-cpu"):
         return [s["warm"] for c, r in ours(kind, method) for s in r["samples"] if finite(s["warm"])]
@@ -268,33 +275,24 @@ def main(results, compute_txt, out_dir):
     target("real solid pairs: the slowest case's median warm query, CPU backend (s) <= 0.002",
            max(solid_medians) if solid_medians else None, 0.002)
     target("real solid pairs: the worst placement, CPU backend (s) <= 0.020", max(warms("solids"), default=None), 0.020)
-    runs = ours("solids")
-    met = sum(1 for c, r in runs for s in r["samples"] if s["reached"])
-    total = sum(len(r["samples"]) for c, r in runs)
-    if total:
-        md.append(f"| real solid pairs: every placement meets the tolerance | {met}/{total} | {'yes' if met == total else 'no'} |")
+    all_met("real solid pairs: every placement meets the tolerance", [s for c, r in ours("solids") for s in r["samples"]])
     ratios = []  # per placement where BRepExtrema ran
-    for c in cases:
-        if c["kind"] != "solids":
-            continue
-        by = {r["method"]: r for r in c["runs"]}
-        if "ours-cpu" in by and "brepextrema" in by:
-            ratios += [b["warm"] / o["warm"] for o, b in zip(by["ours-cpu"]["samples"], by["brepextrema"]["samples"])
-                       if finite(b["warm"]) and finite(o["warm"]) and o["warm"] > 0]
+    for c, o in ours("solids"):
+        b = run_of(c, "brepextrema")
+        if b:
+            ratios += [y["warm"] / x["warm"] for x, y in zip(o["samples"], b["samples"])
+                       if finite(y["warm"]) and finite(x["warm"]) and x["warm"] > 0]
     target("speed-up over one-thread BRepExtrema on solids, median over placements >= 300", med(ratios), 300, False)
     target("speed-up over one-thread BRepExtrema on solids, worst placement >= 10", min(ratios, default=None), 10, False)
     for name, goal in (("paper surfaces (Table 1)", 0.002), ("paper surfaces, trimmed (Table 3)", 0.003)):
-        case = next((c for c in cases if c["name"] == name), None)
-        run = next((r for r in case["runs"] if r["method"] == "ours-cpu"), None) if case else None
+        run = run_of(next((c for c in cases if c["name"] == name), None), "ours-cpu")
         target(f"{name}, median warm (s) <= {goal}", med([s["warm"] for s in run["samples"]]) if run else None, goal)
     if moving:
-        run = next((r for r in moving["runs"] if r["method"] == "ours-cpu"), None)
+        run = run_of(moving, "ours-cpu")
         w = med([s["warm"] for s in run["samples"]]) if run else None
         target("moving part, updates per second >= 200", 1 / w if finite(w) else None, 200, False)
         if run:
-            met = sum(1 for s in run["samples"] if s["reached"])
-            md.append(f"| moving part: every update certified to the tolerance | {met}/{len(run['samples'])} | "
-                      f"{'yes' if met == len(run['samples']) else 'no'} |")
+            all_met("moving part: every update certified to the tolerance", run["samples"])
     for c, r in ours("fit"):
         w = med([s["warm"] for s in r["samples"]])
         met = all(s["reached"] for s in r["samples"])
@@ -302,10 +300,10 @@ def main(results, compute_txt, out_dir):
     target("contact and interference: slowest decision, warm (s) <= 0.005", max(warms("contact"), default=None), 0.005)
     worst = None  # the OpenCL path against the CPU backend: the whole warm query, per case of 1 ms or more
     for c in cases:
-        by = {r["method"]: r for r in c["runs"]}
-        if "ours-cpu" in by and "ours-opencl" in by:
-            a = med([s["stages"].get("total") for s in by["ours-opencl"]["samples"]])
-            b = med([s["stages"].get("total") for s in by["ours-cpu"]["samples"]])
+        cpu, ocl = run_of(c, "ours-cpu"), run_of(c, "ours-opencl")
+        if cpu and ocl:
+            a = med([s["stages"].get("total") for s in ocl["samples"]])
+            b = med([s["stages"].get("total") for s in cpu["samples"]])
             if finite(a) and finite(b) and b >= 1e-3:
                 worst = max(worst or 0, a / b)
     target("OpenCL path over the CPU backend, warm query, worst case of 1 ms or more <= 1.15 (the run's noise)",
