@@ -12,6 +12,7 @@ add_library(clearance_core STATIC
   src/model/elementary_bounds.cpp
   src/compute/devices.cpp
   src/compute/select.cpp
+  src/compute/cpu/thread_pool.cpp
   src/compute/cpu/cpu_backend.cpp
   src/query/grid_plan.cpp
   src/query/body_layout.cpp
@@ -21,6 +22,7 @@ add_library(clearance_core STATIC
   src/query/convex_distance.cpp
   src/query/patch.cpp
   src/query/continuum.cpp
+  src/query/trim_index.cpp
   src/query/trim_clip.cpp
   src/query/newton.cpp
   src/query/voxel_pairing.cpp

@@ -15,6 +15,7 @@ add_executable(clearance_tests
   test_convex_distance.cpp
   test_enclosure.cpp
   test_cell_trims.cpp
+  test_trim_index.cpp
   test_device_faults.cpp
   test_no_opencl.cpp
   test_distance.cpp

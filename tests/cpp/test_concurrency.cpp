@@ -1,6 +1,8 @@
 // Queries from many threads at once on shared prepared bodies, as a batch of pairs
 // runs them (clearance-check --jobs): each body placed once, then only read. Every
 // answer equals the serial run's, bit for bit, on the CPU backend and on PoCL.
+// The thread pool those queries share: every index once, loops inside loops, loops
+// from several threads at once, and a chunk's exception back at its caller.
 // tools/tsan.sh runs this file under ThreadSanitizer.
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
@@ -15,6 +17,7 @@
 #include "brep/model_from_shape.h"
 #include "clearance/devices.h"
 #include "clearance/distance.h"
+#include "compute/cpu/thread_pool.h"
 #include "compute_util.h"
 
 namespace clearance::test {
@@ -69,6 +72,35 @@ void run_batch(const std::string& device) {
 }
 
 }  // namespace
+
+TEST(Concurrency, ThreadPoolRunsEveryIndexOnce) {
+  EXPECT_GE(compute::pool_threads(), 1);
+  auto check = [](int n, int grain) {
+    std::vector<std::atomic<int>> hits(n);
+    compute::run_chunks(n, grain, [&](int begin, int end) {
+      EXPECT_LE(end - begin, grain);
+      for (int i = begin; i < end; ++i) ++hits[i];
+    });
+    for (int i = 0; i < n; ++i) ASSERT_EQ(hits[i].load(), 1) << "index " << i << " of " << n;
+  };
+  for (int n : {0, 1, 7, 64, 1000, 100003}) check(n, 8);
+  // A loop inside a chunk, and loops from six threads at once: each runs to its end.
+  std::vector<std::thread> threads;
+  std::atomic<long> sum{0};
+  for (int t = 0; t < 6; ++t)
+    threads.emplace_back([&] {
+      for (int k = 0; k < 50; ++k)
+        compute::run_chunks(40, 4, [&](int begin, int end) {
+          for (int i = begin; i < end; ++i) compute::run_chunks(10, 3, [&](int b, int e) { sum += e - b; });
+        });
+    });
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(sum.load(), 6L * 50 * 40 * 10);
+  // The first exception comes back; the pool serves the next loop as before.
+  EXPECT_THROW(compute::run_chunks(1000, 10, [](int begin, int) { if (begin == 500) throw std::runtime_error("chunk"); }),
+               std::runtime_error);
+  check(1000, 10);
+}
 
 TEST(Concurrency, SharedBodiesGiveTheSerialAnswersOnTheCpuBackend) { run_batch("cpu"); }
 

@@ -54,6 +54,8 @@ struct DistanceStats {
   long candidate_face_pairs = 0;      // face pairs after the voxel stage
   int refinements = 0;                // rounds of the refinement
   long pairs_bounded = 0;             // patch pairs whose lower bound was computed (leaf pairs and their splits)
+  long polishes = 0;                  // witness searches (Newton on both faces)
+  long polish_gains = 0;              // of them, those that lowered the upper bound
   double t_voxels = 0, t_traverse = 0, t_refine = 0, t_polish = 0, t_total = 0;  // seconds
   std::string device;
 };

@@ -39,7 +39,7 @@ class Body {
   std::vector<int> voxel_first;          // CSR: faces of voxel v are voxel_faces[voxel_first[v] .. voxel_first[v+1])
   std::vector<int> voxel_faces;          // indices into model.faces
 
-  std::vector<std::vector<TrimSegment>> trim_segments;  // per face: its trim polygon, for clipping boundary patches
+  std::vector<TrimIndex> trims;           // per face: its trim polygon, for clipping boundary patches and on_face
   std::vector<std::array<double, 4>> domains;  // per face: its trims' parameter box s0, s1, t0, t1 (face_domain)
 
   // The largest Face::allowance (approximated surfaces): a query's bounds are those of

@@ -10,6 +10,7 @@
 //     points, patch corners, Newton-polished pairs), so `upper` is the distance
 //     of the two witnesses.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <unordered_map>
@@ -17,6 +18,7 @@
 #include "clearance/distance.h"
 #include "clearance/errors.h"
 #include "clearance/trims.h"
+#include "compute/cpu/thread_pool.h"
 #include "compute/select.h"
 #include "query/body.h"
 #include "query/continuum.h"
@@ -152,7 +154,7 @@ struct Side {
     int bits = 0;
     for (int k = 0; k < 4; ++k) {
       const Vec2 st{k % 2 ? p.s1 : p.s0, k / 2 ? p.t1 : p.t0};
-      if (!body || p.inside || on_face(body->model.faces[p.face], st)) bits |= 1 << k;
+      if (!body || p.inside || on_face(body->model.faces[p.face], body->trims[p.face], st)) bits |= 1 << k;
     }
     return p.corners_on_face = bits;
   }
@@ -378,7 +380,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       if (!nearest_on_surface(f.analytic, to.body->placement, from, foot.point)) return false;
       out = {to.body, face, st, q};
       polish_pair(foot, out);
-      return on_face(f, out.st);
+      return on_face(f, to.body->trims[face], out.st);
     };
     // A's point first, then B's: the foot of a point of the wider face may lie beyond
     // the narrower one (a cone in a longer cone).
@@ -390,12 +392,20 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   };
   double settled_floor = INFINITY;  // the least bound of the node pairs their continuum settled
 
+  // Where the polishes ended, both points: a local minimum of the pair's distance, or
+  // the boundary point where the walk stopped.
+  std::vector<std::pair<PolishPoint, PolishPoint>> explored;
   // Newton from (qa, qb), both kept on their faces (query/newton.h), offered as witnesses.
   auto polish_from = [&](PolishPoint qa, PolishPoint qb) {
     const auto t1 = Clock::now();
     double d;
-    if (polish_on_faces(qa, qb, d))
+    ++res.stats.polishes;
+    const bool on_faces = polish_on_faces(qa, qb, d);
+    explored.push_back({qa, qb});
+    if (on_faces && d < best.d) {
+      ++res.stats.polish_gains;
       offer(best, d, make_witness(A, qa.face, qa.st, qa.point), make_witness(B, qb.face, qb.st, qb.point));
+    }
     res.stats.t_polish += since(t1);
   };
 
@@ -496,17 +506,26 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   t0 = Clock::now();
   const double polish_in_traversal = res.stats.t_polish;  // contact polishes (above): not the refinement's
   std::vector<Patch> pa, pb;  // patches of each side
-  std::unordered_map<int, int> leaf_a, leaf_b;
   struct Pair {
     int a, b;
     double lower;
   };
   std::vector<Pair> pairs;
-  auto patch_of = [](const Side& s, int node, std::vector<Patch>& store, std::unordered_map<int, int>& seen) {
-    auto it = seen.find(node);
-    if (it != seen.end()) return it->second;
-    store.push_back(s.leaf_patch(node));
-    return seen[node] = int(store.size()) - 1;
+  // The leaf patches of each side, made on the thread pool (a boundary leaf is clipped
+  // to its trims: the costly part); index[i]: the patch of leaf pair i's node.
+  auto patches_of = [](const Side& s, const std::vector<int>& leaf_pairs, int side, std::vector<Patch>& store) {
+    std::unordered_map<int, int> seen;
+    std::vector<int> nodes, index(leaf_pairs.size() / 2);
+    for (size_t i = 0; i < index.size(); ++i) {
+      const auto [it, fresh] = seen.emplace(leaf_pairs[2 * i + side], int(nodes.size()));
+      if (fresh) nodes.push_back(leaf_pairs[2 * i + side]);
+      index[i] = it->second;
+    }
+    store.resize(nodes.size());
+    compute::run_chunks(int(nodes.size()), 16, [&](int begin, int end) {
+      for (int k = begin; k < end; ++k) store[k] = s.leaf_patch(nodes[k]);
+    });
+    return index;
   };
   auto offer_corners = [&](const Pair& p) {
     if (p.lower > best.d) return;  // no corner pair can beat the best
@@ -530,18 +549,40 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     if (x.face >= 0) f = std::max(f, patch_surface_floor(y, A.body->model.faces[x.face].analytic, A.body->placement));
     return f - margin;
   };
-  // A pair's bound: its continuum's when that settles it, else the best of all.
-  auto bound = [&](const Patch& x, const Patch& y) {
-    ++res.stats.pairs_bounded;
-    const double floor = continuum(x.face, y.face);
+  // A pair's bound: its continuum's (`floor`) when that settles it, else the best of all.
+  // Pure: pairs are bounded on the thread pool, with `best` as it was before the batch.
+  auto bound = [&](const Patch& x, const Patch& y, double floor) {
     if (floor > cutoff() - target) return floor;
-    return std::max({patch_lower_bound(x, y, margin, cutoff()), floor, continua ? surface_floor(x, y) : 0.0});
+    const double patches = std::max(patch_lower_bound(x, y, margin, cutoff()), floor);
+    if (!continua || patches > cutoff() - target) return patches;  // settled or pruned: nothing more to learn
+    return std::max(patches, surface_floor(x, y));
   };
-  for (size_t i = 0; i < leaf_pairs.size(); i += 2) {
-    Pair p{patch_of(A, leaf_pairs[i], pa, leaf_a), patch_of(B, leaf_pairs[i + 1], pb, leaf_b), 0};
-    p.lower = bound(pa[p.a], pb[p.b]);
-    pairs.push_back(p);
-    offer_corners(p);
+  // Lower bounds of the pairs list[from..] on the thread pool, after their corners' upper
+  // bounds (which tighten the cutoff). Each pair keeps at least its parent's bound, and
+  // all of them keep that once the time limit has passed.
+  auto bound_pairs = [&](std::vector<Pair>& list, size_t from) {
+    const int n = int(list.size() - from);
+    std::vector<double> floors_of(n);  // the continua's, cached per face pair: taken here, not in the pool
+    for (int i = 0; i < n; ++i) {
+      offer_corners(list[from + i]);
+      floors_of[i] = continuum(pa[list[from + i].a].face, pb[list[from + i].b].face);
+    }
+    std::atomic<long> bounded{0};
+    std::atomic<bool> late{false};
+    compute::run_chunks(n, 8, [&](int begin, int end) {
+      if (late || out_of_time()) { late = true; return; }
+      for (int i = begin; i < end; ++i) {
+        Pair& p = list[from + i];
+        p.lower = std::max(p.lower, bound(pa[p.a], pb[p.b], floors_of[i]));
+      }
+      bounded += end - begin;
+    });
+    res.stats.pairs_bounded += bounded;
+  };
+  {
+    const std::vector<int> ia = patches_of(A, leaf_pairs, 0, pa), ib = patches_of(B, leaf_pairs, 1, pb);
+    for (size_t i = 0; i < ia.size(); ++i) pairs.push_back({ia[i], ib[i], 0});
+    bound_pairs(pairs, 0);
   }
   double theorem_k = 0;  // K of the best leaf pair at the prepared resolution
   {
@@ -559,7 +600,18 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     q.s0 = x.s0 - hs; q.s1 = x.s1 + hs; q.t0 = x.t0 - ht; q.t1 = x.t1 + ht;
     return q;
   };
-  auto polish = [&](const Pair& p) { polish_from(near_patch(A, pa[p.a]), near_patch(B, pb[p.b])); };
+  // A polish whose region already holds where an earlier polish ended would, as a rule,
+  // end there again: Newton goes down to that region's local minimum. The polishes are
+  // the upper bound's search only, so skipping one costs no certificate.
+  auto inside = [](const PolishPoint& region, const PolishPoint& q) {
+    return q.face == region.face && q.st.x >= region.s0 && q.st.x <= region.s1 && q.st.y >= region.t0 && q.st.y <= region.t1;
+  };
+  auto polish = [&](const Pair& p) {
+    const PolishPoint qa = near_patch(A, pa[p.a]), qb = near_patch(B, pb[p.b]);
+    for (const auto& [ea, eb] : explored)
+      if ((!A.body || inside(qa, ea)) && (!B.body || inside(qb, eb))) return;
+    polish_from(qa, qb);
+  };
 
   double lower = 0;
   for (int round = 0;; ++round) {
@@ -586,56 +638,62 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
                       [&](int x, int y) { return pairs[x].lower < pairs[y].lower; });
     for (size_t q = 0; q < np; ++q) polish(pairs[open[q]]);
     // Quarter the larger patch of every open pair (each patch at most once per round).
-    std::unordered_map<int, std::pair<int, int>> split_a, split_b;  // patch -> (first child, count)
-    auto split = [&](const Side& s, int idx, std::vector<Patch>& store, std::unordered_map<int, std::pair<int, int>>& done) {
-      auto it = done.find(idx);
-      if (it != done.end()) return it->second;
-      Patch q[4];
-      const int n = split_patch(*s.body, store[idx], q);
-      const int first = int(store.size());
-      for (int i = 0; i < n; ++i) store.push_back(q[i]);
-      return done[idx] = {first, n};
-    };
     auto extent = [](const Patch& p) {
       double e = 0;
       for (const Vec3& c : p.corner) e = std::max(e, norm(c - p.corner[0]));
       return e + p.k;
     };
+    // Where a surface deviation K makes most of the pair's gap to `upper`, quartering its
+    // patch is what tightens the bound (K / 4); splitting the other side would only
+    // multiply the pairs. Otherwise the larger patch goes.
+    struct Split {
+      bool side_a;
+      int patch, first = 0, n = -1;  // n < 0: not split (the time limit came first)
+      Patch q[4];
+    };
+    std::vector<Split> splits;
+    std::vector<int> split_of_a(pa.size(), -1), split_of_b(pb.size(), -1), split_of(open.size());
+    for (size_t n = 0; n < open.size(); ++n) {
+      const Pair& p = pairs[open[n]];
+      const double ka = pa[p.a].k, kb = pb[p.b].k;
+      const bool side_a = A.body && (!B.body || (std::max(ka, kb) >= 0.5 * (best.d - p.lower)
+                                                     ? ka >= kb
+                                                     : extent(pa[p.a]) >= extent(pb[p.b])));
+      int& at = side_a ? split_of_a[p.a] : split_of_b[p.b];
+      if (at < 0) {
+        at = int(splits.size());
+        splits.push_back({side_a, side_a ? p.a : p.b});
+      }
+      split_of[n] = at;
+    }
+    std::atomic<bool> late{false};
+    compute::run_chunks(int(splits.size()), 4, [&](int begin, int end) {
+      if (late || out_of_time()) { late = true; return; }  // the rest stay as they are: their bounds hold
+      for (int k = begin; k < end; ++k) {
+        Split& x = splits[k];
+        x.n = x.side_a ? split_patch(*A.body, pa[x.patch], x.q) : split_patch(*B.body, pb[x.patch], x.q);
+      }
+    });
+    for (Split& x : splits) {
+      std::vector<Patch>& store = x.side_a ? pa : pb;
+      x.first = int(store.size());
+      for (int k = 0; k < x.n; ++k) store.push_back(x.q[k]);
+    }
     std::vector<Pair> next;
     std::vector<char> is_open(pairs.size(), 0);
     for (int i : open) is_open[i] = 1;
     for (size_t i = 0; i < pairs.size(); ++i)
       if (!is_open[i]) next.push_back(pairs[i]);
     const size_t settled = next.size();
-    std::vector<Pair> unsplit;  // left as they are when time runs out mid-round: their bounds stay valid
+    std::vector<Pair> unsplit;
     for (size_t n = 0; n < open.size(); ++n) {
       const Pair& p = pairs[open[n]];
-      if (!unsplit.empty() || (n % 16 == 15 && out_of_time())) {  // the clock every 16 pairs: a split can be slow
-        unsplit.push_back(p);
-        continue;
-      }
-      // Where a surface deviation K makes most of the pair's gap to `upper`, quartering its
-      // patch is what tightens the bound (K / 4); splitting the other side would only
-      // multiply the pairs. Otherwise the larger patch goes.
-      const double ka = pa[p.a].k, kb = pb[p.b].k;
-      const bool side_a = A.body && (!B.body || (std::max(ka, kb) >= 0.5 * (best.d - p.lower)
-                                                     ? ka >= kb
-                                                     : extent(pa[p.a]) >= extent(pb[p.b])));
+      const Split& x = splits[split_of[n]];
+      if (x.n < 0) { unsplit.push_back(p); continue; }
       // A child starts with its parent's bound, which holds for any part of the parent.
-      if (side_a) {
-        const auto [first, n] = split(A, p.a, pa, split_a);
-        for (int k = 0; k < n; ++k) next.push_back({first + k, p.b, p.lower});
-      } else {
-        const auto [first, n] = split(B, p.b, pb, split_b);
-        for (int k = 0; k < n; ++k) next.push_back({p.a, first + k, p.lower});
-      }
+      for (int k = 0; k < x.n; ++k) next.push_back(x.side_a ? Pair{x.first + k, p.b, p.lower} : Pair{p.a, x.first + k, p.lower});
     }
-    for (size_t i = settled; i < next.size(); ++i) {
-      if (i % 16 == 15 && out_of_time()) break;  // the rest keep their parents' bounds
-      Pair& p = next[i];
-      p.lower = std::max(p.lower, bound(pa[p.a], pb[p.b]));
-      offer_corners(p);
-    }
+    bound_pairs(next, settled);
     next.insert(next.end(), unsplit.begin(), unsplit.end());
     pairs.swap(next);
     ++res.stats.refinements;

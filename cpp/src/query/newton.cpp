@@ -119,13 +119,13 @@ double polish_pair(PolishPoint& a, PolishPoint& b, int iterations) {
 
 namespace {
 
-bool on_its_face(const PolishPoint& q) { return !q.body || on_face(q.body->model.faces[q.face], q.st); }
+bool on_its_face(const PolishPoint& q) { return !q.body || on_face(q.body->model.faces[q.face], q.body->trims[q.face], q.st); }
 
 // Moves `off` onto its face's boundary, to the point nearest `other`, near where it left
 // the face: the trim polygon's segment nearest to it in (s, t) and that segment's
 // neighbours. Every candidate is a point of the face's edge.
 bool to_boundary(PolishPoint& off, const Vec3& other) {
-  const std::vector<TrimSegment>& segs = off.body->trim_segments[off.face];
+  const std::vector<TrimSegment>& segs = off.body->trims[off.face].segments();
   if (segs.empty()) return false;
   auto seg_distance = [&](const TrimSegment& g) {
     const double lx = g.b.x - g.a.x, ly = g.b.y - g.a.y, len2 = lx * lx + ly * ly;
@@ -147,7 +147,7 @@ bool to_boundary(PolishPoint& off, const Vec3& other) {
     const TrimSegment& g = segs[n];
     consider(g.a);
     consider(g.b);
-    if (g.deviation != 0) continue;
+    if (!g.exact) continue;
     double lo = 0, hi = 1;  // golden section on the straight segment
     constexpr double r = 0.6180339887498949;
     double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo), f1 = gap(at(g, x1)), f2 = gap(at(g, x2));

@@ -56,7 +56,7 @@ double projected_gap(const Patch& a, const Patch& b, const Vec3& n) {
 
 bool clip_patch(const Body& body, Patch& p) {
   if (p.inside || p.face < 0) return true;
-  p.clip = std::make_shared<const TrimClip>(clip_to_trims(body.trim_segments[p.face], p.s0, p.s1, p.t0, p.t1, p.corner));
+  p.clip = std::make_shared<const TrimClip>(clip_to_trims(body.trims[p.face], p.s0, p.s1, p.t0, p.t1, p.corner));
   return !p.clip->empty();
 }
 

@@ -173,7 +173,7 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
   for (const Face& f : body->model.faces) body->allowance = std::max(body->allowance, f.allowance);
   lay_out_body(body->model, plans, body->tables, body->grids);
   for (const Face& f : body->model.faces) {
-    body->trim_segments.push_back(trim_segments(f));
+    body->trims.emplace_back(trim_segments(f));
     std::array<double, 4>& d = body->domains.emplace_back();
     face_domain(f, d[0], d[1], d[2], d[3]);
   }

@@ -12,17 +12,6 @@ double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y -
 
 using Seg = TrimSegment;
 
-// Parity of the face's trim segments crossed by the ray from p towards +s: inside the trims.
-bool inside(const std::vector<Seg>& segs, Vec2 p) {
-  bool in = false;
-  for (const Seg& g : segs)
-    if ((g.a.y > p.y) != (g.b.y > p.y)) {
-      const double x = g.a.x + (p.y - g.a.y) * (g.b.x - g.a.x) / (g.b.y - g.a.y);
-      if (p.x < x) in = !in;
-    }
-  return in;
-}
-
 // Where segments pq and ab meet, if they do.
 bool meet(Vec2 p, Vec2 q, Vec2 a, Vec2 b, Vec2& out) {
   const double d = (q.x - p.x) * (b.y - a.y) - (q.y - p.y) * (b.x - a.x);
@@ -69,16 +58,7 @@ std::vector<Vec2> hull(std::vector<Vec2> p) {
 
 }  // namespace
 
-std::vector<TrimSegment> trim_segments(const Face& face) {
-  std::vector<TrimSegment> segs;
-  for (const TrimLoop& l : face.loops)
-    for (size_t i = 0; i < l.points.size(); ++i)
-      segs.push_back({l.points[i], l.points[(i + 1) % l.points.size()],
-                      i < l.exact.size() && l.exact[i] ? 0.0 : l.deviation});
-  return segs;
-}
-
-TrimClip clip_to_trims(const std::vector<TrimSegment>& segs, double s0, double s1, double t0, double t1,
+TrimClip clip_to_trims(const TrimIndex& trims, double s0, double s1, double t0, double t1,
                        const std::array<Vec3, 4>& corner) {
   TrimClip out;
   const Vec2 uv[4] = {{s0, t0}, {s1, t0}, {s0, t1}, {s1, t1}};
@@ -118,12 +98,10 @@ TrimClip clip_to_trims(const std::vector<TrimSegment>& segs, double s0, double s
       const double lo_t = std::min({T[0].y, T[1].y, T[2].y}) - hair, hi_t = std::max({T[0].y, T[1].y, T[2].y}) + hair;
       near.clear();
       double grown = 0;
-      for (const Seg& g : segs)
-        if (std::max(g.a.x, g.b.x) >= lo_s - g.deviation && std::min(g.a.x, g.b.x) <= hi_s + g.deviation &&
-            std::max(g.a.y, g.b.y) >= lo_t - g.deviation && std::min(g.a.y, g.b.y) <= hi_t + g.deviation) {
-          near.push_back(&g);
-          grown = std::max(grown, g.deviation);
-        }
+      trims.each_near(lo_s, hi_s, lo_t, hi_t, [&](const Seg& g) {
+        near.push_back(&g);
+        grown = std::max(grown, g.deviation);
+      });
       settled = grown <= delta;
       delta = std::max(delta, grown);  // a curved segment near: grow by its deviation and look again
     }
@@ -136,7 +114,7 @@ TrimClip clip_to_trims(const std::vector<TrimSegment>& segs, double s0, double s
     // adds no crossing; its end points (in T) and T's corners on it stand in.
     std::vector<Vec2> v;
     for (const Vec2& p : T)
-      if (inside(segs, p) || std::any_of(near.begin(), near.end(), [&](const Seg* g) { return on_segment(*g, p); }))
+      if (trims.inside(p) || std::any_of(near.begin(), near.end(), [&](const Seg* g) { return on_segment(*g, p); }))
         v.push_back(p);  // a corner on a trim segment: the region's closure reaches it
     for (const Seg* g : near) {
       if (in_triangle(T, g->a)) v.push_back(g->a);

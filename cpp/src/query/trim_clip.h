@@ -11,19 +11,9 @@
 
 #include "clearance/model.h"
 #include "clearance/vec.h"
+#include "query/trim_index.h"
 
 namespace clearance {
-
-// One segment of a face's trim polygon, with the polyline's deviation from the
-// exact pcurve (0 on an exact, straight one).
-struct TrimSegment {
-  Vec2 a, b;
-  double deviation;
-};
-
-// The face's trim polygon as segments: what clip_to_trims reads. Made once per face
-// when the body is prepared (Body::trim_segments).
-std::vector<TrimSegment> trim_segments(const Face& face);
 
 // f(const Vec3 triangle[3]) for the fan of triangles of the convex polygon p[0..n)
 // (a point or a segment as one degenerate triangle).
@@ -57,12 +47,12 @@ struct TrimClip {
   }
 };
 
-// segs: the patch's face's trim_segments; (s0, s1, t0, t1) its rectangle; corner: its four
+// trims: the patch's face's trim index (Body::trims); (s0, s1, t0, t1) its rectangle; corner: its four
 // placed corner points (s0,t0), (s1,t0), (s0,t1), (s1,t1), whose triangles
 // (c0, c1, c3) and (c0, c3, c2) the surface deviation bound K refers to.
 // The surface over the patch, inside the trims, lies within K + radius of
 // the union of the pieces.
-TrimClip clip_to_trims(const std::vector<TrimSegment>& segs, double s0, double s1, double t0, double t1,
+TrimClip clip_to_trims(const TrimIndex& trims, double s0, double s1, double t0, double t1,
                        const std::array<Vec3, 4>& corner);
 
 }  // namespace clearance

@@ -1,28 +1,20 @@
-// parallel_for over [0, n) in contiguous chunks, one per hardware thread.
+// parallel_for over [0, n) on the process's thread pool (thread_pool.h), in chunks
+// of `grain` indices: below a couple of chunks the loop runs on the caller alone.
 #pragma once
 
-#include <algorithm>
-#include <thread>
-#include <vector>
+#include "compute/cpu/thread_pool.h"
 
 namespace clearance::compute {
 
 template <class F>
-void parallel_for(int n, F&& f) {
-  constexpr int kMinPerThread = 2048;  // below this a thread costs more than it saves
-  const int threads = std::max(1, std::min<int>(std::thread::hardware_concurrency(), n / kMinPerThread));
-  if (threads <= 1) {
+void parallel_for(int n, F&& f, int grain = 1024) {
+  if (n <= grain) {
     for (int i = 0; i < n; ++i) f(i);
     return;
   }
-  std::vector<std::thread> pool;
-  const int chunk = (n + threads - 1) / threads;
-  for (int t = 0; t < threads; ++t)
-    pool.emplace_back([&, t] {
-      const int end = std::min(n, (t + 1) * chunk);
-      for (int i = t * chunk; i < end; ++i) f(i);
-    });
-  for (auto& th : pool) th.join();
+  run_chunks(n, grain, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) f(i);
+  });
 }
 
 }  // namespace clearance::compute
