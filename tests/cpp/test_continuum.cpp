@@ -198,6 +198,16 @@ TEST(Continuum, RegionFloorsHoldOnTheTrimmedRegion) {
     }
     EXPECT_LE(floor, sampled + 1e-12) << "case " << n;
     if (c.expect >= 0) EXPECT_NEAR(floor, c.expect, 1e-9) << "case " << n;
+    // Needed below the floor: the whole floor. Needed at the sampled distance or above:
+    // no floor can exceed it, and the scan is skipped.
+    bool skipped = false;
+    EXPECT_EQ(region_floor(*c.face, kIdentity, c.other, kIdentity, 30, 20, floor - 1e-9, &skipped), floor) << "case " << n;
+    EXPECT_FALSE(skipped) << "case " << n;
+    if (std::isfinite(sampled)) {
+      const double skip_at = std::max(floor, sampled + 0.5);  // coarse samples: a margin above them
+      EXPECT_EQ(region_floor(*c.face, kIdentity, c.other, kIdentity, 30, 20, skip_at, &skipped), 0.0) << "case " << n;
+      EXPECT_TRUE(skipped) << "case " << n;
+    }
   }
   EXPECT_GE(positive, 8);
   // A tilted axis has no radial distance in the plane: no floor.

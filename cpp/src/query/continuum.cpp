@@ -194,7 +194,7 @@ int crossings(const std::vector<Vec2>& poly, const Vec2& q) {
 }  // namespace
 
 double region_floor(const Face& f, const compute::Motion& mf, const Analytic& other0, const compute::Motion& mo,
-                    double scale, double magnitude) {
+                    double scale, double magnitude, double needed, bool* skipped) {
   const NurbsSurface& S = f.surface;
   if (f.analytic.kind != Kind::plane || f.free_edge || f.free_vertex) return 0.0;
   if (other0.kind != Kind::cylinder && other0.kind != Kind::sphere && other0.kind != Kind::cone) return 0.0;
@@ -230,16 +230,17 @@ double region_floor(const Face& f, const compute::Motion& mf, const Analytic& ot
   const Vec2 q{s0 + (vv * dot(w, U) - uv * dot(w, V)) / det, t0 + (uu * dot(w, V) - uv * dot(w, U)) / det};
   // The region: inside the loops (even-odd), or the whole rectangle without loops.
   struct Loop {
-    std::vector<Vec2> points;
+    const std::vector<Vec2>* points;
     const TrimLoop* trim;
   };
   std::vector<Loop> loops;
   double deviation = 0;
   for (const TrimLoop& l : f.loops) {
-    loops.push_back({l.points, &l});
+    loops.push_back({&l.points, &l});
     deviation = std::max(deviation, l.deviation);
   }
-  if (loops.empty()) loops.push_back({{{s0, t0}, {s1, t0}, {s1, t1}, {s0, t1}}, nullptr});
+  const std::vector<Vec2> rectangle{{s0, t0}, {s1, t0}, {s1, t1}, {s0, t1}};
+  if (loops.empty()) loops.push_back({&rectangle, nullptr});
   const double stretch = deviation * (std::sqrt(uu) + std::sqrt(vv));  // a polyline's deviation, in the plane
   // Circles in (s, t) stay circles in the plane where the map is conformal.
   const bool conformal = std::fabs(uu - vv) <= 1e-12 * uu && std::fabs(uv) <= 1e-12 * uu;
@@ -255,13 +256,35 @@ double region_floor(const Face& f, const compute::Motion& mf, const Analytic& ot
     return rho;
   };
   const double level = other.kind == Kind::cone ? 0.0 : other.radius;
+  // The floor is at most the distance function's gap to the level at any point of the
+  // region: at a few of its boundary's vertices first, before the scan over all.
+  if (needed > -INFINITY) {
+    constexpr size_t kProbes = 16;
+    double cap = INFINITY;
+    for (const Loop& loop : loops)
+      for (size_t i = 0, m = loop.points->size(); i < m; i += std::max<size_t>(1, m / kProbes))
+        cap = std::min(cap, std::fabs(value(norm(in_plane((*loop.points)[i]) - c)) - level));
+    if (cap <= needed) {
+      if (skipped) *skipped = true;
+      return 0.0;
+    }
+  }
   // Once the range holds the level, the bound is 0 whatever the other segments do.
   auto spans_level = [&] { return value(std::max(rho_min, 0.0)) <= level && value(rho_max) >= level; };
+  // The distance from c to segment ab (the foot clamped to it).
+  auto to_segment = [&](const Vec3& a, const Vec3& b) {
+    const Vec3 e = b - a;
+    const double len2 = dot(e, e), f = len2 > 0 ? std::clamp(dot(c - a, e) / len2, 0.0, 1.0) : 0.0;
+    return norm(c - (a + f * e));
+  };
   for (const Loop& loop : loops) {
-    inside += crossings(loop.points, q);
+    const std::vector<Vec2>& points = *loop.points;
+    inside += crossings(points, q);
     const TrimLoop* l = loop.trim;
-    for (size_t i = 0, m = loop.points.size(); i < m; ++i) {
-      const Vec3 a = in_plane(loop.points[i]), b = in_plane(loop.points[(i + 1) % m]);
+    Vec3 b = in_plane(points[0]);
+    for (size_t i = 0, m = points.size(); i < m; ++i) {
+      const Vec3 a = b;
+      b = in_plane(points[(i + 1) % m]);
       const int arc = l && i < l->arc.size() ? l->arc[i] : -1;
       if (arc >= 0 && conformal) {
         // The exact curve is the short arc of a circle from a to b: the distance from c
@@ -282,7 +305,7 @@ double region_floor(const Face& f, const compute::Motion& mf, const Analytic& ot
       }
       const bool exact = l && i < l->exact.size() && l->exact[i];  // a straight pcurve: the segment itself
       const double grow = exact ? 0.0 : stretch;
-      rho_min = std::min(rho_min, segment_segment_distance(c, c, a, b) - grow);
+      rho_min = std::min(rho_min, to_segment(a, b) - grow);
       rho_max = std::max(rho_max, std::max(norm(a - c), norm(b - c)) + grow);
       if (spans_level()) return 0.0;
     }

@@ -48,7 +48,11 @@ bool nearest_on_surface(const Analytic& a, const compute::Motion& ma, const Vec3
 // the centre's foot. Its distance to the surface's value (the radius) bounds the
 // face pair from below: the hole's rim settles at R - r, not cell by cell. 0 for
 // other kinds.
+// A caller that only uses a floor above `needed` saves the scan over the trims (a
+// plate's face carries hundreds of segments): where a few of the region's own
+// points already lie within `needed` of the surface, the floor cannot exceed it, and
+// 0 comes back with *skipped set.
 double region_floor(const Face& plane, const compute::Motion& mp, const Analytic& other, const compute::Motion& mo,
-                    double scale, double magnitude);
+                    double scale, double magnitude, double needed = -INFINITY, bool* skipped = nullptr);
 
 }  // namespace clearance

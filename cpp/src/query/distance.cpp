@@ -337,7 +337,13 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   // Continua (query/continuum.h): a bound that holds for a whole face pair (face -1: the
   // query point), cached per face pair. Node pairs whose faces' bound already settles
   // them (within the target of `upper`) leave the traversal: a continuum is not subdivided.
-  std::unordered_map<long, double> floors;
+  // A floor is only worth its scan over the trims where it could settle or prune a pair:
+  // above `cutoff() - target`. One skipped below that is made again once the cutoff drops
+  // beneath the level it was skipped at.
+  struct FacePairFloor {
+    double value, skipped_at;  // skipped_at: -infinity once the floor is the whole one
+  };
+  std::unordered_map<long, FacePairFloor> floors;
   const double magnitude = scene_magnitude(A, B);
   auto continuum = [&](int fa, int fb) {
     if (fa < 0 || fb < 0) {
@@ -347,13 +353,17 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
              margin;
     }
     const long key = long(fa) * long(B.body->model.faces.size()) + fb;
+    const double needed = cutoff() - target + margin;
     auto it = floors.find(key);
-    if (it != floors.end()) return it->second;
+    if (it != floors.end() && needed >= it->second.skipped_at) return it->second.value;
     const Face &x = A.body->model.faces[fa], &y = B.body->model.faces[fb];
     const auto &ma = A.body->placement, &mb = B.body->placement;
-    return floors[key] = std::max({continuum_floor(x.analytic, ma, y.analytic, mb, size, magnitude),
-                                   region_floor(x, ma, y.analytic, mb, size, magnitude),
-                                   region_floor(y, mb, x.analytic, ma, size, magnitude)}) - margin;
+    bool skipped = false;
+    const double f = std::max({continuum_floor(x.analytic, ma, y.analytic, mb, size, magnitude),
+                               region_floor(x, ma, y.analytic, mb, size, magnitude, needed, &skipped),
+                               region_floor(y, mb, x.analytic, ma, size, magnitude, needed, &skipped)}) - margin;
+    floors[key] = {f, skipped ? needed : -INFINITY};
+    return f;
   };
   auto has_analytic = [](const Side& s) {
     if (!s.body) return true;
