@@ -41,6 +41,7 @@ constexpr double kRelativeTolerance = 1e-9;
 
 struct Report {
   int faces = 0, converted = 0, trim_points = 0, second_opinions = 0;
+  long tighter_segments = 0;  // trim segments whose own bound is under a quarter of their loop's
   double max_deviation = 0;  // relative to the model size
 };
 
@@ -103,7 +104,16 @@ Report check_model(const std::string& name, const TopoDS_Shape& shape) {
     const double mu = 0.05 * (u1 - u0), mv = 0.05 * (v1 - v0);
     std::uniform_real_distribution<double> tu(u0 - mu, u1 + mu), tv(v0 - mv, v1 + mv);
     double band = 0;
-    for (const TrimLoop& l : f.loops) band = std::max(band, l.deviation);
+    for (const TrimLoop& l : f.loops) {
+      band = std::max(band, l.deviation);
+      // One bound per segment, each within the loop's (CellTrims checks that the clipped
+      // cells they give still hold the face).
+      EXPECT_EQ(l.deviations.size(), l.points.size()) << where;
+      for (double d : l.deviations) {
+        EXPECT_TRUE(d >= 0 && d <= l.deviation) << where << ": segment bound " << d << " against " << l.deviation;
+        r.tighter_segments += d < 0.25 * l.deviation;
+      }
+    }
     band += 1e-7 * std::hypot(s.u_max() - s.u_min(), s.v_max() - s.v_min());
     int disagree = 0;
     for (int k = 0; k < kTrimSamples; ++k) {
@@ -147,7 +157,10 @@ TEST(BrepConversion, GeneratedShapesOfEverySurfaceType) {
 TEST(BrepConversion, BundledModels) {
   const auto files = bundled_model_files();
   ASSERT_GE(files.size(), 3u) << "tests/data should hold the bundled models";
-  for (const std::string& path : files) check_model(path.substr(path.find("tests/data")), brep::read_shape_file(path));
+  long tighter = 0;
+  for (const std::string& path : files)
+    tighter += check_model(path.substr(path.find("tests/data")), brep::read_shape_file(path)).tighter_segments;
+  EXPECT_GT(tighter, 100) << "every trim segment as loose as its loop's worst";
 }
 
 // Needs ../shared/models beside the checkout; skipped without it.

@@ -20,6 +20,9 @@ struct TrimLoop {
   std::vector<uint8_t> exact;  // per segment (i, i+1 mod n): 1 where it lies on the exact pcurve (a straight pcurve)
   bool outer = false;        // the face's outer wire (others are holes)
   double deviation = 0.0;    // max distance polyline <-> exact pcurve, in (s, t): a proven bound (brep/chord_bound.h)
+  // Per segment (i, i+1 mod n): its own bound, at most `deviation` (a trim's gentle
+  // stretches lie far closer to their chords than its tightest bend); empty: `deviation`.
+  std::vector<double> deviations;
   bool proven = true;        // false where a pcurve's deviation is only measured on probes (an offset pcurve)
   // Segments on a circle in (s, t) (a hole drilled in a plane): arc[i] >= 0 indexes
   // `circles` for segment i, whose exact curve is that circle's short arc between the
@@ -36,6 +39,7 @@ struct EdgeUse {
   std::vector<double> t;        // edge parameter at each sample, as Edge.valueAt(t) takes it
   std::vector<Vec2> st;         // the pcurve at those parameters, in our (s, t)
   double deviation = 0.0;       // max measured distance polyline <-> exact pcurve, in (s, t)
+  std::vector<double> deviations;  // per segment (st[k], st[k + 1]): its own proven bound, at most `deviation`
   int vertex_first = 0, vertex_last = 0;  // "VertexN" at t.front() and at t.back() (TopExp::MapShapes order); 0: none
 };
 

@@ -50,6 +50,7 @@ struct Sampler {
       throw InputError("Edge" + std::to_string(e.edge_id) + ": its curve on the face has no bounded deviation from its chords");
     straight = straight && line;
     e.deviation = std::max(e.deviation, dev);
+    e.deviations.push_back(dev);
     e.t.push_back(tb);
     e.st.push_back(at(tb));
   }
@@ -120,6 +121,7 @@ void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge
     const TopoDS_Wire wire = TopoDS::Wire(wx.Current());
     // Oriented polylines of the wire's edges, in the direction the wire runs.
     std::vector<std::vector<Vec2>> pieces;
+    std::vector<std::vector<double>> piece_dev;  // per segment of each piece
     std::vector<uint8_t> piece_exact;  // the piece's polyline is its pcurve (straight in (s, t))
     std::vector<int> piece_arc;        // the piece's circle in loop.circles, or -1
     TrimLoop loop;
@@ -136,7 +138,12 @@ void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge
       e.vertex_first = vertex_ids.FindIndex(TopExp::FirstVertex(edge, false));
       e.vertex_last = vertex_ids.FindIndex(TopExp::LastVertex(edge, false));
       std::vector<Vec2> piece = e.st;
-      if (edge.Orientation() == TopAbs_REVERSED) std::reverse(piece.begin(), piece.end());
+      std::vector<double> dev = e.deviations;
+      if (edge.Orientation() == TopAbs_REVERSED) {
+        std::reverse(piece.begin(), piece.end());
+        std::reverse(dev.begin(), dev.end());
+      }
+      piece_dev.push_back(std::move(dev));
       loop.deviation = std::max(loop.deviation, e.deviation);
       piece_exact.push_back(straight);
       pieces.push_back(std::move(piece));
@@ -150,6 +157,10 @@ void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge
     loop.points = pieces[0];
     loop.exact.assign(pieces[0].size() - 1, piece_exact[0]);
     loop.arc.assign(pieces[0].size() - 1, piece_arc[0]);
+    loop.deviations = piece_dev[0];
+    // A joint bridging a gap, or the segment closing one: the loop's whole deviation,
+    // set once that is known (below).
+    constexpr double kLoopDeviation = -1;
     for (size_t n = 1; n < pieces.size(); ++n) {
       const Vec2 end = loop.points.back();
       size_t best = 0;
@@ -166,6 +177,8 @@ void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge
       if (flip) std::reverse(piece.begin(), piece.end());
       loop.deviation = std::max(loop.deviation, best_d);
       loop.exact.push_back(best_d == 0 ? piece_exact[cur] : 0);  // the joint to this piece
+      loop.deviations.push_back(best_d == 0 ? piece_dev[cur][0] : kLoopDeviation);
+      loop.deviations.insert(loop.deviations.end(), piece_dev[cur].begin() + 1, piece_dev[cur].end());
       loop.arc.push_back(best_d == 0 ? piece_arc[cur] : -1);
       loop.points.insert(loop.points.end(), piece.begin() + 1, piece.end());
       loop.exact.insert(loop.exact.end(), piece.size() - 2, piece_exact[cur]);
@@ -177,10 +190,15 @@ void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge
     const double rounding = 1e-13 * std::max({1.0, std::fabs(end.x), std::fabs(end.y)});
     if (loop.points.size() > 1 && dist(end, loop.points.front()) <= rounding) {
       loop.points.pop_back();  // the closing segment is then the last piece's last one
+      loop.deviations.back() += dist(end, loop.points.front());
     } else {
       loop.exact.push_back(0);  // a gap closed by a straight segment: not on the face's edge
       loop.arc.push_back(-1);
+      loop.deviations.push_back(kLoopDeviation);
     }
+    for (double d : loop.deviations) loop.deviation = std::max(loop.deviation, d);  // the closing rounding on top
+    for (double& d : loop.deviations)
+      if (d == kLoopDeviation) d = loop.deviation;
     if (loop.circles.empty()) loop.arc.clear();
     if (loop.outer) out.loops.insert(out.loops.begin(), std::move(loop));
     else out.loops.push_back(std::move(loop));

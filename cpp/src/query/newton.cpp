@@ -122,8 +122,10 @@ namespace {
 bool on_its_face(const PolishPoint& q) { return !q.body || on_face(q.body->model.faces[q.face], q.body->trims[q.face], q.st); }
 
 // Moves `off` onto its face's boundary, to the point nearest `other`, near where it left
-// the face: the trim polygon's segment nearest to it in (s, t) and that segment's
-// neighbours. Every candidate is a point of the face's edge.
+// the face: from the trim polygon's segment nearest to it in (s, t), along the polygon
+// while the distance keeps falling (a minimum along an edge may lie many short segments
+// away). Every candidate is a point of the face's edge: a polyline vertex (a sample of
+// the exact pcurve), or any point of a straight, exact segment.
 bool to_boundary(PolishPoint& off, const Vec3& other) {
   const std::vector<TrimSegment>& segs = off.body->trims[off.face].segments();
   if (segs.empty()) return false;
@@ -140,22 +142,39 @@ bool to_boundary(PolishPoint& off, const Vec3& other) {
   Vec2 best_st = off.st;
   auto at = [](const TrimSegment& g, double f) { return Vec2{g.a.x + f * (g.b.x - g.a.x), g.a.y + f * (g.b.y - g.a.y)}; };
   auto gap = [&](Vec2 st) { return norm(placed_point(*off.body, off.face, st.x, st.y) - other); };
-  auto consider = [&](Vec2 st) {
-    if (const double d = gap(st); d < best_d) { best_d = d; best_st = st; }
-  };
-  for (size_t n = k ? k - 1 : 0; n <= std::min(k + 1, segs.size() - 1); ++n) {
-    const TrimSegment& g = segs[n];
+  // The segment's best candidate, offered; true when it beat the best so far.
+  auto visit = [&](const TrimSegment& g) {
+    const double before = best_d;
+    auto consider = [&](Vec2 st) {
+      if (const double d = gap(st); d < best_d) { best_d = d; best_st = st; }
+    };
     consider(g.a);
     consider(g.b);
-    if (!g.exact) continue;
-    double lo = 0, hi = 1;  // golden section on the straight segment
-    constexpr double r = 0.6180339887498949;
-    double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo), f1 = gap(at(g, x1)), f2 = gap(at(g, x2));
-    for (int it = 0; it < 40 && hi - lo > 1e-12; ++it) {
-      if (f1 < f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - r * (hi - lo); f1 = gap(at(g, x1)); }
-      else { lo = x1; x1 = x2; f1 = f2; x2 = lo + r * (hi - lo); f2 = gap(at(g, x2)); }
+    if (g.exact) {
+      double lo = 0, hi = 1;  // golden section on the straight segment
+      constexpr double r = 0.6180339887498949;
+      double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo), f1 = gap(at(g, x1)), f2 = gap(at(g, x2));
+      for (int it = 0; it < 40 && hi - lo > 1e-12; ++it) {
+        if (f1 < f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - r * (hi - lo); f1 = gap(at(g, x1)); }
+        else { lo = x1; x1 = x2; f1 = f2; x2 = lo + r * (hi - lo); f2 = gap(at(g, x2)); }
+      }
+      consider(at(g, f1 < f2 ? x1 : x2));
     }
-    consider(at(g, f1 < f2 ? x1 : x2));
+    return best_d < before;
+  };
+  visit(segs[k]);
+  // Along the polygon both ways, segment by segment while each improves: neighbours are
+  // the adjacent entries that share an end (a loop's segments run in order).
+  for (int dir : {-1, 1}) {
+    size_t m = k;
+    for (;;) {
+      const size_t next = m + dir;
+      if (next >= segs.size()) break;
+      const bool joined = dir > 0 ? segs[next].a.x == segs[m].b.x && segs[next].a.y == segs[m].b.y
+                                  : segs[next].b.x == segs[m].a.x && segs[next].b.y == segs[m].a.y;
+      if (!joined || !visit(segs[next])) break;
+      m = next;
+    }
   }
   off.st = best_st;
   off.point = placed_point(*off.body, off.face, off.st.x, off.st.y);

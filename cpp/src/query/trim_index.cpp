@@ -7,7 +7,8 @@ std::vector<TrimSegment> trim_segments(const Face& face) {
   for (const TrimLoop& l : face.loops)
     for (size_t i = 0; i < l.points.size(); ++i) {
       const bool exact = i < l.exact.size() && l.exact[i];
-      segs.push_back({l.points[i], l.points[(i + 1) % l.points.size()], exact ? 0.0 : l.deviation, exact});
+      const double deviation = i < l.deviations.size() ? std::min(l.deviations[i], l.deviation) : l.deviation;
+      segs.push_back({l.points[i], l.points[(i + 1) % l.points.size()], exact ? 0.0 : deviation, exact});
     }
   return segs;
 }
