@@ -102,9 +102,18 @@ ChordBound::ChordBound(const Handle(Geom2d_Curve)& curve, double first, double l
   }
 }
 
+Vec2 ChordBound::at(double t) const { return value(curve_, t); }
+
 double ChordBound::uv(double ta, double tb, Vec2& lo, Vec2& hi, bool* on_chord) const {
+  return uv(ta, tb, at(ta), at(tb), lo, hi, on_chord);
+}
+
+double ChordBound::st(double ta, double tb, const ParamMap& map, bool* straight) const {
+  return st(ta, tb, at(ta), at(tb), map, straight);
+}
+
+double ChordBound::uv(double ta, double tb, Vec2 a, Vec2 b, Vec2& lo, Vec2& hi, bool* on_chord) const {
   if (on_chord) *on_chord = kind_ == Kind::line;
-  const Vec2 a = value(curve_, ta), b = value(curve_, tb);
   lo = {std::min(a.x, b.x), std::min(a.y, b.y)};
   hi = {std::max(a.x, b.x), std::max(a.y, b.y)};
   const double dt = std::fabs(tb - ta);
@@ -158,13 +167,12 @@ double ChordBound::uv(double ta, double tb, Vec2& lo, Vec2& hi, bool* on_chord) 
   return dev;
 }
 
-double ChordBound::st(double ta, double tb, const ParamMap& map, bool* straight) const {
+double ChordBound::st(double ta, double tb, Vec2 a, Vec2 b, const ParamMap& map, bool* straight) const {
   if (straight) *straight = false;
   Vec2 lo, hi;
   bool on_chord = false;
-  const double dev = uv(ta, tb, lo, hi, &on_chord);
+  const double dev = uv(ta, tb, a, b, lo, hi, &on_chord);
   if (!std::isfinite(dev)) return dev;
-  const Vec2 a = value(curve_, ta), b = value(curve_, tb);
   const Vec2 A = map.from_original(a), B = map.from_original(b);
   double du1, du2, dv1, dv2;
   bool su, sv;

@@ -42,6 +42,13 @@ class ChordBound {
   // that the map keeps straight, as along an axis).
   double st(double ta, double tb, const ParamMap& map, bool* straight = nullptr) const;
 
+  // The same two with the curve's points at ta and tb, in (u, v), given: a sampler
+  // that halves intervals has them already (evaluating the pcurve is most of the work).
+  double uv(double ta, double tb, Vec2 a, Vec2 b, Vec2& lo, Vec2& hi, bool* on_chord = nullptr) const;
+  double st(double ta, double tb, Vec2 a, Vec2 b, const ParamMap& map, bool* straight = nullptr) const;
+  // The curve's point at t, in (u, v).
+  Vec2 at(double t) const;
+
   bool proven() const { return kind_ != Kind::probed; }
 
  private:

@@ -28,22 +28,18 @@ constexpr int kMaxDepth = 14;  // at most 2^14 segments per initial segment
 // Samples a pcurve in our (s, t): segments start at the ends and knots
 // (ChordBound::breaks) and halve while their proven deviation exceeds the tolerance.
 struct Sampler {
-  const Handle(Geom2d_Curve)& curve;
   const ParamMap& map;
   const ChordBound& bound;
   double tolerance;
-  Vec2 at(double t) const {
-    const gp_Pnt2d p = curve->Value(t);
-    return map.from_original({p.X(), p.Y()});
-  }
-  // Appends samples in (ta, tb].
-  void refine(double ta, double tb, int depth, EdgeUse& e, bool& straight) const {
+  // Appends samples in (ta, tb]; a, b: the pcurve's points there, in (u, v).
+  void refine(double ta, double tb, Vec2 a, Vec2 b, int depth, EdgeUse& e, bool& straight) const {
     bool line = false;
-    const double dev = bound.st(ta, tb, map, &line);
+    const double dev = bound.st(ta, tb, a, b, map, &line);
     if (!(dev <= tolerance) && depth < kMaxDepth) {
       const double tm = 0.5 * (ta + tb);
-      refine(ta, tm, depth + 1, e, straight);
-      refine(tm, tb, depth + 1, e, straight);
+      const Vec2 m = bound.at(tm);
+      refine(ta, tm, a, m, depth + 1, e, straight);
+      refine(tm, tb, m, b, depth + 1, e, straight);
       return;
     }
     if (!std::isfinite(dev))  // a control point with a non-positive weight, a NaN: nothing bounds the curve
@@ -52,7 +48,7 @@ struct Sampler {
     e.deviation = std::max(e.deviation, dev);
     e.deviations.push_back(dev);
     e.t.push_back(tb);
-    e.st.push_back(at(tb));
+    e.st.push_back(map.from_original(b));
   }
 };
 
@@ -79,7 +75,7 @@ EdgeUse sample_edge(const TopoDS_Edge& edge, const TopoDS_Face& face, const Para
   e.degenerate = BRep_Tool::Degenerated(edge);
   const ChordBound bound(curve, first, last);
   proven = bound.proven();
-  const Sampler sampler{curve, map, bound, tolerance};
+  const Sampler sampler{map, bound, tolerance};
   // Lines need no more than their ends (two segments keep a midpoint for the polish's
   // snap); curves start from 16 segments, and at every knot.
   const bool line = curve->IsKind(STANDARD_TYPE(Geom2d_Line));
@@ -92,10 +88,12 @@ EdgeUse sample_edge(const TopoDS_Edge& edge, const TopoDS_Face& face, const Para
     std::sort(starts.begin(), starts.end());
     starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
   }
+  std::vector<Vec2> at;
+  for (double t : starts) at.push_back(bound.at(t));
   e.t.push_back(starts.front());
-  e.st.push_back(sampler.at(starts.front()));
+  e.st.push_back(map.from_original(at.front()));
   straight = true;
-  for (size_t i = 0; i + 1 < starts.size(); ++i) sampler.refine(starts[i], starts[i + 1], 0, e, straight);
+  for (size_t i = 0; i + 1 < starts.size(); ++i) sampler.refine(starts[i], starts[i + 1], at[i], at[i + 1], 0, e, straight);
   return e;
 }
 
