@@ -227,6 +227,18 @@ void set_placement(Body& body, const std::array<double, 12>& motion) {
                      "and shearing would void the prepared bounds");
   // Boxes and placement change together: a failed refit leaves the body as it was.
   std::vector<compute::Box> placed;
+  // A refit of fewer cells than this runs on the host whatever the body's device: its
+  // boxes come back to the host for the traversal anyway, and a launch with that copy
+  // costs more than the host's loop (PoCL: 1.2 ms against 0.3 ms for CrankArm's 30k
+  // cells). Same element function, same boxes.
+  constexpr int kDeviceMinRefitCells = 1 << 20;
+  static const std::shared_ptr<compute::Backend> host = compute::select_backend("cpu");
+  if (body.tables.ncells < kDeviceMinRefitCells && body.backend->name() != host->name()) {
+    host->refit(body.tables, *host->make_resident(body.tables, body.points, body.classes, body.k), motion, placed);
+    body.placed.swap(placed);
+    body.placement = motion;
+    return;
+  }
   try {
     body.backend->refit(body.tables, *body.resident, motion, placed);
   } catch (const DeviceError& e) {
