@@ -563,7 +563,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   // Pure: pairs are bounded on the thread pool, with `best` as it was before the batch.
   auto bound = [&](const Patch& x, const Patch& y, double floor) {
     if (floor > cutoff() - target) return floor;
-    const double patches = std::max(patch_lower_bound(x, y, margin, cutoff()), floor);
+    const double patches = std::max(patch_lower_bound(x, y, margin, cutoff(), cutoff() - target), floor);
     if (!continua || patches > cutoff() - target) return patches;  // settled or pruned: nothing more to learn
     return std::max(patches, surface_floor(x, y));
   };

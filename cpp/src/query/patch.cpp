@@ -60,7 +60,8 @@ bool clip_patch(const Body& body, Patch& p) {
   return !p.clip->empty();
 }
 
-double patch_lower_bound(const Patch& a, const Patch& b, double margin, double cutoff) {
+double patch_lower_bound(const Patch& a, const Patch& b, double margin, double cutoff, double enough) {
+  enough = std::min(enough, cutoff);
   Vec3 alo, ahi, blo, bhi;
   box_of(a, alo, ahi);
   box_of(b, blo, bhi);
@@ -80,9 +81,22 @@ double patch_lower_bound(const Patch& a, const Patch& b, double margin, double c
   for (int k = 0; k < naxes; ++k) best = std::max(best, projected_gap(a, b, axes[k]));
   // Above the cutoff already: the pair goes, whatever its triangles say.
   if (best - margin > cutoff) return best - margin;
+  const double hair = 100 * margin;
   // Triangles (c0, c1, c3) and (c0, c3, c2): the same diagonal as the leaf kernels' interpolant.
   const Vec3 ta[2][3] = {{a.corner[0], a.corner[1], a.corner[3]}, {a.corner[0], a.corner[3], a.corner[2]}};
   const Vec3 tb[2][3] = {{b.corner[0], b.corner[1], b.corner[3]}, {b.corner[0], b.corner[3], b.corner[2]}};
+  if (!a.clip && !b.clip) {
+    // The hull of a patch's corners holds both its triangles: the hulls' gap (GJK, a
+    // fraction of four triangle pairs' cost) bounds them from below. The triangles
+    // themselves only where they could still settle the pair: near `enough`, by the
+    // patches' K and their twist (how far the quads are from flat, the most the hull
+    // strays from the triangles).
+    const ConvexGap hull = convex_gap(a.corner.data(), 4, b.corner.data(), 4, hair);
+    best = std::max(best, hull.lower - a.k - b.k);
+    if (best - margin >= enough) return best - margin;
+    auto twist = [](const Patch& p) { return norm(0.5 * (p.corner[1] + p.corner[2]) - 0.5 * (p.corner[0] + p.corner[3])); };
+    if (best + twist(a) + twist(b) + a.k + b.k < enough) return std::max(0.0, best - margin);
+  }
   double tri = INFINITY;
   for (const auto& x : ta)
     for (const auto& y : tb) tri = std::min(tri, triangle_triangle_distance(x, y));
@@ -98,7 +112,6 @@ double patch_lower_bound(const Patch& a, const Patch& b, double margin, double c
       else
         for (const auto& x : t) f(x, 3);
     };
-    const double hair = 100 * margin;
     double clipped = INFINITY;
     each_piece(a, ta, [&](const Vec3* x, int nx) {
       each_piece(b, tb, [&](const Vec3* y, int ny) {

@@ -36,8 +36,11 @@ Vec3 placed_point(const Body& b, int fi, double s, double t);
 // max(distance of their enlarged corner boxes, triangle distance - kA - kB,
 // separating axes, and for boundary patches the distance of their pieces inside
 // the trims less K and the trims' allowance, 0), less a rounding margin. Pairs
-// whose cheaper bounds already exceed `cutoff` skip the pieces.
-double patch_lower_bound(const Patch& a, const Patch& b, double margin, double cutoff = INFINITY);
+// whose cheaper bounds already exceed `cutoff` skip the pieces. A bound at `enough`
+// settles a pair for the caller (it is refined no further): the cheaper bounds that
+// reach it, or that fall far short of it, are returned without the triangles'.
+double patch_lower_bound(const Patch& a, const Patch& b, double margin, double cutoff = INFINITY,
+                         double enough = INFINITY);
 
 // A lower bound of the distance from the patch's surface to the whole elementary
 // surface `s` placed by `m` (query/continuum.h triangle_floor over its pieces, less
