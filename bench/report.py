@@ -235,16 +235,20 @@ def main(results, compute_txt, out_dir):
             if finite(w):
                 md.append(f"- {LABEL[run['method']]}: {1 / w:.1f} updates/s ({fmt_t(w)} per update)")
     md += ["", "## Pairs bounded per query", "",
-           "Ours, CPU backend: leaf pairs out of the traversal, patch pairs bounded (leaf pairs and their splits) and "
-           "refinement rounds, median over placements (largest in brackets).", "",
-           "| case | leaf pairs | pairs bounded | rounds |", "|---|---|---|---|"]
+           "Ours, CPU backend: leaf pairs out of the traversal, patch pairs bounded (leaf pairs and their splits), "
+           "refinement rounds, and witness searches (Newton on both faces) with those of them that lowered the upper "
+           "bound, median over placements (largest in brackets).", "",
+           "| case | leaf pairs | pairs bounded | rounds | polishes | polishes that gained |", "|---|---|---|---|---|---|"]
     for c in cases:
         run = next((r for r in c["runs"] if r["method"] == "ours-cpu"), None)
         if not run or not run["samples"] or "counters" not in run["samples"][0]:
             continue
         cells = []
-        for k in ("leaf_pairs", "pairs_bounded", "refinements"):
+        for k in ("leaf_pairs", "pairs_bounded", "refinements", "polishes", "polish_gains"):
             xs = [s["counters"].get(k) for s in run["samples"]]
+            if all(x is None for x in xs):
+                cells.append("-")
+                continue
             cells.append(f"{med(xs):.0f} ({max(x for x in xs if finite(x)):.0f})" if med(xs) is not None else "-")
         md.append(f"| {c['name']} | " + " | ".join(cells) + " |")
     md += ["", "## Targets (2 cores, warm, certified to 1e-6 of the model size)", "",

@@ -37,12 +37,15 @@ bool in_triangle(const Vec2 t[3], Vec2 p) {
   return (a >= 0 && b >= 0 && c >= 0) || (a <= 0 && b <= 0 && c <= 0);
 }
 
-// Convex hull (counter-clockwise) of points in the plane.
-std::vector<Vec2> hull(std::vector<Vec2> p) {
+// Convex hull (counter-clockwise) of the points p, sorted in place, into h.
+void hull(std::vector<Vec2>& p, std::vector<Vec2>& h) {
   std::sort(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   p.erase(std::unique(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }), p.end());
-  if (p.size() < 3) return p;
-  std::vector<Vec2> h(2 * p.size());
+  if (p.size() < 3) {
+    h = p;
+    return;
+  }
+  h.resize(2 * p.size());
   size_t k = 0;
   for (size_t i = 0; i < p.size(); ++i) {
     while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
@@ -53,7 +56,6 @@ std::vector<Vec2> hull(std::vector<Vec2> p) {
     h[k++] = p[i];
   }
   h.resize(k - 1);
-  return h;
 }
 
 }  // namespace
@@ -61,6 +63,8 @@ std::vector<Vec2> hull(std::vector<Vec2> p) {
 TrimClip clip_to_trims(const TrimIndex& trims, double s0, double s1, double t0, double t1,
                        const std::array<Vec3, 4>& corner) {
   TrimClip out;
+  out.points.reserve(12);  // two pieces of a few vertices each
+  out.ends.reserve(2);
   const Vec2 uv[4] = {{s0, t0}, {s1, t0}, {s0, t1}, {s1, t1}};
   const int tri[2][3] = {{0, 1, 3}, {0, 3, 2}};  // the leaf kernels' diagonal
   for (const auto& ix : tri) {
@@ -86,7 +90,9 @@ TrimClip clip_to_trims(const TrimIndex& trims, double s0, double s1, double t0, 
       add_piece({X[0], X[1], X[2]});
       continue;
     }
-    std::vector<const Seg*> near;
+    // Scratch kept per thread: a refinement round clips thousands of patches.
+    thread_local std::vector<const Seg*> near;
+    thread_local std::vector<Vec2> v, h;
     double delta = 0;
     bool settled = false;
     for (int pass = 0; pass < 4 && !settled; ++pass) {
@@ -112,7 +118,7 @@ TrimClip clip_to_trims(const TrimIndex& trims, double s0, double s1, double t0, 
     // The polygonal region inside T is bounded by pieces of T's edges and of trim
     // segments: the hull of their end points holds it. A segment along an edge of T
     // adds no crossing; its end points (in T) and T's corners on it stand in.
-    std::vector<Vec2> v;
+    v.clear();
     for (const Vec2& p : T)
       if (trims.inside(p) || std::any_of(near.begin(), near.end(), [&](const Seg* g) { return on_segment(*g, p); }))
         v.push_back(p);  // a corner on a trim segment: the region's closure reaches it
@@ -137,7 +143,8 @@ TrimClip clip_to_trims(const TrimIndex& trims, double s0, double s1, double t0, 
       const Vec3 js = (m11 / det) * e1 - (m10 / det) * e2, jt = (-m01 / det) * e1 + (m00 / det) * e2;
       out.radius = std::max(out.radius, delta * std::sqrt(dot(js, js) + dot(jt, jt)) * (1 + 1e-9));
     }
-    for (const Vec2& c : hull(v)) out.points.push_back(L(c));  // an affine image of a convex polygon is one
+    hull(v, h);
+    for (const Vec2& c : h) out.points.push_back(L(c));  // an affine image of a convex polygon is one
     out.ends.push_back(int(out.points.size()));
   }
   return out;
