@@ -1,6 +1,6 @@
 // The trim index answers as the plain scans over every segment do: the same side of
-// the trims for every point (inside_trims, on_face), and each segment near a box
-// exactly once. Faces of the generated shapes and the bundled models, and loops
+// the trims for every point (inside_trims, on_face), the nearest segment, and each
+// segment near a box exactly once. Faces of the generated shapes and the bundled models, and loops
 // made to stress the grid: thousands of segments, a flat loop, shared vertices.
 #include <gtest/gtest.h>
 
@@ -40,10 +40,21 @@ void check_face(const Face& face, std::mt19937& rng, Tally& tally, const std::st
   std::vector<Vec2> probes;
   for (int k = 0; k < 300; ++k) probes.push_back({lo_s + u(rng) * ws, lo_t + u(rng) * wt});
   for (const TrimSegment& g : segs) probes.insert(probes.end(), {g.a, {0.5 * (g.a.x + g.b.x), 0.5 * (g.a.y + g.b.y)}});
+  auto to_segment = [](Vec2 p, const TrimSegment& g) {
+    const double lx = g.b.x - g.a.x, ly = g.b.y - g.a.y, len2 = lx * lx + ly * ly;
+    const double f = len2 > 0 ? std::clamp(((p.x - g.a.x) * lx + (p.y - g.a.y) * ly) / len2, 0.0, 1.0) : 0.0;
+    return std::hypot(p.x - g.a.x - f * lx, p.y - g.a.y - f * ly);
+  };
   for (const Vec2& p : probes) {
     ++tally.points;
     ASSERT_EQ(index.inside(p), inside_trims(face, p)) << what << " at (" << p.x << ", " << p.y << ")";
     ASSERT_EQ(on_face(face, index, p), on_face(face, p)) << what << " at (" << p.x << ", " << p.y << ")";
+    // The nearest segment: as near as the nearest of a scan over all.
+    double scan = INFINITY;
+    for (const TrimSegment& g : segs) scan = std::min(scan, to_segment(p, g));
+    const int k = index.nearest(p);
+    ASSERT_GE(k, 0) << what;
+    ASSERT_EQ(to_segment(p, segs[size_t(k)]), scan) << what << " at (" << p.x << ", " << p.y << ")";
   }
   for (int k = 0; k < 100; ++k) {
     const double s = lo_s + u(rng) * ws, t = lo_t + u(rng) * wt, hs = size(rng) * ws, ht = size(rng) * wt;

@@ -127,17 +127,10 @@ bool on_its_face(const PolishPoint& q) { return !q.body || on_face(q.body->model
 // away). Every candidate is a point of the face's edge: a polyline vertex (a sample of
 // the exact pcurve), or any point of a straight, exact segment.
 bool to_boundary(PolishPoint& off, const Vec3& other) {
-  const std::vector<TrimSegment>& segs = off.body->trims[off.face].segments();
+  const TrimIndex& trims = off.body->trims[off.face];
+  const std::vector<TrimSegment>& segs = trims.segments();
   if (segs.empty()) return false;
-  auto seg_distance = [&](const TrimSegment& g) {
-    const double lx = g.b.x - g.a.x, ly = g.b.y - g.a.y, len2 = lx * lx + ly * ly;
-    const double f = len2 > 0 ? std::clamp(((off.st.x - g.a.x) * lx + (off.st.y - g.a.y) * ly) / len2, 0.0, 1.0) : 0.0;
-    return std::hypot(off.st.x - g.a.x - f * lx, off.st.y - g.a.y - f * ly);
-  };
-  size_t k = 0;
-  double near = INFINITY;
-  for (size_t n = 0; n < segs.size(); ++n)
-    if (const double d = seg_distance(segs[n]); d < near) { near = d; k = n; }
+  const size_t k = size_t(trims.nearest(off.st));
   double best_d = INFINITY;
   Vec2 best_st = off.st;
   auto at = [](const TrimSegment& g, double f) { return Vec2{g.a.x + f * (g.b.x - g.a.x), g.a.y + f * (g.b.y - g.a.y)}; };

@@ -85,6 +85,33 @@ bool TrimIndex::on_exact(Vec2 p, double eps) const {
   return on;
 }
 
+int TrimIndex::nearest(Vec2 p) const {
+  if (segs_.empty()) return -1;
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) return 0;  // no nearest: any segment will do
+  auto distance = [&](const TrimSegment& g) {
+    const double lx = g.b.x - g.a.x, ly = g.b.y - g.a.y, len2 = lx * lx + ly * ly;
+    const double f = len2 > 0 ? std::clamp(((p.x - g.a.x) * lx + (p.y - g.a.y) * ly) / len2, 0.0, 1.0) : 0.0;
+    return std::hypot(p.x - g.a.x - f * lx, p.y - g.a.y - f * ly);
+  };
+  // Boxes about p, doubling: a segment within r of p meets the box of half-width r, so
+  // once the nearest found is within r, no segment outside the box is nearer.
+  const double cell = std::max(scale_s_ > 0 ? 1 / scale_s_ : 0.0, scale_t_ > 0 ? 1 / scale_t_ : 0.0);
+  double r = cell > 0 ? cell : 1.0;
+  for (;;) {
+    int best = -1;
+    double best_d = INFINITY;
+    each_near(p.x - r, p.x + r, p.y - r, p.y + r, [&](const TrimSegment& g) {
+      const int k = int(&g - segs_.data());
+      const double d = distance(g);
+      if (d < best_d || (d == best_d && k < best)) { best_d = d; best = k; }
+    });
+    const bool everything = p.x - r <= s0_ && p.y - r <= t0_ && (scale_s_ == 0 || p.x + r >= s0_ + n_ / scale_s_) &&
+                            (scale_t_ == 0 || p.y + r >= t0_ + n_ / scale_t_);
+    if (best >= 0 && (best_d <= r || everything)) return best;
+    r *= 2;
+  }
+}
+
 bool on_face(const Face& face, const TrimIndex& trims, Vec2 st) {
   if (face.loops.empty()) return true;
   const NurbsSurface& s = face.surface;

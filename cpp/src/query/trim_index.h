@@ -39,6 +39,10 @@ class TrimIndex {
   // Within eps of a segment that lies on its exact pcurve (see on_exact_trim).
   bool on_exact(Vec2 p, double eps) const;
 
+  // The index of the segment nearest to p in (s, t) (the lowest index among equals);
+  // -1 without segments.
+  int nearest(Vec2 p) const;
+
   // f(const TrimSegment&) once for each segment whose box, grown by its deviation,
   // meets [lo_s, hi_s] x [lo_t, hi_t].
   template <class F>
