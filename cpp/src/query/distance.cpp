@@ -441,6 +441,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       for (int y : rb) frontier.insert(frontier.end(), {x, y});
   }
   res.stats.candidate_face_pairs = long(frontier.size() / 2);
+  double polished_best = INFINITY;  // best.d after the traversal's last witness search
   std::vector<MinMax> mm;
   std::vector<int> kept, expanded;
   double traversal_floor = INFINITY;  // lower bound of pairs the traversal had to give up
@@ -460,6 +461,13 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       Vec2 sa, sb;
       if (mm[at].min <= target && A.rep(frontier[2 * at], qa, fa, sa) && B.rep(frontier[2 * at + 1], qb, fb, sb))
         polish_from({A.body, fa, sa, qa}, {B.body, fb, sb, qb});
+    }
+    // The upper bound first: Newton from the best pair of real points so far, once per
+    // level where that pair improved. Grid points stand a cell's size off the minimum;
+    // the polished pair is at it, and the deeper levels prune against that.
+    if (best.d < polished_best && best.d > target) {
+      polish_from({A.body, best.a.face, best.a.st, best.a.point}, {B.body, best.b.face, best.b.st, best.b.point});
+      polished_best = best.d;
     }
     // Touching within the target, or a decision already failed: nothing below 0 to find,
     // or nothing more to know. The frontier's box distances bound the rest from below.
