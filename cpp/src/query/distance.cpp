@@ -575,16 +575,13 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     if (!continua || patches > cutoff() - target) return patches;  // settled or pruned: nothing more to learn
     return std::max(patches, surface_floor(x, y));
   };
-  // Lower bounds of the pairs list[from..] on the thread pool, after their corners' upper
-  // bounds (which tighten the cutoff). Each pair keeps at least its parent's bound, and
-  // all of them keep that once the time limit has passed.
+  // Lower bounds of the pairs list[from..] on the thread pool, then their corners' upper
+  // bounds where a pair can still beat the best. Each pair keeps at least its parent's
+  // bound, and all of them keep that once the time limit has passed.
   auto bound_pairs = [&](std::vector<Pair>& list, size_t from) {
     const int n = int(list.size() - from);
     std::vector<double> floors_of(n);  // the continua's, cached per face pair: taken here, not in the pool
-    for (int i = 0; i < n; ++i) {
-      offer_corners(list[from + i]);
-      floors_of[i] = continuum(pa[list[from + i].a].face, pb[list[from + i].b].face);
-    }
+    for (int i = 0; i < n; ++i) floors_of[i] = continuum(pa[list[from + i].a].face, pb[list[from + i].b].face);
     std::atomic<long> bounded{0};
     std::atomic<bool> late{false};
     compute::run_chunks(n, 8, [&](int begin, int end) {
@@ -596,6 +593,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
       bounded += end - begin;
     });
     res.stats.pairs_bounded += bounded;
+    for (int i = 0; i < n; ++i) offer_corners(list[from + i]);
   };
   {
     const std::vector<int> ia = patches_of(A, leaf_pairs, 0, pa), ib = patches_of(B, leaf_pairs, 1, pb);

@@ -68,19 +68,23 @@ double patch_lower_bound(const Patch& a, const Patch& b, double margin, double c
   const Vec3 gap{std::max({0.0, alo.x - bhi.x, blo.x - ahi.x}), std::max({0.0, alo.y - bhi.y, blo.y - ahi.y}),
                  std::max({0.0, alo.z - bhi.z, blo.z - ahi.z})};
   double best = norm(gap);
-  // Separating axes: both bodies' frames (flat faces stay flat there) and the centres' direction.
+  // Above the cutoff already: the pair goes, whatever its triangles say.
+  if (best - margin > cutoff) return best - margin;
+  // Separating axes: the centres' direction first (it parts most pairs of tilted cells,
+  // whose boxes overlap), then both bodies' frames (flat faces stay flat there).
   Vec3 ca, cb;
   for (int i = 0; i < 4; ++i) { ca += 0.25 * a.corner[i]; cb += 0.25 * b.corner[i]; }
   Vec3 axes[7];
   int naxes = 0;
+  const Vec3 d = cb - ca;
+  if (norm(d) > 0) axes[naxes++] = (1.0 / norm(d)) * d;
   for (const compute::Motion* m : {a.frame, b.frame})
     if (m)
       for (int j = 0; j < 3; ++j) axes[naxes++] = {(*m)[j], (*m)[3 + j], (*m)[6 + j]};
-  const Vec3 d = cb - ca;
-  if (norm(d) > 0) axes[naxes++] = (1.0 / norm(d)) * d;
-  for (int k = 0; k < naxes; ++k) best = std::max(best, projected_gap(a, b, axes[k]));
-  // Above the cutoff already: the pair goes, whatever its triangles say.
-  if (best - margin > cutoff) return best - margin;
+  for (int k = 0; k < naxes; ++k) {
+    best = std::max(best, projected_gap(a, b, axes[k]));
+    if (best - margin > cutoff) return best - margin;
+  }
   const double hair = 100 * margin;
   // Triangles (c0, c1, c3) and (c0, c3, c2): the same diagonal as the leaf kernels' interpolant.
   const Vec3 ta[2][3] = {{a.corner[0], a.corner[1], a.corner[3]}, {a.corner[0], a.corner[3], a.corner[2]}};
