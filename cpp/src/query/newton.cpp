@@ -174,12 +174,43 @@ bool to_boundary(PolishPoint& off, const Vec3& other) {
   return true;
 }
 
+// A point that Newton left on an exact trim segment (a face's straight edge) a hair from
+// one of the segment's ends, where the distance is flat: the end instead, when no
+// farther than rounding. The ends are the edge's own samples (its vertices, a line's
+// midpoint), so the witness is named as the edge's or the vertex's point.
+void snap_to_samples(PolishPoint& q, const PolishPoint& other, double& d) {
+  if (!q.body) return;
+  const TrimIndex& trims = q.body->trims[q.face];
+  if (trims.empty()) return;
+  const TrimSegment& g = trims.segments()[size_t(trims.nearest(q.st))];
+  if (!g.exact) return;
+  const double lx = g.b.x - g.a.x, ly = g.b.y - g.a.y, len2 = lx * lx + ly * ly;
+  const double f = len2 > 0 ? std::clamp(((q.st.x - g.a.x) * lx + (q.st.y - g.a.y) * ly) / len2, 0.0, 1.0) : 0.0;
+  const NurbsSurface& s = q.body->model.faces[q.face].surface;
+  const double eps = 1e-12 * (std::fabs(s.u_max() - s.u_min()) + std::fabs(s.v_max() - s.v_min()));
+  if (std::hypot(q.st.x - g.a.x - f * lx, q.st.y - g.a.y - f * ly) > eps) return;  // not on the segment
+  for (const Vec2 end : {g.a, g.b}) {
+    const Vec3 p = placed_point(*q.body, q.face, end.x, end.y);
+    if (const double dn = norm(p - other.point); dn <= d * (1 + 1e-15)) {
+      q.st = end;
+      q.point = p;
+      d = dn;
+      return;
+    }
+  }
+}
+
 }  // namespace
 
 bool polish_on_faces(PolishPoint& a, PolishPoint& b, double& d) {
   d = polish_pair(a, b);
   bool ok_a = on_its_face(a), ok_b = on_its_face(b);
-  if (ok_a && ok_b) return true;
+  auto done = [&] {
+    snap_to_samples(a, b, d);
+    snap_to_samples(b, a, d);
+    return true;
+  };
+  if (ok_a && ok_b) return done();
   if (!ok_a) ok_a = to_boundary(a, b.point);
   if (!ok_b) ok_b = to_boundary(b, a.point);
   if (!(ok_a && ok_b)) return false;
@@ -201,7 +232,7 @@ bool polish_on_faces(PolishPoint& a, PolishPoint& b, double& d) {
     }
     if (!(d < start * (1 - 1e-12))) break;
   }
-  return true;
+  return done();
 }
 
 }  // namespace clearance
