@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "clearance/nurbs.h"
+#include "query/motion.h"
 #include "query/triangle_distance.h"
 
 namespace clearance {
@@ -14,13 +15,9 @@ using Kind = Analytic::Kind;
 
 Vec3 cross(const Vec3& a, const Vec3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 
-Vec3 rotate(const compute::Motion& m, const Vec3& v) {
-  return {m[0] * v.x + m[1] * v.y + m[2] * v.z, m[3] * v.x + m[4] * v.y + m[5] * v.z, m[6] * v.x + m[7] * v.y + m[8] * v.z};
-}
-
 Analytic placed(const Analytic& a, const compute::Motion& m) {
   Analytic p = a;
-  p.origin = rotate(m, a.origin) + Vec3{m[9], m[10], m[11]};
+  p.origin = place(m, a.origin);
   p.axis = rotate(m, a.axis);
   return p;
 }
@@ -205,7 +202,7 @@ double region_floor(const Face& f, const compute::Motion& mf, const Analytic& ot
   // The face's map (s, t) -> P is affine: P00 + (s - s0) U + (t - t0) V, placed.
   auto at = [&](double u, double v) {
     const Vec3 p = evaluate(S, u, v);
-    return rotate(mf, p) + Vec3{mf[9], mf[10], mf[11]};
+    return place(mf, p);
   };
   const double s0 = S.u_min(), s1 = S.u_max(), t0 = S.v_min(), t1 = S.v_max();
   const Vec3 p00 = at(s0, t0), U = (1 / (s1 - s0)) * (at(s1, t0) - p00), V = (1 / (t1 - t0)) * (at(s0, t1) - p00);

@@ -22,6 +22,7 @@
 #include "compute/select.h"
 #include "query/body.h"
 #include "query/continuum.h"
+#include "query/motion.h"
 #include "query/newton.h"
 #include "query/patch.h"
 #include "query/voxel_pairing.h"
@@ -68,10 +69,7 @@ struct Side {
     if (!body) { out = point; face = -1; return true; }
     const int g = body->node_rep[n];
     if (g < 0) return false;
-    const Vec3 p{body->points[3 * g], body->points[3 * g + 1], body->points[3 * g + 2]};
-    const auto& m = body->placement;
-    out = {m[0] * p.x + m[1] * p.y + m[2] * p.z + m[9], m[3] * p.x + m[4] * p.y + m[5] * p.z + m[10],
-           m[6] * p.x + m[7] * p.y + m[8] * p.z + m[11]};
+    out = place(body->placement, {body->points[3 * g], body->points[3 * g + 1], body->points[3 * g + 2]});
     face = face_of_grid_point(g);
     const auto& f = body->tables.faces[face];
     const int li = g - f.grid;
@@ -103,11 +101,9 @@ struct Side {
     const int li = n - f.node, i = li / f.nv, j = li % f.nv, c = f.cell + li;
     const auto& L = body->tables.lines;
     p.s0 = L[f.lines_u + i]; p.s1 = L[f.lines_u + i + 1]; p.t0 = L[f.lines_v + j]; p.t1 = L[f.lines_v + j + 1];
-    const auto& m = body->placement;
     auto grid = [&](int a, int b) {
       const double* q = body->points.data() + 3 * (f.grid + (i + a) * (f.nv + 1) + j + b);
-      return Vec3{m[0] * q[0] + m[1] * q[1] + m[2] * q[2] + m[9], m[3] * q[0] + m[4] * q[1] + m[5] * q[2] + m[10],
-                  m[6] * q[0] + m[7] * q[1] + m[8] * q[2] + m[11]};
+      return place(body->placement, {q[0], q[1], q[2]});
     };
     p.corner = {grid(0, 0), grid(1, 0), grid(0, 1), grid(1, 1)};
     p.k = body->k[4 * c + 3] * (1 + 1e-7);  // float K, and the motion's rounding on top
@@ -129,13 +125,12 @@ struct Side {
   std::vector<Box> left_out_boxes() const {
     std::vector<Box> out;
     if (!body) return out;
-    const auto& m = body->placement;
     for (const ElementIssue& e : body->model.failed) {
       Box b = compute::empty_box();
       for (int c = 0; c < 8; ++c) {
         const Vec3 p{c & 1 ? e.hi.x : e.lo.x, c & 2 ? e.hi.y : e.lo.y, c & 4 ? e.hi.z : e.lo.z};
-        const double q[3] = {m[0] * p.x + m[1] * p.y + m[2] * p.z + m[9], m[3] * p.x + m[4] * p.y + m[5] * p.z + m[10],
-                             m[6] * p.x + m[7] * p.y + m[8] * p.z + m[11]};
+        const Vec3 placed = place(body->placement, p);
+        const double q[3] = {placed.x, placed.y, placed.z};
         for (int k = 0; k < 3; ++k) {
           // An unknown (infinite) box, or one the motion rounds: grown by a relative hair.
           const float lo = std::isfinite(q[k]) ? compute::round_down(q[k] - 1e-12 * std::fabs(q[k])) : -INFINITY;

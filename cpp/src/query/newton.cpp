@@ -5,6 +5,7 @@
 
 #include "clearance/trims.h"
 #include "query/grid_plan.h"
+#include "query/motion.h"
 #include "query/patch.h"
 
 namespace clearance {
@@ -15,15 +16,11 @@ struct Eval {
   Vec3 p, du, dv, duu, duv, dvv;
 };
 
-Vec3 rotate(const compute::Motion& m, const Vec3& v) {
-  return {m[0] * v.x + m[1] * v.y + m[2] * v.z, m[3] * v.x + m[4] * v.y + m[5] * v.z, m[6] * v.x + m[7] * v.y + m[8] * v.z};
-}
-
 Eval eval(const PolishPoint& q) {
   if (!q.body) return {q.point, {}, {}, {}, {}, {}};
   const SurfaceDerivatives d = evaluate_derivatives(q.body->model.faces[q.face].surface, q.st.x, q.st.y);
   const auto& m = q.body->placement;
-  return {rotate(m, d.p) + Vec3{m[9], m[10], m[11]}, rotate(m, d.du), rotate(m, d.dv),
+  return {place(m, d.p), rotate(m, d.du), rotate(m, d.dv),
           rotate(m, d.duu), rotate(m, d.duv), rotate(m, d.dvv)};
 }
 

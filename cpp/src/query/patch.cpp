@@ -6,15 +6,13 @@
 
 #include "query/continuum.h"
 #include "query/convex_distance.h"
+#include "query/motion.h"
 #include "query/triangle_distance.h"
 
 namespace clearance {
 
 Vec3 placed_point(const Body& b, int fi, double s, double t) {
-  const Vec3 p = evaluate(b.model.faces[fi].surface, s, t);
-  const auto& m = b.placement;
-  return {m[0] * p.x + m[1] * p.y + m[2] * p.z + m[9], m[3] * p.x + m[4] * p.y + m[5] * p.z + m[10],
-          m[6] * p.x + m[7] * p.y + m[8] * p.z + m[11]};
+  return place(b.placement, evaluate(b.model.faces[fi].surface, s, t));
 }
 
 namespace {
