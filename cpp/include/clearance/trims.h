@@ -19,11 +19,16 @@ double distance_to_trims(const Face& face, Vec2 st);
 // on the face's boundary, hence on the face.
 bool on_exact_trim(const Face& face, Vec2 st, double eps);
 
+// How near an exact trim segment a point counts as on it: rounding of the face's
+// parameter range.
+inline double on_trim_eps(const Face& face) {
+  const NurbsSurface& s = face.surface;
+  return 1e-12 * (std::fabs(s.u_max() - s.u_min()) + std::fabs(s.v_max() - s.v_min()));
+}
+
 // On the face: inside the trims, or on an exact part of their boundary.
 inline bool on_face(const Face& face, Vec2 st) {
-  const NurbsSurface& s = face.surface;
-  const double eps = 1e-12 * (std::fabs(s.u_max() - s.u_min()) + std::fabs(s.v_max() - s.v_min()));
-  return inside_trims(face, st) || on_exact_trim(face, st, eps);
+  return inside_trims(face, st) || on_exact_trim(face, st, on_trim_eps(face));
 }
 
 }  // namespace clearance

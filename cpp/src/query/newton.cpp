@@ -177,16 +177,9 @@ bool to_boundary(PolishPoint& off, const Vec3& other) {
 // midpoint), so the witness is named as the edge's or the vertex's point.
 void snap_to_samples(PolishPoint& q, const PolishPoint& other, double& d) {
   if (!q.body) return;
-  const TrimIndex& trims = q.body->trims[q.face];
-  if (trims.empty()) return;
-  const TrimSegment& g = trims.segments()[size_t(trims.nearest(q.st))];
-  if (!g.exact) return;
-  const double lx = g.b.x - g.a.x, ly = g.b.y - g.a.y, len2 = lx * lx + ly * ly;
-  const double f = len2 > 0 ? std::clamp(((q.st.x - g.a.x) * lx + (q.st.y - g.a.y) * ly) / len2, 0.0, 1.0) : 0.0;
-  const NurbsSurface& s = q.body->model.faces[q.face].surface;
-  const double eps = 1e-12 * (std::fabs(s.u_max() - s.u_min()) + std::fabs(s.v_max() - s.v_min()));
-  if (std::hypot(q.st.x - g.a.x - f * lx, q.st.y - g.a.y - f * ly) > eps) return;  // not on the segment
-  for (const Vec2 end : {g.a, g.b}) {
+  const TrimSegment* g = q.body->trims[q.face].exact_at(q.st, on_trim_eps(q.body->model.faces[q.face]));
+  if (!g) return;  // inside the face, or on a curved trim
+  for (const Vec2 end : {g->a, g->b}) {
     const Vec3 p = placed_point(*q.body, q.face, end.x, end.y);
     if (const double dn = norm(p - other.point); dn <= d * (1 + 1e-15)) {
       q.st = end;

@@ -1,5 +1,7 @@
 #include "query/trim_index.h"
 
+#include "clearance/trims.h"
+
 namespace clearance {
 
 std::vector<TrimSegment> trim_segments(const Face& face) {
@@ -11,6 +13,12 @@ std::vector<TrimSegment> trim_segments(const Face& face) {
       segs.push_back({l.points[i], l.points[(i + 1) % l.points.size()], exact ? 0.0 : deviation, exact});
     }
   return segs;
+}
+
+double distance(Vec2 p, const TrimSegment& g) {
+  const double lx = g.b.x - g.a.x, ly = g.b.y - g.a.y, len2 = lx * lx + ly * ly;
+  const double f = len2 > 0 ? std::clamp(((p.x - g.a.x) * lx + (p.y - g.a.y) * ly) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - g.a.x - f * lx, p.y - g.a.y - f * ly);
 }
 
 TrimIndex::TrimIndex(std::vector<TrimSegment> segments) : segs_(std::move(segments)) {
@@ -74,13 +82,10 @@ bool TrimIndex::inside(Vec2 p) const {
   return in;
 }
 
-bool TrimIndex::on_exact(Vec2 p, double eps) const {
-  bool on = false;
+const TrimSegment* TrimIndex::exact_at(Vec2 p, double eps) const {
+  const TrimSegment* on = nullptr;
   each_near(p.x - eps, p.x + eps, p.y - eps, p.y + eps, [&](const TrimSegment& g) {
-    if (on || !g.exact) return;
-    const double dx = g.b.x - g.a.x, dy = g.b.y - g.a.y, len2 = dx * dx + dy * dy;
-    const double f = std::fmin(1.0, std::fmax(0.0, len2 > 0 ? ((p.x - g.a.x) * dx + (p.y - g.a.y) * dy) / len2 : 0.0));
-    on = std::hypot(p.x - g.a.x - f * dx, p.y - g.a.y - f * dy) <= eps;
+    if (!on && g.exact && distance(p, g) <= eps) on = &g;
   });
   return on;
 }
@@ -88,11 +93,6 @@ bool TrimIndex::on_exact(Vec2 p, double eps) const {
 int TrimIndex::nearest(Vec2 p) const {
   if (segs_.empty()) return -1;
   if (!std::isfinite(p.x) || !std::isfinite(p.y)) return 0;  // no nearest: any segment will do
-  auto distance = [&](const TrimSegment& g) {
-    const double lx = g.b.x - g.a.x, ly = g.b.y - g.a.y, len2 = lx * lx + ly * ly;
-    const double f = len2 > 0 ? std::clamp(((p.x - g.a.x) * lx + (p.y - g.a.y) * ly) / len2, 0.0, 1.0) : 0.0;
-    return std::hypot(p.x - g.a.x - f * lx, p.y - g.a.y - f * ly);
-  };
   // Boxes about p, doubling: a segment within r of p meets the box of half-width r, so
   // once the nearest found is within r, no segment outside the box is nearer.
   const double cell = std::max(scale_s_ > 0 ? 1 / scale_s_ : 0.0, scale_t_ > 0 ? 1 / scale_t_ : 0.0);
@@ -102,7 +102,7 @@ int TrimIndex::nearest(Vec2 p) const {
     double best_d = INFINITY;
     each_near(p.x - r, p.x + r, p.y - r, p.y + r, [&](const TrimSegment& g) {
       const int k = int(&g - segs_.data());
-      const double d = distance(g);
+      const double d = distance(p, g);
       if (d < best_d || (d == best_d && k < best)) { best_d = d; best = k; }
     });
     const bool everything = p.x - r <= s0_ && p.y - r <= t0_ && (scale_s_ == 0 || p.x + r >= s0_ + n_ / scale_s_) &&
@@ -114,9 +114,7 @@ int TrimIndex::nearest(Vec2 p) const {
 
 bool on_face(const Face& face, const TrimIndex& trims, Vec2 st) {
   if (face.loops.empty()) return true;
-  const NurbsSurface& s = face.surface;
-  const double eps = 1e-12 * (std::fabs(s.u_max() - s.u_min()) + std::fabs(s.v_max() - s.v_min()));
-  return trims.inside(st) || trims.on_exact(st, eps);
+  return trims.inside(st) || trims.exact_at(st, on_trim_eps(face));
 }
 
 }  // namespace clearance

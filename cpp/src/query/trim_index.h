@@ -24,6 +24,9 @@ struct TrimSegment {
 // The face's trim polygon as segments, loop after loop.
 std::vector<TrimSegment> trim_segments(const Face& face);
 
+// Distance from p to segment g in (s, t).
+double distance(Vec2 p, const TrimSegment& g);
+
 class TrimIndex {
  public:
   TrimIndex() = default;
@@ -36,8 +39,8 @@ class TrimIndex {
   // half-open rule, so both answer alike. False without segments.
   bool inside(Vec2 p) const;
 
-  // Within eps of a segment that lies on its exact pcurve (see on_exact_trim).
-  bool on_exact(Vec2 p, double eps) const;
+  // A segment on its exact pcurve within eps of p (see on_exact_trim), or null.
+  const TrimSegment* exact_at(Vec2 p, double eps) const;
 
   // The index of the segment nearest to p in (s, t) (the lowest index among equals);
   // -1 without segments.
