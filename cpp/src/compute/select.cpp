@@ -57,9 +57,16 @@ std::shared_ptr<Backend> select_backend(const std::string& asked) {
   auto it = made.find(request);
   if (it != made.end()) return it->second;
 
+  // One CPU backend per process, asked for or fallen back to: a body on it and the
+  // host's small launches (host_backend) share it.
+  auto cpu = [&] {
+    std::shared_ptr<Backend>& c = made["cpu"];
+    if (!c) c = make_cpu_backend();
+    return c;
+  };
   std::shared_ptr<Backend> backend;
   if (request == "cpu") {
-    backend = make_cpu_backend();
+    backend = cpu();
   } else {
     std::string why;
     const std::vector<ClDevice> devices = cl_devices(why);
@@ -93,11 +100,16 @@ std::shared_ptr<Backend> select_backend(const std::string& asked) {
     }
     if (!backend) {
       say_cpu_fallback(why);
-      backend = make_cpu_backend();  // not select_backend("cpu"): the lock is held
+      backend = cpu();  // not select_backend("cpu"): the lock is held
     }
   }
   made[request] = backend;
   return backend;
+}
+
+std::shared_ptr<Backend> host_backend() {
+  static const std::shared_ptr<Backend> host = select_backend("cpu");
+  return host;
 }
 
 std::shared_ptr<Backend> fall_back_to_cpu_backend(const std::string& why) {

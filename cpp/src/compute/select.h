@@ -19,6 +19,10 @@ namespace clearance::compute {
 // default falls back to the CPU backend and says why, once, on stderr.
 std::shared_ptr<Backend> select_backend(const std::string& request = "");
 
+// The CPU backend, looked up once per process: levels and refits too small for a
+// device launch run there whatever the bodies' device (select_backend takes a lock).
+std::shared_ptr<Backend> host_backend();
+
 // The default device failed (no platform, a build failure, out of memory, a
 // fault mid-query): says why on stderr and returns the CPU backend.
 std::shared_ptr<Backend> fall_back_to_cpu_backend(const std::string& why);

@@ -255,7 +255,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   const Body* any = A.body ? A.body : B.body;
   const std::shared_ptr<compute::Backend> held = any->backend;  // kept alive if a fallback swaps it
   compute::Backend& backend = *held;
-  static const std::shared_ptr<compute::Backend> host = compute::select_backend("cpu");  // small levels (device_min_pairs)
+  const std::shared_ptr<compute::Backend> host = compute::host_backend();  // small levels (device_min_pairs)
   auto level_backend = [&](size_t pairs) -> compute::Backend& {
     return long(pairs) < req.device_min_pairs ? *host : backend;
   };

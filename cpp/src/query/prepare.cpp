@@ -232,8 +232,8 @@ void set_placement(Body& body, const std::array<double, 12>& motion) {
   // costs more than the host's loop (PoCL: 1.2 ms against 0.3 ms for CrankArm's 30k
   // cells). Same element function, same boxes.
   constexpr int kDeviceMinRefitCells = 1 << 20;
-  static const std::shared_ptr<compute::Backend> host = compute::select_backend("cpu");
-  if (body.tables.ncells < kDeviceMinRefitCells && body.backend->name() != host->name()) {
+  const std::shared_ptr<compute::Backend> host = compute::host_backend();
+  if (body.tables.ncells < kDeviceMinRefitCells && body.backend != host) {
     host->refit(body.tables, *host->make_resident(body.tables, body.points, body.classes, body.k), motion, placed);
     body.placed.swap(placed);
     body.placement = motion;
