@@ -696,7 +696,7 @@ DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
     for (size_t i = 0; i < pairs.size(); ++i)
       if (!is_open[i]) next.push_back(pairs[i]);
     const size_t settled = next.size();
-    std::vector<Pair> unsplit;
+    std::vector<Pair> unsplit;  // not split when time ran out mid-round: their bounds stay valid
     for (size_t n = 0; n < open.size(); ++n) {
       const Pair& p = pairs[open[n]];
       const Split& x = splits[split_of[n]];

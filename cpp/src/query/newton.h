@@ -27,12 +27,15 @@ struct PolishPoint {
 double polish_pair(PolishPoint& a, PolishPoint& b, int iterations = 30);
 
 // polish_pair, then both points kept on their faces: a point that left its face's trims
-// goes onto the face's boundary, to the point nearest the other's (along straight
-// pcurves, whose every point is the edge's, by golden section; at the polyline's
-// vertices, samples of the exact pcurve, elsewhere). Then each side in turn is polished
+// goes onto the face's boundary, to the point nearest the other's, walking the trim
+// polygon from the nearest segment while the distance falls (along straight pcurves,
+// whose every point is the edge's, by golden section; at the polyline's vertices,
+// samples of the exact pcurve, elsewhere). Then each side in turn is polished
 // against the other held fixed, or walked along its boundary where that leaves its face:
-// a few turns find the closest points of an edge and a face, or of two edges. True when
-// both end on their faces (a query point always is); d is then their distance.
+// a few turns find the closest points of an edge and a face, or of two edges. A point
+// left a rounding's distance from a straight segment's end takes the end (the edge's
+// sample, so the witness is named). True when both end on their faces (a query point
+// always is); d is then their distance.
 bool polish_on_faces(PolishPoint& a, PolishPoint& b, double& d);
 
 }  // namespace clearance
