@@ -33,7 +33,6 @@ class TrimIndex {
   explicit TrimIndex(std::vector<TrimSegment> segments);
 
   const std::vector<TrimSegment>& segments() const { return segs_; }
-  bool empty() const { return segs_.empty(); }
 
   // Even-odd rule along the ray from p towards +s, with inside_trims' crossings and
   // half-open rule, so both answer alike. False without segments.
