@@ -138,7 +138,7 @@ MethodRun run_ours(const Case& c, const std::string& device, double rel_tol) {
       else t.push_back(dt);
     }
     s.value = r.upper; s.lower = r.lower; s.upper = r.upper; s.verified = true;
-    s.reached = r.tolerance_reached; s.stop = r.stop_reason;
+    s.reached = r.tolerance_reached; s.stop = r.stop_reason();
     s.warm = median(t); s.warm_min = *std::min_element(t.begin(), t.end()); s.warm_max = *std::max_element(t.begin(), t.end());
     s.stages = {{"voxels", r.stats.t_voxels}, {"traverse", r.stats.t_traverse}, {"refine", r.stats.t_refine},
                 {"polish", r.stats.t_polish}, {"total", r.stats.t_total}};

@@ -25,7 +25,14 @@ add_library(clearance_core STATIC
   src/query/trim_index.cpp
   src/query/trim_clip.cpp
   src/query/newton.cpp
+  src/query/traversal.cpp
   src/query/voxel_pairing.cpp
+  src/query/side.cpp
+  src/query/upper_bound.cpp
+  src/query/face_pair_floors.cpp
+  src/query/query.cpp
+  src/query/hierarchy_traversal.cpp
+  src/query/refinement.cpp
   src/query/distance.cpp)
 target_include_directories(clearance_core PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include src kernels)
 

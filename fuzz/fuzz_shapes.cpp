@@ -199,7 +199,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const bool near = m.check.offset[1] <= std::max(10 * r.tolerance, prepared->body->allowance) + slack;
     if (!(ordered && below && near)) {
       std::fprintf(stderr, "certificate broken: [%.17g, %.17g] tolerance %.3g sampled %.17g witness offset %.3g (%s, %s)\n",
-                   r.lower, r.upper, r.tolerance, sampled, m.check.offset[1], r.stop_reason.c_str(),
+                   r.lower, r.upper, r.tolerance, sampled, m.check.offset[1], r.stop_reason().c_str(),
                    prepared->body->model.faces[0].surface_type.c_str());
       std::abort();
     }

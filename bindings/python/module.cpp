@@ -181,7 +181,7 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("upper", [](const brep::Measurement& x) { return x.distance.upper; })
       .def_property_readonly("tolerance", [](const brep::Measurement& x) { return x.distance.tolerance; })
       .def_property_readonly("tolerance_reached", [](const brep::Measurement& x) { return x.distance.tolerance_reached; })
-      .def_property_readonly("stop_reason", [](const brep::Measurement& x) { return x.distance.stop_reason; })
+      .def_property_readonly("stop_reason", [](const brep::Measurement& x) { return x.distance.stop_reason(); })
       .def_property_readonly("decision", [](const brep::Measurement& x) -> py::object {
         const int d = x.distance.decision;
         return d > 0 ? py::cast("pass") : d < 0 ? py::cast("fail") : py::none(); })

@@ -60,7 +60,7 @@ TEST(Continuum, FitsMeetTheTolerance) {
     SCOPED_TRACE(f.name);
     const auto a = body(f.outer), b = body(f.inner);
     const DistanceResult r = distance(*a, *b);
-    EXPECT_TRUE(r.tolerance_reached) << r.stop_reason << " [" << r.lower << ", " << r.upper << "]";
+    EXPECT_TRUE(r.tolerance_reached) << r.stop_reason() << " [" << r.lower << ", " << r.upper << "]";
     EXPECT_LE(r.lower, f.gap + 1e-12);
     EXPECT_NEAR(r.upper, f.gap, r.tolerance + 1e-9);
   }
@@ -230,7 +230,7 @@ TEST(Continuum, DecisionsAgreeWithTheInterval) {
     EXPECT_LE(r.lower, full.upper + 1e-12);
     EXPECT_GE(r.upper, full.lower - 1e-12);
     const int expected = x - full.tolerance <= 0.5 ? 1 : -1;  // within the tolerance of 0.5: passes
-    EXPECT_EQ(r.decision, expected) << r.stop_reason << " [" << r.lower << ", " << r.upper << "]";
+    EXPECT_EQ(r.decision, expected) << r.stop_reason() << " [" << r.lower << ", " << r.upper << "]";
   }
   const auto far = body(BRepBuilderAPI_Transform(pin.inner, gp_Trsf(), true).Shape());
   compute::Motion away = kIdentity;

@@ -96,7 +96,7 @@ void check_result(const std::string& name, const DistanceResult& r, const Placed
   SCOPED_TRACE(name);
   EXPECT_LE(r.lower, r.upper);
   if (converges) {
-    EXPECT_TRUE(r.tolerance_reached) << r.stop_reason << " gap " << r.upper - r.lower << " tol " << r.tolerance;
+    EXPECT_TRUE(r.tolerance_reached) << r.stop_reason() << " gap " << r.upper - r.lower << " tol " << r.tolerance;
     EXPECT_LE(r.upper - r.lower, r.tolerance * (1 + 1e-9));
   }
   EXPECT_NEAR(norm(r.w1.point - r.w2.point), r.upper, 1e-12 * (1 + r.upper));
@@ -152,9 +152,9 @@ TEST(Distance, LeftOutFacesBoundTheLowerBound) {
     if (gap < 5) {
       EXPECT_LE(r.lower, gap + 1e-12);
       EXPECT_FALSE(r.tolerance_reached);
-      EXPECT_EQ(r.stop_reason, "faces left out");
+      EXPECT_EQ(r.stop, StopReason::faces_left_out);
     } else {
-      EXPECT_TRUE(r.tolerance_reached) << r.stop_reason;
+      EXPECT_TRUE(r.tolerance_reached) << r.stop_reason();
       EXPECT_NEAR(r.lower, 5.0, r.tolerance);
     }
   }
@@ -271,13 +271,13 @@ void solid_pair(const std::string& name, const TopoDS_Shape& s1, const TopoDS_Sh
   const double theirs = seconds([&] { ext = BRepExtrema_DistShapeShape(a.shape, b.shape).Value(); });
   std::printf("  %-34s ours [%.9g, %.9g] %7.3f s  BRepExtrema %.9g %7.3f s  %s%s\n", name.c_str(), r.lower, r.upper,
               ours, ext, theirs, r.upper < ext - r.tolerance ? "ours lower " : "",
-              r.tolerance_reached ? "" : ("(" + r.stop_reason + ")").c_str());
+              r.tolerance_reached ? "" : ("(" + r.stop_reason() + ")").c_str());
   // Known limit: planar faces with curved trims facing each other keep the trim
   // polylines' allowance in their bound and may stop at the cap within a few
   // tolerances; everything else must meet the tolerance.
-  const bool capped = !r.tolerance_reached && r.stop_reason.find("pair cap") != std::string::npos;
+  const bool capped = !r.tolerance_reached && (r.stop == StopReason::traversal_pair_cap || r.stop == StopReason::refinement_pair_cap);
   if (capped && strict) {
-    EXPECT_LE(r.upper - r.lower, 4 * r.tolerance) << name << ": " << r.stop_reason;
+    EXPECT_LE(r.upper - r.lower, 4 * r.tolerance) << name << ": " << r.stop_reason();
   }
   check_result(name, r, &a, b, strict && !capped, ext);
 }

@@ -60,16 +60,36 @@ struct DistanceStats {
   std::string device;
 };
 
+// Why a query stopped where it did (DistanceResult::stop); describe() words it.
+enum class StopReason {
+  none,                     // not stopped yet (never in a returned result)
+  tolerance_met,            // upper - lower <= tolerance
+  decided,                  // minimum_clearance: passes or fails; the interval as it stood then
+  refinement_cap,           // max_refinements rounds
+  traversal_pair_cap,       // max_pairs (or the memory budget) reached in the traversal
+  refinement_pair_cap,      // the same in the refinement
+  time_limit,               // time_limit passed
+  cancelled,                // cancelled() said so
+  faces_left_out,           // faces the model could not convert bound the interval (Model::failed)
+  approximation_allowance,  // the model met the tolerance, its approximated faces' allowance did not
+  witness_moved,            // a witness moved onto its shape's face widened the interval (brep)
+};
+
+// "tolerance met", "decided", "refinement cap", "pair cap in the traversal", ...
+const char* describe(StopReason reason);
+
 struct DistanceResult {
   double lower = 0, upper = 0;        // certified: lower <= minimum distance <= upper
   Witness w1, w2;                     // |w1.point - w2.point| == upper
   double tolerance = 0;               // the absolute tolerance asked for
   bool tolerance_reached = false;     // upper - lower <= tolerance
-  std::string stop_reason;            // "tolerance met", "decided", "refinement cap", "pair cap", ...
+  StopReason stop = StopReason::none;  // why it stopped; stop_reason() in words
   int decision = 0;                   // with minimum_clearance: +1 passes, -1 fails (as above), 0 neither
   double theorem1_bound = 0;          // the paper's |d - d*| < K at the leaf resolution (Theorem 1)
   double theorem2_bound = 0;          // closest-point radius sqrt(4 K d + K^2) (Theorem 2)
   DistanceStats stats;
+
+  std::string stop_reason() const { return describe(stop); }
 };
 
 // Both bodies at their current placements (set_placement). Throws InputError

@@ -14,6 +14,7 @@
 #include "brep/surface_to_nurbs.h"
 #include "query/body.h"
 #include "clearance/errors.h"
+#include "query/motion.h"
 
 namespace clearance::brep {
 
@@ -103,9 +104,8 @@ void exact_edge_parameter(const PreparedShape& prepared, Witness& w) {
   const Handle(Geom_Curve) curve = BRep_Tool::Curve(TopoDS::Edge(edges(f.free_edge)), first, last);
   if (curve.IsNull()) return;
   const auto& m = prepared.body->placement;  // the witness is placed: back to the shape's frame
-  const Vec3 d = w.point - Vec3{m[9], m[10], m[11]};
-  const gp_Pnt local(m[0] * d.x + m[3] * d.y + m[6] * d.z, m[1] * d.x + m[4] * d.y + m[7] * d.z,
-                     m[2] * d.x + m[5] * d.y + m[8] * d.z);
+  const Vec3 q = unplace(m, w.point);
+  const gp_Pnt local(q.x, q.y, q.z);
   GeomAPI_ProjectPointOnCurve proj(local, curve, first, last);
   if (proj.NbPoints() > 0) w.t = proj.LowerDistanceParameter();
 }

@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "query/body.h"
+#include "query/motion.h"
 
 namespace clearance::brep {
 
@@ -20,13 +21,10 @@ namespace {
 
 // The body's placement and its inverse: the check works in the shape's own frame.
 gp_Pnt to_local(const compute::Motion& m, const Vec3& p) {
-  const Vec3 d = p - Vec3{m[9], m[10], m[11]};
-  return {m[0] * d.x + m[3] * d.y + m[6] * d.z, m[1] * d.x + m[4] * d.y + m[7] * d.z, m[2] * d.x + m[5] * d.y + m[8] * d.z};
+  const Vec3 q = unplace(m, p);
+  return {q.x, q.y, q.z};
 }
-Vec3 to_world(const compute::Motion& m, const gp_Pnt& q) {
-  return {m[0] * q.X() + m[1] * q.Y() + m[2] * q.Z() + m[9], m[3] * q.X() + m[4] * q.Y() + m[5] * q.Z() + m[10],
-          m[6] * q.X() + m[7] * q.Y() + m[8] * q.Z() + m[11]};
-}
+Vec3 to_world(const compute::Motion& m, const gp_Pnt& q) { return place(m, {q.X(), q.Y(), q.Z()}); }
 
 // The nearest point of a face to p (local frame), by OCCT's extrema; it is a
 // point of the face whatever its accuracy. Names the edge or vertex it lies on.
@@ -111,7 +109,7 @@ WitnessCheck check_witnesses(const PreparedShape* a, const PreparedShape& b, Dis
   const bool was_reached = r.tolerance_reached;
   r.upper = norm(r.w1.point - r.w2.point);
   r.tolerance_reached = r.upper - r.lower <= r.tolerance;
-  if (was_reached && !r.tolerance_reached) r.stop_reason = "witness moved onto its face";
+  if (was_reached && !r.tolerance_reached) r.stop = StopReason::witness_moved;
   return c;
 }
 

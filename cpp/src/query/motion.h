@@ -15,4 +15,10 @@ inline Vec3 rotate(const compute::Motion& m, const Vec3& v) {
 // R p + t: a point placed.
 inline Vec3 place(const compute::Motion& m, const Vec3& p) { return rotate(m, p) + Vec3{m[9], m[10], m[11]}; }
 
+// R^T (p - t): a placed point back in its body's frame (R is a rotation).
+inline Vec3 unplace(const compute::Motion& m, const Vec3& p) {
+  const Vec3 d = p - Vec3{m[9], m[10], m[11]};
+  return {m[0] * d.x + m[3] * d.y + m[6] * d.z, m[1] * d.x + m[4] * d.y + m[7] * d.z, m[2] * d.x + m[5] * d.y + m[8] * d.z};
+}
+
 }  // namespace clearance

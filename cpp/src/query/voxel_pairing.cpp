@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "query/motion.h"
+#include "query/traversal.h"
+
 namespace clearance {
 
 namespace {
@@ -21,15 +24,36 @@ struct Pyramid {
     const auto& d = dims[level];
     return offset[level] + (x * d[1] + y) * d[2] + z;
   }
+  int top() const { return offset.back(); }  // the one voxel of the coarsest level
+  int level_of(int n) const { return int(std::upper_bound(offset.begin(), offset.end(), n) - offset.begin()) - 1; }
+  // The occupied children of node n, or n itself at the finest level.
+  void children(int n, std::vector<int>& out) const {
+    out.clear();
+    const int level = level_of(n);
+    if (level == 0) {
+      out.push_back(n);
+      return;
+    }
+    const auto& d = dims[level], &dc = dims[level - 1];
+    const int i = n - offset[level], at[3] = {i / (d[1] * d[2]), i / d[2] % d[1], i % d[2]};
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b)
+        for (int c = 0; c < 2; ++c) {
+          const int x = 2 * at[0] + a, y = 2 * at[1] + b, z = 2 * at[2] + c;
+          if (x < dc[0] && y < dc[1] && z < dc[2] && !compute::box_is_empty(boxes[node(level - 1, x, y, z)]))
+            out.push_back(node(level - 1, x, y, z));
+        }
+  }
 };
 
 Box placed_cube(const Body& b, const double lo[3], const double hi[3]) {
   const auto& m = b.placement;
   Box out = compute::empty_box();
   for (int c = 0; c < 8; ++c) {
-    const double p[3] = {c & 1 ? hi[0] : lo[0], c & 2 ? hi[1] : lo[1], c & 4 ? hi[2] : lo[2]};
+    const Vec3 q = place(m, {c & 1 ? hi[0] : lo[0], c & 2 ? hi[1] : lo[1], c & 4 ? hi[2] : lo[2]});
+    const double placed[3] = {q.x, q.y, q.z};
     for (int k = 0; k < 3; ++k) {
-      const double x = m[3 * k] * p[0] + m[3 * k + 1] * p[1] + m[3 * k + 2] * p[2] + m[9 + k];
+      const double x = placed[k];
       const double e = 1e-12 * (std::fabs(x) + 1);  // the motion's rounding
       out.lo[k] = std::min(out.lo[k], compute::round_down(x - e));
       out.hi[k] = std::max(out.hi[k], compute::round_up(x + e));
@@ -83,22 +107,53 @@ Pyramid build(const Body& b) {
   return p;
 }
 
-// The occupied children of node (level, x, y, z), or the node itself at the finest level.
-void children(const Pyramid& p, int level, const std::array<int, 3>& at, std::vector<std::array<int, 4>>& out) {
-  out.clear();
-  if (level == 0) {
-    out.push_back({0, at[0], at[1], at[2]});
-    return;
+// The voxel pyramids as a node type of the traversal: a node is its index in the
+// pyramid's boxes; a finest voxel is a leaf, paired as itself with the other's children.
+class VoxelTraversal final : public PairTraversal {
+ public:
+  VoxelTraversal(const Pyramid& a, const Pyramid& b, double upper, long max_pairs)
+      : pa_(a), pb_(b), cutoff_(compute::round_up(upper)), max_pairs_(max_pairs) {}
+
+  std::vector<std::pair<int, int>> finest;  // (voxel of a, voxel of b), level-0 linear indices
+  bool gave_up = false;
+
+  void lower_bounds(const std::vector<int>& pairs, std::vector<compute::MinMax>& mm) override {
+    mm.resize(pairs.size() / 2);
+    for (size_t i = 0; i < mm.size(); ++i) {
+      const Box &x = pa_.boxes[pairs[2 * i]], &y = pb_.boxes[pairs[2 * i + 1]];
+      mm[i] = compute::box_is_empty(x) || compute::box_is_empty(y) ? compute::MinMax{INFINITY, INFINITY}
+                                                                   : compute::box_box_minmax(x, y);  // eq. 13-20
+    }
   }
-  const auto& d = p.dims[level - 1];
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b)
-      for (int c = 0; c < 2; ++c) {
-        const int x = 2 * at[0] + a, y = 2 * at[1] + b, z = 2 * at[2] + c;
-        if (x < d[0] && y < d[1] && z < d[2] && !compute::box_is_empty(p.boxes[p.node(level - 1, x, y, z)]))
-          out.push_back({level - 1, x, y, z});
-      }
-}
+  bool can_stop(const std::vector<int>&, const std::vector<compute::MinMax>&) override { return false; }
+  void prune(const std::vector<int>& pairs, const std::vector<compute::MinMax>& mm, std::vector<int>& kept) override {
+    kept.clear();
+    for (size_t i = 0; i < mm.size(); ++i)  // an empty voxel holds no face, whatever the cutoff
+      if (mm[i].min <= cutoff_ && !compute::box_is_empty(pa_.boxes[pairs[2 * i]]) &&
+          !compute::box_is_empty(pb_.boxes[pairs[2 * i + 1]]))
+        kept.insert(kept.end(), {pairs[2 * i], pairs[2 * i + 1]});
+  }
+  bool is_leaf_pair(int a, int b) const override { return pa_.level_of(a) == 0 && pb_.level_of(b) == 0; }
+  void on_leaf(int a, int b) override { finest.push_back({a, b}); }
+  void children(const std::vector<int>& inner, std::vector<int>& out) override {
+    out.clear();
+    std::vector<int> ca, cb;
+    for (size_t i = 0; i < inner.size(); i += 2) {
+      pa_.children(inner[i], ca);
+      pb_.children(inner[i + 1], cb);
+      for (int u : ca)
+        for (int v : cb) out.insert(out.end(), {u, v});
+    }
+  }
+  bool give_up(const std::vector<int>& next) override {  // too many to be worth it: no pruning
+    return gave_up = long(next.size() / 2 + finest.size()) > max_pairs_;
+  }
+
+ private:
+  const Pyramid &pa_, &pb_;
+  float cutoff_;
+  long max_pairs_;
+};
 
 }  // namespace
 
@@ -107,35 +162,11 @@ std::vector<std::pair<int, int>> candidate_face_pairs(const Body& a, const Body&
   for (int i = 0; i < int(a.model.faces.size()); ++i)
     for (int j = 0; j < int(b.model.faces.size()); ++j) all.push_back({i, j});
   const Pyramid pa = build(a), pb = build(b);
-  struct Node {
-    int level;
-    std::array<int, 3> at;
-  };
-  std::vector<std::pair<Node, Node>> frontier{{{int(pa.dims.size()) - 1, {0, 0, 0}}, {int(pb.dims.size()) - 1, {0, 0, 0}}}};
-  std::vector<std::pair<int, int>> finest;  // (voxel of a, voxel of b), level-0 linear indices
-  const float cutoff = compute::round_up(upper);
-  std::vector<std::array<int, 4>> ca, cb;
-  while (!frontier.empty()) {
-    std::vector<std::pair<Node, Node>> next;
-    for (const auto& [x, y] : frontier) {
-      const Box& bx = pa.boxes[pa.node(x.level, x.at[0], x.at[1], x.at[2])];
-      const Box& by = pb.boxes[pb.node(y.level, y.at[0], y.at[1], y.at[2])];
-      if (compute::box_is_empty(bx) || compute::box_is_empty(by)) continue;
-      if (!(compute::box_box_minmax(bx, by).min <= cutoff)) continue;  // eq. 13-20
-      if (x.level == 0 && y.level == 0) {
-        finest.push_back({pa.node(0, x.at[0], x.at[1], x.at[2]), pb.node(0, y.at[0], y.at[1], y.at[2])});
-        continue;
-      }
-      children(pa, x.level, x.at, ca);
-      children(pb, y.level, y.at, cb);
-      for (const auto& u : ca)
-        for (const auto& v : cb) next.push_back({{u[0], {u[1], u[2], u[3]}}, {v[0], {v[1], v[2], v[3]}}});
-    }
-    if (long(next.size() + finest.size()) > max_pairs) return all;  // too many to be worth it: no pruning
-    frontier.swap(next);
-  }
+  VoxelTraversal t(pa, pb, upper, max_pairs);
+  traverse(t, {pa.top(), pb.top()});
+  if (t.gave_up || long(t.finest.size()) > max_pairs) return all;
   std::vector<std::pair<int, int>> out;
-  for (const auto& [va, vb] : finest)
+  for (const auto& [va, vb] : t.finest)
     for (int p = a.voxel_first[va]; p < a.voxel_first[va + 1]; ++p)
       for (int q = b.voxel_first[vb]; q < b.voxel_first[vb + 1]; ++q) out.push_back({a.voxel_faces[p], b.voxel_faces[q]});
   std::sort(out.begin(), out.end());

@@ -1,0 +1,151 @@
+#include "query/hierarchy_traversal.h"
+
+#include <algorithm>
+#include <unordered_map>
+
+#include "clearance/errors.h"
+#include "query/traversal.h"
+#include "query/voxel_pairing.h"
+
+namespace clearance {
+
+namespace {
+
+using compute::MinMax;
+
+// Beyond this many voxel pairs the voxel stage stops pruning (all face pairs go on):
+// the hierarchy prunes those faster than more voxel levels would.
+constexpr long kVoxelPairCap = 1 << 18;
+// Continuum witnesses tried per face pair: the first few settle the pair's upper bound.
+constexpr int kContinuumWitnessTries = 4;
+
+class HierarchyTraversal final : public PairTraversal {
+ public:
+  HierarchyTraversal(Query& q, TraversalOutcome& out) : q_(q), out_(out) {}
+
+  void lower_bounds(const std::vector<int>& pairs, std::vector<MinMax>& mm) override {
+    q_.res.stats.pairs_per_level.push_back(long(pairs.size() / 2));
+    q_.level_backend(pairs.size() / 2).box_pairs_minmax(q_.A.boxes(), q_.B.boxes(), pairs, mm);
+  }
+
+  bool can_stop(const std::vector<int>& pairs, const std::vector<MinMax>& mm) override {
+    UpperBound& best = q_.best;
+    best.offer_reps(pairs, &mm);
+    // Boxes that touch within the target: likely contact or interference. Newton from the
+    // real points under the nearest pair finds where the faces meet, and the query stops
+    // at once (below) instead of refining down to the leaves.
+    if (!mm.empty() && best.d > q_.target) {
+      const size_t at = size_t(std::min_element(mm.begin(), mm.end(), [](const MinMax& x, const MinMax& y) { return x.min < y.min; }) - mm.begin());
+      if (mm[at].min <= q_.target) best.polish_nodes(pairs[2 * at], pairs[2 * at + 1]);
+    }
+    // The upper bound first: Newton from the best pair of real points so far, once per
+    // level where that pair improved. Grid points stand a cell's size off the minimum;
+    // the polished pair is at it, and the deeper levels prune against that.
+    if (best.d < polished_best_ && best.d > q_.target) {
+      best.polish_best();
+      polished_best_ = best.d;
+    }
+    // Touching within the target, or a decision already failed: nothing below 0 to find,
+    // or nothing more to know. The level's box distances bound the rest from below.
+    if (best.d <= q_.target || q_.decided(INFINITY) < 0) {
+      for (const MinMax& x : mm) out_.floor = std::min(out_.floor, double(x.min));
+      out_.floor = std::min(out_.floor, best.d);
+      out_.leaf_pairs.clear();
+      out_.stop = best.d <= q_.target ? StopReason::tolerance_met : StopReason::decided;
+      return true;
+    }
+    return false;
+  }
+
+  void prune(const std::vector<int>& pairs, const std::vector<MinMax>& mm, std::vector<int>& kept) override {
+    q_.level_backend(pairs.size() / 2).compact_below(mm, pairs, compute::round_up(q_.cutoff()), kept);
+    if (!q_.floors.any()) return;
+    // Pairs whose faces' continuum settles them (within the target of `upper`) leave.
+    const double target = q_.target;
+    size_t n = 0;
+    for (size_t i = 0; i < kept.size(); i += 2) {
+      const int fa = q_.A.face_of_node(kept[i]), fb = q_.B.face_of_node(kept[i + 1]);
+      const double f = q_.floors(fa, fb, q_.cutoff() - target + q_.margin);
+      if (f > 0 && !(f > q_.best.d - target) && fa >= 0 && fb >= 0 && witness_tries_[pair_key(fa, fb)]++ < kContinuumWitnessTries)
+        q_.best.continuum_witness(kept[i], kept[i + 1]);
+      if (f > q_.best.d - target) {
+        out_.settled = std::min(out_.settled, f);
+      } else {
+        kept[n++] = kept[i];
+        kept[n++] = kept[i + 1];
+      }
+    }
+    kept.resize(n);
+  }
+
+  bool is_leaf_pair(int a, int b) const override { return q_.A.is_leaf(a) && q_.B.is_leaf(b); }
+  void on_leaf(int a, int b) override { out_.leaf_pairs.insert(out_.leaf_pairs.end(), {a, b}); }
+
+  void children(const std::vector<int>& inner, std::vector<int>& out) override {
+    q_.level_backend(inner.size() / 2).expand_pairs(q_.A.children(), q_.B.children(), inner, expanded_);
+    out.clear();
+    for (size_t i = 0; i < expanded_.size(); i += 2)
+      if (expanded_[i] >= 0) out.insert(out.end(), {expanded_[i], expanded_[i + 1]});
+  }
+
+  bool give_up(const std::vector<int>& next) override {
+    const StopReason why = long(next.size() / 2) > q_.traversal_cap ? StopReason::traversal_pair_cap : q_.interrupted();
+    if (why == StopReason::none) return false;
+    // Dropping the frontier would drop candidates: its box distances bound the result from below.
+    out_.stop = why;
+    std::vector<MinMax> mm;
+    q_.level_backend(next.size() / 2).box_pairs_minmax(q_.A.boxes(), q_.B.boxes(), next, mm);
+    for (const MinMax& x : mm) out_.floor = std::min(out_.floor, double(x.min));
+    return true;
+  }
+
+ private:
+  long pair_key(int fa, int fb) const { return long(fa) * long(q_.B.body()->model.faces.size()) + fb; }
+
+  Query& q_;
+  TraversalOutcome& out_;
+  double polished_best_ = INFINITY;  // best.d after the last witness search
+  std::unordered_map<long, int> witness_tries_;
+  std::vector<int> expanded_;
+};
+
+// The root pairs: every face of one side against every face of the other, or, for
+// two bodies of many faces, the voxel pairing's candidates (sec. 5.4), pruned against
+// the best distance of the faces' real points.
+std::vector<int> root_pairs(Query& q) {
+  std::vector<int> pairs;
+  const auto ra = q.A.roots(), rb = q.B.roots();
+  if (ra.empty() || rb.empty()) throw InputError("a body has no face left inside its trims");
+  for (int x : ra)
+    for (int y : rb) pairs.insert(pairs.end(), {x, y});
+  const Body *a = q.A.body(), *b = q.B.body();
+  if (!a || !b || long(ra.size()) * long(rb.size()) <= q.req.voxel_face_pairs) return pairs;
+  const auto tv = Query::Clock::now();
+  q.best.offer_reps(pairs, nullptr);
+  pairs.clear();
+  for (const auto& [fa, fb] : candidate_face_pairs(*a, *b, q.cutoff(), kVoxelPairCap)) {
+    const int x = a->grids[fa].level_offset.back(), y = b->grids[fb].level_offset.back();
+    if (!compute::box_is_empty(a->placed[x]) && !compute::box_is_empty(b->placed[y])) pairs.insert(pairs.end(), {x, y});
+  }
+  q.res.stats.t_voxels = std::chrono::duration<double>(Query::Clock::now() - tv).count();
+  return pairs;
+}
+
+}  // namespace
+
+TraversalOutcome traverse_hierarchies(Query& q) {
+  const auto t0 = Query::Clock::now();
+  const double polish_before = q.res.stats.t_polish;
+  TraversalOutcome out;
+  std::vector<int> roots = root_pairs(q);
+  q.res.stats.candidate_face_pairs = long(roots.size() / 2);
+  HierarchyTraversal t(q, out);
+  traverse(t, std::move(roots));
+  // Its contact polishes are the polish stage's.
+  q.res.stats.t_traverse = std::chrono::duration<double>(Query::Clock::now() - t0).count() - q.res.stats.t_voxels -
+                           (q.res.stats.t_polish - polish_before);
+  q.res.stats.leaf_pairs = long(out.leaf_pairs.size() / 2);
+  return out;
+}
+
+}  // namespace clearance

@@ -1,0 +1,215 @@
+#include "query/refinement.h"
+
+#include <algorithm>
+#include <atomic>
+#include <unordered_map>
+
+#include "compute/cpu/thread_pool.h"
+
+namespace clearance {
+
+namespace {
+
+// Pairs polished from their centres per round: the most promising, by lower bound.
+constexpr size_t kPolishesPerRound = 8;
+
+// A patch's size for the split: its corners' spread and its deviation.
+double extent(const Patch& p) {
+  double e = 0;
+  for (const Vec3& c : p.corner) e = std::max(e, norm(c - p.corner[0]));
+  return e + p.k;
+}
+
+// From the centre of a patch, within the patch grown by half its size each way.
+PolishPoint near_patch(const Side& s, const Patch& x) {
+  PolishPoint q{s.body(), x.face, {0.5 * (x.s0 + x.s1), 0.5 * (x.t0 + x.t1)}, x.corner[0]};
+  const double hs = 0.5 * (x.s1 - x.s0), ht = 0.5 * (x.t1 - x.t0);
+  q.s0 = x.s0 - hs; q.s1 = x.s1 + hs; q.t0 = x.t0 - ht; q.t1 = x.t1 + ht;
+  return q;
+}
+
+}  // namespace
+
+Refinement::Refinement(Query& q, const std::vector<int>& leaf_pairs) : q_(q) {
+  const std::vector<int> ia = patches_of(q.A, leaf_pairs, 0, pa_), ib = patches_of(q.B, leaf_pairs, 1, pb_);
+  for (size_t i = 0; i < ia.size(); ++i) pairs_.push_back({ia[i], ib[i], 0});
+  bound_pairs(pairs_, 0);
+  double low = INFINITY;
+  for (const Pair& p : pairs_)
+    if (p.lower < low) { low = p.lower; theorem_k_ = pa_[p.a].k + pb_[p.b].k; }
+}
+
+// Made on the thread pool: a boundary leaf is clipped to its trims, the costly part.
+std::vector<int> Refinement::patches_of(const Side& s, const std::vector<int>& leaf_pairs, int side,
+                                        std::vector<Patch>& store) {
+  std::unordered_map<int, int> seen;
+  std::vector<int> nodes, index(leaf_pairs.size() / 2);
+  for (size_t i = 0; i < index.size(); ++i) {
+    const auto [it, fresh] = seen.emplace(leaf_pairs[2 * i + side], int(nodes.size()));
+    if (fresh) nodes.push_back(leaf_pairs[2 * i + side]);
+    index[i] = it->second;
+  }
+  store.resize(nodes.size());
+  compute::run_chunks(int(nodes.size()), 16, [&](int begin, int end) {
+    for (int k = begin; k < end; ++k) store[k] = s.leaf_patch(nodes[k]);
+  });
+  return index;
+}
+
+void Refinement::offer_corners(const Pair& p) {
+  UpperBound& best = q_.best;
+  if (p.lower > best.d) return;  // no corner pair can beat the best
+  Patch &x = pa_[p.a], &y = pb_[p.b];
+  const int ca = q_.A.corners_on_face(x), cb = q_.B.corners_on_face(y);
+  for (int i = 0; i < 4; ++i) {
+    if (!(ca >> i & 1)) continue;
+    for (int j = 0; j < 4; ++j) {
+      if (!(cb >> j & 1)) continue;
+      const double d = norm(x.corner[i] - y.corner[j]);
+      if (d < best.d)
+        best.offer(d, q_.A.witness(x.face, {i % 2 ? x.s1 : x.s0, i / 2 ? x.t1 : x.t0}, x.corner[i]),
+                   q_.B.witness(y.face, {j % 2 ? y.s1 : y.s0, j / 2 ? y.t1 : y.t0}, y.corner[j]));
+    }
+  }
+}
+
+// Each patch against the other face's whole elementary surface, if it has one.
+double Refinement::surface_floor(const Patch& x, const Patch& y) const {
+  double f = 0;
+  if (y.face >= 0) f = patch_surface_floor(x, q_.B.body()->model.faces[y.face].analytic, q_.B.body()->placement);
+  if (x.face >= 0) f = std::max(f, patch_surface_floor(y, q_.A.body()->model.faces[x.face].analytic, q_.A.body()->placement));
+  return f - q_.margin;
+}
+
+// A pair's bound: its continuum's (`floor`) when that settles it, else the best of all.
+// Pure: pairs are bounded on the thread pool, with `best` as it was before the batch.
+double Refinement::bound(const Patch& x, const Patch& y, double floor) const {
+  const double cutoff = q_.cutoff(), settles = cutoff - q_.target;
+  if (floor > settles) return floor;
+  const double patches = std::max(patch_lower_bound(x, y, q_.margin, cutoff, settles), floor);
+  if (!q_.floors.any() || patches > settles) return patches;  // settled or pruned: nothing more to learn
+  return std::max(patches, surface_floor(x, y));
+}
+
+// On the thread pool; the corners where a pair can still beat the best after. Each
+// pair keeps at least its parent's bound, and all of them keep that once the time
+// limit has passed.
+void Refinement::bound_pairs(std::vector<Pair>& list, size_t from) {
+  const int n = int(list.size() - from);
+  std::vector<double> floors_of(n);  // the continua's, cached per face pair: taken here, not in the pool
+  const double needed = q_.cutoff() - q_.target + q_.margin;
+  for (int i = 0; i < n; ++i) floors_of[i] = q_.floors(pa_[list[from + i].a].face, pb_[list[from + i].b].face, needed);
+  std::atomic<long> bounded{0};
+  std::atomic<bool> late{false};
+  compute::run_chunks(n, 8, [&](int begin, int end) {
+    if (late || q_.out_of_time()) { late = true; return; }
+    for (int i = begin; i < end; ++i) {
+      Pair& p = list[from + i];
+      p.lower = std::max(p.lower, bound(pa_[p.a], pb_[p.b], floors_of[i]));
+    }
+    bounded += end - begin;
+  });
+  q_.res.stats.pairs_bounded += bounded;
+  for (int i = 0; i < n; ++i) offer_corners(list[from + i]);
+}
+
+void Refinement::polish(const Pair& p) {
+  const PolishPoint qa = near_patch(q_.A, pa_[p.a]), qb = near_patch(q_.B, pb_[p.b]);
+  if (!q_.best.explored(qa, qb)) q_.best.polish_from(qa, qb);
+}
+
+StopReason Refinement::run(double floor, StopReason stop) {
+  const UpperBound& best = q_.best;
+  for (int round = 0;; ++round) {
+    // Prune, and the certified lower bound: pruned pairs lie above `upper` already.
+    std::vector<Pair> live;
+    lower_ = std::min(q_.cutoff(), floor);  // what the traversal gave up or settled bounds too
+    for (const Pair& p : pairs_)
+      if (p.lower <= q_.cutoff()) { live.push_back(p); lower_ = std::min(lower_, p.lower); }
+    pairs_.swap(live);
+    if (best.d - lower_ <= q_.target) { stop = StopReason::tolerance_met; break; }
+    if (q_.decided(lower_)) { stop = StopReason::decided; break; }
+    if (stop != StopReason::none) break;  // the traversal's, or the pair cap of the last round
+    if (round >= q_.req.max_refinements) { stop = StopReason::refinement_cap; break; }
+    if ((stop = q_.interrupted()) != StopReason::none) break;
+    // Only pairs whose lower bound is more than the tolerance below `upper` need
+    // refining; the others already bound the minimum well enough and stay as they are.
+    const double settle = best.d - q_.target;
+    std::vector<int> open;
+    for (size_t i = 0; i < pairs_.size(); ++i)
+      if (pairs_[i].lower < settle) open.push_back(int(i));
+    // Polish the most promising pairs from their centres.
+    const size_t np = std::min(open.size(), kPolishesPerRound);
+    std::partial_sort(open.begin(), open.begin() + np, open.end(),
+                      [&](int x, int y) { return pairs_[x].lower < pairs_[y].lower; });
+    for (size_t k = 0; k < np; ++k) polish(pairs_[open[k]]);
+    split(open);
+    ++q_.res.stats.refinements;
+    if (long(pairs_.size()) > q_.refinement_cap) stop = StopReason::refinement_pair_cap;
+  }
+  if (!pairs_.empty() && stop != StopReason::decided) {  // a last polish of the best pair
+    polish(*std::min_element(pairs_.begin(), pairs_.end(), [](const Pair& x, const Pair& y) { return x.lower < y.lower; }));
+    if (best.d - lower_ <= q_.target) stop = StopReason::tolerance_met;
+  }
+  return stop;
+}
+
+// Quarters the larger patch of every open pair, each patch at most once per round.
+// Where a surface deviation K makes most of the pair's gap to `upper`, quartering its
+// patch is what tightens the bound (K / 4); splitting the other side would only
+// multiply the pairs. Otherwise the larger patch goes.
+void Refinement::split(const std::vector<int>& open) {
+  struct Split {
+    bool side_a;
+    int patch, first = 0, n = -1;  // n < 0: not split (the time limit came first)
+    Patch q[4];
+  };
+  const double upper = q_.best.d;
+  std::vector<Split> splits;
+  std::vector<int> split_of_a(pa_.size(), -1), split_of_b(pb_.size(), -1), split_of(open.size());
+  for (size_t n = 0; n < open.size(); ++n) {
+    const Pair& p = pairs_[open[n]];
+    const double ka = pa_[p.a].k, kb = pb_[p.b].k;
+    const bool side_a = q_.A.can_split() && (!q_.B.can_split() || (std::max(ka, kb) >= 0.5 * (upper - p.lower)
+                                                                     ? ka >= kb
+                                                                     : extent(pa_[p.a]) >= extent(pb_[p.b])));
+    int& at = side_a ? split_of_a[p.a] : split_of_b[p.b];
+    if (at < 0) {
+      at = int(splits.size());
+      splits.push_back({side_a, side_a ? p.a : p.b});
+    }
+    split_of[n] = at;
+  }
+  std::atomic<bool> late{false};
+  compute::run_chunks(int(splits.size()), 4, [&](int begin, int end) {
+    if (late || q_.out_of_time()) { late = true; return; }  // the rest stay as they are: their bounds hold
+    for (int k = begin; k < end; ++k) {
+      Split& x = splits[k];
+      x.n = x.side_a ? q_.A.split(pa_[x.patch], x.q) : q_.B.split(pb_[x.patch], x.q);
+    }
+  });
+  for (Split& x : splits) {
+    std::vector<Patch>& store = x.side_a ? pa_ : pb_;
+    x.first = int(store.size());
+    for (int k = 0; k < x.n; ++k) store.push_back(x.q[k]);
+  }
+  std::vector<Pair> next;
+  std::vector<char> is_open(pairs_.size(), 0);
+  for (int i : open) is_open[i] = 1;
+  for (size_t i = 0; i < pairs_.size(); ++i)
+    if (!is_open[i]) next.push_back(pairs_[i]);
+  const size_t settled = next.size();
+  std::vector<Pair> unsplit;  // not split when time ran out mid-round: their bounds stay valid
+  for (size_t n = 0; n < open.size(); ++n) {
+    const Pair& p = pairs_[open[n]];
+    const Split& x = splits[split_of[n]];
+    if (x.n < 0) { unsplit.push_back(p); continue; }
+    // A child starts with its parent's bound, which holds for any part of the parent.
+    for (int k = 0; k < x.n; ++k) next.push_back(x.side_a ? Pair{x.first + k, p.b, p.lower} : Pair{p.a, x.first + k, p.lower});
+  }
+  bound_pairs(next, settled);
+  next.insert(next.end(), unsplit.begin(), unsplit.end());
+  pairs_.swap(next);
+}
+
+}  // namespace clearance

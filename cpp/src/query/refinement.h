@@ -1,0 +1,53 @@
+// The second stage of a query (paper sec. 5.1-5.3, DESIGN.md 3.5): the traversal's
+// leaf pairs become patch pairs with certified lower bounds (triangle distance minus
+// both K, and the cheaper bounds of query/patch.h); each round quarters the patches of
+// the pairs still open (K / 4), bounds the children and prunes those above `upper`,
+// until upper - lower <= tolerance, a decision, or a cap. The patch corners and
+// Newton from the most promising pairs' centres lower `upper` as it goes.
+#pragma once
+
+#include <vector>
+
+#include "query/patch.h"
+#include "query/query.h"
+
+namespace clearance {
+
+class Refinement {
+ public:
+  // The leaf pairs' patches, made and bounded on the thread pool.
+  Refinement(Query& q, const std::vector<int>& leaf_pairs);
+
+  // Rounds until a stop, which it returns. `floor`: a lower bound of what the traversal
+  // gave up or settled; `stop`: why the traversal stopped short of the leaves, if it
+  // did (the refinement then only prunes what it has).
+  StopReason run(double floor, StopReason stop);
+
+  // After run: the certified lower bound of every pair (and of `floor`, and `upper`).
+  double lower() const { return lower_; }
+  // K of the best leaf pair at the prepared resolution (the paper's Theorem 1 and 2).
+  double theorem_k() const { return theorem_k_; }
+
+ private:
+  struct Pair {
+    int a, b;      // patches of each side
+    double lower;  // certified lower bound of their distance
+  };
+  // The leaf patches of one side; index[i]: the patch of leaf pair i's node.
+  std::vector<int> patches_of(const Side& s, const std::vector<int>& leaf_pairs, int side, std::vector<Patch>& store);
+  // Lower bounds of list[from..], then their corners' upper bounds.
+  void bound_pairs(std::vector<Pair>& list, size_t from);
+  double bound(const Patch& x, const Patch& y, double floor) const;
+  double surface_floor(const Patch& x, const Patch& y) const;
+  void offer_corners(const Pair& p);
+  void polish(const Pair& p);
+  // One round's quarters of the open pairs (indices into pairs_); the next pairs.
+  void split(const std::vector<int>& open);
+
+  Query& q_;
+  std::vector<Patch> pa_, pb_;  // patches of each side
+  std::vector<Pair> pairs_;
+  double lower_ = 0, theorem_k_ = 0;
+};
+
+}  // namespace clearance

@@ -1,0 +1,183 @@
+#include "query/side.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "clearance/errors.h"
+#include "clearance/trims.h"
+#include "query/motion.h"
+
+namespace clearance {
+
+using compute::Box;
+
+Box Side::world_box() const {
+  Box all = compute::empty_box();
+  for (int r : roots()) all = compute::box_union(all, boxes()[r]);
+  return all;
+}
+
+// --- a body ---
+
+std::vector<int> BodySide::roots() const {
+  std::vector<int> r;
+  for (const FaceGrid& g : b_.grids)
+    if (!compute::box_is_empty(b_.placed[g.level_offset.back()])) r.push_back(g.level_offset.back());
+  return r;
+}
+
+int BodySide::face_of_node(int n) const {
+  int lo = 0, hi = int(b_.grids.size()) - 1;
+  while (lo < hi) {
+    const int mid = (lo + hi + 1) / 2;
+    if (b_.tables.faces[mid].node <= n) lo = mid; else hi = mid - 1;
+  }
+  return lo;
+}
+
+bool BodySide::rep(int n, Vec3& out, int& face, Vec2& st) const {
+  const int g = b_.node_rep[n];
+  if (g < 0) return false;
+  out = place(b_.placement, {b_.points[3 * g], b_.points[3 * g + 1], b_.points[3 * g + 2]});
+  const auto& gf = b_.tables.grid_first;
+  face = int(std::upper_bound(gf.begin(), gf.end(), g) - gf.begin()) - 1;
+  const auto& f = b_.tables.faces[face];
+  const int li = g - f.grid;
+  st = {b_.tables.lines[f.lines_u + li / (f.nv + 1)], b_.tables.lines[f.lines_v + li % (f.nv + 1)]};
+  return true;
+}
+
+Patch BodySide::leaf_patch(int n) const {
+  Patch p;
+  p.face = face_of_node(n);
+  const auto& f = b_.tables.faces[p.face];
+  const int li = n - f.node, i = li / f.nv, j = li % f.nv, c = f.cell + li;
+  const auto& L = b_.tables.lines;
+  p.s0 = L[f.lines_u + i]; p.s1 = L[f.lines_u + i + 1]; p.t0 = L[f.lines_v + j]; p.t1 = L[f.lines_v + j + 1];
+  auto grid = [&](int a, int b) {
+    const double* q = b_.points.data() + 3 * (f.grid + (i + a) * (f.nv + 1) + j + b);
+    return place(b_.placement, {q[0], q[1], q[2]});
+  };
+  p.corner = {grid(0, 0), grid(1, 0), grid(0, 1), grid(1, 1)};
+  p.k = b_.k[4 * c + 3] * (1 + 1e-7);  // float K, and the motion's rounding on top
+  p.k_axis = (1 + 1e-7) * Vec3{b_.k[4 * c], b_.k[4 * c + 1], b_.k[4 * c + 2]};
+  p.frame = &b_.placement;
+  p.inside = b_.classes[c] == CELL_INSIDE;
+  clip_patch(b_, p);  // an empty clip makes every bound of the patch infinite
+  return p;
+}
+
+int BodySide::corners_on_face(Patch& p) const {
+  if (p.corners_on_face >= 0) return p.corners_on_face;
+  int bits = 0;
+  for (int k = 0; k < 4; ++k) {
+    const Vec2 st{k % 2 ? p.s1 : p.s0, k / 2 ? p.t1 : p.t0};
+    if (p.inside || on_face(b_.model.faces[p.face], b_.trims[p.face], st)) bits |= 1 << k;
+  }
+  return p.corners_on_face = bits;
+}
+
+std::vector<Box> BodySide::left_out_boxes() const {
+  std::vector<Box> out;
+  for (const ElementIssue& e : b_.model.failed) {
+    Box b = compute::empty_box();
+    for (int c = 0; c < 8; ++c) {
+      const Vec3 p{c & 1 ? e.hi.x : e.lo.x, c & 2 ? e.hi.y : e.lo.y, c & 4 ? e.hi.z : e.lo.z};
+      const Vec3 placed = place(b_.placement, p);
+      const double q[3] = {placed.x, placed.y, placed.z};
+      for (int k = 0; k < 3; ++k) {
+        // An unknown (infinite) box, or one the motion rounds: grown by a relative hair.
+        const float lo = std::isfinite(q[k]) ? compute::round_down(q[k] - 1e-12 * std::fabs(q[k])) : -INFINITY;
+        const float hi = std::isfinite(q[k]) ? compute::round_up(q[k] + 1e-12 * std::fabs(q[k])) : INFINITY;
+        b.lo[k] = std::min(b.lo[k], lo);
+        b.hi[k] = std::max(b.hi[k], hi);
+      }
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
+bool BodySide::has_analytic() const {
+  for (const Face& f : b_.model.faces)
+    if (f.analytic.kind != Analytic::Kind::none) return true;
+  return false;
+}
+
+Witness BodySide::witness(int face, Vec2 st, Vec3 point) const {
+  Witness w;
+  w.face = face;
+  w.point = point;
+  w.st = st;
+  if (face >= 0) {
+    w.face_id = b_.model.faces[face].id;
+    w.uv = b_.model.faces[face].param_map.to_original(st);
+  }
+  return w;
+}
+
+// A witness on an end sample of one of its face's edges (a trim vertex: a grid corner,
+// a snapped point) is that vertex, and one on any edge sample is a point of that edge,
+// with its parameter t. On a free edge, every point is the edge's, at t = the map of s;
+// on a free vertex, the vertex.
+void BodySide::name_element(Witness& w) const {
+  if (w.face < 0) return;
+  const Face& f = b_.model.faces[w.face];
+  // Per direction: the two parameters' ranges may differ by orders of magnitude.
+  const NurbsSurface& ns = f.surface;
+  const double eps_s = 1e-12 * (std::fabs(w.st.x) + ns.u_max() - ns.u_min());
+  const double eps_t = 1e-12 * (std::fabs(w.st.y) + ns.v_max() - ns.v_min());
+  if (f.free_vertex) { w.vertex_id = f.free_vertex; return; }
+  if (f.free_edge) {
+    w.edge_id = f.free_edge;
+    w.t = f.param_map.u.to_original(w.st.x);
+    w.uv = {};
+    for (const EdgeUse& e : f.edges)  // the edge itself: its ends are its vertices
+      for (size_t k : {size_t(0), e.st.size() - 1})
+        if (k < e.st.size() && k < e.t.size() && std::fabs(w.st.x - e.st[k].x) <= eps_s) {
+          w.vertex_id = k ? e.vertex_last : e.vertex_first;
+          w.t = e.t[k];
+        }
+    return;
+  }
+  for (const EdgeUse& e : f.edges)
+    for (size_t k = 0; k < e.st.size(); ++k)
+      if (std::fabs(e.st[k].x - w.st.x) <= eps_s && std::fabs(e.st[k].y - w.st.y) <= eps_t) {
+        const int v = k == 0 ? e.vertex_first : k + 1 == e.st.size() ? e.vertex_last : 0;
+        if (v) { w.vertex_id = v; w.edge_id = e.edge_id; w.t = e.t[k]; return; }
+        if (!w.edge_id) { w.edge_id = e.edge_id; w.t = e.t[k]; }
+      }
+}
+
+// --- a query point ---
+
+PointSide::PointSide(const Vec3& point) : point_(point) {
+  if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z))
+    throw InputError("the query point has a NaN or infinite coordinate");
+  Box p;
+  const double x[3] = {point.x, point.y, point.z};
+  for (int k = 0; k < 3; ++k) { p.lo[k] = compute::round_down(x[k]); p.hi[k] = compute::round_up(x[k]); }
+  box_ = {p};
+}
+
+bool PointSide::rep(int, Vec3& out, int& face, Vec2&) const {
+  out = point_;
+  face = -1;
+  return true;
+}
+
+Patch PointSide::leaf_patch(int) const {
+  Patch p;
+  p.corner = {point_, point_, point_, point_};
+  p.inside = true;
+  return p;
+}
+
+Witness PointSide::witness(int, Vec2 st, Vec3 point) const {
+  Witness w;
+  w.point = point;
+  w.st = st;
+  return w;
+}
+
+}  // namespace clearance

@@ -1,0 +1,57 @@
+// The upper bound of a query (paper sec. 3.1): the nearest pair of real surface
+// points inside the trims found so far, with their witnesses, offered by every
+// stage (grid points under node pairs, patch corners, the continua's points), and
+// the witness search that lowers it (Newton on both faces, query/newton.h).
+// `upper` is always the distance of the two witnesses.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "clearance/distance.h"
+#include "compute/backend.h"
+#include "query/newton.h"
+#include "query/side.h"
+
+namespace clearance {
+
+class UpperBound {
+ public:
+  UpperBound(const Side& a, const Side& b, DistanceStats& stats) : A(a), B(b), stats_(stats) {}
+
+  double d = INFINITY;  // the upper bound: |a.point - b.point|
+  Witness a, b;
+
+  void offer(double dist, const Witness& wa, const Witness& wb) {
+    if (dist < d) { d = dist; a = wa; b = wb; }
+  }
+  // The real points under node pairs (pairs[2i], pairs[2i+1]): a few flops each, and a
+  // good upper bound early is what lets the boxes prune. With box distances `mm`, pairs
+  // that cannot beat the best are skipped.
+  void offer_reps(const std::vector<int>& pairs, const std::vector<compute::MinMax>* mm);
+  // Newton from (qa, qb), both kept on their faces; offered when both end there.
+  void polish_from(PolishPoint qa, PolishPoint qb);
+  // Newton from the real points under node pair (na, nb).
+  void polish_nodes(int na, int nb);
+  // Newton from the current witnesses.
+  void polish_best();
+  // A polish from these points within these regions would, as a rule, end where an
+  // earlier one ended (Newton goes down to the region's local minimum): the polishes
+  // are the upper bound's search only, so skipping one costs no certificate.
+  bool explored(const PolishPoint& qa, const PolishPoint& qb) const;
+  // A continuum's own witnesses (query/continuum.h) for node pair (na, nb) of two
+  // faces: the point of one surface straight across from the other's representative
+  // is a closest point of the continuum; polished onto its face and inside its trims,
+  // the pair is at the continuum's distance, so the upper bound meets its floor at
+  // once (grid points of two coaxial faces seldom face each other).
+  void continuum_witness(int na, int nb);
+
+ private:
+  const Side &A, &B;
+  DistanceStats& stats_;
+  // Where the polishes ended, both points: a local minimum of the pair's distance, or
+  // the boundary point where the walk stopped.
+  std::vector<std::pair<PolishPoint, PolishPoint>> ends_;
+};
+
+}  // namespace clearance
