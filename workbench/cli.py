@@ -195,6 +195,7 @@ def main(argv=None):
                           "prepared_mib_per_part": (sum(it.memory_bytes for it in prepared) / len(prepared) / 2 ** 20
                                                     if prepared else None)}, indent=2))
     else:
+        from .result import distance_text
         print(f"{'pair':<44} {'distance':>12} {'certified interval':>29} {'status':<12} {'elements':<18} {'s':>6}  result")
         for r in rows:
             if not r["measured"]:
@@ -209,7 +210,7 @@ def main(argv=None):
             if r["at_limit"]:
                 verdict += " (at the limit)"
             # A decided pair's upper bound is not its distance: only the interval is shown.
-            distance = f"{r['distance']:12.6g}" if r["tolerance_reached"] else f"{'-':>12}"
+            distance = f"{distance_text(r['status'], r['distance']):>12}" if r["tolerance_reached"] else f"{'-':>12}"
             print(f"{r['a'] + ' - ' + r['b']:<44} {distance} {interval:>29} {r['status']:<12} "
                   f"{elements:<18} {r['seconds']:6.2f}  {verdict}{note}")
         for r in rows:

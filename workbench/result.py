@@ -17,6 +17,12 @@ def _element(w):
     return None
 
 
+def distance_text(status, distance):
+    """The distance as a reader takes it: surfaces that touch or cross are at 0 (their
+    witnesses' certified distance is then a rounding's 1e-15, which the interval shows)."""
+    return "0" if status in ("contact", "interference") else f"{distance:.6g}"
+
+
 class Result:
     """lower <= true minimum distance <= upper; `distance` is `upper`, the
     distance between the witnesses `point1` and `point2` (global coordinates),

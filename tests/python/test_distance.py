@@ -177,6 +177,13 @@ class CheckCommandTest(unittest.TestCase):
             self.assertAlmostEqual(pair["distance"], 3.0, delta=1e-6)
             self.assertLessEqual(pair["upper"] - pair["lower"], 1e-7 * 1.000001)
             self.assertEqual(data["failed"], 0)
+            # Crossing surfaces read 0, whatever rounding their witnesses' distance holds.
+            c = os.path.join(tmp, "c.brep")
+            Part.makeBox(10, 10, 10, FreeCAD.Vector(5, 2, 2)).exportBrep(c)
+            code, out, _ = self.run_check(a, c)
+            self.assertEqual(code, 1, out)
+            row = next(line for line in out.splitlines() if "interference" in line)
+            self.assertEqual(row.split()[3], "0", row)
 
     def test_many_parts_folders_and_exclusions(self):
         """A folder of files and a file with many solids; --exclude; a pin exactly at

@@ -9,6 +9,7 @@ from FreeCAD import Qt
 import FreeCADGui
 
 from .. import analysis, resources, settings
+from ..result import distance_text
 
 ORDER = {"interference": 0, "containment": 0, "error": 1, "undetermined": 2, "under_minimum": 2, "contact": 3,
          "clear": 4}
@@ -153,7 +154,7 @@ class AnalysisPanel:
                          translate("Clearance", "boxes apart"), "0"]
             else:
                 cells = [p.label,
-                         f"{r.distance:.6g}" if r else "",
+                         distance_text(r.status, r.distance) if r else "",
                          f"[{r.lower:.6g}, {r.upper:.6g}]" if r else "",
                          p.verdict.replace("_", " ") + ("" if p.passes else " - fails")
                          + (translate("Clearance", " (at the limit)") if p.at_limit else ""),

@@ -7,6 +7,7 @@ under the minimum orange, undetermined violet, clear green)."""
 import FreeCAD
 
 from .. import resources, settings
+from ..result import distance_text
 
 
 def _element(link, element):
@@ -152,7 +153,7 @@ class ViewProviderClearance:
         self.line.numVertices.setValue(2)
         mid = (p1 + p2) * 0.5
         self.label_at.translation.setValue(mid.x, mid.y, mid.z)
-        head = f"{fp.Distance.Value:.6g} mm  {status}" + ("" if fp.Passes else "  (fails)")
+        head = f"{distance_text(status, fp.Distance.Value)} mm  {status}" + ("" if fp.Passes else "  (fails)")
         interval = f"[{fp.Lower.Value:.6g}, {fp.Upper.Value:.6g}]"
         self.set_label([head, interval], rgb)
         self._highlight(fp, rgb)
