@@ -4,8 +4,10 @@
 // paper's surfaces (Table 1, Table 3, the Fig. 16 sweep), real solid pairs in
 // random placements (Table 5) and a moving-part sequence. Writes JSON for
 // bench/report.py, which draws the plots and writes the report.
-// Usage: clearance_query_bench --json OUT.json [--quick] [--only TEXT] [--ours]
-//   --only TEXT  the cases whose name contains TEXT; --ours  our methods only (profiling)
+// Usage: clearance_query_bench --json OUT.json [--quick] [--only TEXT] [--ours] [--repeats N]
+//   --only TEXT  the cases whose name contains TEXT; --ours  our methods only (profiling);
+//   --repeats N  warm queries per placement, for every case (profiling: the queries then
+//                outweigh the preparation in perf's samples)
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_Copy.hxx>
 #include <BRepExtrema_DistShapeShape.hxx>
@@ -29,6 +31,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -317,14 +320,16 @@ std::string json_object(const std::map<std::string, double>& m) {
 int main(int argc, char** argv) {
   std::string json = "build/bench/results.json";
   bool quick = false, ours_only = false;
+  int repeats = 0;  // 0: each case's own
   std::string only;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json = argv[++i];
     else if (!std::strcmp(argv[i], "--quick")) quick = true;
     else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
     else if (!std::strcmp(argv[i], "--ours")) ours_only = true;
+    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc && std::atoi(argv[i + 1]) > 0) repeats = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: clearance_query_bench [--json OUT.json] [--quick] [--only TEXT] [--ours]\n");
+      std::fprintf(stderr, "usage: clearance_query_bench [--json OUT.json] [--quick] [--only TEXT] [--ours] [--repeats N]\n");
       return 2;
     }
   }
@@ -383,6 +388,8 @@ int main(int argc, char** argv) {
   if (!only.empty())
     cases.erase(std::remove_if(cases.begin(), cases.end(), [&](const Case& c) { return c.name.find(only) == std::string::npos; }),
                 cases.end());
+  if (repeats > 0)
+    for (Case& c : cases) c.repeats = repeats;
   const double peak = measure_peak_flops();
   std::ostringstream js;
   js << "{\"peak_gflops\": " << num(peak / 1e9) << ", \"relative_tolerance\": " << num(rel_tol) << ", \"cases\": [";

@@ -45,7 +45,7 @@ TEST(ConvexGap, BoundsTheDistanceOfRandomPieces) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
   std::uniform_int_distribution<int> count(1, 14);
-  int apart = 0, meeting = 0, unsure = 0;
+  int apart = 0, meeting = 0, unsure = 0, stopped_early = 0;
   for (int trial = 0; trial < 20000; ++trial) {
     const double scale = std::pow(10.0, u(rng) * 3);               // 1e-3 .. 1e3
     const Vec3 far{1e4 * u(rng), 1e4 * u(rng), 1e4 * u(rng)};      // away from the origin too
@@ -65,7 +65,16 @@ TEST(ConvexGap, BoundsTheDistanceOfRandomPieces) {
     else if (g.upper - g.lower <= tol) EXPECT_LE(d - g.lower, tol + rounding) << "trial " << trial << ": lower " << g.lower << ", exact " << d;
     else ++unsure;
     (d > 0 ? apart : meeting)++;
+    // Stopped early at `enough` (a caller pruning above it): still a lower bound, and it
+    // either reached `enough` or is the converged answer's.
+    const double enough = d * (0.5 + 0.5 * std::fabs(u(rng)));
+    const ConvexGap e = convex_gap(a.data(), int(a.size()), b.data(), int(b.size()), tol, enough);
+    ASSERT_LE(e.lower, d + rounding) << "trial " << trial;
+    ASSERT_GE(e.upper, d - rounding) << "trial " << trial;
+    EXPECT_TRUE(e.lower >= enough || (e.lower == g.lower && e.upper == g.upper)) << "trial " << trial;
+    if (d > 0 && e.lower >= enough && e.upper - e.lower > tol) ++stopped_early;
   }
+  EXPECT_GT(stopped_early, 1000) << "the early stop should spare steps";
   EXPECT_GT(apart, 10000);
   EXPECT_GT(meeting, 500);
   EXPECT_LT(unsure, 100) << "GJK should settle almost every pair";  // each costs the exact fallback

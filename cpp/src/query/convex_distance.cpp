@@ -82,7 +82,7 @@ Vec3 nearest_on_simplex(Vec3* y, int& n) {
 
 }  // namespace
 
-ConvexGap convex_gap(const Vec3* a, int na, const Vec3* b, int nb, double tol) {
+ConvexGap convex_gap(const Vec3* a, int na, const Vec3* b, int nb, double tol, double enough) {
   ConvexGap out;
   Vec3 y[4] = {a[0] - b[0]};
   int n = 1;
@@ -106,7 +106,7 @@ ConvexGap convex_gap(const Vec3* a, int na, const Vec3* b, int nb, double tol) {
     }
     // The sets' projections on v / |v| are apart by this: a lower bound whatever v is.
     out.lower = std::max(out.lower, (lo_a - hi_b) / len);
-    if (out.upper - out.lower <= tol) break;
+    if (out.upper - out.lower <= tol || out.lower >= enough) break;
     const Vec3 w = a[ia] - b[ib];
     bool seen = false;  // no new support point: v is as near as this direction finds
     for (int i = 0; i < n; ++i) seen = seen || (y[i].x == w.x && y[i].y == w.y && y[i].z == w.z);

@@ -6,6 +6,8 @@
 // for any direction, so a GJK that stalls costs tightness, never correctness.
 #pragma once
 
+#include <cmath>
+
 #include "clearance/vec.h"
 
 namespace clearance {
@@ -15,8 +17,9 @@ struct ConvexGap {
   double upper = 0;  // the distance of two points of the hulls: >= the distance
 };
 
-// a[0..na) and b[0..nb), na, nb >= 1. Stops once upper - lower <= tol (or after a
-// few dozen steps: the gap found so far).
-ConvexGap convex_gap(const Vec3* a, int na, const Vec3* b, int nb, double tol);
+// a[0..na) and b[0..nb), na, nb >= 1. Stops once upper - lower <= tol, once lower
+// reaches `enough` (a caller that prunes above it needs no more), or after a few dozen
+// steps: the gap found so far.
+ConvexGap convex_gap(const Vec3* a, int na, const Vec3* b, int nb, double tol, double enough = INFINITY);
 
 }  // namespace clearance

@@ -87,24 +87,11 @@ double patch_lower_bound(const Patch& a, const Patch& b, double margin, double c
   // Triangles (c0, c1, c3) and (c0, c3, c2): the same diagonal as the leaf kernels' interpolant.
   const Vec3 ta[2][3] = {{a.corner[0], a.corner[1], a.corner[3]}, {a.corner[0], a.corner[3], a.corner[2]}};
   const Vec3 tb[2][3] = {{b.corner[0], b.corner[1], b.corner[3]}, {b.corner[0], b.corner[3], b.corner[2]}};
-  if (!a.clip && !b.clip) {
-    // The hull of a patch's corners holds both its triangles: the hulls' gap (GJK, a
-    // fraction of four triangle pairs' cost) bounds them from below. The triangles
-    // themselves only where they could still settle the pair: near `enough`, by the
-    // patches' K and their twist (how far the quads are from flat, the most the hull
-    // strays from the triangles).
-    const ConvexGap hull = convex_gap(a.corner.data(), 4, b.corner.data(), 4, hair);
-    best = std::max(best, hull.lower - a.k - b.k);
-    if (best - margin >= enough) return best - margin;
-    auto twist = [](const Patch& p) { return norm(0.5 * (p.corner[1] + p.corner[2]) - 0.5 * (p.corner[0] + p.corner[3])); };
-    if (best + twist(a) + twist(b) + a.k + b.k < enough) return std::max(0.0, best - margin);
-  }
-  double tri = INFINITY;
-  for (const auto& x : ta)
-    for (const auto& y : tb) tri = std::min(tri, triangle_triangle_distance(x, y));
-  best = std::max(best, tri - a.k - b.k);
-  // Boundary patches: the same over their pieces inside the trims.
-  if ((a.clip || b.clip) && best - margin <= cutoff) {  // the costly part, only where it can matter
+  if (a.clip || b.clip) {
+    // Boundary patches: the bound over their pieces inside the trims, straight away.
+    // The whole triangles' bound (at most the clips' radius below it) settled 4% of
+    // the pairs that reach here on wrenchnut, at four triangle pairs each, while the
+    // pieces took 2.6 hull distances a pair.
     if ((a.clip && a.clip->empty()) || (b.clip && b.clip->empty())) return INFINITY;
     // A patch's pieces: its clipped convex polygons, or its two whole triangles. Two
     // pieces' distance from their hulls in linear time (convex_gap), to a hair of the
@@ -114,20 +101,37 @@ double patch_lower_bound(const Patch& a, const Patch& b, double margin, double c
       else
         for (const auto& x : t) f(x, 3);
     };
+    const double ra = a.k + (a.clip ? a.clip->radius : 0), rb = b.k + (b.clip ? b.clip->radius : 0);
+    // A piece pair this far apart cannot keep the pair below the cutoff: its gap need
+    // not be known closer (most boundary pairs go, after a step or two).
+    const double prune_at = cutoff + ra + rb + margin;
     double clipped = INFINITY;
     each_piece(a, ta, [&](const Vec3* x, int nx) {
       each_piece(b, tb, [&](const Vec3* y, int ny) {
-        const ConvexGap g = convex_gap(x, nx, y, ny, hair);
+        const ConvexGap g = convex_gap(x, nx, y, ny, hair, prune_at);
         if (g.lower >= clipped) return;
-        if (g.upper - g.lower <= hair) { clipped = g.lower; return; }
+        if (g.upper - g.lower <= hair || g.lower >= prune_at) { clipped = g.lower; return; }
         each_fan_triangle(x, nx, [&](const Vec3* tx) {
           each_fan_triangle(y, ny, [&](const Vec3* ty) { clipped = std::min(clipped, triangle_triangle_distance(tx, ty)); });
         });
       });
     });
-    const double ra = a.k + (a.clip ? a.clip->radius : 0), rb = b.k + (b.clip ? b.clip->radius : 0);
-    best = std::max(best, clipped - ra - rb);
+    return std::max(0.0, std::max(best, clipped - ra - rb) - margin);
   }
+  // The hull of a patch's corners holds both its triangles: the hulls' gap (GJK, a
+  // fraction of four triangle pairs' cost) bounds them from below. The triangles
+  // themselves only where they could still settle the pair: near `enough`, by the
+  // patches' K and their twist (how far the quads are from flat, the most the hull
+  // strays from the triangles).
+  const ConvexGap hull = convex_gap(a.corner.data(), 4, b.corner.data(), 4, hair, cutoff + a.k + b.k + margin);
+  best = std::max(best, hull.lower - a.k - b.k);
+  if (best - margin >= enough) return best - margin;
+  auto twist = [](const Patch& p) { return norm(0.5 * (p.corner[1] + p.corner[2]) - 0.5 * (p.corner[0] + p.corner[3])); };
+  if (best + twist(a) + twist(b) + a.k + b.k < enough) return std::max(0.0, best - margin);
+  double tri = INFINITY;
+  for (const auto& x : ta)
+    for (const auto& y : tb) tri = std::min(tri, triangle_triangle_distance(x, y));
+  best = std::max(best, tri - a.k - b.k);
   return std::max(0.0, best - margin);
 }
 

@@ -33,12 +33,13 @@ bool clip_patch(const Body& body, Patch& p);
 Vec3 placed_point(const Body& b, int fi, double s, double t);
 
 // Certified lower bound of the distance between the surfaces of two patches:
-// max(distance of their enlarged corner boxes, triangle distance - kA - kB,
-// separating axes, and for boundary patches the distance of their pieces inside
-// the trims less K and the trims' allowance, 0), less a rounding margin. Pairs
-// whose cheaper bounds already exceed `cutoff` skip the pieces. A bound at `enough`
-// settles a pair for the caller (it is refined no further): the cheaper bounds that
-// reach it, or that fall far short of it, are returned without the triangles'.
+// max(distance of their enlarged corner boxes, separating axes, and then for
+// boundary patches the distance of their pieces inside the trims less K and the
+// trims' allowance, for the others their corners' hulls' and triangles' distance
+// less both K; 0), less a rounding margin. Pairs whose cheaper bounds already
+// exceed `cutoff` skip the rest. A bound at `enough` settles a pair for the caller
+// (it is refined no further): the cheaper bounds that reach it, or that fall far
+// short of it, are returned without the triangles'.
 double patch_lower_bound(const Patch& a, const Patch& b, double margin, double cutoff = INFINITY,
                          double enough = INFINITY);
 
