@@ -30,6 +30,7 @@ void UpperBound::polish_from(PolishPoint qa, PolishPoint qb) {
   const auto t1 = std::chrono::steady_clock::now();
   double dist;
   ++stats_.polishes;
+  starts_.push_back({qa, qb});
   const bool on_faces = polish_on_faces(qa, qb, dist);
   ends_.push_back({qa, qb});
   if (on_faces && dist < d) {
@@ -52,8 +53,9 @@ bool UpperBound::explored(const PolishPoint& qa, const PolishPoint& qb) const {
   auto inside = [](const PolishPoint& region, const PolishPoint& q) {
     return q.face == region.face && q.st.x >= region.s0 && q.st.x <= region.s1 && q.st.y >= region.t0 && q.st.y <= region.t1;
   };
-  for (const auto& [ea, eb] : ends_)
-    if (inside(qa, ea) && inside(qb, eb)) return true;
+  for (const auto* seen : {&starts_, &ends_})
+    for (const auto& [ea, eb] : *seen)
+      if (inside(qa, ea) && inside(qb, eb)) return true;
   return false;
 }
 

@@ -36,8 +36,10 @@ class UpperBound {
   // Newton from the current witnesses.
   void polish_best();
   // A polish from these points within these regions would, as a rule, end where an
-  // earlier one ended (Newton goes down to the region's local minimum): the polishes
-  // are the upper bound's search only, so skipping one costs no certificate.
+  // earlier one ended (Newton goes down to the region's local minimum), or where one
+  // that started here did (a quartered pair's region holds its parent's centre: the
+  // same basin, and on wrenchnut 48 of 64 polishes repeated an end that gained nothing).
+  // The polishes are the upper bound's search only, so skipping one costs no certificate.
   bool explored(const PolishPoint& qa, const PolishPoint& qb) const;
   // A continuum's own witnesses (query/continuum.h) for node pair (na, nb) of two
   // faces: the point of one surface straight across from the other's representative
@@ -49,9 +51,9 @@ class UpperBound {
  private:
   const Side &A, &B;
   DistanceStats& stats_;
-  // Where the polishes ended, both points: a local minimum of the pair's distance, or
-  // the boundary point where the walk stopped.
-  std::vector<std::pair<PolishPoint, PolishPoint>> ends_;
+  // Where the polishes started, and where they ended, both points: a local minimum of
+  // the pair's distance, or the boundary point where the walk stopped.
+  std::vector<std::pair<PolishPoint, PolishPoint>> starts_, ends_;
 };
 
 }  // namespace clearance
