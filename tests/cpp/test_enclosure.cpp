@@ -1,8 +1,10 @@
 // Enclosure, zero violations: dense samples of the exact surface (25 per cell)
 // lie inside their cell's leaf box and within K_dist of the cell's two
-// triangles, and inside the refit box after random rigid motions; every sample
-// lies in an occupied voxel that lists its face. Over the generated and bundled
-// models, 1000 random NURBS faces, and ../shared/models when present.
+// triangles, and, those inside the trims, inside the refit box after random rigid
+// motions (a boundary cell's refit box holds its pieces inside the trims, not the
+// whole cell); every sample lies in an occupied voxel that lists its face. Over the
+// generated and bundled models, 1000 random NURBS faces, and ../shared/models when present.
+#include "clearance/trims.h"
 #include "compute_util.h"
 
 namespace clearance::test {
@@ -11,6 +13,7 @@ namespace {
 
 struct Counts {
   long samples = 0, box = 0, triangle = 0, voxel = 0, moved = 0;
+  long trimmed_away = 0;  // moved samples outside the trims that their refit box leaves out
 };
 
 constexpr double kLocal[5] = {0.0, 0.23, 0.5, 0.77, 1.0};
@@ -26,6 +29,7 @@ Counts check_body(Body& body, int motions, unsigned seed) {
   const double slack = 1e-12 * (body.model.size > 0 ? body.model.size : 1.0);
   std::vector<Vec3> samples;
   std::vector<int> sample_node;
+  std::vector<char> sample_on_face;
   auto grid = [&](const compute::FaceTable& f, int i, int j) {
     const double* q = body.points.data() + 3 * (f.grid + i * (f.nv + 1) + j);
     return Vec3{q[0], q[1], q[2]};
@@ -60,6 +64,8 @@ Counts check_body(Body& body, int motions, unsigned seed) {
             if (!listed) ++n.voxel;
             samples.push_back(p);
             sample_node.push_back(node);
+            sample_on_face.push_back(body.classes[c] == CELL_INSIDE ||
+                                     inside_trims(body.model.faces[fi], {u0 + a * (u1 - u0), v0 + b * (v1 - v0)}));
           }
       }
   }
@@ -68,7 +74,7 @@ Counts check_body(Body& body, int motions, unsigned seed) {
     const compute::Motion motion = random_motion(rng, 2 * body.model.size);
     set_placement(body, motion);
     for (size_t i = 0; i < samples.size(); ++i)
-      if (!contains(body.placed[sample_node[i]], moved(motion, samples[i]))) ++n.moved;
+      if (!contains(body.placed[sample_node[i]], moved(motion, samples[i]))) ++(sample_on_face[i] ? n.moved : n.trimmed_away);
   }
   return n;
 }
@@ -84,16 +90,19 @@ void expect_no_violations(const std::string& name, const Counts& n) {
 }  // namespace
 
 TEST(Enclosure, GeneratedAndBundledModels) {
-  long total = 0;
+  long total = 0, trimmed_away = 0;
   for (const auto& [name, model] : test_models(false)) {
     for (const std::string& device : available_devices()) {
       auto body = prepare_on(model, device);
       const Counts n = check_body(*body, 20, 1);
       expect_no_violations(name + " on " + device, n);
       total += n.samples;
+      trimmed_away += n.trimmed_away;
     }
   }
-  std::printf("  %ld samples, 20 motions each\n", total);
+  // The boundary cells' refit boxes are their pieces', tighter than the cells'.
+  EXPECT_GT(trimmed_away, 0);
+  std::printf("  %ld samples, 20 motions each; %ld outside the trims left out of the refit boxes\n", total, trimmed_away);
 }
 
 TEST(Enclosure, ThousandRandomFaces) {

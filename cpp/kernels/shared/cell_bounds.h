@@ -113,20 +113,49 @@ FN void leaf_cell_at(GLOBAL const FaceTable* faces, int nfaces, GLOBAL const int
   nodes[f.node + li] = classes[c] == CELL_OUTSIDE ? empty_box() : corner_box(p00, p10, p01, p11, K, f.eval_margin);
 }
 
-/* Element c of refit_cells: moved corners, expanded by K_dist (rotation invariant). */
+/* Element c of refit_cells: moved corners, expanded by K_dist (rotation invariant); a
+ * boundary cell with pieces inside the trims (CellPieces: piece_first[c] < piece_first[c + 1]),
+ * the moved points of those pieces, expanded by K_dist and their radius piece_grow[c]: the
+ * surface inside the trims lies that near them. */
 FN void refit_cell_at(GLOBAL const FaceTable* faces, int nfaces, GLOBAL const int* cell_first,
                       GLOBAL const double* points, GLOBAL const uchar* classes, GLOBAL const float* k,
-                      GLOBAL const double* motion, GLOBAL Box* nodes, int c) {
+                      GLOBAL const int* piece_first, GLOBAL const double* piece_points,
+                      GLOBAL const float* piece_grow, int has_pieces, GLOBAL const double* motion, GLOBAL Box* nodes,
+                      int c) {
   FaceTable f = faces[face_of(cell_first, nfaces, c)];
   int li = c - f.cell;
   if (classes[c] == CELL_OUTSIDE) { nodes[f.node + li] = empty_box(); return; }
+  float kd = k[4 * c + 3];
+  if (has_pieces && piece_first[c + 1] > piece_first[c]) {
+    double q[3], lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) { lo[a] = INFINITY; hi[a] = -INFINITY; }
+    int finite = 1;
+    for (int p = piece_first[c]; p < piece_first[c + 1]; ++p) {
+      double x[3] = {piece_points[3 * p], piece_points[3 * p + 1], piece_points[3 * p + 2]};
+      apply_motion(motion, x, q);
+      for (int a = 0; a < 3; ++a) {
+        finite = finite && isfinite(q[a]);
+        lo[a] = fmin(lo[a], q[a]);
+        hi[a] = fmax(hi[a], q[a]);
+      }
+    }
+    Box b;
+    for (int a = 0; a < 3; ++a) {
+      double grow = (double)kd + (double)piece_grow[c] + (double)f.eval_margin + POINT_ROUNDING * fmax(fabs(lo[a]), fabs(hi[a]));
+      double l = lo[a] - grow, h = hi[a] + grow;
+      if (!(finite && isfinite(l) && isfinite(h))) { l = -INFINITY; h = INFINITY; }
+      b.lo[a] = round_down(l);
+      b.hi[a] = round_up(h);
+    }
+    nodes[f.node + li] = b;
+    return;
+  }
   double p00[3], p10[3], p01[3], p11[3], q00[3], q10[3], q01[3], q11[3];
   cell_corners(f, points, li, p00, p10, p01, p11);
   apply_motion(motion, p00, q00);
   apply_motion(motion, p10, q10);
   apply_motion(motion, p01, q01);
   apply_motion(motion, p11, q11);
-  float kd = k[4 * c + 3];
   float e[3] = {kd, kd, kd};
   nodes[f.node + li] = corner_box(q00, q10, q01, q11, e, f.eval_margin);
 }

@@ -32,8 +32,8 @@ class Backend {
 
   // Motion: leaf boxes from the moved grid points, then the parents.
   virtual std::unique_ptr<Resident> make_resident(const BodyTables& t, const std::vector<double>& points,
-                                                  const std::vector<uint8_t>& classes,
-                                                  const std::vector<float>& k) = 0;
+                                                  const std::vector<uint8_t>& classes, const std::vector<float>& k,
+                                                  const CellPieces& pieces) = 0;
   virtual void refit(const BodyTables& t, Resident& r, const Motion& m, std::vector<Box>& nodes) = 0;
 
   // Queries over candidate lists.

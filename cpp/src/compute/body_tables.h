@@ -11,6 +11,17 @@ namespace clearance::compute {
 
 using Motion = std::array<double, 12>;  // x' = R x + t: R row-major, then t
 
+// The pieces of the boundary cells inside their faces' trims (query/trim_clip.h), in the
+// body frame: a refit boxes them, grown by K and their radius, instead of the whole
+// cell, so that the traversal drops what only the cell's part outside the trims
+// brought near. Cell c's points are points[3 first[c] .. 3 first[c + 1]); none: the
+// cell's corners stand (an inside cell, or pieces not known).
+struct CellPieces {
+  std::vector<int> first;      // ncells + 1 (empty: no cell has pieces)
+  std::vector<double> points;  // 3 per point
+  std::vector<float> grow;     // per cell: the pieces' radius, rounded up
+};
+
 struct BodyTables {
   std::vector<FaceTable> faces;
   std::vector<int> grid_first, cell_first;  // per face: FaceTable::grid and ::cell, for the binary search

@@ -8,9 +8,11 @@
 #include <cstdlib>
 
 #include "clearance/errors.h"
+#include "compute/cpu/thread_pool.h"
 #include "compute/select.h"
 #include "query/body_layout.h"
 #include "query/continuum.h"
+#include "query/trim_clip.h"
 #include "query/voxel_occupancy.h"
 
 namespace clearance {
@@ -42,6 +44,45 @@ size_t bytes(const std::vector<T>& v) {
 
 namespace {
 
+// The boundary cells' pieces inside their trims, clipped once here in the body frame
+// (as the query clips its patches): a refit boxes them rather than the whole cell.
+compute::CellPieces cell_pieces(const Body& b) {
+  const auto& t = b.tables;
+  std::vector<int> boundary;
+  for (int c = 0; c < t.ncells; ++c)
+    if (b.classes[c] == CELL_BOUNDARY) boundary.push_back(c);
+  std::vector<TrimClip> clips(boundary.size());
+  compute::run_chunks(int(boundary.size()), 16, [&](int begin, int end) {
+    for (int n = begin; n < end; ++n) {
+      const int c = boundary[n];
+      const int fi = int(std::upper_bound(t.cell_first.begin(), t.cell_first.end(), c) - t.cell_first.begin()) - 1;
+      const auto& f = t.faces[fi];
+      const int li = c - f.cell, i = li / f.nv, j = li % f.nv;
+      auto grid = [&](int a, int d) {
+        const double* q = b.points.data() + 3 * (f.grid + (i + a) * (f.nv + 1) + j + d);
+        return Vec3{q[0], q[1], q[2]};
+      };
+      clips[n] = clip_to_trims(b.trims[fi], t.lines[f.lines_u + i], t.lines[f.lines_u + i + 1], t.lines[f.lines_v + j],
+                               t.lines[f.lines_v + j + 1], {grid(0, 0), grid(1, 0), grid(0, 1), grid(1, 1)});
+    }
+  });
+  compute::CellPieces out;
+  if (boundary.empty()) return out;
+  out.first.assign(t.ncells + 1, 0);
+  out.grow.assign(t.ncells, 0.0f);
+  size_t n = 0;
+  for (int c = 0; c < t.ncells; ++c) {
+    out.first[c] = int(out.points.size() / 3);
+    if (n < boundary.size() && boundary[n] == c) {
+      const TrimClip& clip = clips[n++];
+      for (const Vec3& p : clip.points) out.points.insert(out.points.end(), {p.x, p.y, p.z});  // none: empty clip
+      out.grow[c] = compute::round_up(clip.radius);
+    }
+  }
+  out.first[t.ncells] = int(out.points.size() / 3);
+  return out;
+}
+
 // The device stages, from the laid-out tables to the resident arrays: all that a
 // change of backend has to redo.
 void run_device_stages(Body& b, std::shared_ptr<compute::Backend> backend) {
@@ -65,7 +106,8 @@ void run_device_stages(Body& b, std::shared_ptr<compute::Backend> backend) {
   fill_voxels(b);
   times.voxels = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  b.resident = b.backend->make_resident(b.tables, b.points, b.classes, b.k);
+  b.pieces = cell_pieces(b);
+  b.resident = b.backend->make_resident(b.tables, b.points, b.classes, b.k, b.pieces);
   b.backend->refit(b.tables, *b.resident, b.placement, b.placed);
   times.resident = seconds_since(t0);
 }
@@ -107,7 +149,8 @@ void summarize_body(Body& b) {
   const auto& t = b.tables;
   s.memory_bytes = bytes(b.points) + bytes(b.normals) + bytes(b.classes) + bytes(b.k) + bytes(b.nodes) +
                    bytes(b.placed) + bytes(t.children) + bytes(t.knots) + bytes(t.poles) + bytes(t.lines) +
-                   bytes(t.segs) + bytes(t.span_bounds) + bytes(t.faces) + bytes(b.voxel_first) + bytes(b.voxel_faces);
+                   bytes(t.segs) + bytes(t.span_bounds) + bytes(t.faces) + bytes(b.voxel_first) + bytes(b.voxel_faces) +
+                   bytes(b.pieces.first) + bytes(b.pieces.points) + bytes(b.pieces.grow);
   s.device = b.backend->name();
 }
 
@@ -196,7 +239,7 @@ bool fall_back_to_cpu(Body& body, const std::string& why) {
   if (!body.options.device.empty()) return false;
   if (body.backend->name() == "CPU backend") return true;
   auto cpu = compute::fall_back_to_cpu_backend(why);
-  auto resident = cpu->make_resident(body.tables, body.points, body.classes, body.k);  // before anything changes
+  auto resident = cpu->make_resident(body.tables, body.points, body.classes, body.k, body.pieces);  // before anything changes
   body.backend = std::move(cpu);
   body.resident = std::move(resident);
   body.summary.device = body.backend->name();
@@ -234,7 +277,8 @@ void set_placement(Body& body, const std::array<double, 12>& motion) {
   constexpr int kDeviceMinRefitCells = 1 << 20;
   const std::shared_ptr<compute::Backend> host = compute::host_backend();
   if (body.tables.ncells < kDeviceMinRefitCells && body.backend != host) {
-    host->refit(body.tables, *host->make_resident(body.tables, body.points, body.classes, body.k), motion, placed);
+    host->refit(body.tables, *host->make_resident(body.tables, body.points, body.classes, body.k, body.pieces), motion,
+                placed);
     body.placed.swap(placed);
     body.placement = motion;
     return;

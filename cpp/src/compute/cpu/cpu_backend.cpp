@@ -13,6 +13,7 @@ struct CpuResident : Resident {
   const std::vector<double>* points;
   const std::vector<uint8_t>* classes;
   const std::vector<float>* k;
+  const CellPieces* pieces;
 };
 
 class CpuBackend : public Backend {
@@ -62,20 +63,24 @@ class CpuBackend : public Backend {
   }
 
   std::unique_ptr<Resident> make_resident(const BodyTables&, const std::vector<double>& points,
-                                          const std::vector<uint8_t>& classes, const std::vector<float>& k) override {
+                                          const std::vector<uint8_t>& classes, const std::vector<float>& k,
+                                          const CellPieces& pieces) override {
     auto r = std::make_unique<CpuResident>();
     r->points = &points;
     r->classes = &classes;
     r->k = &k;
+    r->pieces = &pieces;
     return r;
   }
 
   void refit(const BodyTables& t, Resident& res, const Motion& m, std::vector<Box>& nodes) override {
     auto& r = static_cast<CpuResident&>(res);
     nodes.resize(t.nnodes);
+    const CellPieces& p = *r.pieces;
+    const int has_pieces = !p.first.empty();
     parallel_for(t.ncells, [&](int c) {
       refit_cell_at(t.faces.data(), int(t.faces.size()), t.cell_first.data(), r.points->data(), r.classes->data(),
-                    r.k->data(), m.data(), nodes.data(), c);
+                    r.k->data(), p.first.data(), p.points.data(), p.grow.data(), has_pieces, m.data(), nodes.data(), c);
     });
     build_parents(t, nodes);
   }

@@ -31,7 +31,8 @@ struct LocalBytes {
 class OpenClBackend;
 
 struct ClResident : Resident {
-  ClMem faces, cell_first, points, classes, k, nodes, motion;
+  ClMem faces, cell_first, points, classes, k, piece_first, piece_points, piece_grow, nodes, motion;
+  int has_pieces = 0;
   std::vector<ClMem> links, parent_first;
 };
 
@@ -107,13 +108,18 @@ class OpenClBackend : public Backend {
   }
 
   std::unique_ptr<Resident> make_resident(const BodyTables& t, const std::vector<double>& points,
-                                          const std::vector<uint8_t>& classes, const std::vector<float>& k) override {
+                                          const std::vector<uint8_t>& classes, const std::vector<float>& k,
+                                          const CellPieces& pieces) override {
     auto r = std::make_unique<ClResident>();
     r->faces = upload(t.faces);
     r->cell_first = upload(t.cell_first);
     r->points = upload(points);
     r->classes = upload(classes);
     r->k = upload(k);
+    r->has_pieces = !pieces.first.empty();
+    r->piece_first = upload(pieces.first);
+    r->piece_points = upload(pieces.points);
+    r->piece_grow = upload(pieces.grow);
     r->nodes = upload(std::vector<Box>(t.nnodes, empty_box()));
     r->motion = alloc(12 * sizeof(double));
     for (size_t L = 0; L < t.links.size(); ++L) {
@@ -128,8 +134,8 @@ class OpenClBackend : public Backend {
     check(clEnqueueWriteBuffer(queue_.get(), r.motion.get(), CL_TRUE, 0, sizeof(double) * 12, m.data(), 0, nullptr,
                                nullptr),
           "clEnqueueWriteBuffer(motion)");
-    run("refit_cells", t.ncells, r.faces, int(t.faces.size()), r.cell_first, r.points, r.classes, r.k, r.motion,
-        r.nodes, t.ncells);
+    run("refit_cells", t.ncells, r.faces, int(t.faces.size()), r.cell_first, r.points, r.classes, r.k,
+        r.piece_first, r.piece_points, r.piece_grow, r.has_pieces, r.motion, r.nodes, t.ncells);
     for (size_t L = 0; L < t.links.size(); ++L)
       run("build_parents", t.parent_first[L].back(), r.links[L], int(t.links[L].size()), r.parent_first[L], r.nodes,
           t.parent_first[L].back());
@@ -204,7 +210,7 @@ class OpenClBackend : public Backend {
     run_sized("grid_points", kLocalSize, d, zero, d, d, d, d, d, d, zero);
     run_sized("classify_cells", kLocalSize, d, zero, d, d, d, d, zero);
     run_sized("leaf_cells", kLocalSize, d, zero, d, d, d, d, d, d, d, zero);
-    run_sized("refit_cells", kLocalSize, d, zero, d, d, d, d, d, d, zero);
+    run_sized("refit_cells", kLocalSize, d, zero, d, d, d, d, d, d, d, zero, d, d, zero);
     run_sized("build_parents", kLocalSize, d, zero, d, d, zero);
     run_sized("box_pairs_minmax", kLocalSize, d, d, d, d, zero);
     run_sized("point_boxes_minmax", kLocalSize, box, d, d, d, zero);
