@@ -29,7 +29,9 @@ class Body {
   std::vector<float> k;                  // per cell: K_axis x, y, z, K_dist
   std::vector<compute::Box> nodes;       // hierarchy, body frame (leaves expanded by K_axis)
   std::vector<compute::Box> placed;      // hierarchy after the placement (expanded by K_dist)
-  compute::CellPieces pieces;            // boundary cells' pieces inside the trims, which the refit boxes
+  std::vector<int> clip_of_cell;         // per cell: its index in cell_clips, -1 for a cell that is not boundary
+  std::vector<TrimClip> cell_clips;      // the boundary cells' pieces inside the trims, body frame
+  compute::CellPieces pieces;            // their points, which the refit boxes instead of the cells
   compute::Motion placement{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
 
   // A grid point inside the trims under each node (index into points), or -1:

@@ -45,13 +45,18 @@ size_t bytes(const std::vector<T>& v) {
 namespace {
 
 // The boundary cells' pieces inside their trims, clipped once here in the body frame
-// (as the query clips its patches): a refit boxes them rather than the whole cell.
-compute::CellPieces cell_pieces(const Body& b) {
+// (Body::cell_clips, placed by each query's patches), and the points of each that a
+// refit boxes rather than the whole cell (Body::pieces).
+void clip_boundary_cells(Body& b) {
   const auto& t = b.tables;
+  b.clip_of_cell.assign(t.ncells, -1);
   std::vector<int> boundary;
   for (int c = 0; c < t.ncells; ++c)
-    if (b.classes[c] == CELL_BOUNDARY) boundary.push_back(c);
-  std::vector<TrimClip> clips(boundary.size());
+    if (b.classes[c] == CELL_BOUNDARY) {
+      b.clip_of_cell[c] = int(boundary.size());
+      boundary.push_back(c);
+    }
+  b.cell_clips.assign(boundary.size(), TrimClip{});
   compute::run_chunks(int(boundary.size()), 16, [&](int begin, int end) {
     for (int n = begin; n < end; ++n) {
       const int c = boundary[n];
@@ -62,25 +67,24 @@ compute::CellPieces cell_pieces(const Body& b) {
         const double* q = b.points.data() + 3 * (f.grid + (i + a) * (f.nv + 1) + j + d);
         return Vec3{q[0], q[1], q[2]};
       };
-      clips[n] = clip_to_trims(b.trims[fi], t.lines[f.lines_u + i], t.lines[f.lines_u + i + 1], t.lines[f.lines_v + j],
-                               t.lines[f.lines_v + j + 1], {grid(0, 0), grid(1, 0), grid(0, 1), grid(1, 1)});
+      b.cell_clips[n] = clip_to_trims(b.trims[fi], t.lines[f.lines_u + i], t.lines[f.lines_u + i + 1],
+                                      t.lines[f.lines_v + j], t.lines[f.lines_v + j + 1],
+                                      {grid(0, 0), grid(1, 0), grid(0, 1), grid(1, 1)});
     }
   });
-  compute::CellPieces out;
-  if (boundary.empty()) return out;
+  compute::CellPieces& out = b.pieces;
+  out = {};
+  if (boundary.empty()) return;
   out.first.assign(t.ncells + 1, 0);
   out.grow.assign(t.ncells, 0.0f);
-  size_t n = 0;
   for (int c = 0; c < t.ncells; ++c) {
     out.first[c] = int(out.points.size() / 3);
-    if (n < boundary.size() && boundary[n] == c) {
-      const TrimClip& clip = clips[n++];
-      for (const Vec3& p : clip.points) out.points.insert(out.points.end(), {p.x, p.y, p.z});  // none: empty clip
-      out.grow[c] = compute::round_up(clip.radius);
-    }
+    if (b.clip_of_cell[c] < 0) continue;
+    const TrimClip& clip = b.cell_clips[b.clip_of_cell[c]];
+    for (const Vec3& p : clip.points) out.points.insert(out.points.end(), {p.x, p.y, p.z});  // none: an empty clip
+    out.grow[c] = compute::round_up(clip.radius);
   }
   out.first[t.ncells] = int(out.points.size() / 3);
-  return out;
 }
 
 // The device stages, from the laid-out tables to the resident arrays: all that a
@@ -106,7 +110,7 @@ void run_device_stages(Body& b, std::shared_ptr<compute::Backend> backend) {
   fill_voxels(b);
   times.voxels = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  b.pieces = cell_pieces(b);
+  clip_boundary_cells(b);
   b.resident = b.backend->make_resident(b.tables, b.points, b.classes, b.k, b.pieces);
   b.backend->refit(b.tables, *b.resident, b.placement, b.placed);
   times.resident = seconds_since(t0);
@@ -150,7 +154,8 @@ void summarize_body(Body& b) {
   s.memory_bytes = bytes(b.points) + bytes(b.normals) + bytes(b.classes) + bytes(b.k) + bytes(b.nodes) +
                    bytes(b.placed) + bytes(t.children) + bytes(t.knots) + bytes(t.poles) + bytes(t.lines) +
                    bytes(t.segs) + bytes(t.span_bounds) + bytes(t.faces) + bytes(b.voxel_first) + bytes(b.voxel_faces) +
-                   bytes(b.pieces.first) + bytes(b.pieces.points) + bytes(b.pieces.grow);
+                   bytes(b.pieces.first) + bytes(b.pieces.points) + bytes(b.pieces.grow) + bytes(b.clip_of_cell);
+  for (const TrimClip& c : b.cell_clips) s.memory_bytes += sizeof(TrimClip) + bytes(c.points) + bytes(c.ends);
   s.device = b.backend->name();
 }
 

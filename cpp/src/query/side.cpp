@@ -63,7 +63,13 @@ Patch BodySide::leaf_patch(int n) const {
   p.k_axis = (1 + 1e-7) * Vec3{b_.k[4 * c], b_.k[4 * c + 1], b_.k[4 * c + 2]};
   p.frame = &b_.placement;
   p.inside = b_.classes[c] == CELL_INSIDE;
-  clip_patch(b_, p);  // an empty clip makes every bound of the patch infinite
+  // A boundary cell's pieces, clipped at preparation, placed (an empty clip makes every
+  // bound of the patch infinite).
+  if (const int k = b_.clip_of_cell[c]; k >= 0) {
+    auto clip = std::make_shared<TrimClip>(b_.cell_clips[k]);
+    for (Vec3& q : clip->points) q = place(b_.placement, q);
+    p.clip = std::move(clip);
+  }
   return p;
 }
 
