@@ -15,18 +15,16 @@ Vec3 placed_point(const Body& b, int fi, double s, double t) {
   return place(b.placement, evaluate(b.model.faces[fi].surface, s, t));
 }
 
-namespace {
-void box_of(const Patch& p, Vec3& lo, Vec3& hi) {
-  lo = hi = p.corner[0];
+void set_box(Patch& p) {
+  Vec3 lo = p.corner[0], hi = p.corner[0];
   for (const Vec3& c : p.corner) {
     lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
     hi = max(hi, c);
   }
   const Vec3 e{p.k, p.k, p.k};
-  lo = lo - e;
-  hi = hi + e;
+  p.lo = lo - e;
+  p.hi = hi + e;
 }
-}  // namespace
 
 // Projections of both patches on direction n (unit): the patch lies within its
 // corners' hull grown by K_axis along its body's axes; the gap between the two
@@ -60,9 +58,7 @@ bool clip_patch(const Body& body, Patch& p) {
 
 double patch_lower_bound(const Patch& a, const Patch& b, double margin, double cutoff, double enough) {
   enough = std::min(enough, cutoff);
-  Vec3 alo, ahi, blo, bhi;
-  box_of(a, alo, ahi);
-  box_of(b, blo, bhi);
+  const Vec3 &alo = a.lo, &ahi = a.hi, &blo = b.lo, &bhi = b.hi;
   const Vec3 gap{std::max({0.0, alo.x - bhi.x, blo.x - ahi.x}), std::max({0.0, alo.y - bhi.y, blo.y - ahi.y}),
                  std::max({0.0, alo.z - bhi.z, blo.z - ahi.z})};
   double best = norm(gap);
@@ -185,6 +181,7 @@ int split_patch(const Body& body, const Patch& p, Patch out[4]) {
                   std::min(shrink * p.k_axis.z, own[2] * kRounding)};
       q.frame = p.frame;
       q.inside = p.inside;
+      set_box(q);
       if (!q.inside) {
         const int cls = compute::classify_cell(f, body.tables.segs.data(), q.s0, q.s1, q.t0, q.t1);
         if (cls == CELL_OUTSIDE) continue;

@@ -22,8 +22,13 @@ struct Patch {
   const compute::Motion* frame = nullptr;  // the body's placement: its rotation gives those axes in the world
   bool inside = false;           // the whole patch lies inside the face's trims
   int corners_on_face = -1;      // bit k: corner k is on the face (inside or on an exact trim); -1 not yet known
+  // The corners' box grown by K (set_box), which holds the patch; the everything box until set.
+  Vec3 lo{-INFINITY, -INFINITY, -INFINITY}, hi{INFINITY, INFINITY, INFINITY};
   std::shared_ptr<const TrimClip> clip;  // a boundary patch's triangles clipped to the trims
 };
+
+// Sets p.lo, p.hi from its corners and K: made once per patch, read by every pair's bound.
+void set_box(Patch& p);
 
 // Clips a boundary patch to its face's trims (sets p.clip); false when no point of
 // the face lies in the patch.

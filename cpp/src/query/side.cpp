@@ -36,9 +36,8 @@ int BodySide::face_of_node(int n) const {
 }
 
 bool BodySide::rep(int n, Vec3& out, int& face, Vec2& st) const {
+  if (!rep_point(n, out)) return false;
   const int g = b_.node_rep[n];
-  if (g < 0) return false;
-  out = place(b_.placement, {b_.points[3 * g], b_.points[3 * g + 1], b_.points[3 * g + 2]});
   const auto& gf = b_.tables.grid_first;
   face = int(std::upper_bound(gf.begin(), gf.end(), g) - gf.begin()) - 1;
   const auto& f = b_.tables.faces[face];
@@ -63,6 +62,7 @@ Patch BodySide::leaf_patch(int n) const {
   p.k_axis = (1 + 1e-7) * Vec3{b_.k[4 * c], b_.k[4 * c + 1], b_.k[4 * c + 2]};
   p.frame = &b_.placement;
   p.inside = b_.classes[c] == CELL_INSIDE;
+  set_box(p);
   // A boundary cell's pieces, clipped at preparation, placed (an empty clip makes every
   // bound of the patch infinite).
   if (const int k = b_.clip_of_cell[c]; k >= 0) {
@@ -176,6 +176,7 @@ Patch PointSide::leaf_patch(int) const {
   Patch p;
   p.corner = {point_, point_, point_, point_};
   p.inside = true;
+  set_box(p);
   return p;
 }
 

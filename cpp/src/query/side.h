@@ -8,6 +8,7 @@
 
 #include "clearance/distance.h"
 #include "query/body.h"
+#include "query/motion.h"
 #include "query/patch.h"
 
 namespace clearance {
@@ -28,6 +29,8 @@ class Side {
   virtual int face_of_node(int n) const = 0;
   // A real point under node n inside the trims, with its face and parameters, or false.
   virtual bool rep(int n, Vec3& out, int& face, Vec2& st) const = 0;
+  // The same point alone: what a search for the nearest pair of them needs.
+  virtual bool rep_point(int n, Vec3& out) const = 0;
 
   // The patch of a leaf node, clipped to its face's trims.
   virtual Patch leaf_patch(int n) const = 0;
@@ -65,6 +68,12 @@ class BodySide final : public Side {
   std::vector<int> roots() const override;
   int face_of_node(int n) const override;
   bool rep(int n, Vec3& out, int& face, Vec2& st) const override;
+  bool rep_point(int n, Vec3& out) const override {
+    const int g = b_.node_rep[n];
+    if (g < 0) return false;
+    out = place(b_.placement, {b_.points[3 * g], b_.points[3 * g + 1], b_.points[3 * g + 2]});
+    return true;
+  }
   Patch leaf_patch(int n) const override;
   bool can_split() const override { return true; }
   int split(const Patch& p, Patch out[4]) const override { return split_patch(b_, p, out); }
@@ -89,6 +98,10 @@ class PointSide final : public Side {
   std::vector<int> roots() const override { return {0}; }
   int face_of_node(int) const override { return -1; }
   bool rep(int, Vec3& out, int& face, Vec2&) const override;
+  bool rep_point(int, Vec3& out) const override {
+    out = point_;
+    return true;
+  }
   Patch leaf_patch(int) const override;
   bool can_split() const override { return false; }
   int split(const Patch&, Patch[4]) const override { return 0; }

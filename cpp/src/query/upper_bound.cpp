@@ -15,7 +15,7 @@ void UpperBound::offer_reps(const std::vector<int>& pairs, const std::vector<com
   Vec2 sa, sb;
   for (size_t i = 0; i < pairs.size() / 2; ++i) {
     if (mm && !((*mm)[i].min < d_best)) continue;
-    if (A.rep(pairs[2 * i], qa, fa, sa) && B.rep(pairs[2 * i + 1], qb, fb, sb) && norm(qa - qb) < d_best) {
+    if (A.rep_point(pairs[2 * i], qa) && B.rep_point(pairs[2 * i + 1], qb) && norm(qa - qb) < d_best) {
       d_best = norm(qa - qb);
       at = long(i);
     }
