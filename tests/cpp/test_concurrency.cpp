@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <thread>
 
@@ -84,6 +85,12 @@ TEST(Concurrency, ThreadPoolRunsEveryIndexOnce) {
     for (int i = 0; i < n; ++i) ASSERT_EQ(hits[i].load(), 1) << "index " << i << " of " << n;
   };
   for (int n : {0, 1, 7, 64, 1000, 100003}) check(n, 8);
+  // Back to back (the workers still spinning for the next loop) and after pauses
+  // longer than their spin (asleep, woken): every loop runs whole.
+  for (int k = 0; k < 200; ++k) {
+    check(64, 2);
+    if (k % 50 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
   // A loop inside a chunk, and loops from six threads at once: each runs to its end.
   std::vector<std::thread> threads;
   std::atomic<long> sum{0};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
@@ -36,6 +37,14 @@ struct Loop {
   }
 };
 
+// Workers that have just run a loop wait for the next one spinning for a while
+// (kSpin) before they sleep: a query hands out loops back to back, tens of
+// microseconds apart, and a sleeping worker takes longer than that to wake (a
+// futex wake-up and a reschedule), so a loop of a few dozen pairs would finish on
+// the caller alone and pay the hand-over. The caller, likewise, waits for the
+// workers still in its loop by spinning: their chunks are short.
+constexpr auto kSpin = std::chrono::microseconds(200);
+
 class Pool {
  public:
   Pool() {
@@ -57,46 +66,71 @@ class Pool {
   bool run(Loop& loop) {
     std::unique_lock<std::mutex> busy(busy_, std::try_to_lock);
     if (!busy) return false;
+    bool sleeping;
     {
       std::lock_guard<std::mutex> lock(m_);
       loop_ = &loop;
-      ++generation_;
+      generation_.fetch_add(1, std::memory_order_release);
+      sleeping = sleepers_ > 0;
     }
-    wake_.notify_all();
+    if (sleeping) wake_.notify_all();
     loop.work();
     // Workers that have not picked the loop up by now never will: only those
-    // still in it are waited for (a worker that wakes late finds no loop).
-    std::unique_lock<std::mutex> lock(m_);
-    loop_ = nullptr;
-    done_.wait(lock, [&] { return running_ == 0; });
+    // still in it are waited for (a worker that comes late finds no loop).
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      loop_ = nullptr;
+    }
+    for (int spins = 0; running_.load(std::memory_order_acquire) > 0; ++spins)
+      if (spins > 64) std::this_thread::yield();
     return true;
   }
 
  private:
+  // Takes the current loop if it is new to this worker (under m_): true with `loop` set.
+  bool take(long& seen, Loop*& loop) {
+    if (!loop_ || generation_.load(std::memory_order_relaxed) == seen) return false;
+    seen = generation_.load(std::memory_order_relaxed);
+    loop = loop_;
+    running_.fetch_add(1, std::memory_order_relaxed);
+    return true;
+  }
+
   void serve() {
-    std::unique_lock<std::mutex> lock(m_);
     long seen = 0;
     for (;;) {
-      wake_.wait(lock, [&] { return stop_ || (loop_ && generation_ != seen); });
-      if (stop_) return;
-      seen = generation_;
-      Loop* loop = loop_;
-      ++running_;
-      lock.unlock();
+      Loop* loop = nullptr;
+      // Spin a while for the next loop, then sleep until one comes.
+      for (auto until = std::chrono::steady_clock::now() + kSpin; !loop;) {
+        if (stop_.load(std::memory_order_relaxed)) return;
+        if (generation_.load(std::memory_order_acquire) != seen) {
+          std::lock_guard<std::mutex> lock(m_);
+          if (take(seen, loop)) break;
+        }
+        if (std::chrono::steady_clock::now() > until) break;
+      }
+      if (!loop) {
+        std::unique_lock<std::mutex> lock(m_);
+        ++sleepers_;
+        wake_.wait(lock, [&] { return stop_ || (loop_ && generation_.load(std::memory_order_relaxed) != seen); });
+        --sleepers_;
+        if (stop_) return;
+        take(seen, loop);
+      }
       loop->work();
-      lock.lock();
-      if (--running_ == 0) done_.notify_all();
+      running_.fetch_sub(1, std::memory_order_release);
     }
   }
 
   std::vector<std::thread> workers_;
   std::mutex busy_;  // held by the thread whose loop the pool runs
-  std::mutex m_;     // guards the fields below
-  std::condition_variable wake_, done_;
+  std::mutex m_;     // guards loop_ and sleepers_, and every change of generation_
+  std::condition_variable wake_;
   Loop* loop_ = nullptr;
-  long generation_ = 0;
-  int running_ = 0;
-  bool stop_ = false;
+  std::atomic<long> generation_{0};  // counts loops handed out; read unlocked by the spinning workers
+  std::atomic<int> running_{0};      // workers inside a loop
+  int sleepers_ = 0;                 // workers waiting on wake_
+  std::atomic<bool> stop_{false};
 };
 
 Pool& pool() {

@@ -1,7 +1,8 @@
 // One pool of worker threads for the process, started on first use and kept:
 // a query runs ten or more parallel loops of a fraction of a millisecond each,
 // and starting threads for each (tens of microseconds per thread) cost as much
-// as the loops saved.
+// as the loops saved. Between loops a worker spins a little before it sleeps, so
+// that back-to-back loops find it awake (thread_pool.cpp, kSpin).
 #pragma once
 
 #include <functional>
