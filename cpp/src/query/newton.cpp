@@ -1,6 +1,7 @@
 #include "query/newton.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "clearance/trims.h"
@@ -24,11 +25,18 @@ Eval eval(const PolishPoint& q) {
           rotate(m, d.duu), rotate(m, d.duv), rotate(m, d.dvv)};
 }
 
+// Where Newton may take q: its face's trim box (face_domain, made once per body) within
+// q's own region, as s0, s1, t0, t1.
+std::array<double, 4> box_of(const PolishPoint& q) {
+  const auto& d = q.body->domains[q.face];
+  const double s0 = std::max(d[0], q.s0), s1 = std::min(d[1], q.s1), t0 = std::max(d[2], q.t0), t1 = std::min(d[3], q.t1);
+  return {s0, std::max(s0, s1), t0, std::max(t0, t1)};
+}
+
 void clamp_to_face(PolishPoint& q) {
   if (!q.body) return;
-  const auto& d = q.body->domains[q.face];  // face_domain, made once per body
-  const double s0 = std::max(d[0], q.s0), s1 = std::min(d[1], q.s1), t0 = std::max(d[2], q.t0), t1 = std::min(d[3], q.t1);
-  q.st = {std::clamp(q.st.x, s0, std::max(s0, s1)), std::clamp(q.st.y, t0, std::max(t0, t1))};
+  const auto b = box_of(q);
+  q.st = {std::clamp(q.st.x, b[0], b[1]), std::clamp(q.st.y, b[2], b[3])};
 }
 
 // Solves the n x n system A x = b (n <= 4) by Gaussian elimination with pivoting.
@@ -91,6 +99,24 @@ double polish_pair(PolishPoint& a, PolishPoint& b, int iterations) {
       A[i][i] += lambda * (jj > 1e-300 * scale ? jj : (scale > 0 ? scale : 1.0));
       g[i] = -dot(J[i], r);
     }
+    // A parameter on an edge of its box that the descent would push across is held
+    // there (its row and column taken out): the step then goes along the edge, where
+    // clamping the whole step would have lost it (two grid corners at their domains'
+    // corners stalled thirty iterations so).
+    {
+      int k = 0;
+      for (const PolishPoint* q : {&a, &b}) {
+        if (!q->body) continue;
+        const auto box = box_of(*q);
+        const double at[2] = {q->st.x, q->st.y};
+        for (int d = 0; d < 2; ++d, ++k)
+          if ((at[d] <= box[2 * d] && g[k] < 0) || (at[d] >= box[2 * d + 1] && g[k] > 0)) {
+            for (int j = 0; j < n; ++j) A[k][j] = A[j][k] = 0;
+            A[k][k] = 1;
+            g[k] = 0;
+          }
+      }
+    }
     if (!solve(n, A, g, x)) break;
     PolishPoint na = a, nb = b;
     int k = 0;
@@ -103,7 +129,7 @@ double polish_pair(PolishPoint& a, PolishPoint& b, int iterations) {
       const double gain = f - nf;
       f = nf;
       lambda = std::max(lambda * 0.3, 1e-12);
-      if (gain <= 1e-30 + 1e-24 * f) break;
+      if (gain <= 1e-30 + 1e-15 * f) break;  // a rounding's worth of the squared distance
     } else {
       lambda *= 10;
       if (lambda > 1e6) break;
