@@ -29,9 +29,11 @@ class Body {
   std::vector<float> k;                  // per cell: K_axis x, y, z, K_dist
   std::vector<compute::Box> nodes;       // hierarchy, body frame (leaves expanded by K_axis)
   std::vector<compute::Box> placed;      // hierarchy after the placement (expanded by K_dist)
-  std::vector<int> clip_of_cell;         // per cell: its index in cell_clips, -1 for a cell that is not boundary
-  std::vector<TrimClip> cell_clips;      // the boundary cells' pieces inside the trims, body frame
-  compute::CellPieces pieces;            // their points, which the refit boxes instead of the cells
+  // The boundary cells' pieces inside the trims, body frame: their points, which the refit
+  // boxes instead of the cells', and (CSR over cells) where each piece of a cell ends,
+  // counted from the cell's first point (TrimClip::ends). Both empty without boundary cells.
+  compute::CellPieces pieces;
+  std::vector<int> piece_ends_first, piece_ends;
   compute::Motion placement{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
 
   // A grid point inside the trims under each node (index into points), or -1:

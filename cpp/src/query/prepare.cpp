@@ -25,8 +25,9 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 // Bytes per cell of the prepared arrays, for the memory budget: grid point
 // (24 + 12 normal), K (16), class (1), leaf and parent boxes in both frames
-// (2 x 24 x 4/3), children (16 x 4/3), voxel lists (~8).
-constexpr double kBytesPerCell = 24 + 12 + 16 + 1 + 64 + 22 + 8;
+// (2 x 24 x 4/3), children (16 x 4/3), voxel lists (~8), the boundary cells' pieces (12,
+// their points apart).
+constexpr double kBytesPerCell = 24 + 12 + 16 + 1 + 64 + 22 + 8 + 12;
 
 size_t budget_from_env(size_t fallback) {
   const char* env = std::getenv("CLEARANCE_MEMORY_BUDGET_MB");
@@ -45,18 +46,14 @@ size_t bytes(const std::vector<T>& v) {
 namespace {
 
 // The boundary cells' pieces inside their trims, clipped once here in the body frame
-// (Body::cell_clips, placed by each query's patches), and the points of each that a
-// refit boxes rather than the whole cell (Body::pieces).
+// (as the query clips its patches): a refit boxes their points rather than the whole
+// cell (Body::pieces), and each query's patches place them (Body::piece_ends).
 void clip_boundary_cells(Body& b) {
   const auto& t = b.tables;
-  b.clip_of_cell.assign(t.ncells, -1);
   std::vector<int> boundary;
   for (int c = 0; c < t.ncells; ++c)
-    if (b.classes[c] == CELL_BOUNDARY) {
-      b.clip_of_cell[c] = int(boundary.size());
-      boundary.push_back(c);
-    }
-  b.cell_clips.assign(boundary.size(), TrimClip{});
+    if (b.classes[c] == CELL_BOUNDARY) boundary.push_back(c);
+  std::vector<TrimClip> clips(boundary.size());
   compute::run_chunks(int(boundary.size()), 16, [&](int begin, int end) {
     for (int n = begin; n < end; ++n) {
       const int c = boundary[n];
@@ -67,24 +64,30 @@ void clip_boundary_cells(Body& b) {
         const double* q = b.points.data() + 3 * (f.grid + (i + a) * (f.nv + 1) + j + d);
         return Vec3{q[0], q[1], q[2]};
       };
-      b.cell_clips[n] = clip_to_trims(b.trims[fi], t.lines[f.lines_u + i], t.lines[f.lines_u + i + 1],
-                                      t.lines[f.lines_v + j], t.lines[f.lines_v + j + 1],
-                                      {grid(0, 0), grid(1, 0), grid(0, 1), grid(1, 1)});
+      clips[n] = clip_to_trims(b.trims[fi], t.lines[f.lines_u + i], t.lines[f.lines_u + i + 1], t.lines[f.lines_v + j],
+                               t.lines[f.lines_v + j + 1], {grid(0, 0), grid(1, 0), grid(0, 1), grid(1, 1)});
     }
   });
   compute::CellPieces& out = b.pieces;
   out = {};
+  b.piece_ends_first.clear();
+  b.piece_ends.clear();
   if (boundary.empty()) return;
   out.first.assign(t.ncells + 1, 0);
   out.grow.assign(t.ncells, 0.0f);
+  b.piece_ends_first.assign(t.ncells + 1, 0);
+  size_t n = 0;
   for (int c = 0; c < t.ncells; ++c) {
     out.first[c] = int(out.points.size() / 3);
-    if (b.clip_of_cell[c] < 0) continue;
-    const TrimClip& clip = b.cell_clips[b.clip_of_cell[c]];
+    b.piece_ends_first[c] = int(b.piece_ends.size());
+    if (n == boundary.size() || boundary[n] != c) continue;
+    const TrimClip& clip = clips[n++];
     for (const Vec3& p : clip.points) out.points.insert(out.points.end(), {p.x, p.y, p.z});  // none: an empty clip
+    b.piece_ends.insert(b.piece_ends.end(), clip.ends.begin(), clip.ends.end());
     out.grow[c] = compute::round_up(clip.radius);
   }
   out.first[t.ncells] = int(out.points.size() / 3);
+  b.piece_ends_first[t.ncells] = int(b.piece_ends.size());
 }
 
 // The device stages, from the laid-out tables to the resident arrays: all that a
@@ -154,8 +157,8 @@ void summarize_body(Body& b) {
   s.memory_bytes = bytes(b.points) + bytes(b.normals) + bytes(b.classes) + bytes(b.k) + bytes(b.nodes) +
                    bytes(b.placed) + bytes(t.children) + bytes(t.knots) + bytes(t.poles) + bytes(t.lines) +
                    bytes(t.segs) + bytes(t.span_bounds) + bytes(t.faces) + bytes(b.voxel_first) + bytes(b.voxel_faces) +
-                   bytes(b.pieces.first) + bytes(b.pieces.points) + bytes(b.pieces.grow) + bytes(b.clip_of_cell);
-  for (const TrimClip& c : b.cell_clips) s.memory_bytes += sizeof(TrimClip) + bytes(c.points) + bytes(c.ends);
+                   bytes(b.pieces.first) + bytes(b.pieces.points) + bytes(b.pieces.grow) + bytes(b.piece_ends_first) +
+                   bytes(b.piece_ends);
   s.device = b.backend->name();
 }
 

@@ -65,9 +65,13 @@ Patch BodySide::leaf_patch(int n) const {
   set_box(p);
   // A boundary cell's pieces, clipped at preparation, placed (an empty clip makes every
   // bound of the patch infinite).
-  if (const int k = b_.clip_of_cell[c]; k >= 0) {
-    auto clip = std::make_shared<TrimClip>(b_.cell_clips[k]);
-    for (Vec3& q : clip->points) q = place(b_.placement, q);
+  if (b_.classes[c] == CELL_BOUNDARY && !b_.pieces.first.empty()) {
+    auto clip = std::make_shared<TrimClip>();
+    const double* q = b_.pieces.points.data();
+    for (int k = b_.pieces.first[c]; k < b_.pieces.first[c + 1]; ++k)
+      clip->points.push_back(place(b_.placement, {q[3 * k], q[3 * k + 1], q[3 * k + 2]}));
+    clip->ends.assign(b_.piece_ends.begin() + b_.piece_ends_first[c], b_.piece_ends.begin() + b_.piece_ends_first[c + 1]);
+    clip->radius = b_.pieces.grow[c];
     p.clip = std::move(clip);
   }
   return p;
