@@ -16,6 +16,12 @@
 using std::nextafter;
 using std::isfinite;
 typedef unsigned char uchar;
+/* fmax and fmin as OpenCL C defines them (a NaN operand loses to a number), inline:
+ * the C library's are calls (fmaxf@plt), which made most of a box pair's time. */
+FN float fmax(float a, float b) { return a > b ? a : (b == b ? b : a); }
+FN float fmin(float a, float b) { return a < b ? a : (b == b ? b : a); }
+FN double fmax(double a, double b) { return a > b ? a : (b == b ? b : a); }
+FN double fmin(double a, double b) { return a < b ? a : (b == b ? b : a); }
 #endif
 
 #define MAX_DEGREE 15
