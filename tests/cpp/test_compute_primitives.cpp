@@ -188,6 +188,26 @@ PrepareOptions small_grids() {
 
 TEST(ComputePrimitives, PreparedArraysOnRandomFaces) { check_model("random", random_model(60, 17, 5), small_grids()); }
 
+// The element functions' fmax and fmin keep OpenCL C's meaning on the CPU backend: a NaN
+// operand loses to a number (an everything box against an empty one takes inf - inf, and
+// its distance must come out a number, never NaN, which every comparison would drop).
+TEST(ComputePrimitives, FmaxAndFminAsOpenClDefinesThem) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(compute::fmax(nan, 1.0f), 1.0f);
+  EXPECT_EQ(compute::fmax(1.0f, nan), 1.0f);
+  EXPECT_EQ(compute::fmin(nan, -1.0f), -1.0f);
+  EXPECT_EQ(compute::fmin(-1.0f, nan), -1.0f);
+  EXPECT_TRUE(std::isnan(compute::fmax(nan, nan)));
+  EXPECT_EQ(compute::fmax(2.0, 3.0), 3.0);
+  EXPECT_EQ(compute::fmin(2.0, 3.0), 2.0);
+  EXPECT_EQ(compute::fmax(-INFINITY, 0.0f), 0.0f);
+  compute::Box everything, empty = compute::empty_box();
+  for (int k = 0; k < 3; ++k) { everything.lo[k] = -INFINITY; everything.hi[k] = INFINITY; }
+  const compute::MinMax m = compute::box_box_minmax(everything, empty);
+  // inf - inf on every axis: the NaNs lose to 0, a lower bound whatever the boxes hold.
+  EXPECT_EQ(m.min, 0.0f);
+}
+
 TEST(ComputePrimitives, BoxPairAndPointBoxDistances) {
   std::mt19937 rng(5);
   for (double scale : {1e-3, 1.0, 1e3}) {
