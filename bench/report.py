@@ -316,8 +316,12 @@ def main(results, compute_txt, out_dir):
     big = max(cold, default=None)
     if big:
         target(f"cold: preparation + first query of a {big[0]}-face solid pair (s) <= 0.3", big[1], 0.3)
-    md += ["", "Where a target is missed, the stage table and the pairs bounded above say what dominates: the "
-           "refinement's patch pairs (their triangle and clipped bounds, CPU, double precision).", ""]
+    md += ["", "Where a target is missed, the stage table and the pairs bounded above say what dominates. "
+           "Profiled (perf) on the solid pairs at about 2 ms: the traversal's box pairs, a third of a query where a "
+           "body has many faces (62001 root pairs on 917_fusee, 26569 on NIST_MBE_PMI_5, every one bounded before "
+           "any can be dropped), the refinement's patch bounds (separating axes and the pieces' hull distances) "
+           "and the witness search (Newton, 0.1-0.7 ms). Against BRepExtrema the median is set by CrankArm and "
+           "wrenchnut, where BRepExtrema itself takes 17-180 ms: 300x there would need queries of 0.06-0.6 ms.", ""]
     if compute:
         md += ["## Compute layer (clearance_bench)", "", "```", compute.strip(), "```", ""]
     with open(os.path.join(out_dir, "REPORT.md"), "w") as f:
