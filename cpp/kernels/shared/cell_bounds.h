@@ -46,29 +46,39 @@ FN void cell_deviation(FaceTable f, GLOBAL const double* lines, GLOBAL const flo
 /* Relative rounding of the grid points and of a motion applied to them. */
 #define POINT_ROUNDING 1.0e-13
 
-/* Box of the cell's four grid points expanded by e[0..2] plus `margin` (the
- * evaluation's rounding) and POINT_ROUNDING of the coordinates, rounded outward:
- * the surface between the grid points, evaluated in double, stays inside even
- * where the box is flat (a plane). Non-finite input gives the everything box,
- * never a box that misses the surface. */
-FN Box corner_box(const double* p00, const double* p10, const double* p01, const double* p11, const float* e,
-                  float margin) {
+/* The box [lo, hi] expanded by e[0..2] plus `margin` (the evaluation's rounding) and
+ * POINT_ROUNDING of the coordinates, rounded outward: the surface between the points it
+ * was made of, evaluated in double, stays inside even where the box is flat (a plane).
+ * An axis whose points were not all finite (finite[k] == 0) spans everything: never a
+ * box that misses the surface. */
+FN Box grown_box(const double* lo, const double* hi, const int* finite, const double* e, float margin) {
   Box b;
   for (int k = 0; k < 3; ++k) {
-    double lo = fmin(fmin(p00[k], p10[k]), fmin(p01[k], p11[k]));
-    double hi = fmax(fmax(p00[k], p10[k]), fmax(p01[k], p11[k]));
-    double grow = (double)e[k] + (double)margin + POINT_ROUNDING * fmax(fabs(lo), fabs(hi));
-    lo -= grow;
-    hi += grow;
-    /* fmin and fmax drop a NaN operand, so test every input */
-    if (!(isfinite(p00[k]) && isfinite(p10[k]) && isfinite(p01[k]) && isfinite(p11[k]) && isfinite(lo) && isfinite(hi))) {
-      lo = -INFINITY;
-      hi = INFINITY;
+    double grow = e[k] + (double)margin + POINT_ROUNDING * fmax(fabs(lo[k]), fabs(hi[k]));
+    double l = lo[k] - grow, h = hi[k] + grow;
+    if (!(finite[k] && isfinite(l) && isfinite(h))) {
+      l = -INFINITY;
+      h = INFINITY;
     }
-    b.lo[k] = round_down(lo);
-    b.hi[k] = round_up(hi);
+    b.lo[k] = round_down(l);
+    b.hi[k] = round_up(h);
   }
   return b;
+}
+
+/* Box of the cell's four grid points, grown_box'ed by e. */
+FN Box corner_box(const double* p00, const double* p10, const double* p01, const double* p11, const float* e,
+                  float margin) {
+  double lo[3], hi[3], grow[3];
+  int finite[3];
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = fmin(fmin(p00[k], p10[k]), fmin(p01[k], p11[k]));
+    hi[k] = fmax(fmax(p00[k], p10[k]), fmax(p01[k], p11[k]));
+    /* fmin and fmax drop a NaN operand, so test every input */
+    finite[k] = isfinite(p00[k]) && isfinite(p10[k]) && isfinite(p01[k]) && isfinite(p11[k]);
+    grow[k] = (double)e[k];
+  }
+  return grown_box(lo, hi, finite, grow, margin);
 }
 
 FN Box box_union(Box a, Box b) {
@@ -127,27 +137,24 @@ FN void refit_cell_at(GLOBAL const FaceTable* faces, int nfaces, GLOBAL const in
   if (classes[c] == CELL_OUTSIDE) { nodes[f.node + li] = empty_box(); return; }
   float kd = k[4 * c + 3];
   if (has_pieces && piece_first[c + 1] > piece_first[c]) {
-    double q[3], lo[3], hi[3];
-    for (int a = 0; a < 3; ++a) { lo[a] = INFINITY; hi[a] = -INFINITY; }
-    int finite = 1;
+    double q[3], lo[3], hi[3], grow[3];
+    int finite[3];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = INFINITY;
+      hi[a] = -INFINITY;
+      finite[a] = 1;
+      grow[a] = (double)kd + (double)piece_grow[c];
+    }
     for (int p = piece_first[c]; p < piece_first[c + 1]; ++p) {
       double x[3] = {piece_points[3 * p], piece_points[3 * p + 1], piece_points[3 * p + 2]};
       apply_motion(motion, x, q);
       for (int a = 0; a < 3; ++a) {
-        finite = finite && isfinite(q[a]);
+        finite[a] = finite[a] && isfinite(q[a]);
         lo[a] = fmin(lo[a], q[a]);
         hi[a] = fmax(hi[a], q[a]);
       }
     }
-    Box b;
-    for (int a = 0; a < 3; ++a) {
-      double grow = (double)kd + (double)piece_grow[c] + (double)f.eval_margin + POINT_ROUNDING * fmax(fabs(lo[a]), fabs(hi[a]));
-      double l = lo[a] - grow, h = hi[a] + grow;
-      if (!(finite && isfinite(l) && isfinite(h))) { l = -INFINITY; h = INFINITY; }
-      b.lo[a] = round_down(l);
-      b.hi[a] = round_up(h);
-    }
-    nodes[f.node + li] = b;
+    nodes[f.node + li] = grown_box(lo, hi, finite, grow, f.eval_margin);
     return;
   }
   double p00[3], p10[3], p01[3], p11[3], q00[3], q10[3], q01[3], q11[3];
