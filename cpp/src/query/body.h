@@ -55,6 +55,25 @@ class Body {
   BodySummary summary;
 };
 
+// A cell of a face (li: its index within the face, u-major): its rectangle in our (s, t)
+// and its four grid points in the body frame, in the patches' order (s0,t0), (s1,t0),
+// (s0,t1), (s1,t1).
+struct CellGeometry {
+  double s0, s1, t0, t1;
+  std::array<Vec3, 4> corner;
+};
+inline CellGeometry cell_geometry(const Body& b, int face, int li) {
+  const auto& f = b.tables.faces[face];
+  const auto& L = b.tables.lines;
+  const int i = li / f.nv, j = li % f.nv;
+  auto grid = [&](int a, int d) {
+    const double* q = b.points.data() + 3 * (f.grid + (i + a) * (f.nv + 1) + j + d);
+    return Vec3{q[0], q[1], q[2]};
+  };
+  return {L[f.lines_u + i], L[f.lines_u + i + 1], L[f.lines_v + j], L[f.lines_v + j + 1],
+          {grid(0, 0), grid(1, 0), grid(0, 1), grid(1, 1)}};
+}
+
 // After a device fault in a query or a refit: a body prepared for the default
 // device moves to the CPU backend, with a one-line notice. Its host arrays are
 // complete, so only the backend's resident copy is made again; the answers stay

@@ -58,14 +58,8 @@ void clip_boundary_cells(Body& b) {
     for (int n = begin; n < end; ++n) {
       const int c = boundary[n];
       const int fi = int(std::upper_bound(t.cell_first.begin(), t.cell_first.end(), c) - t.cell_first.begin()) - 1;
-      const auto& f = t.faces[fi];
-      const int li = c - f.cell, i = li / f.nv, j = li % f.nv;
-      auto grid = [&](int a, int d) {
-        const double* q = b.points.data() + 3 * (f.grid + (i + a) * (f.nv + 1) + j + d);
-        return Vec3{q[0], q[1], q[2]};
-      };
-      clips[n] = clip_to_trims(b.trims[fi], t.lines[f.lines_u + i], t.lines[f.lines_u + i + 1], t.lines[f.lines_v + j],
-                               t.lines[f.lines_v + j + 1], {grid(0, 0), grid(1, 0), grid(0, 1), grid(1, 1)});
+      const CellGeometry g = cell_geometry(b, fi, c - t.faces[fi].cell);
+      clips[n] = clip_to_trims(b.trims[fi], g.s0, g.s1, g.t0, g.t1, g.corner);
     }
   });
   compute::CellPieces& out = b.pieces;

@@ -50,14 +50,10 @@ Patch BodySide::leaf_patch(int n) const {
   Patch p;
   p.face = face_of_node(n);
   const auto& f = b_.tables.faces[p.face];
-  const int li = n - f.node, i = li / f.nv, j = li % f.nv, c = f.cell + li;
-  const auto& L = b_.tables.lines;
-  p.s0 = L[f.lines_u + i]; p.s1 = L[f.lines_u + i + 1]; p.t0 = L[f.lines_v + j]; p.t1 = L[f.lines_v + j + 1];
-  auto grid = [&](int a, int b) {
-    const double* q = b_.points.data() + 3 * (f.grid + (i + a) * (f.nv + 1) + j + b);
-    return place(b_.placement, {q[0], q[1], q[2]});
-  };
-  p.corner = {grid(0, 0), grid(1, 0), grid(0, 1), grid(1, 1)};
+  const int li = n - f.node, c = f.cell + li;
+  const CellGeometry g = cell_geometry(b_, p.face, li);
+  p.s0 = g.s0; p.s1 = g.s1; p.t0 = g.t0; p.t1 = g.t1;
+  for (int k = 0; k < 4; ++k) p.corner[k] = place(b_.placement, g.corner[k]);
   p.k = b_.k[4 * c + 3] * (1 + 1e-7);  // float K, and the motion's rounding on top
   p.k_axis = (1 + 1e-7) * Vec3{b_.k[4 * c], b_.k[4 * c + 1], b_.k[4 * c + 2]};
   p.frame = &b_.placement;
