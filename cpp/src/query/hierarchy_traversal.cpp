@@ -21,7 +21,8 @@ constexpr int kContinuumWitnessTries = 4;
 
 class HierarchyTraversal final : public PairTraversal {
  public:
-  HierarchyTraversal(Query& q, TraversalOutcome& out) : q_(q), out_(out) {}
+  HierarchyTraversal(Query& q, TraversalOutcome& out)
+      : q_(q), out_(out), children_a_(q.A.children()), children_b_(q.B.children()) {}
 
   void lower_bounds(const std::vector<int>& pairs, std::vector<MinMax>& mm) override {
     q_.res.stats.pairs_per_level.push_back(long(pairs.size() / 2));
@@ -78,11 +79,11 @@ class HierarchyTraversal final : public PairTraversal {
     kept.resize(n);
   }
 
-  bool is_leaf_pair(int a, int b) const override { return q_.A.is_leaf(a) && q_.B.is_leaf(b); }
+  bool is_leaf_pair(int a, int b) const override { return children_a_[4 * a] < 0 && children_b_[4 * b] < 0; }
   void on_leaf(int a, int b) override { out_.leaf_pairs.insert(out_.leaf_pairs.end(), {a, b}); }
 
   void children(const std::vector<int>& inner, std::vector<int>& out) override {
-    q_.level_backend(inner.size() / 2).expand_pairs(q_.A.children(), q_.B.children(), inner, expanded_);
+    q_.level_backend(inner.size() / 2).expand_pairs(children_a_, children_b_, inner, expanded_);
     out.clear();
     for (size_t i = 0; i < expanded_.size(); i += 2)
       if (expanded_[i] >= 0) out.insert(out.end(), {expanded_[i], expanded_[i + 1]});
@@ -104,6 +105,8 @@ class HierarchyTraversal final : public PairTraversal {
 
   Query& q_;
   TraversalOutcome& out_;
+  const std::vector<int>& children_a_;  // four per node, -1 a leaf: asked of the sides once, not per pair
+  const std::vector<int>& children_b_;
   double polished_best_ = INFINITY;  // best.d after the last witness search
   std::unordered_map<long, int> witness_tries_;
   std::vector<int> expanded_;

@@ -56,7 +56,6 @@ class Side {
 
   // The world box of everything on this side (the union of its faces' root boxes).
   compute::Box world_box() const;
-  bool is_leaf(int n) const { return children()[4 * n] < 0; }
 };
 
 class BodySide final : public Side {
@@ -91,7 +90,6 @@ class BodySide final : public Side {
 class PointSide final : public Side {
  public:
   explicit PointSide(const Vec3& point);  // throws InputError for a NaN or infinite coordinate
-  const Vec3& point() const { return point_; }
   const Body* body() const override { return nullptr; }
   const std::vector<compute::Box>& boxes() const override { return box_; }
   const std::vector<int>& children() const override { return children_; }
