@@ -146,7 +146,7 @@ MethodRun run_ours(const Case& c, const std::string& device, double rel_tol) {
     s.stages = {{"voxels", r.stats.t_voxels}, {"traverse", r.stats.t_traverse}, {"refine", r.stats.t_refine},
                 {"polish", r.stats.t_polish}, {"total", r.stats.t_total}};
     s.levels = r.stats.pairs_per_level;
-    s.counters = {{"leaf_pairs", double(r.stats.leaf_pairs)}, {"pairs_bounded", double(r.stats.pairs_bounded)},
+    s.counters = {{"broadphase_pairs", double(r.stats.broadphase_pairs)}, {"leaf_pairs", double(r.stats.leaf_pairs)}, {"pairs_bounded", double(r.stats.pairs_bounded)},
                   {"refinements", double(r.stats.refinements)}, {"polishes", double(r.stats.polishes)},
                   {"polish_gains", double(r.stats.polish_gains)}};
     out.samples.push_back(s);

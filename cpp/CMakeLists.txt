@@ -26,6 +26,8 @@ add_library(clearance_core STATIC
   src/query/trim_clip.cpp
   src/query/newton.cpp
   src/query/traversal.cpp
+  src/query/face_tree.cpp
+  src/query/broadphase.cpp
   src/query/voxel_pairing.cpp
   src/query/side.cpp
   src/query/upper_bound.cpp

@@ -117,6 +117,7 @@ py::dict stats_dict(const DistanceStats& s) {
   st["pairs_per_level"] = s.pairs_per_level;
   st["leaf_pairs"] = s.leaf_pairs;
   st["candidate_face_pairs"] = s.candidate_face_pairs;
+  st["broadphase_pairs"] = s.broadphase_pairs;
   st["refinement_rounds"] = s.refinements;
   st["time_voxels"] = s.t_voxels;
   st["time_traverse"] = s.t_traverse;

@@ -22,7 +22,8 @@ add_executable(clearance_tests
   test_continuum.cpp
   test_concurrency.cpp
   test_voxel_pairing.cpp
-  test_traversal.cpp)
+  test_traversal.cpp
+  test_broadphase.cpp)
 target_link_libraries(clearance_tests PRIVATE clearance_brep GTest::gtest_main
   TKPrim TKBO TKFillet TKOffset TKBool)
 # Bundled models always; ../shared/models only when it sits beside the checkout.

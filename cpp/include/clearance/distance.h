@@ -51,7 +51,8 @@ struct Witness {
 struct DistanceStats {
   std::vector<long> pairs_per_level;  // hierarchy traversal, root pairs first (paper Fig. 12)
   long leaf_pairs = 0;                // leaf pairs entering the refinement
-  long candidate_face_pairs = 0;      // face pairs after the voxel stage
+  long candidate_face_pairs = 0;      // face pairs after the broadphase or the voxel stage
+  long broadphase_pairs = 0;          // node pairs of the faces' trees bounded (query/face_tree.h)
   int refinements = 0;                // rounds of the refinement
   long pairs_bounded = 0;             // patch pairs whose lower bound was computed (leaf pairs and their splits)
   long polishes = 0;                  // witness searches (Newton on both faces)

@@ -5,6 +5,7 @@
 
 #include "clearance/body.h"
 #include "compute/backend.h"
+#include "query/face_tree.h"
 #include "query/trim_clip.h"
 
 namespace clearance {
@@ -39,6 +40,8 @@ class Body {
   // A grid point inside the trims under each node (index into points), or -1:
   // real surface points that give the traversal upper bounds from its first level.
   std::vector<int> node_rep;
+  // The faces' roots in a tree of their own: the broadphase (query/face_tree.h).
+  FaceTree face_tree;
 
   compute::VoxelGrid voxel_grid{};
   std::vector<int> voxel_first;          // CSR: faces of voxel v are voxel_faces[voxel_first[v] .. voxel_first[v+1])

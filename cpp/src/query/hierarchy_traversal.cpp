@@ -4,6 +4,7 @@
 #include <unordered_map>
 
 #include "clearance/errors.h"
+#include "query/broadphase.h"
 #include "query/traversal.h"
 #include "query/voxel_pairing.h"
 
@@ -35,9 +36,20 @@ class HierarchyTraversal final : public PairTraversal {
     // Boxes that touch within the target: likely contact or interference. Newton from the
     // real points under the nearest pair finds where the faces meet, and the query stops
     // at once (below) instead of refining down to the leaves.
-    if (!mm.empty() && best.d > q_.target) {
-      const size_t at = size_t(std::min_element(mm.begin(), mm.end(), [](const MinMax& x, const MinMax& y) { return x.min < y.min; }) - mm.begin());
-      if (mm[at].min <= q_.target) best.polish_nodes(pairs[2 * at], pairs[2 * at + 1]);
+    // Of the pairs that touch, the one whose real points are nearest: where many boxes
+    // touch (a part moved into its copy), the first of them is as likely as not to lead
+    // Newton to a distant local minimum.
+    if (best.d > q_.target) {
+      long at = -1;
+      double nearest = INFINITY;
+      Vec3 qa, qb;
+      for (size_t i = 0; i < mm.size(); ++i)
+        if (mm[i].min <= q_.target && q_.A.rep_point(pairs[2 * i], qa) && q_.B.rep_point(pairs[2 * i + 1], qb) &&
+            norm(qa - qb) < nearest) {
+          nearest = norm(qa - qb);
+          at = long(i);
+        }
+      if (at >= 0) best.polish_nodes(pairs[2 * at], pairs[2 * at + 1]);
     }
     // The upper bound first: Newton from the best pair of real points so far, once per
     // level where that pair improved. Grid points stand a cell's size off the minimum;
@@ -112,17 +124,17 @@ class HierarchyTraversal final : public PairTraversal {
   std::vector<int> expanded_;
 };
 
-// The root pairs: every face of one side against every face of the other, or, for
-// two bodies of many faces, the voxel pairing's candidates (sec. 5.4), pruned against
-// the best distance of the faces' real points.
+// The root pairs: the face pairs the broadphase keeps (query/broadphase.h), or, for two
+// bodies of many faces, the voxel pairing's candidates (sec. 5.4), pruned against the
+// best distance of the faces' real points.
 std::vector<int> root_pairs(Query& q) {
-  std::vector<int> pairs;
   const auto ra = q.A.roots(), rb = q.B.roots();
   if (ra.empty() || rb.empty()) throw InputError("a body has no face left inside its trims");
+  const Body *a = q.A.body(), *b = q.B.body();
+  if (!a || !b || long(ra.size()) * long(rb.size()) <= q.req.voxel_face_pairs) return broadphase_face_pairs(q);
+  std::vector<int> pairs;
   for (int x : ra)
     for (int y : rb) pairs.insert(pairs.end(), {x, y});
-  const Body *a = q.A.body(), *b = q.B.body();
-  if (!a || !b || long(ra.size()) * long(rb.size()) <= q.req.voxel_face_pairs) return pairs;
   const auto tv = Query::Clock::now();
   q.best.offer_reps(pairs, nullptr);
   pairs.clear();

@@ -110,6 +110,10 @@ void run_device_stages(Body& b, std::shared_ptr<compute::Backend> backend) {
   clip_boundary_cells(b);
   b.resident = b.backend->make_resident(b.tables, b.points, b.classes, b.k, b.pieces);
   b.backend->refit(b.tables, *b.resident, b.placement, b.placed);
+  std::vector<int> roots;
+  for (const FaceGrid& g : b.grids)
+    if (!compute::box_is_empty(b.placed[g.level_offset.back()])) roots.push_back(g.level_offset.back());
+  b.face_tree = build_face_tree(roots, b.placed);
   times.resident = seconds_since(t0);
 }
 
@@ -152,7 +156,7 @@ void summarize_body(Body& b) {
                    bytes(b.placed) + bytes(t.children) + bytes(t.knots) + bytes(t.poles) + bytes(t.lines) +
                    bytes(t.segs) + bytes(t.span_bounds) + bytes(t.faces) + bytes(b.voxel_first) + bytes(b.voxel_faces) +
                    bytes(b.pieces.first) + bytes(b.pieces.points) + bytes(b.pieces.grow) + bytes(b.piece_ends_first) +
-                   bytes(b.piece_ends);
+                   bytes(b.piece_ends) + bytes(b.face_tree.children) + bytes(b.face_tree.root) + bytes(b.face_tree.boxes);
   s.device = b.backend->name();
 }
 
@@ -207,8 +211,9 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
       plans.push_back(plan_grid(f, target, extent, options.min_cells, options.max_cells_per_face));
       cells += double(plans.back().us.size() - 1) * double(plans.back().vs.size() - 1);
     }
-    // The voxel index is a fixed cost: one int per voxel.
-    const double fixed = 4.0 * std::pow(double(std::max(1, options.voxels)), 3);
+    // The voxel index is a fixed cost: one int per voxel; so is the faces' tree, a box,
+    // four children and a root per node, 4/3 nodes per face.
+    const double fixed = 4.0 * std::pow(double(std::max(1, options.voxels)), 3) + (24 + 16 + 4) * 4.0 / 3 * model.faces.size();
     if (cells * kBytesPerCell + fixed <= double(budget)) break;
     if (attempt > 30) throw InputError("the memory budget is too small for this model even at the coarsest grid");
     target *= 4;  // halves the cell size needed per direction
@@ -282,6 +287,7 @@ void set_placement(Body& body, const std::array<double, 12>& motion) {
     host->refit(body.tables, *host->make_resident(body.tables, body.points, body.classes, body.k, body.pieces), motion,
                 placed);
     body.placed.swap(placed);
+    refit_face_tree(body.face_tree, body.placed);
     body.placement = motion;
     return;
   }
@@ -292,6 +298,7 @@ void set_placement(Body& body, const std::array<double, 12>& motion) {
     body.backend->refit(body.tables, *body.resident, motion, placed);
   }
   body.placed.swap(placed);
+  refit_face_tree(body.face_tree, body.placed);
   body.placement = motion;
 }
 

@@ -164,6 +164,7 @@ PointSide::PointSide(const Vec3& point) : point_(point) {
   const double x[3] = {point.x, point.y, point.z};
   for (int k = 0; k < 3; ++k) { p.lo[k] = compute::round_down(x[k]); p.hi[k] = compute::round_up(x[k]); }
   box_ = {p};
+  tree_ = build_face_tree({0}, box_);
 }
 
 bool PointSide::rep(int, Vec3& out, int& face, Vec2&) const {

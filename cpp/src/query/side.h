@@ -25,6 +25,8 @@ class Side {
   virtual const std::vector<int>& children() const = 0;
   // The root of each face that kept a point inside its trims.
   virtual std::vector<int> roots() const = 0;
+  // Those roots as the leaves of the broadphase's tree (query/face_tree.h).
+  virtual const FaceTree& face_tree() const = 0;
   // The face under node n (index into model.faces), -1 for the point.
   virtual int face_of_node(int n) const = 0;
   // A real point under node n inside the trims, with its face and parameters, or false.
@@ -65,6 +67,7 @@ class BodySide final : public Side {
   const std::vector<compute::Box>& boxes() const override { return b_.placed; }
   const std::vector<int>& children() const override { return b_.tables.children; }
   std::vector<int> roots() const override;
+  const FaceTree& face_tree() const override { return b_.face_tree; }
   int face_of_node(int n) const override;
   bool rep(int n, Vec3& out, int& face, Vec2& st) const override;
   bool rep_point(int n, Vec3& out) const override {
@@ -94,6 +97,7 @@ class PointSide final : public Side {
   const std::vector<compute::Box>& boxes() const override { return box_; }
   const std::vector<int>& children() const override { return children_; }
   std::vector<int> roots() const override { return {0}; }
+  const FaceTree& face_tree() const override { return tree_; }
   int face_of_node(int) const override { return -1; }
   bool rep(int, Vec3& out, int& face, Vec2&) const override;
   bool rep_point(int, Vec3& out) const override {
@@ -114,6 +118,7 @@ class PointSide final : public Side {
   Vec3 point_;
   std::vector<compute::Box> box_;  // the point's outward-rounded box
   std::vector<int> children_{-1, -1, -1, -1};
+  FaceTree tree_;  // one leaf: the point
 };
 
 }  // namespace clearance

@@ -27,6 +27,11 @@ void UpperBound::offer_reps(const std::vector<int>& pairs, const std::vector<com
 }
 
 void UpperBound::polish_from(PolishPoint qa, PolishPoint qb) {
+  // From where one started or ended, Newton would end where that one did.
+  auto same = [](const PolishPoint& x, const PolishPoint& y) { return x.face == y.face && x.st.x == y.st.x && x.st.y == y.st.y; };
+  for (const auto* seen : {&starts_, &ends_})
+    for (const auto& [ea, eb] : *seen)
+      if (same(qa, ea) && same(qb, eb)) return;
   const auto t1 = std::chrono::steady_clock::now();
   double dist;
   ++stats_.polishes;

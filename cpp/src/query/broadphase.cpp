@@ -1,0 +1,65 @@
+#include "query/broadphase.h"
+
+#include "query/traversal.h"
+
+namespace clearance {
+
+namespace {
+
+using compute::MinMax;
+
+class FaceBroadphase final : public PairTraversal {
+ public:
+  FaceBroadphase(Query& q, std::vector<int>& out) : q_(q), a_(q.A.face_tree()), b_(q.B.face_tree()), out_(out) {}
+
+  void lower_bounds(const std::vector<int>& pairs, std::vector<MinMax>& mm) override {
+    q_.res.stats.broadphase_pairs += long(pairs.size() / 2);
+    q_.level_backend(pairs.size() / 2).box_pairs_minmax(a_.boxes, b_.boxes, pairs, mm);
+  }
+
+  // The real points of a face under each pair: the upper bound that prunes the next level.
+  bool can_stop(const std::vector<int>& pairs, const std::vector<MinMax>& mm) override {
+    reps_.resize(pairs.size());
+    for (size_t i = 0; i < pairs.size(); i += 2) {
+      reps_[i] = a_.root[pairs[i]];
+      reps_[i + 1] = b_.root[pairs[i + 1]];
+    }
+    q_.best.offer_reps(reps_, &mm);
+    return false;
+  }
+
+  void prune(const std::vector<int>& pairs, const std::vector<MinMax>& mm, std::vector<int>& kept) override {
+    q_.level_backend(pairs.size() / 2).compact_below(mm, pairs, compute::round_up(q_.cutoff()), kept);
+  }
+
+  bool is_leaf_pair(int a, int b) const override { return a < a_.leaves && b < b_.leaves; }
+  void on_leaf(int a, int b) override { out_.insert(out_.end(), {a_.root[a], b_.root[b]}); }
+
+  void children(const std::vector<int>& inner, std::vector<int>& out) override {
+    q_.level_backend(inner.size() / 2).expand_pairs(a_.children, b_.children, inner, expanded_);
+    out.clear();
+    for (size_t i = 0; i < expanded_.size(); i += 2)
+      if (expanded_[i] >= 0) out.insert(out.end(), {expanded_[i], expanded_[i + 1]});
+  }
+
+  // Never more pairs than every face with every face, the hierarchy's roots without it.
+  bool give_up(const std::vector<int>&) override { return false; }
+
+ private:
+  Query& q_;
+  const FaceTree &a_, &b_;
+  std::vector<int>& out_;
+  std::vector<int> reps_, expanded_;
+};
+
+}  // namespace
+
+std::vector<int> broadphase_face_pairs(Query& q) {
+  std::vector<int> out;
+  if (q.A.face_tree().root.empty() || q.B.face_tree().root.empty()) return out;
+  FaceBroadphase t(q, out);
+  traverse(t, {q.A.face_tree().top(), q.B.face_tree().top()});
+  return out;
+}
+
+}  // namespace clearance
