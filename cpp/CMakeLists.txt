@@ -27,6 +27,7 @@ add_library(clearance_core STATIC
   src/query/newton.cpp
   src/query/traversal.cpp
   src/query/face_tree.cpp
+  src/query/leaf_disc.cpp
   src/query/broadphase.cpp
   src/query/voxel_pairing.cpp
   src/query/side.cpp

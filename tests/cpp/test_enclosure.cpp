@@ -2,17 +2,20 @@
 // lie inside their cell's leaf box and within K_dist of the cell's two
 // triangles, and, those inside the trims, inside the refit box after random rigid
 // motions (a boundary cell's refit box holds its pieces inside the trims, not the
-// whole cell); every sample lies in an occupied voxel that lists its face. Over the
+// whole cell); every sample lies in its cell's disc (query/leaf_disc.h), whose gap to a
+// random point after two of the motions is no more than the moved sample's distance to it; every
+// sample lies in an occupied voxel that lists its face. Over the
 // generated and bundled models, 1000 random NURBS faces, and ../shared/models when present.
 #include "clearance/trims.h"
 #include "compute_util.h"
+#include "query/side.h"
 
 namespace clearance::test {
 
 namespace {
 
 struct Counts {
-  long samples = 0, box = 0, triangle = 0, voxel = 0, moved = 0;
+  long samples = 0, box = 0, triangle = 0, voxel = 0, moved = 0, disc = 0, disc_gap = 0;
   long trimmed_away = 0;  // moved samples outside the trims that their refit box leaves out
 };
 
@@ -50,6 +53,12 @@ Counts check_body(Body& body, int motions, unsigned seed) {
             ++n.samples;
             if (!contains(body.nodes[node], p)) ++n.box;
             if (norm(p - interpolant(p00, p10, p01, p11, a, b)) > body.k[4 * c + 3] + slack) ++n.triangle;
+            {
+              const CellDisc& d = body.discs[c];
+              const Vec3 x = p - Vec3{d.m[0], d.m[1], d.m[2]}, nd = unit_normal(d);
+              const double along = dot(nd, x);
+              if (!(std::fabs(along) <= d.h && norm(x - along * nd) <= d.r)) ++n.disc;
+            }
             // The voxel of the point, with the same slack the occupancy used.
             const auto& g = body.voxel_grid;
             bool listed = false;
@@ -73,8 +82,19 @@ Counts check_body(Body& body, int motions, unsigned seed) {
   for (int m = 0; m < motions; ++m) {
     const compute::Motion motion = random_motion(rng, 2 * body.model.size);
     set_placement(body, motion);
-    for (size_t i = 0; i < samples.size(); ++i)
-      if (!contains(body.placed[sample_node[i]], moved(motion, samples[i]))) ++(sample_on_face[i] ? n.moved : n.trimmed_away);
+    const BodySide side(body);
+    std::uniform_real_distribution<double> reach(-2 * body.model.size, 2 * body.model.size);
+    for (size_t i = 0; i < samples.size(); ++i) {
+      const Vec3 x = moved(motion, samples[i]);
+      if (!contains(body.placed[sample_node[i]], x)) ++(sample_on_face[i] ? n.moved : n.trimmed_away);
+      // A point near the body, and one a hair off the sample: the gap bounds both from below
+      // (over the first motions: the sample's disc is the same in all of them).
+      if (m >= 2) continue;
+      const Vec3 far = x + Vec3{reach(rng), reach(rng), reach(rng)}, near = x + 1e-3 * Vec3{reach(rng), reach(rng), reach(rng)};
+      const PlacedDisc leaf = side.leaf_disc(sample_node[i]);
+      for (const Vec3& q : {far, near})
+        if (disc_gap(leaf, {q, {1, 0, 0}, 0, 0, nullptr}) - slack > norm(x - q)) ++n.disc_gap;
+    }
   }
   return n;
 }
@@ -85,6 +105,8 @@ void expect_no_violations(const std::string& name, const Counts& n) {
   EXPECT_EQ(n.triangle, 0) << name << ": samples farther than K_dist from their cell's triangles";
   EXPECT_EQ(n.voxel, 0) << name << ": samples in a voxel that does not list their face";
   EXPECT_EQ(n.moved, 0) << name << ": moved samples outside their refit box";
+  EXPECT_EQ(n.disc, 0) << name << ": samples outside their cell's disc";
+  EXPECT_EQ(n.disc_gap, 0) << name << ": disc gaps above a moved sample's distance";
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "clearance/body.h"
 #include "compute/backend.h"
 #include "query/face_tree.h"
+#include "query/leaf_disc.h"
 #include "query/trim_clip.h"
 
 namespace clearance {
@@ -28,6 +29,7 @@ class Body {
   std::vector<float> normals;            // unit normals, 3 per point (display)
   std::vector<uint8_t> classes;          // CELL_INSIDE / OUTSIDE / BOUNDARY per cell
   std::vector<float> k;                  // per cell: K_axis x, y, z, K_dist
+  std::vector<CellDisc> discs;           // per cell: the cylinder that holds it (query/leaf_disc.h)
   std::vector<compute::Box> nodes;       // hierarchy, body frame (leaves expanded by K_axis)
   std::vector<compute::Box> placed;      // hierarchy after the placement (expanded by K_dist)
   // The boundary cells' pieces inside the trims, body frame: their points, which the refit

@@ -13,7 +13,6 @@ namespace {
 
 using Kind = Analytic::Kind;
 
-Vec3 cross(const Vec3& a, const Vec3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 
 Analytic placed(const Analytic& a, const compute::Motion& m) {
   Analytic p = a;

@@ -26,8 +26,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 // Bytes per cell of the prepared arrays, for the memory budget: grid point
 // (24 + 12 normal), K (16), class (1), leaf and parent boxes in both frames
 // (2 x 24 x 4/3), children (16 x 4/3), voxel lists (~8), the boundary cells' pieces (12,
-// their points apart).
-constexpr double kBytesPerCell = 24 + 12 + 16 + 1 + 64 + 22 + 8 + 12;
+// their points apart), the leaf discs (40).
+constexpr double kBytesPerCell = 24 + 12 + 16 + 1 + 64 + 22 + 8 + 12 + 40;
 
 size_t budget_from_env(size_t fallback) {
   const char* env = std::getenv("CLEARANCE_MEMORY_BUDGET_MB");
@@ -97,6 +97,7 @@ void run_device_stages(Body& b, std::shared_ptr<compute::Backend> backend) {
   times.classify = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   b.backend->leaf_cells(b.tables, b.points, b.classes, b.k, b.nodes);
+  b.discs = cell_discs(b.tables, b.points, b.classes, b.k);
   times.leaves = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   b.backend->build_parents(b.tables, b.nodes);
@@ -152,7 +153,7 @@ void summarize_body(Body& b) {
   }
   for (size_t v = 0; v + 1 < b.voxel_first.size(); ++v) s.occupied_voxels += b.voxel_first[v + 1] > b.voxel_first[v];
   const auto& t = b.tables;
-  s.memory_bytes = bytes(b.points) + bytes(b.normals) + bytes(b.classes) + bytes(b.k) + bytes(b.nodes) +
+  s.memory_bytes = bytes(b.points) + bytes(b.normals) + bytes(b.classes) + bytes(b.k) + bytes(b.discs) + bytes(b.nodes) +
                    bytes(b.placed) + bytes(t.children) + bytes(t.knots) + bytes(t.poles) + bytes(t.lines) +
                    bytes(t.segs) + bytes(t.span_bounds) + bytes(t.faces) + bytes(b.voxel_first) + bytes(b.voxel_faces) +
                    bytes(b.pieces.first) + bytes(b.pieces.points) + bytes(b.pieces.grow) + bytes(b.piece_ends_first) +

@@ -12,6 +12,10 @@ namespace {
 
 // Pairs polished from their centres per round: the most promising, by lower bound.
 constexpr size_t kPolishesPerRound = 8;
+// Leaf pairs from which the discs' test goes first: fewer are bounded as fast by the
+// patches' own separating axes as the discs' two passes would part them (Table 3's
+// 66-665 leaf pairs took 4% longer with them, wrenchnut's 5015-7096 30% less).
+constexpr size_t kDiscPairs = 1024;
 
 // A patch's size for the split: its corners' spread and its deviation.
 double extent(const Patch& p) {
@@ -28,32 +32,60 @@ PolishPoint near_patch(const Side& s, const Patch& x) {
   return q;
 }
 
+// Each leaf node of one side once: `nodes`, and per leaf pair, its node's place there.
+std::vector<int> distinct_nodes(const std::vector<int>& leaf_pairs, int side, std::vector<int>& nodes) {
+  std::unordered_map<int, int> seen;
+  std::vector<int> index(leaf_pairs.size() / 2);
+  for (size_t i = 0; i < index.size(); ++i) {
+    const auto [it, fresh] = seen.emplace(leaf_pairs[2 * i + side], int(nodes.size()));
+    if (fresh) nodes.push_back(leaf_pairs[2 * i + side]);
+    index[i] = it->second;
+  }
+  return index;
+}
+
 }  // namespace
 
+// The cheapest test first: pairs whose leaves' discs lie apart by more than the cutoff go
+// before they become patches (most pairs of tilted cells, whose boxes overlap); the
+// survivors' nodes become patches, made on the thread pool (a boundary leaf's pieces
+// are placed, the costly part), and their pairs are bounded.
 Refinement::Refinement(Query& q, const std::vector<int>& leaf_pairs) : q_(q) {
-  const std::vector<int> ia = patches_of(q.A, leaf_pairs, 0, pa_), ib = patches_of(q.B, leaf_pairs, 1, pb_);
-  for (size_t i = 0; i < ia.size(); ++i) pairs_.push_back({ia[i], ib[i], 0});
+  std::vector<int> na, nb;
+  const std::vector<int> ia = distinct_nodes(leaf_pairs, 0, na), ib = distinct_nodes(leaf_pairs, 1, nb);
+  std::vector<char> keep(ia.size(), 1);
+  if (ia.size() >= kDiscPairs) {
+    std::vector<PlacedDisc> da(na.size()), db(nb.size());
+    compute::run_chunks(int(na.size() + nb.size()), 64, [&](int begin, int end) {
+      for (int k = begin; k < end; ++k)
+        if (k < int(na.size())) da[k] = q.A.leaf_disc(na[k]);
+        else db[k - na.size()] = q.B.leaf_disc(nb[k - na.size()]);
+    });
+    const double cutoff = q.cutoff();
+    compute::run_chunks(int(ia.size()), 256, [&](int begin, int end) {
+      for (int i = begin; i < end; ++i) keep[i] = !(disc_gap(da[ia[i]], db[ib[i]]) - q.margin > cutoff);
+    });
+  }
+  std::vector<int> patch_a(na.size(), -1), patch_b(nb.size(), -1), used_a, used_b;
+  for (size_t i = 0; i < ia.size(); ++i) {
+    if (!keep[i]) continue;
+    if (patch_a[ia[i]] < 0) { patch_a[ia[i]] = int(used_a.size()); used_a.push_back(na[ia[i]]); }
+    if (patch_b[ib[i]] < 0) { patch_b[ib[i]] = int(used_b.size()); used_b.push_back(nb[ib[i]]); }
+    pairs_.push_back({patch_a[ia[i]], patch_b[ib[i]], 0});
+  }
+  make_patches(q.A, used_a, pa_);
+  make_patches(q.B, used_b, pb_);
   bound_pairs(pairs_, 0);
   double low = INFINITY;
   for (const Pair& p : pairs_)
     if (p.lower < low) { low = p.lower; theorem_k_ = pa_[p.a].k + pb_[p.b].k; }
 }
 
-// Made on the thread pool: a boundary leaf is clipped to its trims, the costly part.
-std::vector<int> Refinement::patches_of(const Side& s, const std::vector<int>& leaf_pairs, int side,
-                                        std::vector<Patch>& store) {
-  std::unordered_map<int, int> seen;
-  std::vector<int> nodes, index(leaf_pairs.size() / 2);
-  for (size_t i = 0; i < index.size(); ++i) {
-    const auto [it, fresh] = seen.emplace(leaf_pairs[2 * i + side], int(nodes.size()));
-    if (fresh) nodes.push_back(leaf_pairs[2 * i + side]);
-    index[i] = it->second;
-  }
+void Refinement::make_patches(const Side& s, const std::vector<int>& nodes, std::vector<Patch>& store) {
   store.resize(nodes.size());
   compute::run_chunks(int(nodes.size()), 16, [&](int begin, int end) {
     for (int k = begin; k < end; ++k) store[k] = s.leaf_patch(nodes[k]);
   });
-  return index;
 }
 
 void Refinement::offer_corners(const Pair& p) {

@@ -15,7 +15,8 @@ namespace clearance {
 
 class Refinement {
  public:
-  // The leaf pairs' patches, made and bounded on the thread pool.
+  // The leaf pairs' patches, made and bounded on the thread pool (those whose leaves'
+  // discs part them go first, query/leaf_disc.h).
   Refinement(Query& q, const std::vector<int>& leaf_pairs);
 
   // Rounds until a stop, which it returns. `floor`: a lower bound of what the traversal
@@ -33,8 +34,8 @@ class Refinement {
     int a, b;      // patches of each side
     double lower;  // certified lower bound of their distance
   };
-  // The leaf patches of one side; index[i]: the patch of leaf pair i's node.
-  std::vector<int> patches_of(const Side& s, const std::vector<int>& leaf_pairs, int side, std::vector<Patch>& store);
+  // The leaf patches of these nodes of one side.
+  void make_patches(const Side& s, const std::vector<int>& nodes, std::vector<Patch>& store);
   // Lower bounds of list[from..], then their corners' upper bounds.
   void bound_pairs(std::vector<Pair>& list, size_t from);
   double bound(const Patch& x, const Patch& y, double floor) const;

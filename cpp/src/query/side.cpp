@@ -73,6 +73,12 @@ Patch BodySide::leaf_patch(int n) const {
   return p;
 }
 
+PlacedDisc BodySide::leaf_disc(int n) const {
+  const auto& f = b_.tables.faces[face_of_node(n)];
+  const CellDisc& d = b_.discs[f.cell + n - f.node];
+  return {place(b_.placement, {d.m[0], d.m[1], d.m[2]}), unit_normal(d), d.h, d.r, &b_.placement};
+}
+
 int BodySide::corners_on_face(Patch& p) const {
   if (p.corners_on_face >= 0) return p.corners_on_face;
   int bits = 0;

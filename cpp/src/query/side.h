@@ -36,6 +36,8 @@ class Side {
 
   // The patch of a leaf node, clipped to its face's trims.
   virtual Patch leaf_patch(int n) const = 0;
+  // The disc that holds a leaf node's surface, placed (query/leaf_disc.h).
+  virtual PlacedDisc leaf_disc(int n) const = 0;
   // False for the point: a patch of zero size, never quartered.
   virtual bool can_split() const = 0;
   // The quarters of a patch (split_patch), in out; their number.
@@ -77,6 +79,7 @@ class BodySide final : public Side {
     return true;
   }
   Patch leaf_patch(int n) const override;
+  PlacedDisc leaf_disc(int n) const override;
   bool can_split() const override { return true; }
   int split(const Patch& p, Patch out[4]) const override { return split_patch(b_, p, out); }
   int corners_on_face(Patch& p) const override;
@@ -105,6 +108,7 @@ class PointSide final : public Side {
     return true;
   }
   Patch leaf_patch(int) const override;
+  PlacedDisc leaf_disc(int) const override { return {point_, {1, 0, 0}, 0, 0, nullptr}; }
   bool can_split() const override { return false; }
   int split(const Patch&, Patch[4]) const override { return 0; }
   int corners_on_face(Patch& p) const override { return p.corners_on_face = 15; }

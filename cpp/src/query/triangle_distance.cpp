@@ -6,7 +6,6 @@
 namespace clearance {
 
 namespace {
-Vec3 cross(const Vec3& a, const Vec3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 
 // Does segment p0-p1 cross triangle abc (closed)? Signed volumes, exact up to rounding;
 // near-misses are caught anyway by the segment and vertex distances, which are ~0 there.
