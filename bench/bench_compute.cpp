@@ -157,16 +157,18 @@ void bench_pairs(int repeats) {
       }
   std::vector<int> pairs(2 * size_t(npairs));
   for (auto& p : pairs) p = int(rng() % nboxes);
-  std::printf("Box-pair min/max (eq. 13-20), %d pairs per call, median of %d calls, host arrays in and out\n", npairs, repeats);
+  std::printf("Box-pair min/max (eq. 13-20), %d pairs per call, median of %d calls, boxes held, pairs in and answers out\n", npairs, repeats);
   std::printf("%-70s %14s %10s %9s\n", "device", "pairs/s", "GFLOP/s", "of peak");
   for (const std::string& d : devices()) {
     auto be = compute::select_backend(d);
     std::vector<compute::MinMax> out;
-    be->box_pairs_minmax(a, b, pairs, out);  // warm
+    const std::vector<int> none;
+    const auto held = be->hold_pair_tables(a, b, none, none);  // the boxes stay on the device, as in a traversal
+    be->box_pairs_minmax(*held, pairs, out);  // warm
     std::vector<double> t;
     for (int r = 0; r < repeats; ++r) {
       const double t0 = now();
-      be->box_pairs_minmax(a, b, pairs, out);
+      be->box_pairs_minmax(*held, pairs, out);
       t.push_back(now() - t0);
     }
     const double rate = npairs / median(t);

@@ -4,10 +4,13 @@
 // paper's surfaces (Table 1, Table 3, the Fig. 16 sweep), real solid pairs in
 // random placements (Table 5) and a moving-part sequence. Writes JSON for
 // bench/report.py, which draws the plots and writes the report.
-// Usage: clearance_query_bench --json OUT.json [--quick] [--only TEXT] [--ours] [--repeats N]
+// Usage: clearance_query_bench --json OUT.json [--quick] [--only TEXT] [--ours] [--repeats N] [--device-levels]
 //   --only TEXT  the cases whose name contains TEXT; --ours  our methods only (profiling);
 //   --repeats N  warm queries per placement, for every case (profiling: the queries then
-//                outweigh the preparation in perf's samples)
+//                outweigh the preparation in perf's samples);
+//   --device-levels  every traversal level of the OpenCL runs on the device
+//                (DistanceRequest::device_min_pairs = 0), where by default only levels
+//                of 65536 pairs or more go there: the device path's own cost
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_Copy.hxx>
 #include <BRepExtrema_DistShapeShape.hxx>
@@ -115,6 +118,8 @@ struct Case {
 };
 
 // --- ours ---------------------------------------------------------------------
+bool g_device_levels = false;  // --device-levels
+
 MethodRun run_ours(const Case& c, const std::string& device, double rel_tol) {
   MethodRun out;
   out.method = device == "cpu" ? "ours-cpu" : "ours-opencl";
@@ -128,6 +133,7 @@ MethodRun run_ours(const Case& c, const std::string& device, double rel_tol) {
   out.memory_mb = double(A->summary.memory_bytes + B->summary.memory_bytes) / 1048576.0;
   DistanceRequest req;
   req.relative_tolerance = rel_tol;
+  if (g_device_levels && device != "cpu") req.device_min_pairs = 0;
   for (size_t i = 0; i < c.placements.size(); ++i) {
     Sample s;
     std::vector<double> t;
@@ -327,9 +333,10 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--quick")) quick = true;
     else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
     else if (!std::strcmp(argv[i], "--ours")) ours_only = true;
+    else if (!std::strcmp(argv[i], "--device-levels")) g_device_levels = true;
     else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc && std::atoi(argv[i + 1]) > 0) repeats = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: clearance_query_bench [--json OUT.json] [--quick] [--only TEXT] [--ours] [--repeats N]\n");
+      std::fprintf(stderr, "usage: clearance_query_bench [--json OUT.json] [--quick] [--only TEXT] [--ours] [--repeats N] [--device-levels]\n");
       return 2;
     }
   }

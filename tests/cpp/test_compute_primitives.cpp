@@ -217,7 +217,9 @@ TEST(ComputePrimitives, BoxPairAndPointBoxDistances) {
     std::vector<std::vector<MinMax>> results;
     for (const std::string& d : available_devices()) {
       std::vector<MinMax> out;
-      compute::select_backend(d)->box_pairs_minmax(a, b, pairs, out);
+      const std::vector<int> none;
+      const auto be = compute::select_backend(d);
+      be->box_pairs_minmax(*be->hold_pair_tables(a, b, none, none), pairs, out);
       results.push_back(out);
     }
     for (size_t i = 0; i < pairs.size() / 2; ++i) {
@@ -277,7 +279,8 @@ TEST(ComputePrimitives, ExpandReduceCompact) {
   std::vector<std::vector<int>> expanded;
   for (const std::string& d : available_devices()) {
     std::vector<int> out;
-    compute::select_backend(d)->expand_pairs(ch, ch, pairs, out);
+    const auto be = compute::select_backend(d);
+    be->expand_pairs(*be->hold_pair_tables(body->placed, body->placed, ch, ch), pairs, out);
     expanded.push_back(out);
   }
   for (size_t i = 0; i < pairs.size() / 2; ++i) {

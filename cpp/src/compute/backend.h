@@ -16,6 +16,14 @@ struct Resident {
   virtual ~Resident() = default;
 };
 
+// Two node sets' boxes and children tables, held where the backend computes for the
+// levels of one traversal: each level then sends its pairs and reads back its answers,
+// where a device would otherwise take both hierarchies anew at every level. The host
+// vectors must outlive the holder and stay as they are while it lives.
+struct PairTables {
+  virtual ~PairTables() = default;
+};
+
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -36,13 +44,14 @@ class Backend {
                                                   const CellPieces& pieces) = 0;
   virtual void refit(const BodyTables& t, Resident& r, const Motion& m, std::vector<Box>& nodes) = 0;
 
-  // Queries over candidate lists.
-  virtual void box_pairs_minmax(const std::vector<Box>& a, const std::vector<Box>& b, const std::vector<int>& pairs,
-                                std::vector<MinMax>& out) = 0;
+  // Queries over candidate lists: pairs (a0, b0, a1, b1, ...) of nodes of held tables.
+  virtual std::unique_ptr<PairTables> hold_pair_tables(const std::vector<Box>& a, const std::vector<Box>& b,
+                                                       const std::vector<int>& children_a,
+                                                       const std::vector<int>& children_b) = 0;
+  virtual void box_pairs_minmax(const PairTables& t, const std::vector<int>& pairs, std::vector<MinMax>& out) = 0;
+  virtual void expand_pairs(const PairTables& t, const std::vector<int>& pairs, std::vector<int>& out) = 0;
   virtual void point_boxes_minmax(const Box& point, const std::vector<Box>& boxes, const std::vector<int>& index,
                                   std::vector<MinMax>& out) = 0;
-  virtual void expand_pairs(const std::vector<int>& children_a, const std::vector<int>& children_b,
-                            const std::vector<int>& pairs, std::vector<int>& out) = 0;
   virtual MinMax min_reduce(const std::vector<MinMax>& in) = 0;  // min of the mins, min of the maxes
   // Pairs whose min <= cutoff, in input order.
   virtual void compact_below(const std::vector<MinMax>& mm, const std::vector<int>& pairs, float cutoff,

@@ -1,5 +1,6 @@
 #include "query/broadphase.h"
 
+#include "query/level_tables.h"
 #include "query/traversal.h"
 
 namespace clearance {
@@ -10,11 +11,12 @@ using compute::MinMax;
 
 class FaceBroadphase final : public PairTraversal {
  public:
-  FaceBroadphase(Query& q, std::vector<int>& out) : q_(q), a_(q.A.face_tree()), b_(q.B.face_tree()), out_(out) {}
+  FaceBroadphase(Query& q, std::vector<int>& out)
+      : q_(q), a_(q.A.face_tree()), b_(q.B.face_tree()), out_(out), tables_(q, a_.boxes, b_.boxes, a_.children, b_.children) {}
 
   void lower_bounds(const std::vector<int>& pairs, std::vector<MinMax>& mm) override {
     q_.res.stats.broadphase_pairs += long(pairs.size() / 2);
-    q_.level_backend(pairs.size() / 2).box_pairs_minmax(a_.boxes, b_.boxes, pairs, mm);
+    tables_.box_pairs_minmax(pairs, mm);
   }
 
   // The real points of a face under each pair: the upper bound that prunes the next level.
@@ -36,7 +38,7 @@ class FaceBroadphase final : public PairTraversal {
   void on_leaf(int a, int b) override { out_.insert(out_.end(), {a_.root[a], b_.root[b]}); }
 
   void children(const std::vector<int>& inner, std::vector<int>& out) override {
-    q_.level_backend(inner.size() / 2).expand_pairs(a_.children, b_.children, inner, expanded_);
+    tables_.expand_pairs(inner, expanded_);
     out.clear();
     for (size_t i = 0; i < expanded_.size(); i += 2)
       if (expanded_[i] >= 0) out.insert(out.end(), {expanded_[i], expanded_[i + 1]});
@@ -49,6 +51,7 @@ class FaceBroadphase final : public PairTraversal {
   Query& q_;
   const FaceTree &a_, &b_;
   std::vector<int>& out_;
+  LevelTables tables_;
   std::vector<int> reps_, expanded_;
 };
 

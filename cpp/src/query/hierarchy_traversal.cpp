@@ -5,6 +5,7 @@
 
 #include "clearance/errors.h"
 #include "query/broadphase.h"
+#include "query/level_tables.h"
 #include "query/traversal.h"
 #include "query/voxel_pairing.h"
 
@@ -23,11 +24,15 @@ constexpr int kContinuumWitnessTries = 4;
 class HierarchyTraversal final : public PairTraversal {
  public:
   HierarchyTraversal(Query& q, TraversalOutcome& out)
-      : q_(q), out_(out), children_a_(q.A.children()), children_b_(q.B.children()) {}
+      : q_(q),
+        out_(out),
+        children_a_(q.A.children()),
+        children_b_(q.B.children()),
+        tables_(q, q.A.boxes(), q.B.boxes(), children_a_, children_b_) {}
 
   void lower_bounds(const std::vector<int>& pairs, std::vector<MinMax>& mm) override {
     q_.res.stats.pairs_per_level.push_back(long(pairs.size() / 2));
-    q_.level_backend(pairs.size() / 2).box_pairs_minmax(q_.A.boxes(), q_.B.boxes(), pairs, mm);
+    tables_.box_pairs_minmax(pairs, mm);
   }
 
   bool can_stop(const std::vector<int>& pairs, const std::vector<MinMax>& mm) override {
@@ -95,7 +100,7 @@ class HierarchyTraversal final : public PairTraversal {
   void on_leaf(int a, int b) override { out_.leaf_pairs.insert(out_.leaf_pairs.end(), {a, b}); }
 
   void children(const std::vector<int>& inner, std::vector<int>& out) override {
-    q_.level_backend(inner.size() / 2).expand_pairs(children_a_, children_b_, inner, expanded_);
+    tables_.expand_pairs(inner, expanded_);
     out.clear();
     for (size_t i = 0; i < expanded_.size(); i += 2)
       if (expanded_[i] >= 0) out.insert(out.end(), {expanded_[i], expanded_[i + 1]});
@@ -107,7 +112,7 @@ class HierarchyTraversal final : public PairTraversal {
     // Dropping the frontier would drop candidates: its box distances bound the result from below.
     out_.stop = why;
     std::vector<MinMax> mm;
-    q_.level_backend(next.size() / 2).box_pairs_minmax(q_.A.boxes(), q_.B.boxes(), next, mm);
+    tables_.box_pairs_minmax(next, mm);
     for (const MinMax& x : mm) out_.floor = std::min(out_.floor, double(x.min));
     return true;
   }
@@ -119,6 +124,7 @@ class HierarchyTraversal final : public PairTraversal {
   TraversalOutcome& out_;
   const std::vector<int>& children_a_;  // four per node, -1 a leaf: asked of the sides once, not per pair
   const std::vector<int>& children_b_;
+  LevelTables tables_;
   double polished_best_ = INFINITY;  // best.d after the last witness search
   std::unordered_map<long, int> witness_tries_;
   std::vector<int> expanded_;

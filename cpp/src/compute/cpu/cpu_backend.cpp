@@ -85,11 +85,32 @@ class CpuBackend : public Backend {
     build_parents(t, nodes);
   }
 
-  void box_pairs_minmax(const std::vector<Box>& a, const std::vector<Box>& b, const std::vector<int>& pairs,
-                        std::vector<MinMax>& out) override {
+  // The host's tables are the caller's vectors themselves.
+  struct HostPairTables : PairTables {
+    const std::vector<Box> *a, *b;
+    const std::vector<int> *ca, *cb;
+  };
+
+  std::unique_ptr<PairTables> hold_pair_tables(const std::vector<Box>& a, const std::vector<Box>& b,
+                                               const std::vector<int>& ca, const std::vector<int>& cb) override {
+    auto t = std::make_unique<HostPairTables>();
+    t->a = &a; t->b = &b; t->ca = &ca; t->cb = &cb;
+    return t;
+  }
+
+  void box_pairs_minmax(const PairTables& held, const std::vector<int>& pairs, std::vector<MinMax>& out) override {
+    const auto& t = static_cast<const HostPairTables&>(held);
+    const Box *a = t.a->data(), *b = t.b->data();
     const int n = int(pairs.size() / 2);
     out.resize(n);
     parallel_for(n, [&](int i) { out[i] = box_box_minmax(a[pairs[2 * i]], b[pairs[2 * i + 1]]); });
+  }
+
+  void expand_pairs(const PairTables& held, const std::vector<int>& pairs, std::vector<int>& out) override {
+    const auto& t = static_cast<const HostPairTables&>(held);
+    const int n = int(pairs.size() / 2);
+    out.resize(32 * size_t(n));
+    parallel_for(n, [&](int i) { expand_pair_at(t.ca->data(), t.cb->data(), pairs.data(), out.data(), i); });
   }
 
   void point_boxes_minmax(const Box& point, const std::vector<Box>& boxes, const std::vector<int>& index,
@@ -98,12 +119,6 @@ class CpuBackend : public Backend {
     parallel_for(int(index.size()), [&](int i) { out[i] = point_box_minmax(point, boxes[index[i]]); });
   }
 
-  void expand_pairs(const std::vector<int>& ca, const std::vector<int>& cb, const std::vector<int>& pairs,
-                    std::vector<int>& out) override {
-    const int n = int(pairs.size() / 2);
-    out.resize(32 * size_t(n));
-    parallel_for(n, [&](int i) { expand_pair_at(ca.data(), cb.data(), pairs.data(), out.data(), i); });
-  }
 
   MinMax min_reduce(const std::vector<MinMax>& in) override { return fold_min(in); }
 

@@ -36,6 +36,10 @@ struct ClResident : Resident {
   std::vector<ClMem> links, parent_first;
 };
 
+struct ClPairTables : PairTables {
+  ClMem a, b, ca, cb;
+};
+
 class OpenClBackend : public Backend {
  public:
   OpenClBackend(cl_platform_id platform, cl_device_id device) : device_(device) {
@@ -142,13 +146,31 @@ class OpenClBackend : public Backend {
     read(r.nodes, nodes, t.nnodes);
   }
 
-  void box_pairs_minmax(const std::vector<Box>& a, const std::vector<Box>& b, const std::vector<int>& pairs,
-                        std::vector<MinMax>& out) override {
+  std::unique_ptr<PairTables> hold_pair_tables(const std::vector<Box>& a, const std::vector<Box>& b,
+                                               const std::vector<int>& ca, const std::vector<int>& cb) override {
+    auto t = std::make_unique<ClPairTables>();
+    t->a = upload(a);
+    t->b = upload(b);
+    t->ca = upload(ca);
+    t->cb = upload(cb);
+    return t;
+  }
+
+  void box_pairs_minmax(const PairTables& held, const std::vector<int>& pairs, std::vector<MinMax>& out) override {
+    const auto& t = static_cast<const ClPairTables&>(held);
     const size_t n = pairs.size() / 2;
     if (fault("query")) check(CL_OUT_OF_RESOURCES, "clEnqueueNDRangeKernel(box_pairs_minmax)");  // test hook
-    ClMem ba = upload(a), bb = upload(b), p = upload(pairs), o = alloc(sizeof(MinMax) * n);
-    run("box_pairs_minmax", n, ba, bb, p, o, int(n));
+    ClMem p = upload(pairs), o = alloc(sizeof(MinMax) * n);
+    run("box_pairs_minmax", n, t.a, t.b, p, o, int(n));
     read(o, out, n);
+  }
+
+  void expand_pairs(const PairTables& held, const std::vector<int>& pairs, std::vector<int>& out) override {
+    const auto& t = static_cast<const ClPairTables&>(held);
+    const size_t n = pairs.size() / 2;
+    ClMem p = upload(pairs), o = alloc(32 * sizeof(int) * n);
+    run("expand_pairs", n, t.ca, t.cb, p, o, int(n));
+    read(o, out, 32 * n);
   }
 
   void point_boxes_minmax(const Box& point, const std::vector<Box>& boxes, const std::vector<int>& index,
@@ -158,13 +180,6 @@ class OpenClBackend : public Backend {
     read(o, out, index.size());
   }
 
-  void expand_pairs(const std::vector<int>& ca, const std::vector<int>& cb, const std::vector<int>& pairs,
-                    std::vector<int>& out) override {
-    const size_t n = pairs.size() / 2;
-    ClMem a = upload(ca), b = upload(cb), p = upload(pairs), o = alloc(32 * sizeof(int) * n);
-    run("expand_pairs", n, a, b, p, o, int(n));
-    read(o, out, 32 * n);
-  }
 
   MinMax min_reduce(const std::vector<MinMax>& in) override {
     const size_t groups = std::clamp<size_t>((in.size() + kLocalSize - 1) / kLocalSize, 1, 64);
