@@ -16,6 +16,7 @@
 #include "compute_util.h"
 #include "fits.h"
 #include "query/continuum.h"
+#include "query/patch.h"
 
 namespace clearance::test {
 
@@ -128,6 +129,37 @@ TEST(Continuum, TriangleFloorsHoldOnSamples) {
     }
   }
   EXPECT_GT(positive, 1000);
+}
+
+TEST(Continuum, PatchFloorsAskedAboveALevelAgreeWithTheWholeScan) {
+  // A patch against a whole surface with `needed`: either the full floor, or 0 where the
+  // full floor is at or below `needed` (one of its points lies that near already).
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> c(-4, 4), k(0, 0.3);
+  Analytic cylinder, sphere, plane;
+  cylinder.kind = Analytic::Kind::cylinder; cylinder.origin = {1, 0, 0}; cylinder.axis = {0, 0, 1}; cylinder.radius = 2;
+  sphere.kind = Analytic::Kind::sphere; sphere.origin = {0, 1, -1}; sphere.radius = 2.5;
+  plane.kind = Analytic::Kind::plane; plane.origin = {0.3, -0.2, 1}; plane.axis = {0, 0.6, 0.8};
+  int skipped = 0, kept = 0;
+  for (int n = 0; n < 3000; ++n) {
+    Patch p;
+    const Vec3 o{c(rng), c(rng), c(rng)};
+    for (Vec3& x : p.corner) x = o + 0.25 * Vec3{c(rng), c(rng), c(rng)};
+    p.k = k(rng);
+    for (const Analytic* a : {&cylinder, &sphere, &plane}) {
+      const double full = patch_surface_floor(p, *a, kIdentity);
+      const double needed = full + 0.5 * c(rng);
+      const double asked = patch_surface_floor(p, *a, kIdentity, needed);
+      if (asked == full) ++kept;
+      else {
+        ++skipped;
+        EXPECT_EQ(asked, 0.0);
+        EXPECT_LE(full, needed);
+      }
+    }
+  }
+  EXPECT_GT(skipped, 500);
+  EXPECT_GT(kept, 500);
 }
 
 TEST(Continuum, RegionFloorsHoldOnTheTrimmedRegion) {

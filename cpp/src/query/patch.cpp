@@ -131,8 +131,15 @@ double patch_lower_bound(const Patch& a, const Patch& b, double margin, double c
   return std::max(0.0, best - margin);
 }
 
-double patch_surface_floor(const Patch& p, const Analytic& s, const compute::Motion& m) {
+double patch_surface_floor(const Patch& p, const Analytic& s, const compute::Motion& m, double needed) {
   if (s.kind == Analytic::Kind::none) return 0.0;
+  const double grow = p.k + (p.clip ? p.clip->radius : 0.0);
+  // The floor is at most the distance of any point of the pieces (a hair of rounding
+  // apart): where one lies within `needed`, the floor cannot pass it.
+  if (needed > -INFINITY && (!p.clip || !p.clip->empty())) {
+    const Vec3& one = p.clip ? p.clip->points.front() : p.corner[0];
+    if (point_floor(s, m, one) * (1 + 1e-9) - grow <= needed) return 0.0;
+  }
   double low = INFINITY;
   if (p.clip) {
     p.clip->each_triangle([&](const Vec3* t) { low = std::min(low, triangle_floor(s, m, t)); });
@@ -141,7 +148,7 @@ double patch_surface_floor(const Patch& p, const Analytic& s, const compute::Mot
     for (const auto& x : t) low = std::min(low, triangle_floor(s, m, x));
   }
   if (!std::isfinite(low)) return 0.0;  // no piece: the pair's other bounds say so
-  return std::max(0.0, low - p.k - (p.clip ? p.clip->radius : 0.0));
+  return std::max(0.0, low - grow);
 }
 
 int split_patch(const Body& body, const Patch& p, Patch out[4]) {

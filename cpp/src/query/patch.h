@@ -50,8 +50,10 @@ double patch_lower_bound(const Patch& a, const Patch& b, double margin, double c
 
 // A lower bound of the distance from the patch's surface to the whole elementary
 // surface `s` placed by `m` (query/continuum.h triangle_floor over its pieces, less
-// K and the trims' allowance); 0 when s is not a plane, cylinder or sphere.
-double patch_surface_floor(const Patch& p, const Analytic& s, const compute::Motion& m);
+// K and the trims' allowance); 0 when s is not a plane, cylinder or sphere. A caller
+// with no use for a floor at or below `needed` saves the scan over the pieces where
+// one of the patch's points already lies that near the surface (0 comes back).
+double patch_surface_floor(const Patch& p, const Analytic& s, const compute::Motion& m, double needed = -INFINITY);
 
 // The four quarters of a face patch, each with K / 4 (eq. 4: K scales with the
 // cell size squared); quarters culled by the trims are left out. A free edge's

@@ -106,10 +106,12 @@ void Refinement::offer_corners(const Pair& p) {
 }
 
 // Each patch against the other face's whole elementary surface, if it has one.
-double Refinement::surface_floor(const Patch& x, const Patch& y) const {
+double Refinement::surface_floor(const Patch& x, const Patch& y, double needed) const {
   double f = 0;
-  if (y.face >= 0) f = patch_surface_floor(x, q_.B.body()->model.faces[y.face].analytic, q_.B.body()->placement);
-  if (x.face >= 0) f = std::max(f, patch_surface_floor(y, q_.A.body()->model.faces[x.face].analytic, q_.A.body()->placement));
+  const double need = needed + q_.margin;
+  if (y.face >= 0) f = patch_surface_floor(x, q_.B.body()->model.faces[y.face].analytic, q_.B.body()->placement, need);
+  if (x.face >= 0)
+    f = std::max(f, patch_surface_floor(y, q_.A.body()->model.faces[x.face].analytic, q_.A.body()->placement, std::max(need, f)));
   return f - q_.margin;
 }
 
@@ -120,7 +122,9 @@ double Refinement::bound(const Patch& x, const Patch& y, double floor) const {
   if (floor > settles) return floor;
   const double patches = std::max(patch_lower_bound(x, y, q_.margin, cutoff, settles), floor);
   if (!q_.floors.any() || patches > settles) return patches;  // settled or pruned: nothing more to learn
-  return std::max(patches, surface_floor(x, y));
+  // A floor at or below the patches' bound raises nothing (one that raises it without
+  // settling the pair still counts: it settles the pair's children once `upper` drops).
+  return std::max(patches, surface_floor(x, y, patches));
 }
 
 // On the thread pool; the corners where a pair can still beat the best after. Each

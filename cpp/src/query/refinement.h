@@ -39,7 +39,8 @@ class Refinement {
   // Lower bounds of list[from..], then their corners' upper bounds.
   void bound_pairs(std::vector<Pair>& list, size_t from);
   double bound(const Patch& x, const Patch& y, double floor) const;
-  double surface_floor(const Patch& x, const Patch& y) const;
+  // Only floors above `needed` are asked for (patch_surface_floor).
+  double surface_floor(const Patch& x, const Patch& y, double needed) const;
   void offer_corners(const Pair& p);
   void polish(const Pair& p);
   // One round's quarters of the open pairs (indices into pairs_); the next pairs.
