@@ -118,4 +118,30 @@ TEST(Broadphase, KeepsEveryFacePairNearerThanItsUpperBound) {
   EXPECT_GT(pruned, checked / 4) << "the broadphase pruned little";
 }
 
+// Queries through the broadphase (DistanceRequest::broadphase_face_pairs = 0) and with
+// every face pair as a root certify the same distance, body to body and point to body.
+TEST(Broadphase, QueriesThroughItAgreeWithAllFacePairs) {
+  const auto bodies = picked_bodies();
+  std::mt19937 rng(6);
+  DistanceRequest through, all;
+  through.broadphase_face_pairs = 0;
+  all.broadphase_face_pairs = 1L << 40;
+  for (const auto& a : bodies)
+    for (const auto& b : bodies) {
+      if (a == b) continue;
+      set_placement(*b, random_motion(rng, 40));
+      const DistanceResult x = distance(*a, *b, through), y = distance(*a, *b, all);
+      EXPECT_GT(x.stats.broadphase_pairs, 0);
+      EXPECT_EQ(y.stats.broadphase_pairs, 0);
+      EXPECT_TRUE(x.tolerance_reached && y.tolerance_reached);
+      EXPECT_LE(x.lower, y.upper);
+      EXPECT_LE(y.lower, x.upper);
+      const Vec3 p{double(rng() % 50) - 25, double(rng() % 50) - 25, double(rng() % 50) - 25};
+      const DistanceResult px = distance(p, *b, through), py = distance(p, *b, all);
+      EXPECT_GT(px.stats.broadphase_pairs, 0);
+      EXPECT_LE(px.lower, py.upper);
+      EXPECT_LE(py.lower, px.upper);
+    }
+}
+
 }  // namespace clearance::test

@@ -25,10 +25,14 @@ struct DistanceRequest {
   // lower >= 2 tolerance passes, clear of touching; touching is the classification's.)
   double minimum_clearance = -1;
   std::function<bool()> cancelled;    // polled between levels and rounds: true stops with the interval so far
+  // Above this many face pairs, the face-level broadphase (the faces' trees of boxes)
+  // picks the root pairs of the hierarchy traversal; up to it, every face pair is one,
+  // which costs less (two boxes of 6 faces: 36 root pairs against 49 tree pairs and 23
+  // roots). 917_fusee's 62001 face pairs become about 2000 tree pairs and 73 roots.
+  long broadphase_face_pairs = 1024;
   // Above this many face pairs, voxel pairing (paper sec. 5.4) picks the candidate face
-  // pairs first; up to it, all root pairs go to the hierarchy in one launch, which is
-  // cheaper: a box pair costs about 10 ns on a CPU core, so 163 x 163 faces
-  // (NIST_MBE_PMI_5) take 1-2 ms there against 8-12 ms of voxel pairing.
+  // pairs instead (1 << 20: bodies of a thousand faces each); the broadphase up to it
+  // is cheaper: NIST_MBE_PMI_5's 163 x 163 faces take 8-12 ms of voxel pairing.
   long voxel_face_pairs = 1 << 20;
   // Traversal levels of fewer node pairs run on the CPU backend whatever the bodies'
   // device: a device launch costs more than they do (PoCL: 0.2-1 ms a launch; the CPU

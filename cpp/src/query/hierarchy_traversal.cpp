@@ -130,17 +130,21 @@ class HierarchyTraversal final : public PairTraversal {
   std::vector<int> expanded_;
 };
 
-// The root pairs: the face pairs the broadphase keeps (query/broadphase.h), or, for two
-// bodies of many faces, the voxel pairing's candidates (sec. 5.4), pruned against the
-// best distance of the faces' real points.
+// The root pairs (DistanceRequest::broadphase_face_pairs, voxel_face_pairs): every face
+// pair for bodies of few faces, the face pairs the broadphase keeps (query/broadphase.h),
+// or, for two bodies of many faces, the voxel pairing's candidates (sec. 5.4), pruned
+// against the best distance of the faces' real points.
 std::vector<int> root_pairs(Query& q) {
   const auto ra = q.A.roots(), rb = q.B.roots();
   if (ra.empty() || rb.empty()) throw InputError("a body has no face left inside its trims");
   const Body *a = q.A.body(), *b = q.B.body();
-  if (!a || !b || long(ra.size()) * long(rb.size()) <= q.req.voxel_face_pairs) return broadphase_face_pairs(q);
+  const long face_pairs = long(ra.size()) * long(rb.size());
   std::vector<int> pairs;
+  if (face_pairs > q.req.broadphase_face_pairs && (!a || !b || face_pairs <= q.req.voxel_face_pairs))
+    return broadphase_face_pairs(q);
   for (int x : ra)
     for (int y : rb) pairs.insert(pairs.end(), {x, y});
+  if (!a || !b || face_pairs <= q.req.voxel_face_pairs) return pairs;
   const auto tv = Query::Clock::now();
   q.best.offer_reps(pairs, nullptr);
   pairs.clear();
