@@ -317,11 +317,14 @@ def main(results, compute_txt, out_dir):
     if big:
         target(f"cold: preparation + first query of a {big[0]}-face solid pair (s) <= 0.3", big[1], 0.3)
     md += ["", "Where a target is missed, the stage table and the pairs bounded above say what dominates. "
-           "Profiled (perf) on the solid pairs at about 2 ms: the traversal's box pairs, a third of a query where a "
-           "body has many faces (62001 root pairs on 917_fusee, 26569 on NIST_MBE_PMI_5, every one bounded before "
-           "any can be dropped), the refinement's patch bounds (separating axes and the pieces' hull distances) "
-           "and the witness search (Newton, 0.1-0.7 ms). Against BRepExtrema the median is set by CrankArm and "
-           "wrenchnut, where BRepExtrema itself takes 17-180 ms: 300x there would need queries of 0.06-0.6 ms.", ""]
+           "Profiled (perf) on wrenchnut, with NIST_MBE_PMI_5 the slowest solid pair (about 2 ms): the refinement is half a query, "
+           "and the boundary pieces' hull distances (convex_gap) are half of that, then the separating axes and "
+           "the quarters' surface points and trim clips; the traversal is a third, its deep levels of "
+           "8000-10000 box pairs near the minimum (both cases), where the axis-aligned boxes of tilted cells overlap; the "
+           "witness search (Newton) is the rest, 0.15-0.3 ms. The first level no longer dominates where a body "
+           "has many faces: the face-level broadphase hands 917_fusee 73 root pairs of its 62001 face pairs. "
+           "Against BRepExtrema the median is set by CrankArm and wrenchnut, where BRepExtrema itself takes "
+           "16-180 ms: 300x there would need queries of 0.05-0.6 ms, 2-4x below today's 1-2 ms.", ""]
     if compute:
         md += ["## Compute layer (clearance_bench)", "", "```", compute.strip(), "```", ""]
     with open(os.path.join(out_dir, "REPORT.md"), "w") as f:
