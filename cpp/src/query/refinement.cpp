@@ -10,10 +10,8 @@ namespace clearance {
 
 namespace {
 
-// Pairs polished from their centres per round: the most promising, by lower bound. Of 8,
-// the last four gained little (wrenchnut, fusee: the same pairs bounded, 25% less time
-// in Newton with 4).
-constexpr size_t kPolishesPerRound = 4;
+// Pairs polished from their centres per round: the most promising, by lower bound.
+constexpr size_t kPolishesPerRound = 8;
 // Leaf pairs from which the discs' test goes first: fewer are bounded as fast by the
 // patches' own separating axes as the discs' two passes would part them (Table 3's
 // 66-665 leaf pairs took 4% longer with them, wrenchnut's 5015-7096 30% less).
