@@ -103,7 +103,9 @@ TEST(Broadphase, KeepsEveryFacePairNearerThanItsUpperBound) {
           for (int y : B.roots()) {
             ++checked;
             const compute::MinMax mm = compute::box_box_minmax(a->placed[x], b->placed[y]);
-            if (mm.min <= upper) EXPECT_TRUE(kept.count({x, y})) << "root pair " << x << "/" << y << " within the cutoff";
+            if (mm.min <= upper) {
+              EXPECT_TRUE(kept.count({x, y})) << "root pair " << x << "/" << y << " within the cutoff";
+            }
             if (!kept.count({x, y})) {
               ++pruned;
               const int fa = A.face_of_node(x), fb = B.face_of_node(y);
