@@ -58,7 +58,9 @@ TEST(Broadphase, FaceTreeHoldsEveryFaceOnceInEnclosingBoxes) {
     for (int k = 0; k < 3; ++k) {
       set_placement(*body, random_motion(rng, 40));
       const FaceTree& t = body->face_tree;
-      const std::vector<int> roots = BodySide(*body).roots();
+      std::vector<int> roots;  // each face's root whose box holds something (a kept leaf)
+      for (const FaceGrid& g : body->grids)
+        if (!compute::box_is_empty(body->placed[g.level_offset.back()])) roots.push_back(g.level_offset.back());
       ASSERT_EQ(t.leaves, int(roots.size()));
       deep += t.leaves > 4;
       std::multiset<int> reached;

@@ -11,20 +11,17 @@ namespace clearance {
 
 using compute::Box;
 
+std::vector<int> Side::roots() const {
+  const FaceTree& t = face_tree();
+  return {t.root.begin(), t.root.begin() + t.leaves};
+}
+
 Box Side::world_box() const {
-  Box all = compute::empty_box();
-  for (int r : roots()) all = compute::box_union(all, boxes()[r]);
-  return all;
+  const FaceTree& t = face_tree();
+  return t.root.empty() ? compute::empty_box() : t.boxes[t.top()];
 }
 
 // --- a body ---
-
-std::vector<int> BodySide::roots() const {
-  std::vector<int> r;
-  for (const FaceGrid& g : b_.grids)
-    if (!compute::box_is_empty(b_.placed[g.level_offset.back()])) r.push_back(g.level_offset.back());
-  return r;
-}
 
 int BodySide::face_of_node(int n) const {
   int lo = 0, hi = int(b_.grids.size()) - 1;

@@ -23,10 +23,10 @@ class Side {
   // The nodes: placed boxes, and four children per node (-1: a leaf).
   virtual const std::vector<compute::Box>& boxes() const = 0;
   virtual const std::vector<int>& children() const = 0;
-  // The root of each face that kept a point inside its trims.
-  virtual std::vector<int> roots() const = 0;
-  // Those roots as the leaves of the broadphase's tree (query/face_tree.h).
+  // The faces' roots in a tree of their own (query/face_tree.h): its leaves are the root
+  // of each face that kept a point inside its trims.
   virtual const FaceTree& face_tree() const = 0;
+  std::vector<int> roots() const;
   // The face under node n (index into model.faces), -1 for the point.
   virtual int face_of_node(int n) const = 0;
   // A real point under node n inside the trims, with its face and parameters, or false.
@@ -58,7 +58,8 @@ class Side {
   // The final witness's element: the vertex or edge of its face it sits on, if any.
   virtual void name_element(Witness& w) const = 0;
 
-  // The world box of everything on this side (the union of its faces' root boxes).
+  // The world box of everything on this side: the union of its faces' root boxes, the
+  // face tree's top box.
   compute::Box world_box() const;
 };
 
@@ -68,7 +69,6 @@ class BodySide final : public Side {
   const Body* body() const override { return &b_; }
   const std::vector<compute::Box>& boxes() const override { return b_.placed; }
   const std::vector<int>& children() const override { return b_.tables.children; }
-  std::vector<int> roots() const override;
   const FaceTree& face_tree() const override { return b_.face_tree; }
   int face_of_node(int n) const override;
   bool rep(int n, Vec3& out, int& face, Vec2& st) const override;
@@ -99,7 +99,6 @@ class PointSide final : public Side {
   const Body* body() const override { return nullptr; }
   const std::vector<compute::Box>& boxes() const override { return box_; }
   const std::vector<int>& children() const override { return children_; }
-  std::vector<int> roots() const override { return {0}; }
   const FaceTree& face_tree() const override { return tree_; }
   int face_of_node(int) const override { return -1; }
   bool rep(int, Vec3& out, int& face, Vec2&) const override;
