@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "compute/kernel_types.h"
+#include "query/body.h"
 
 namespace clearance {
 
@@ -12,19 +13,15 @@ Vec3 unit_normal(const CellDisc& d) {
   return (1.0 / norm(n)) * n;
 }
 
-std::vector<CellDisc> cell_discs(const compute::BodyTables& t, const std::vector<double>& points,
-                                 const std::vector<uint8_t>& classes, const std::vector<float>& k) {
+std::vector<CellDisc> cell_discs(const Body& b) {
+  const compute::BodyTables& t = b.tables;
   std::vector<CellDisc> out(t.ncells, CellDisc{});
-  for (const compute::FaceTable& f : t.faces)
-    for (int li = 0; li < f.nu * f.nv; ++li) {
+  for (int fi = 0; fi < int(t.faces.size()); ++fi)
+    for (int li = 0; li < t.faces[fi].nu * t.faces[fi].nv; ++li) {
+      const compute::FaceTable& f = t.faces[fi];
       const int c = f.cell + li;
-      if (classes[c] == CELL_OUTSIDE) continue;
-      const int i = li / f.nv, j = li % f.nv;
-      Vec3 p[4];
-      for (int q = 0; q < 4; ++q) {
-        const double* g = points.data() + 3 * (f.grid + (i + q / 2) * (f.nv + 1) + j + q % 2);
-        p[q] = {g[0], g[1], g[2]};
-      }
+      if (b.classes[c] == CELL_OUTSIDE) continue;
+      const std::array<Vec3, 4> p = cell_geometry(b, fi, li).corner;
       CellDisc& d = out[c];
       const Vec3 m = 0.25 * (p[0] + p[1] + p[2] + p[3]);
       d.m[0] = m.x; d.m[1] = m.y; d.m[2] = m.z;
@@ -41,7 +38,7 @@ std::vector<CellDisc> cell_discs(const compute::BodyTables& t, const std::vector
       }
       // K (float, and the motion's rounding on top, as the patches'), the grid points'
       // own rounding, and a hair for this arithmetic.
-      const double grow = double(k[4 * c + 3]) * (1 + 1e-7) + double(f.eval_margin) + 1e-13 * (norm(m) + r);
+      const double grow = double(b.k[4 * c + 3]) * (1 + 1e-7) + double(f.eval_margin) + 1e-13 * (norm(m) + r);
       const bool finite = std::isfinite(h + r + grow + norm(m));
       d.h = finite ? compute::round_up(h + grow) : INFINITY;
       d.r = finite ? compute::round_up(r + grow) : INFINITY;

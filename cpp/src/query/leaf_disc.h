@@ -7,7 +7,6 @@
 // a pair becomes patches.
 #pragma once
 
-#include <cstdint>
 #include <vector>
 
 #include "clearance/vec.h"
@@ -21,9 +20,11 @@ struct CellDisc {
   float h, r;   // rounded up
 };
 
-// One per cell (an outside cell's is left zero: it has no leaf).
-std::vector<CellDisc> cell_discs(const compute::BodyTables& t, const std::vector<double>& points,
-                                 const std::vector<uint8_t>& classes, const std::vector<float>& k);
+class Body;
+
+// One per cell of the body, from its grid points and K (an outside cell's is left zero:
+// it has no leaf).
+std::vector<CellDisc> cell_discs(const Body& b);
 
 // The disc of a leaf in the world: its centre placed, its normal in the body frame, and
 // the placement (nullptr: the identity, a query point's).

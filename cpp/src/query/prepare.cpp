@@ -97,7 +97,7 @@ void run_device_stages(Body& b, std::shared_ptr<compute::Backend> backend) {
   times.classify = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   b.backend->leaf_cells(b.tables, b.points, b.classes, b.k, b.nodes);
-  b.discs = cell_discs(b.tables, b.points, b.classes, b.k);
+  b.discs = cell_discs(b);
   times.leaves = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   b.backend->build_parents(b.tables, b.nodes);
@@ -287,16 +287,13 @@ void set_placement(Body& body, const std::array<double, 12>& motion) {
   if (body.tables.ncells < kDeviceMinRefitCells && body.backend != host) {
     host->refit(body.tables, *host->make_resident(body.tables, body.points, body.classes, body.k, body.pieces), motion,
                 placed);
-    body.placed.swap(placed);
-    refit_face_tree(body.face_tree, body.placed);
-    body.placement = motion;
-    return;
-  }
-  try {
-    body.backend->refit(body.tables, *body.resident, motion, placed);
-  } catch (const DeviceError& e) {
-    if (!fall_back_to_cpu(body, e.what())) throw;
-    body.backend->refit(body.tables, *body.resident, motion, placed);
+  } else {
+    try {
+      body.backend->refit(body.tables, *body.resident, motion, placed);
+    } catch (const DeviceError& e) {
+      if (!fall_back_to_cpu(body, e.what())) throw;
+      body.backend->refit(body.tables, *body.resident, motion, placed);
+    }
   }
   body.placed.swap(placed);
   refit_face_tree(body.face_tree, body.placed);
