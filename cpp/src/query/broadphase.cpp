@@ -31,18 +31,13 @@ class FaceBroadphase final : public PairTraversal {
   }
 
   void prune(const std::vector<int>& pairs, const std::vector<MinMax>& mm, std::vector<int>& kept) override {
-    q_.level_backend(pairs.size() / 2).compact_below(mm, pairs, compute::round_up(q_.cutoff()), kept);
+    tables_.below_cutoff(pairs, mm, kept);
   }
 
   bool is_leaf_pair(int a, int b) const override { return a < a_.leaves && b < b_.leaves; }
   void on_leaf(int a, int b) override { out_.insert(out_.end(), {a_.root[a], b_.root[b]}); }
 
-  void children(const std::vector<int>& inner, std::vector<int>& out) override {
-    tables_.expand_pairs(inner, expanded_);
-    out.clear();
-    for (size_t i = 0; i < expanded_.size(); i += 2)
-      if (expanded_[i] >= 0) out.insert(out.end(), {expanded_[i], expanded_[i + 1]});
-  }
+  void children(const std::vector<int>& inner, std::vector<int>& out) override { tables_.children(inner, out); }
 
   // Never more pairs than every face with every face, the hierarchy's roots without it.
   bool give_up(const std::vector<int>&) override { return false; }
@@ -52,7 +47,7 @@ class FaceBroadphase final : public PairTraversal {
   const FaceTree &a_, &b_;
   std::vector<int>& out_;
   LevelTables tables_;
-  std::vector<int> reps_, expanded_;
+  std::vector<int> reps_;
 };
 
 }  // namespace

@@ -38,24 +38,9 @@ class HierarchyTraversal final : public PairTraversal {
   bool can_stop(const std::vector<int>& pairs, const std::vector<MinMax>& mm) override {
     UpperBound& best = q_.best;
     best.offer_reps(pairs, &mm);
-    // Boxes that touch within the target: likely contact or interference. Newton from the
-    // real points under the nearest pair finds where the faces meet, and the query stops
-    // at once (below) instead of refining down to the leaves.
-    // Of the pairs that touch, the one whose real points are nearest: where many boxes
-    // touch (a part moved into its copy), the first of them is as likely as not to lead
-    // Newton to a distant local minimum.
-    if (best.d > q_.target) {
-      long at = -1;
-      double nearest = INFINITY;
-      Vec3 qa, qb;
-      for (size_t i = 0; i < mm.size(); ++i)
-        if (mm[i].min <= q_.target && q_.A.rep_point(pairs[2 * i], qa) && q_.B.rep_point(pairs[2 * i + 1], qb) &&
-            norm(qa - qb) < nearest) {
-          nearest = norm(qa - qb);
-          at = long(i);
-        }
-      if (at >= 0) best.polish_nodes(pairs[2 * at], pairs[2 * at + 1]);
-    }
+    // Boxes that touch within the target: Newton finds where the faces meet, and the
+    // query stops at once (below) instead of refining down to the leaves.
+    if (best.d > q_.target) best.polish_touching(pairs, mm, q_.target);
     // The upper bound first: Newton from the best pair of real points so far, once per
     // level where that pair improved. Grid points stand a cell's size off the minimum;
     // the polished pair is at it, and the deeper levels prune against that.
@@ -76,7 +61,7 @@ class HierarchyTraversal final : public PairTraversal {
   }
 
   void prune(const std::vector<int>& pairs, const std::vector<MinMax>& mm, std::vector<int>& kept) override {
-    q_.level_backend(pairs.size() / 2).compact_below(mm, pairs, compute::round_up(q_.cutoff()), kept);
+    tables_.below_cutoff(pairs, mm, kept);
     if (!q_.floors.any()) return;
     // Pairs whose faces' continuum settles them (within the target of `upper`) leave.
     const double target = q_.target;
@@ -99,12 +84,7 @@ class HierarchyTraversal final : public PairTraversal {
   bool is_leaf_pair(int a, int b) const override { return children_a_[4 * a] < 0 && children_b_[4 * b] < 0; }
   void on_leaf(int a, int b) override { out_.leaf_pairs.insert(out_.leaf_pairs.end(), {a, b}); }
 
-  void children(const std::vector<int>& inner, std::vector<int>& out) override {
-    tables_.expand_pairs(inner, expanded_);
-    out.clear();
-    for (size_t i = 0; i < expanded_.size(); i += 2)
-      if (expanded_[i] >= 0) out.insert(out.end(), {expanded_[i], expanded_[i + 1]});
-  }
+  void children(const std::vector<int>& inner, std::vector<int>& out) override { tables_.children(inner, out); }
 
   bool give_up(const std::vector<int>& next) override {
     const StopReason why = long(next.size() / 2) > q_.traversal_cap ? StopReason::traversal_pair_cap : q_.interrupted();
@@ -127,7 +107,6 @@ class HierarchyTraversal final : public PairTraversal {
   LevelTables tables_;
   double polished_best_ = INFINITY;  // best.d after the last witness search
   std::unordered_map<long, int> witness_tries_;
-  std::vector<int> expanded_;
 };
 
 // The root pairs (DistanceRequest::broadphase_face_pairs, voxel_face_pairs): every face
@@ -139,12 +118,12 @@ std::vector<int> root_pairs(Query& q) {
   if (ra.empty() || rb.empty()) throw InputError("a body has no face left inside its trims");
   const Body *a = q.A.body(), *b = q.B.body();
   const long face_pairs = long(ra.size()) * long(rb.size());
+  const bool voxels = a && b && face_pairs > q.req.voxel_face_pairs;
+  if (!voxels && face_pairs > q.req.broadphase_face_pairs) return broadphase_face_pairs(q);
   std::vector<int> pairs;
-  if (face_pairs > q.req.broadphase_face_pairs && (!a || !b || face_pairs <= q.req.voxel_face_pairs))
-    return broadphase_face_pairs(q);
   for (int x : ra)
     for (int y : rb) pairs.insert(pairs.end(), {x, y});
-  if (!a || !b || face_pairs <= q.req.voxel_face_pairs) return pairs;
+  if (!voxels) return pairs;
   const auto tv = Query::Clock::now();
   q.best.offer_reps(pairs, nullptr);
   pairs.clear();

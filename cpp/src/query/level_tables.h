@@ -1,7 +1,8 @@
 // Both sides' boxes and children tables for the levels of one traversal, held on each
 // backend a level runs on (Query::level_backend: the host for small levels, the bodies'
 // device for large ones), each at the first level that runs there: a device takes the
-// hierarchies once per traversal, not once per level.
+// hierarchies once per traversal, not once per level. A level's three steps, on the
+// backend its size picks: box distances, the pairs below the cutoff, their children.
 #pragma once
 
 #include <memory>
@@ -22,9 +23,17 @@ class LevelTables {
     compute::Backend& be = q_.level_backend(pairs.size() / 2);
     be.box_pairs_minmax(on(be), pairs, out);
   }
-  void expand_pairs(const std::vector<int>& pairs, std::vector<int>& out) {
-    compute::Backend& be = q_.level_backend(pairs.size() / 2);
-    be.expand_pairs(on(be), pairs, out);
+  // Pairs whose box distance is at most the query's cutoff, in order.
+  void below_cutoff(const std::vector<int>& pairs, const std::vector<compute::MinMax>& mm, std::vector<int>& kept) {
+    q_.level_backend(pairs.size() / 2).compact_below(mm, pairs, compute::round_up(q_.cutoff()), kept);
+  }
+  // The children pairs of inner pairs (PairTraversal::children).
+  void children(const std::vector<int>& inner, std::vector<int>& out) {
+    compute::Backend& be = q_.level_backend(inner.size() / 2);
+    be.expand_pairs(on(be), inner, expanded_);
+    out.clear();
+    for (size_t i = 0; i < expanded_.size(); i += 2)
+      if (expanded_[i] >= 0) out.insert(out.end(), {expanded_[i], expanded_[i + 1]});
   }
 
  private:
@@ -38,6 +47,7 @@ class LevelTables {
   const std::vector<compute::Box>&a_, &b_;
   const std::vector<int>&ca_, &cb_;
   std::unique_ptr<compute::PairTables> host_, device_;
+  std::vector<int> expanded_;  // 16 slots per inner pair, -1 where unused
 };
 
 }  // namespace clearance

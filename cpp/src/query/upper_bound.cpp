@@ -7,20 +7,26 @@
 
 namespace clearance {
 
+template <class Asked>
+long UpperBound::nearest_reps(const std::vector<int>& pairs, Asked asked, double& dist) const {
+  long at = -1;
+  Vec3 qa, qb;
+  for (size_t i = 0; i < pairs.size() / 2; ++i)
+    if (asked(i, dist) && A.rep_point(pairs[2 * i], qa) && B.rep_point(pairs[2 * i + 1], qb) && norm(qa - qb) < dist) {
+      dist = norm(qa - qb);
+      at = long(i);
+    }
+  return at;
+}
+
 void UpperBound::offer_reps(const std::vector<int>& pairs, const std::vector<compute::MinMax>* mm) {
   double d_best = d;
-  long at = -1;
+  // Pairs whose boxes are as far as the best already cannot beat it.
+  const long at = nearest_reps(pairs, [&](size_t i, double best) { return !mm || (*mm)[i].min < best; }, d_best);
+  if (at < 0) return;
   Vec3 qa, qb;
   int fa, fb;
   Vec2 sa, sb;
-  for (size_t i = 0; i < pairs.size() / 2; ++i) {
-    if (mm && !((*mm)[i].min < d_best)) continue;
-    if (A.rep_point(pairs[2 * i], qa) && B.rep_point(pairs[2 * i + 1], qb) && norm(qa - qb) < d_best) {
-      d_best = norm(qa - qb);
-      at = long(i);
-    }
-  }
-  if (at < 0) return;
   A.rep(pairs[2 * at], qa, fa, sa);
   B.rep(pairs[2 * at + 1], qb, fb, sb);
   offer(d_best, A.witness(fa, sa, qa), B.witness(fb, sb, qb));
@@ -50,6 +56,12 @@ void UpperBound::polish_nodes(int na, int nb) {
   int fa, fb;
   Vec2 sa, sb;
   if (A.rep(na, qa, fa, sa) && B.rep(nb, qb, fb, sb)) polish_from({A.body(), fa, sa, qa}, {B.body(), fb, sb, qb});
+}
+
+void UpperBound::polish_touching(const std::vector<int>& pairs, const std::vector<compute::MinMax>& mm, double within) {
+  double dist = INFINITY;
+  const long at = nearest_reps(pairs, [&](size_t i, double) { return mm[i].min <= within; }, dist);
+  if (at >= 0) polish_nodes(pairs[2 * at], pairs[2 * at + 1]);
 }
 
 void UpperBound::polish_best() { polish_from({A.body(), a.face, a.st, a.point}, {B.body(), b.face, b.st, b.point}); }

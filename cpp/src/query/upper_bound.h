@@ -29,6 +29,11 @@ class UpperBound {
   // good upper bound early is what lets the boxes prune. With box distances `mm`, pairs
   // that cannot beat the best are skipped.
   void offer_reps(const std::vector<int>& pairs, const std::vector<compute::MinMax>* mm);
+  // Boxes that touch within `within` (mm): likely contact or interference. Newton from the
+  // real points of the touching pair whose points are nearest: where many boxes touch (a
+  // part moved into its copy), the first of them is as likely as not to lead Newton to a
+  // distant local minimum.
+  void polish_touching(const std::vector<int>& pairs, const std::vector<compute::MinMax>& mm, double within);
   // Newton from (qa, qb), both kept on their faces; offered when both end there.
   void polish_from(PolishPoint qa, PolishPoint qb);
   // Newton from the real points under node pair (na, nb).
@@ -49,6 +54,11 @@ class UpperBound {
   void continuum_witness(int na, int nb);
 
  private:
+  // Of the pairs i that asked(i, dist) admits, the one whose real points are nearer than
+  // `dist`, which it lowers to theirs; -1 if none.
+  template <class Asked>
+  long nearest_reps(const std::vector<int>& pairs, Asked asked, double& dist) const;
+
   const Side &A, &B;
   DistanceStats& stats_;
   // Where the polishes started, and where they ended, both points: a local minimum of
