@@ -1,6 +1,7 @@
 // Compute-layer benchmark: preparation time per stage for the models in
-// tests/data and ../shared/models, refit time, and box-pair min/max
-// throughput on each backend against the measured arithmetic peak.
+// tests/data and ../shared/models, refit time, box-pair min/max throughput on
+// each backend against the measured arithmetic peak, and the refinement's
+// patch-pair bound throughput on each backend.
 // Also how tight the deviation bound K is: K over the deviation sampled in each
 // cell, per surface type.
 // Usage: clearance_bench [--repeats N] [--models-only | --pairs-only | --tightness-only]
@@ -18,6 +19,7 @@
 #include "brep/read_shape.h"
 #include "compute/select.h"
 #include "query/body.h"
+#include "query/patch.h"
 
 namespace clearance::bench {
 double measure_peak_flops();
@@ -177,6 +179,63 @@ void bench_pairs(int repeats) {
   }
 }
 
+// The refinement's bound of patch pairs (kernels/shared/patch_bound.h) as a round hands
+// them over: flat quads of 0.5 in a 6-wide square on each side, the sides 1 apart, half
+// of them boundary patches with a trim piece, pairs drawn at random, the cutoff at 2
+// (about half the pairs go on their boxes or axes, the rest reach the hulls and pieces).
+void bench_patch_pairs(int repeats) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(-1, 1), unit(0, 1);
+  const int npatches = 4096, npairs = 1 << 18;
+  static const compute::Motion identity{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+  compute::PatchSet sets[2];
+  for (int side = 0; side < 2; ++side)
+    for (int i = 0; i < npatches; ++i) {
+      Patch p;
+      const Vec3 o{3 * u(rng), 3 * u(rng), 1.0 * side + 0.2 * u(rng)};
+      for (Vec3& x : p.corner) x = o + Vec3{0.5 * u(rng), 0.5 * u(rng), 0.05 * u(rng)};
+      p.k = 0.01;
+      p.k_axis = {0.01, 0.01, 0.01};
+      p.frame = &identity;
+      p.face = 0;
+      p.inside = i % 2 == 0;
+      if (!p.inside) {
+        auto clip = std::make_shared<TrimClip>();
+        // The first triangle (c0, c1, c3) less its corner at c3: convex, in order.
+        clip->points = {p.corner[0], p.corner[1], 0.5 * (p.corner[1] + p.corner[3]), 0.5 * (p.corner[0] + p.corner[3])};
+        clip->ends = {4};
+        p.clip = clip;
+      }
+      set_box(p);
+      append_record(p, sets[side]);
+    }
+  std::vector<int> pairs(2 * size_t(npairs));
+  for (auto& p : pairs) p = int(rng() % npatches);
+  const std::vector<double> floors(npairs, 0.0);
+  compute::PatchPairArgs args{};
+  for (int k = 0; k < 9; ++k) args.frame_a[k] = args.frame_b[k] = identity[k];
+  args.margin = 1e-12;
+  args.cutoff = 2.0;
+  args.settles = 1.9;
+  std::printf("\nPatch-pair bound (the refinement's, sec. 5.3), %d pairs per call, median of %d calls, patches held\n",
+              npairs, repeats);
+  std::printf("%-70s %14s %10s\n", "device", "pairs/s", "kept");
+  for (const std::string& d : devices()) {
+    auto be = compute::select_backend(d);
+    const auto held = be->hold_patches(sets[0], sets[1]);
+    std::vector<double> out;
+    be->patch_pair_bounds(*held, pairs, floors, args, out);  // warm, and the patches sent
+    std::vector<double> t;
+    for (int r = 0; r < repeats; ++r) {
+      const double t0 = now();
+      be->patch_pair_bounds(*held, pairs, floors, args, out);
+      t.push_back(now() - t0);
+    }
+    const long kept = std::count_if(out.begin(), out.end(), [&](double x) { return x <= args.cutoff; });
+    std::printf("%-70s %14.3e %9.1f%%\n", be->name().c_str(), npairs / median(t), 100.0 * kept / npairs);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -193,7 +252,10 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    if (pairs) bench_pairs(repeats);
+    if (pairs) {
+      bench_pairs(repeats);
+      bench_patch_pairs(repeats);
+    }
     if (models) bench_models(repeats);
     if (tightness) bench_tightness();
   } catch (const std::exception& e) {

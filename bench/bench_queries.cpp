@@ -8,7 +8,7 @@
 //   --only TEXT  the cases whose name contains TEXT; --ours  our methods only (profiling);
 //   --repeats N  warm queries per placement, for every case (profiling: the queries then
 //                outweigh the preparation in perf's samples);
-//   --device-levels  every traversal level of the OpenCL runs on the device
+//   --device-levels  every traversal level and refinement round of the OpenCL runs on the device
 //                (DistanceRequest::device_min_pairs = 0), where by default only levels
 //                of 65536 pairs or more go there: the device path's own cost
 #include <BRepBndLib.hxx>

@@ -18,8 +18,6 @@ add_library(clearance_core STATIC
   src/query/body_layout.cpp
   src/query/voxel_occupancy.cpp
   src/query/prepare.cpp
-  src/query/triangle_distance.cpp
-  src/query/convex_distance.cpp
   src/query/patch.cpp
   src/query/continuum.cpp
   src/query/trim_index.cpp
@@ -49,6 +47,7 @@ set(KERNEL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/trim_classify.h
   ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/hierarchy.h
   ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/voxels.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/patch_bound.h
   ${CMAKE_CURRENT_SOURCE_DIR}/kernels/grid.cl
   ${CMAKE_CURRENT_SOURCE_DIR}/kernels/cells.cl
   ${CMAKE_CURRENT_SOURCE_DIR}/kernels/hierarchy.cl

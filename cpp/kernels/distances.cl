@@ -4,7 +4,8 @@
  *  expand_pairs:       each pair to its 4x4 children pairs (a leaf stands for itself),
  *                      16 slots per input pair, -1 where a slot is unused;
  *  min_reduce:         per work-group minimum of the mins and of the maxes;
- *  compact_below:      stream compaction of the pairs whose min is <= cutoff. */
+ *  compact_below:      stream compaction of the pairs whose min is <= cutoff;
+ *  patch_pair_bounds:  the refinement's certified lower bound of patch pairs (sec. 5.3). */
 __kernel void box_pairs_minmax(__global const Box* a, __global const Box* b, __global const int* pairs,
                                __global MinMax* out, int n) {
   int i = get_global_id(0);
@@ -54,4 +55,15 @@ __kernel void compact_below(__global const MinMax* mm, __global const int* pairs
   int slot = atomic_inc(count);
   out[2 * slot] = pairs[2 * i];
   out[2 * slot + 1] = pairs[2 * i + 1];
+}
+
+__kernel void patch_pair_bounds(__global const PatchRecord* ra, __global const int* ends_a,
+                                __global const double* points_a, __global const SurfaceRecord* surfaces_a,
+                                __global const PatchRecord* rb, __global const int* ends_b,
+                                __global const double* points_b, __global const SurfaceRecord* surfaces_b,
+                                __global const int* pairs, __global const double* floors, PatchPairArgs args,
+                                __global double* out, int n) {
+  int i = get_global_id(0);
+  if (i >= n) return;
+  patch_pair_bound_at(ra, ends_a, points_a, surfaces_a, rb, ends_b, points_b, surfaces_b, pairs, floors, &args, out, i);
 }

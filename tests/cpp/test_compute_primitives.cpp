@@ -7,6 +7,8 @@
 
 #include "compute_util.h"
 #include "model/elementary_bounds.h"
+#include "query/continuum.h"
+#include "query/patch.h"
 
 namespace clearance::test {
 
@@ -323,6 +325,126 @@ TEST(ComputePrimitives, ExpandReduceCompact) {
     be->compact_below(mm, ip, 3.5f, out);
     EXPECT_EQ(out, want) << d;
   }
+}
+
+}  // namespace clearance::test
+
+namespace clearance::test {
+
+namespace {
+
+// A point of triangle t at barycentric (u, v).
+Vec3 on_triangle(const Vec3* t, double u, double v) { return t[0] + u * (t[1] - t[0]) + v * (t[2] - t[0]); }
+
+// Points on a patch's surface: here the patch is its triangles, or its pieces (K is an
+// over-estimate, which any bound may take).
+std::vector<Vec3> samples(const Patch& p, int n) {
+  std::vector<Vec3> out;
+  auto fill = [&](const Vec3* t) {
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) out.push_back(on_triangle(t, double(i) / n, double(j) / n));
+  };
+  if (p.clip) {
+    p.clip->each_triangle(fill);
+  } else {
+    const Vec3 t[2][3] = {{p.corner[0], p.corner[1], p.corner[3]}, {p.corner[0], p.corner[3], p.corner[2]}};
+    for (const auto& x : t) fill(x);
+  }
+  return out;
+}
+
+}  // namespace
+
+// The refinement's bound of patch pairs (kernels/shared/patch_bound.h): the same on both
+// backends, at or below the sampled distance of the two patches' surfaces (flat quads,
+// some clipped to a piece inside one triangle, side b's on a plane that its face names),
+// and not far below it where K is 0.
+TEST(ComputePrimitives, PatchPairBounds) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-1, 1), unit(0, 1);
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  const compute::Motion ra{c, -s, 0, s, c, 0, 0, 0, 1, 0, 0, 0}, rb{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+  auto make = [&](bool on_plane, const compute::Motion* frame) {
+    Patch p;
+    const Vec3 o{3 * u(rng), 3 * u(rng), on_plane ? 0.0 : 1 + 2 * unit(rng)};
+    for (Vec3& x : p.corner) x = o + Vec3{0.6 * u(rng), 0.6 * u(rng), on_plane ? 0.0 : 0.3 * u(rng)};
+    p.k = rng() % 3 == 0 ? 0.0 : 0.05 * unit(rng);
+    p.k_axis = {p.k, p.k, p.k};
+    p.frame = frame;
+    p.face = on_plane ? 0 : -1;
+    p.inside = rng() % 2 == 0;
+    if (!p.inside) {  // a piece inside the first triangle, at a few of its points
+      auto clip = std::make_shared<TrimClip>();
+      const Vec3 t[3] = {p.corner[0], p.corner[1], p.corner[3]};
+      const int n = 1 + int(rng() % 3);
+      for (int k = 0; k < n; ++k) {
+        double a = unit(rng), b = unit(rng);
+        if (a + b > 1) { a = 1 - a; b = 1 - b; }
+        clip->points.push_back(on_triangle(t, a, b));
+      }
+      clip->ends = {n};
+      p.clip = clip;
+    }
+    set_box(p);
+    return p;
+  };
+  std::vector<Patch> pa, pb;
+  compute::PatchSet sa, sb;
+  for (int i = 0; i < 40; ++i) {
+    pa.push_back(make(false, &ra));
+    append_record(pa.back(), sa);
+    pb.push_back(make(true, &rb));
+    append_record(pb.back(), sb);
+  }
+  Analytic plane;  // side b's face 0: the plane z = 0, on which its patches lie
+  plane.kind = Analytic::Kind::plane;
+  plane.axis = {0, 0, 1};
+  sb.surfaces = {surface_record(plane, rb)};
+  std::vector<int> pairs;
+  std::vector<double> floors;
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j) {
+      pairs.insert(pairs.end(), {i, j});
+      floors.push_back((i + j) % 17 == 0 ? 100.0 : 0.0);  // a floor that settles the pair stands
+    }
+  compute::PatchPairArgs args{};
+  for (int k = 0; k < 9; ++k) { args.frame_a[k] = ra[k]; args.frame_b[k] = rb[k]; }
+  args.margin = 1e-12;
+  args.cutoff = args.settles = INFINITY;
+  args.surfaces = 1;
+  std::vector<std::vector<double>> results;
+  for (const std::string& d : available_devices()) {
+    const auto be = compute::select_backend(d);
+    std::vector<double> out;
+    be->patch_pair_bounds(*be->hold_patches(sa, sb), pairs, floors, args, out);
+    results.push_back(out);
+  }
+  std::vector<double> without;  // the patches' bound alone, without the plane's floor
+  args.surfaces = 0;
+  const auto cpu = compute::select_backend("cpu");
+  cpu->patch_pair_bounds(*cpu->hold_patches(sa, sb), pairs, floors, args, without);
+  int tight = 0, floored = 0;
+  for (size_t n = 0; n < floors.size(); ++n) {
+    const Patch &x = pa[pairs[2 * n]], &y = pb[pairs[2 * n + 1]];
+    const double got = results[0][n];
+    for (size_t d = 1; d < results.size(); ++d) ASSERT_NEAR(results[d][n], got, 1e-12 * (1 + got)) << n;
+    if (floors[n] > 0) {
+      ASSERT_EQ(got, floors[n]);
+      continue;
+    }
+    double sampled = INFINITY;
+    for (const Vec3& p : samples(x, 16))
+      for (const Vec3& q : samples(y, 16)) sampled = std::min(sampled, norm(p - q));
+    ASSERT_LE(got, sampled + 1e-12) << n;
+    ASSERT_GE(got, without[n]) << n;
+    floored += got > without[n];
+    if (x.k == 0 && y.k == 0) {
+      ASSERT_GE(got, sampled - 0.15) << n;  // the samples' spacing
+      ++tight;
+    }
+  }
+  EXPECT_GT(tight, 50);
+  EXPECT_GT(floored, 10);
 }
 
 }  // namespace clearance::test

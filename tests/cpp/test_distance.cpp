@@ -305,29 +305,36 @@ TEST(Distance, BundledSolidsAgainstMovedCopies) {
   EXPECT_GE(placements, 50);
 }
 
-// Every level of both traversals on the OpenCL device (device_min_pairs = 0), whose
-// tables each backend holds once per traversal: the same certified intervals as on
-// the host, at placements that move the bodies between queries.
-TEST(Distance, DeviceLevelsAgreeWithTheHost) {
+// Every level of both traversals and every refinement round on the OpenCL device
+// (device_min_pairs = 0), whose tables each backend holds once per traversal and whose
+// patches once per refinement: the same certified intervals as on the host, at
+// placements that move the bodies between queries.
+TEST(Distance, DeviceLevelsAndRoundsAgreeWithTheHost) {
   if (list_devices().devices.size() < 2) GTEST_SKIP() << "no OpenCL device here";
   const auto shapes = generated_shapes();
   const Model a = brep::model_from_shape(shapes[0].shape), b = brep::model_from_shape(shapes[7].shape);
   const auto da = prepare_on(a, "opencl"), db = prepare_on(b, "opencl");
   const auto ca = prepare_on(a, "cpu"), cb = prepare_on(b, "cpu");
-  DistanceRequest on_device;
+  DistanceRequest on_device, on_host;
   on_device.device_min_pairs = 0;
+  on_device.tolerance = on_host.tolerance = 1e-9 * (a.size + b.size);  // tight: the patches split
+  long rounds = 0;
   std::mt19937 rng(4);
   for (int k = 0; k < 4; ++k) {
     const compute::Motion m = random_motion(rng, 0.8 * (a.size + b.size));
     set_placement(*db, m);
     set_placement(*cb, m);
-    const DistanceResult x = distance(*da, *db, on_device), y = distance(*ca, *cb);
+    const DistanceResult x = distance(*da, *db, on_device), y = distance(*ca, *cb, on_host);
     EXPECT_TRUE(x.tolerance_reached && y.tolerance_reached) << k;
     EXPECT_LE(x.lower, y.upper) << k;
     EXPECT_LE(y.lower, x.upper) << k;
     EXPECT_NEAR(x.upper, y.upper, x.tolerance) << k;
     EXPECT_GT(x.stats.pairs_per_level.size(), 1u) << "the traversal went below its first level";
+    EXPECT_GT(x.stats.pairs_bounded, 0) << k;
+    EXPECT_EQ(x.stats.pairs_bounded, y.stats.pairs_bounded) << k;
+    rounds += x.stats.refinements;
   }
+  EXPECT_GT(rounds, 0) << "the refinement split on the device";
 }
 
 // Needs ../shared/models beside the checkout; skipped without it.

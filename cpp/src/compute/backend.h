@@ -24,6 +24,23 @@ struct PairTables {
   virtual ~PairTables() = default;
 };
 
+// The patches of one side of a refinement, flattened (kernels/shared/patch_bound.h):
+// records, their pieces' ends and points, and the side's faces' elementary surfaces,
+// placed. Patches grow round by round; a record, once appended, stays as it is.
+struct PatchSet {
+  std::vector<PatchRecord> records;
+  std::vector<int> ends;       // absolute indices into points / 3
+  std::vector<double> points;  // 3 per point
+  std::vector<SurfaceRecord> surfaces;  // per face of the side's body (none for a point)
+};
+
+// Two patch sets held where the backend computes, for the rounds of one refinement: a
+// call sends only what the sets gained since the last one. The sets must outlive the
+// holder.
+struct HeldPatches {
+  virtual ~HeldPatches() = default;
+};
+
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -52,6 +69,11 @@ class Backend {
   virtual void expand_pairs(const PairTables& t, const std::vector<int>& pairs, std::vector<int>& out) = 0;
   virtual void point_boxes_minmax(const Box& point, const std::vector<Box>& boxes, const std::vector<int>& index,
                                   std::vector<MinMax>& out) = 0;
+  // The refinement's bound (patch_pair_bound) of patch pairs (a0, b0, a1, b1, ...) of the
+  // held sets, as they are now, with their face pairs' floors (one per pair).
+  virtual std::unique_ptr<HeldPatches> hold_patches(const PatchSet& a, const PatchSet& b) = 0;
+  virtual void patch_pair_bounds(HeldPatches& held, const std::vector<int>& pairs, const std::vector<double>& floors,
+                                 const PatchPairArgs& args, std::vector<double>& out) = 0;
   virtual MinMax min_reduce(const std::vector<MinMax>& in) = 0;  // min of the mins, min of the maxes
   // Pairs whose min <= cutoff, in input order.
   virtual void compact_below(const std::vector<MinMax>& mm, const std::vector<int>& pairs, float cutoff,

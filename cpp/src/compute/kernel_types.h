@@ -15,4 +15,5 @@ namespace clearance::compute {
 #include "shared/trim_classify.h"
 #include "shared/hierarchy.h"
 #include "shared/voxels.h"
+#include "shared/patch_bound.h"
 }  // namespace clearance::compute

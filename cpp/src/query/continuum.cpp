@@ -31,7 +31,7 @@ double tilt(const Vec3& a, const Vec3& b, double& s) {
 double to_line(const Vec3& p, const Vec3& o, const Vec3& d) { return norm(cross(p - o, d)); }
 
 // A cone's signed offset across its generators at distance rho from the axis and
-// height z above the apex: 1-Lipschitz, 0 on the face's nappe.
+// height z above the apex: 1-Lipschitz, 0 on the face's nappe (as surface_point_floor's).
 double cone_offset(const Analytic& a, double rho, double z) {
   return rho * std::cos(a.angle) - a.nappe * z * std::sin(a.angle);
 }
@@ -78,26 +78,27 @@ double continuum_floor(const Analytic& a0, const compute::Motion& ma, const Anal
   return std::max(0.0, floor - slack) * (1 - 1e-12);
 }
 
-double point_floor(const Analytic& a0, const compute::Motion& ma, const Vec3& p) {
-  const Analytic a = placed(a0, ma);
-  double d = 0;
-  switch (a.kind) {
-    case Kind::plane: d = std::fabs(dot(a.axis, p - a.origin)); break;
-    case Kind::cylinder: d = std::fabs(to_line(p, a.origin, a.axis) - a.radius); break;
-    case Kind::sphere: d = std::fabs(norm(p - a.origin) - a.radius); break;
-    case Kind::torus: {  // distance to the core circle, less the minor radius
-      const double z = dot(a.axis, p - a.origin), rho = to_line(p, a.origin, a.axis);
-      d = std::fabs(std::hypot(rho - a.radius, z) - a.minor);
-      break;
-    }
-    case Kind::cone: {  // the 1-Lipschitz offset h, 0 on the face's nappe
-      const double z = dot(a.axis, p - a.origin), rho = to_line(p, a.origin, a.axis);
-      d = std::fabs(cone_offset(a, rho, z));
-      break;
-    }
-    case Kind::none: return 0.0;
-  }
-  return d * (1 - 1e-12);
+compute::SurfaceRecord surface_record(const Analytic& a0, const compute::Motion& m) {
+  static_assert(int(Kind::none) == SURFACE_NONE && int(Kind::plane) == SURFACE_PLANE &&
+                    int(Kind::cylinder) == SURFACE_CYLINDER && int(Kind::sphere) == SURFACE_SPHERE &&
+                    int(Kind::cone) == SURFACE_CONE && int(Kind::torus) == SURFACE_TORUS,
+                "the kernels' surface kinds are Analytic's");
+  const Analytic a = placed(a0, m);
+  compute::SurfaceRecord r{};
+  r.origin[0] = a.origin.x; r.origin[1] = a.origin.y; r.origin[2] = a.origin.z;
+  r.axis[0] = a.axis.x; r.axis[1] = a.axis.y; r.axis[2] = a.axis.z;
+  r.radius = a.radius;
+  r.minor = a.minor;
+  r.angle = a.angle;
+  r.kind = int(a.kind);
+  r.nappe = a.nappe;
+  return r;
+}
+
+double point_floor(const Analytic& a, const compute::Motion& ma, const Vec3& p) {
+  if (a.kind == Kind::none) return 0.0;
+  const compute::SurfaceRecord s = surface_record(a, ma);
+  return compute::surface_point_floor(&s, d3_of(p));
 }
 
 bool nearest_on_surface(const Analytic& a0, const compute::Motion& ma, const Vec3& q, Vec3& out) {
@@ -144,35 +145,11 @@ bool nearest_on_surface(const Analytic& a0, const compute::Motion& ma, const Vec
   }
 }
 
-double triangle_floor(const Analytic& a0, const compute::Motion& ma, const Vec3 tri[3]) {
-  if (a0.kind != Kind::plane && a0.kind != Kind::cylinder && a0.kind != Kind::sphere) return 0.0;
-  const Analytic a = placed(a0, ma);
-  double lo = 0, hi = 0;  // the range of the distance function over the triangle
-  if (a.kind == Kind::plane) {
-    double h[3];
-    for (int k = 0; k < 3; ++k) h[k] = dot(a.axis, tri[k] - a.origin);
-    const double hmin = std::min({h[0], h[1], h[2]}), hmax = std::max({h[0], h[1], h[2]});
-    return (hmin > 0 ? hmin : hmax < 0 ? -hmax : 0.0) * (1 - 1e-12);
-  }
-  if (a.kind == Kind::sphere) {
-    lo = point_triangle_distance(a.origin, tri[0], tri[1], tri[2]);
-    for (int k = 0; k < 3; ++k) hi = std::max(hi, norm(tri[k] - a.origin));
-  } else {  // cylinder: the triangle seen along the axis, against the axis' point
-    Vec3 q[3];
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 w = tri[k] - a.origin;
-      q[k] = w - dot(w, a.axis) * a.axis;
-      hi = std::max(hi, norm(q[k]));
-    }
-    // The axis' point inside the projected triangle: r reaches 0 there.
-    const double s0 = dot(cross(q[0], q[1]), a.axis), s1 = dot(cross(q[1], q[2]), a.axis), s2 = dot(cross(q[2], q[0]), a.axis);
-    const bool inside = (s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0);
-    lo = inside ? 0.0 : INFINITY;
-    const Vec3 zero{};
-    for (int k = 0; k < 3 && lo > 0; ++k) lo = std::min(lo, segment_segment_distance(zero, zero, q[k], q[(k + 1) % 3]));
-  }
-  const double d = lo > a.radius ? lo - a.radius : hi < a.radius ? a.radius - hi : 0.0;
-  return d * (1 - 1e-12);
+double triangle_floor(const Analytic& a, const compute::Motion& ma, const Vec3 tri[3]) {
+  if (a.kind != Kind::plane && a.kind != Kind::cylinder && a.kind != Kind::sphere) return 0.0;
+  const compute::SurfaceRecord s = surface_record(a, ma);
+  const compute::D3 t[3] = {d3_of(tri[0]), d3_of(tri[1]), d3_of(tri[2])};
+  return compute::surface_triangle_floor(&s, t);
 }
 
 namespace {

@@ -11,6 +11,7 @@
 
 #include "clearance/model.h"
 #include "compute/body_tables.h"
+#include "compute/kernel_types.h"
 
 namespace clearance {
 
@@ -20,6 +21,10 @@ namespace clearance {
 // scale), and its effect over the scene is taken off the bound.
 double continuum_floor(const Analytic& a, const compute::Motion& ma, const Analytic& b, const compute::Motion& mb,
                        double scale, double magnitude);
+
+// Surface a placed by m, for the kernels (kernels/shared/patch_bound.h), which compute
+// the point and triangle floors below.
+compute::SurfaceRecord surface_record(const Analytic& a, const compute::Motion& m);
 
 // For a point: its distance to the whole surface a (placed by ma), a lower bound of
 // its distance to any face on it (a point at a sphere's centre, on a cylinder's axis).

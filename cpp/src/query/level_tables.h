@@ -1,5 +1,5 @@
 // Both sides' boxes and children tables for the levels of one traversal, held on each
-// backend a level runs on (Query::level_backend: the host for small levels, the bodies'
+// backend a level runs on (Query::backend_for: the host for small levels, the bodies'
 // device for large ones), each at the first level that runs there: a device takes the
 // hierarchies once per traversal, not once per level. A level's three steps, on the
 // backend its size picks: box distances, the pairs below the cutoff, their children.
@@ -20,16 +20,16 @@ class LevelTables {
       : q_(q), a_(a), b_(b), ca_(children_a), cb_(children_b) {}
 
   void box_pairs_minmax(const std::vector<int>& pairs, std::vector<compute::MinMax>& out) {
-    compute::Backend& be = q_.level_backend(pairs.size() / 2);
+    compute::Backend& be = q_.backend_for(pairs.size() / 2);
     be.box_pairs_minmax(on(be), pairs, out);
   }
   // Pairs whose box distance is at most the query's cutoff, in order.
   void below_cutoff(const std::vector<int>& pairs, const std::vector<compute::MinMax>& mm, std::vector<int>& kept) {
-    q_.level_backend(pairs.size() / 2).compact_below(mm, pairs, compute::round_up(q_.cutoff()), kept);
+    q_.backend_for(pairs.size() / 2).compact_below(mm, pairs, compute::round_up(q_.cutoff()), kept);
   }
   // The children pairs of inner pairs (PairTraversal::children).
   void children(const std::vector<int>& inner, std::vector<int>& out) {
-    compute::Backend& be = q_.level_backend(inner.size() / 2);
+    compute::Backend& be = q_.backend_for(inner.size() / 2);
     be.expand_pairs(on(be), inner, expanded_);
     out.clear();
     for (size_t i = 0; i < expanded_.size(); i += 2)

@@ -6,8 +6,10 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "clearance/vec.h"
+#include "compute/backend.h"
 #include "query/body.h"
 #include "query/trim_clip.h"
 
@@ -37,22 +39,21 @@ bool clip_patch(const Body& body, Patch& p);
 // The placed point of body b's face fi at (s, t), in body then world frame.
 Vec3 placed_point(const Body& b, int fi, double s, double t);
 
-// Certified lower bound of the distance between the surfaces of two patches:
-// max(distance of their enlarged corner boxes, separating axes, and then for
-// boundary patches the distance of their pieces inside the trims less K and the
-// trims' allowance, for the others their corners' hulls' and triangles' distance
-// less both K; 0), less a rounding margin. Pairs whose cheaper bounds already
-// exceed `cutoff` skip the rest. A bound at `enough` settles a pair for the caller
-// (it is refined no further): the cheaper bounds that reach it, or that fall far
-// short of it, are returned without the triangles'.
-double patch_lower_bound(const Patch& a, const Patch& b, double margin, double cutoff = INFINITY,
-                         double enough = INFINITY);
+// The patch flattened onto the end of `set`, for the backends' certified lower bound of
+// a patch pair (kernels/shared/patch_bound.h patch_pair_lower): boxes, separating axes,
+// the hulls and triangles of the corners or, for a boundary patch, of its pieces inside
+// the trims, less K and the trims' allowance.
+void append_record(const Patch& p, compute::PatchSet& set);
+
+// The faces' elementary surfaces of body b (none: a query point), placed, for the same.
+std::vector<compute::SurfaceRecord> surface_records(const Body* b);
 
 // A lower bound of the distance from the patch's surface to the whole elementary
 // surface `s` placed by `m` (query/continuum.h triangle_floor over its pieces, less
 // K and the trims' allowance); 0 when s is not a plane, cylinder or sphere. A caller
 // with no use for a floor at or below `needed` saves the scan over the pieces where
-// one of the patch's points already lies that near the surface (0 comes back).
+// one of the patch's points already lies that near the surface (0 comes back). The
+// refinement's pairs take it in their bound on the backends; this is the host's.
 double patch_surface_floor(const Patch& p, const Analytic& s, const compute::Motion& m, double needed = -INFINITY);
 
 // The four quarters of a face patch, each with K / 4 (eq. 4: K scales with the

@@ -81,7 +81,7 @@ StopReason Query::interrupted() const {
   return StopReason::none;
 }
 
-compute::Backend& Query::level_backend(size_t pairs) const {
+compute::Backend& Query::backend_for(size_t pairs) const {
   return long(pairs) < req.device_min_pairs ? *host : *backend;
 }
 

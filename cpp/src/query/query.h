@@ -60,8 +60,8 @@ struct Query {
   bool out_of_time() const;
   // The time limit or the caller's cancellation, or none.
   StopReason interrupted() const;
-  // The backend for a level of this many pairs.
-  compute::Backend& level_backend(size_t pairs) const;
+  // The backend for a batch of this many pairs (a traversal level, a refinement round).
+  compute::Backend& backend_for(size_t pairs) const;
   double seconds() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
 };
 

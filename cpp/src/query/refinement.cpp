@@ -16,6 +16,8 @@ constexpr size_t kPolishesPerRound = 8;
 // patches' own separating axes as the discs' two passes would part them (Table 3's
 // 66-665 leaf pairs took 4% longer with them, wrenchnut's 5015-7096 30% less).
 constexpr size_t kDiscPairs = 1024;
+// Pairs bounded on the host between two looks at the clock: a few milliseconds.
+constexpr size_t kSlicePairs = 4096;
 
 // A patch's size for the split: its corners' spread and its deviation.
 double extent(const Patch& p) {
@@ -73,19 +75,23 @@ Refinement::Refinement(Query& q, const std::vector<int>& leaf_pairs) : q_(q) {
     if (patch_b[ib[i]] < 0) { patch_b[ib[i]] = int(used_b.size()); used_b.push_back(nb[ib[i]]); }
     pairs_.push_back({patch_a[ia[i]], patch_b[ib[i]], 0});
   }
-  make_patches(q.A, used_a, pa_);
-  make_patches(q.B, used_b, pb_);
+  sa_.surfaces = surface_records(q.A.body());
+  sb_.surfaces = surface_records(q.B.body());
+  make_patches(q.A, used_a, pa_, sa_);
+  make_patches(q.B, used_b, pb_, sb_);
   bound_pairs(pairs_, 0);
   double low = INFINITY;
   for (const Pair& p : pairs_)
     if (p.lower < low) { low = p.lower; theorem_k_ = pa_[p.a].k + pb_[p.b].k; }
 }
 
-void Refinement::make_patches(const Side& s, const std::vector<int>& nodes, std::vector<Patch>& store) {
+void Refinement::make_patches(const Side& s, const std::vector<int>& nodes, std::vector<Patch>& store,
+                              compute::PatchSet& set) {
   store.resize(nodes.size());
   compute::run_chunks(int(nodes.size()), 16, [&](int begin, int end) {
     for (int k = begin; k < end; ++k) store[k] = s.leaf_patch(nodes[k]);
   });
+  for (const Patch& p : store) append_record(p, set);
 }
 
 void Refinement::offer_corners(const Pair& p) {
@@ -105,47 +111,67 @@ void Refinement::offer_corners(const Pair& p) {
   }
 }
 
-// Each patch against the other face's whole elementary surface, if it has one.
-double Refinement::surface_floor(const Patch& x, const Patch& y, double needed) const {
-  double f = 0;
-  const double need = needed + q_.margin;
-  if (y.face >= 0) f = patch_surface_floor(x, q_.B.body()->model.faces[y.face].analytic, q_.B.body()->placement, need);
-  if (x.face >= 0)
-    f = std::max(f, patch_surface_floor(y, q_.A.body()->model.faces[x.face].analytic, q_.A.body()->placement, std::max(need, f)));
-  return f - q_.margin;
+size_t Refinement::bound_on_backend(const std::vector<int>& pairs, const std::vector<double>& floors,
+                                    std::vector<double>& out) {
+  const size_t n = floors.size();
+  compute::Backend& be = q_.backend_for(n);
+  const bool host = &be == q_.host.get();
+  std::unique_ptr<compute::HeldPatches>& held = host ? held_host_ : held_device_;
+  if (!held) held = be.hold_patches(sa_, sb_);
+  compute::PatchPairArgs args{};
+  const Body *a = q_.A.body(), *b = q_.B.body();
+  for (int k = 0; k < 9; ++k) {
+    args.frame_a[k] = a ? a->placement[k] : 0.0;
+    args.frame_b[k] = b ? b->placement[k] : 0.0;
+  }
+  args.margin = q_.margin;
+  args.cutoff = q_.cutoff();
+  args.settles = args.cutoff - q_.target;
+  args.surfaces = q_.floors.any();
+  // A device takes the batch whole: a launch costs more than a look at the clock saves.
+  const size_t slice = host ? kSlicePairs : n;
+  out.resize(n);
+  std::vector<int> part_pairs;
+  std::vector<double> part_floors, got;
+  size_t done = 0;
+  while (done < n && !q_.out_of_time()) {
+    const size_t m = std::min(slice, n - done);
+    part_pairs.assign(pairs.begin() + 2 * done, pairs.begin() + 2 * (done + m));
+    part_floors.assign(floors.begin() + done, floors.begin() + done + m);
+    be.patch_pair_bounds(*held, part_pairs, part_floors, args, got);
+    std::copy(got.begin(), got.end(), out.begin() + done);
+    done += m;
+  }
+  return done;
 }
 
-// A pair's bound: its continuum's (`floor`) when that settles it, else the best of all.
-// Pure: pairs are bounded on the thread pool, with `best` as it was before the batch.
-double Refinement::bound(const Patch& x, const Patch& y, double floor) const {
-  const double cutoff = q_.cutoff(), settles = cutoff - q_.target;
-  if (floor > settles) return floor;
-  const double patches = std::max(patch_lower_bound(x, y, q_.margin, cutoff, settles), floor);
-  if (!q_.floors.any() || patches > settles) return patches;  // settled or pruned: nothing more to learn
-  // A floor at or below the patches' bound raises nothing (one that raises it without
-  // settling the pair still counts: it settles the pair's children once `upper` drops).
-  return std::max(patches, surface_floor(x, y, patches));
-}
-
-// On the thread pool; the corners where a pair can still beat the best after. Each
-// pair keeps at least its parent's bound, and all of them keep that once the time
-// limit has passed.
+// The face pairs' floors on the host (cached per face pair), the pairs they leave open
+// on a backend (kernels/shared/patch_bound.h patch_pair_bound), with `best` as it was
+// before the batch; the corners where a pair can still beat it after. Every pair keeps
+// at least its parent's bound, and those the time limit leaves unbounded just that.
 void Refinement::bound_pairs(std::vector<Pair>& list, size_t from) {
   const int n = int(list.size() - from);
-  std::vector<double> floors_of(n);  // the continua's, cached per face pair: taken here, not in the pool
-  const double needed = q_.cutoff() - q_.target + q_.margin;
-  for (int i = 0; i < n; ++i) floors_of[i] = q_.floors(pa_[list[from + i].a].face, pb_[list[from + i].b].face, needed);
-  std::atomic<long> bounded{0};
-  std::atomic<bool> late{false};
-  compute::run_chunks(n, 8, [&](int begin, int end) {
-    if (late || q_.out_of_time()) { late = true; return; }
-    for (int i = begin; i < end; ++i) {
-      Pair& p = list[from + i];
-      p.lower = std::max(p.lower, bound(pa_[p.a], pb_[p.b], floors_of[i]));
+  const double settles = q_.cutoff() - q_.target;
+  std::vector<int> asked, at;  // the patch pairs the floors leave open, and their places in list
+  std::vector<double> floors;
+  for (int i = 0; i < n; ++i) {
+    Pair& p = list[from + i];
+    const double floor = q_.floors(pa_[p.a].face, pb_[p.b].face, settles + q_.margin);
+    if (floor > settles) {  // a continuum settles it
+      p.lower = std::max(p.lower, floor);
+      continue;
     }
-    bounded += end - begin;
-  });
-  q_.res.stats.pairs_bounded += bounded;
+    asked.insert(asked.end(), {p.a, p.b});
+    floors.push_back(floor);
+    at.push_back(i);
+  }
+  std::vector<double> bound;
+  const size_t done = bound_on_backend(asked, floors, bound);
+  for (size_t k = 0; k < done; ++k) {
+    Pair& p = list[from + at[k]];
+    p.lower = std::max(p.lower, bound[k]);
+  }
+  q_.res.stats.pairs_bounded += long(n - at.size() + done);
   for (int i = 0; i < n; ++i) offer_corners(list[from + i]);
 }
 
@@ -227,7 +253,10 @@ void Refinement::split(const std::vector<int>& open) {
   for (Split& x : splits) {
     std::vector<Patch>& store = x.side_a ? pa_ : pb_;
     x.first = int(store.size());
-    for (int k = 0; k < x.n; ++k) store.push_back(x.q[k]);
+    for (int k = 0; k < x.n; ++k) {
+      store.push_back(x.q[k]);
+      append_record(x.q[k], x.side_a ? sa_ : sb_);
+    }
   }
   std::vector<Pair> next;
   std::vector<char> is_open(pairs_.size(), 0);

@@ -3,9 +3,12 @@
 // both K, and the cheaper bounds of query/patch.h); each round quarters the patches of
 // the pairs still open (K / 4), bounds the children and prunes those above `upper`,
 // until upper - lower <= tolerance, a decision, or a cap. The patch corners and
-// Newton from the most promising pairs' centres lower `upper` as it goes.
+// Newton from the most promising pairs' centres lower `upper` as it goes. A round's
+// pair bounds are one call of the backend its size picks, on the patches flattened
+// (compute::PatchSet) and held there for the whole refinement.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "query/patch.h"
@@ -34,13 +37,14 @@ class Refinement {
     int a, b;      // patches of each side
     double lower;  // certified lower bound of their distance
   };
-  // The leaf patches of these nodes of one side.
-  void make_patches(const Side& s, const std::vector<int>& nodes, std::vector<Patch>& store);
+  // The leaf patches of these nodes of one side, into its patches and their records.
+  void make_patches(const Side& s, const std::vector<int>& nodes, std::vector<Patch>& store, compute::PatchSet& set);
   // Lower bounds of list[from..], then their corners' upper bounds.
   void bound_pairs(std::vector<Pair>& list, size_t from);
-  double bound(const Patch& x, const Patch& y, double floor) const;
-  // Only floors above `needed` are asked for (patch_surface_floor).
-  double surface_floor(const Patch& x, const Patch& y, double needed) const;
+  // The bounds of patch pairs (a0, b0, ...) with their face pairs' floors, on the backend
+  // a batch this size picks, in slices between which the time limit is looked at; how
+  // many were bounded before it passed comes back.
+  size_t bound_on_backend(const std::vector<int>& pairs, const std::vector<double>& floors, std::vector<double>& out);
   void offer_corners(const Pair& p);
   void polish(const Pair& p);
   // One round's quarters of the open pairs (indices into pairs_); the next pairs.
@@ -48,6 +52,8 @@ class Refinement {
 
   Query& q_;
   std::vector<Patch> pa_, pb_;  // patches of each side
+  compute::PatchSet sa_, sb_;   // the same, flattened for the backends' bound
+  std::unique_ptr<compute::HeldPatches> held_host_, held_device_;
   std::vector<Pair> pairs_;
   double lower_ = 0, theorem_k_ = 0;
 };

@@ -120,6 +120,34 @@ class CpuBackend : public Backend {
   }
 
 
+  struct HostPatches : HeldPatches {
+    const PatchSet *a, *b;
+  };
+
+  std::unique_ptr<HeldPatches> hold_patches(const PatchSet& a, const PatchSet& b) override {
+    auto t = std::make_unique<HostPatches>();
+    t->a = &a; t->b = &b;
+    return t;
+  }
+
+  // A pair's bound takes 0.3-10 us: small chunks keep both threads busy on a round of a
+  // few hundred pairs.
+  void patch_pair_bounds(HeldPatches& held, const std::vector<int>& pairs, const std::vector<double>& floors,
+                         const PatchPairArgs& args, std::vector<double>& out) override {
+    const auto& t = static_cast<const HostPatches&>(held);
+    const PatchSet &a = *t.a, &b = *t.b;
+    const int n = int(pairs.size() / 2);
+    out.resize(n);
+    parallel_for(
+        n,
+        [&](int i) {
+          patch_pair_bound_at(a.records.data(), a.ends.data(), a.points.data(), a.surfaces.data(), b.records.data(),
+                              b.ends.data(), b.points.data(), b.surfaces.data(), pairs.data(), floors.data(), &args,
+                              out.data(), i);
+        },
+        8);
+  }
+
   MinMax min_reduce(const std::vector<MinMax>& in) override { return fold_min(in); }
 
   void compact_below(const std::vector<MinMax>& mm, const std::vector<int>& pairs, float cutoff,

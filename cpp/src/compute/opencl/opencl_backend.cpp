@@ -30,6 +30,18 @@ struct LocalBytes {
 
 class OpenClBackend;
 
+// A device copy of a host vector that only grows: the tail since the last sync is
+// written, and the buffer is made anew (twice the size) when it is full.
+struct GrownBuffer {
+  ClMem mem;
+  size_t capacity = 0, synced = 0;  // bytes
+};
+
+struct ClHeldPatches : HeldPatches {
+  const PatchSet *a, *b;
+  GrownBuffer ra, ea, pa, sa, rb, eb, pb, sb;
+};
+
 struct ClResident : Resident {
   ClMem faces, cell_first, points, classes, k, piece_first, piece_points, piece_grow, nodes, motion;
   int has_pieces = 0;
@@ -181,6 +193,25 @@ class OpenClBackend : public Backend {
   }
 
 
+  std::unique_ptr<HeldPatches> hold_patches(const PatchSet& a, const PatchSet& b) override {
+    auto t = std::make_unique<ClHeldPatches>();
+    t->a = &a; t->b = &b;
+    return t;
+  }
+
+  void patch_pair_bounds(HeldPatches& held, const std::vector<int>& pairs, const std::vector<double>& floors,
+                         const PatchPairArgs& args, std::vector<double>& out) override {
+    auto& t = static_cast<ClHeldPatches&>(held);
+    const size_t n = pairs.size() / 2;
+    if (fault("query")) check(CL_OUT_OF_RESOURCES, "clEnqueueNDRangeKernel(patch_pair_bounds)");  // test hook
+    sync(t.ra, t.a->records); sync(t.ea, t.a->ends); sync(t.pa, t.a->points); sync(t.sa, t.a->surfaces);
+    sync(t.rb, t.b->records); sync(t.eb, t.b->ends); sync(t.pb, t.b->points); sync(t.sb, t.b->surfaces);
+    ClMem p = upload(pairs), f = upload(floors), o = alloc(sizeof(double) * n);
+    run("patch_pair_bounds", n, t.ra.mem, t.ea.mem, t.pa.mem, t.sa.mem, t.rb.mem, t.eb.mem, t.pb.mem, t.sb.mem, p, f,
+        args, o, int(n));
+    read(o, out, n);
+  }
+
   MinMax min_reduce(const std::vector<MinMax>& in) override {
     const size_t groups = std::clamp<size_t>((in.size() + kLocalSize - 1) / kLocalSize, 1, 64);
     ClMem i = upload(in), partial = alloc(sizeof(MinMax) * groups);
@@ -233,6 +264,22 @@ class OpenClBackend : public Backend {
     run_sized("min_reduce", kLocalSize, d, zero, d, LocalBytes{sizeof(MinMax) * kLocalSize});
     run_sized("compact_below", kLocalSize, d, d, f, d, d, zero);
     run_sized("voxel_ranges", kLocalSize, d, d, grid, d, zero);
+    run_sized("patch_pair_bounds", kLocalSize, d, d, d, d, d, d, d, d, d, d, PatchPairArgs{}, d, zero);
+  }
+
+  template <class T>
+  void sync(GrownBuffer& g, const std::vector<T>& v) {
+    const size_t bytes = sizeof(T) * v.size();
+    if (!g.mem || bytes > g.capacity) {
+      g.capacity = std::max<size_t>(2 * bytes, 4096);
+      g.mem = alloc(g.capacity);
+      g.synced = 0;
+    }
+    if (bytes > g.synced)
+      check(clEnqueueWriteBuffer(queue_.get(), g.mem.get(), CL_TRUE, g.synced, bytes - g.synced,
+                                 reinterpret_cast<const char*>(v.data()) + g.synced, 0, nullptr, nullptr),
+            "clEnqueueWriteBuffer(patches)");
+    g.synced = bytes;
   }
 
   void parents_on_device(const BodyTables& t, ClMem& nodes, std::vector<ClMem>& links, std::vector<ClMem>& firsts) {
