@@ -206,7 +206,6 @@ void bench_patch_pairs(int repeats) {
         clip->ends = {4};
         p.clip = clip;
       }
-      set_box(p);
       append_record(p, sets[side]);
     }
   std::vector<int> pairs(2 * size_t(npairs));

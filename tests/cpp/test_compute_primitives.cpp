@@ -385,7 +385,6 @@ TEST(ComputePrimitives, PatchPairBounds) {
       clip->ends = {n};
       p.clip = clip;
     }
-    set_box(p);
     return p;
   };
   std::vector<Patch> pa, pb;

@@ -304,7 +304,6 @@ typedef struct {
   double cutoff;                 /* pairs above it go: their bound need not be known closer */
   double settles;                /* a bound at it settles the pair: the refinement goes no further */
   int surfaces;                  /* both sides have elementary faces: the patches' floors count */
-  int unused;
 } PatchPairArgs;
 
 /* Piece j of patch p: its first point and its vertex count. */
@@ -455,6 +454,12 @@ FN double patch_pair_lower(GLOBAL const PatchRecord* a, GLOBAL const int* ends_a
 
 FN double to_line(D3 p, D3 o, D3 d) { return d3_norm(d3_cross(d3_sub(p, o), d)); }
 
+/* A cone's signed offset across its generators at distance rho from the axis and height
+ * z above the apex (half angle `angle`, nappe +-1): 1-Lipschitz, 0 on the face's nappe. */
+FN double cone_offset(double angle, int nappe, double rho, double z) {
+  return rho * cos(angle) - nappe * z * sin(angle);
+}
+
 /* A point's distance to the whole surface: a lower bound of its distance to any face on
  * it (a point at a sphere's centre, on a cylinder's axis). */
 FN double surface_point_floor(GLOBAL const SurfaceRecord* a, D3 p) {
@@ -471,7 +476,7 @@ FN double surface_point_floor(GLOBAL const SurfaceRecord* a, D3 p) {
     d = fabs(hypot(rho - a->radius, z) - a->minor);
   } else if (a->kind == SURFACE_CONE) { /* the 1-Lipschitz offset across the generators, 0 on the face's nappe */
     const double z = d3_dot(n, d3_sub(p, o)), rho = to_line(p, o, n);
-    d = fabs(rho * cos(a->angle) - a->nappe * z * sin(a->angle));
+    d = fabs(cone_offset(a->angle, a->nappe, rho, z));
   } else {
     return 0.0;
   }

@@ -30,12 +30,6 @@ double tilt(const Vec3& a, const Vec3& b, double& s) {
 // Distance from point p to the line through o along unit d.
 double to_line(const Vec3& p, const Vec3& o, const Vec3& d) { return norm(cross(p - o, d)); }
 
-// A cone's signed offset across its generators at distance rho from the axis and
-// height z above the apex: 1-Lipschitz, 0 on the face's nappe (as surface_point_floor's).
-double cone_offset(const Analytic& a, double rho, double z) {
-  return rho * std::cos(a.angle) - a.nappe * z * std::sin(a.angle);
-}
-
 }  // namespace
 
 double continuum_floor(const Analytic& a0, const compute::Motion& ma, const Analytic& b0, const compute::Motion& mb,
@@ -225,7 +219,7 @@ double region_floor(const Face& f, const compute::Motion& mf, const Analytic& ot
   // sphere, the offset across the generators rho cos(a) - n z sin(a) and 0 for a cone.
   auto value = [&](double rho) {
     if (other.kind == Kind::sphere) return std::hypot(h, rho);
-    if (other.kind == Kind::cone) return cone_offset(other, rho, z);
+    if (other.kind == Kind::cone) return compute::cone_offset(other.angle, other.nappe, rho, z);
     return rho;
   };
   const double level = other.kind == Kind::cone ? 0.0 : other.radius;

@@ -13,17 +13,6 @@ Vec3 placed_point(const Body& b, int fi, double s, double t) {
   return place(b.placement, evaluate(b.model.faces[fi].surface, s, t));
 }
 
-void set_box(Patch& p) {
-  Vec3 lo = p.corner[0], hi = p.corner[0];
-  for (const Vec3& c : p.corner) {
-    lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
-    hi = max(hi, c);
-  }
-  const Vec3 e{p.k, p.k, p.k};
-  p.lo = lo - e;
-  p.hi = hi + e;
-}
-
 bool clip_patch(const Body& body, Patch& p) {
   if (p.inside || p.face < 0) return true;
   p.clip = std::make_shared<const TrimClip>(clip_to_trims(body.trims[p.face], p.s0, p.s1, p.t0, p.t1, p.corner));
@@ -35,8 +24,16 @@ void append_record(const Patch& p, compute::PatchSet& set) {
   for (int i = 0; i < 4; ++i) {
     r.corner[3 * i] = p.corner[i].x; r.corner[3 * i + 1] = p.corner[i].y; r.corner[3 * i + 2] = p.corner[i].z;
   }
-  r.lo[0] = p.lo.x; r.lo[1] = p.lo.y; r.lo[2] = p.lo.z;
-  r.hi[0] = p.hi.x; r.hi[1] = p.hi.y; r.hi[2] = p.hi.z;
+  Vec3 lo = p.corner[0], hi = p.corner[0];  // the corners' box grown by K holds the patch
+  for (const Vec3& c : p.corner) {
+    lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
+    hi = max(hi, c);
+  }
+  const Vec3 e{p.k, p.k, p.k};
+  lo = lo - e;
+  hi = hi + e;
+  r.lo[0] = lo.x; r.lo[1] = lo.y; r.lo[2] = lo.z;
+  r.hi[0] = hi.x; r.hi[1] = hi.y; r.hi[2] = hi.z;
   r.k = p.k;
   r.k_axis[0] = p.k_axis.x; r.k_axis[1] = p.k_axis.y; r.k_axis[2] = p.k_axis.z;
   r.face = p.face;
@@ -109,7 +106,6 @@ int split_patch(const Body& body, const Patch& p, Patch out[4]) {
                   std::min(shrink * p.k_axis.z, own[2] * kRounding)};
       q.frame = p.frame;
       q.inside = p.inside;
-      set_box(q);
       if (!q.inside) {
         const int cls = compute::classify_cell(f, body.tables.segs.data(), q.s0, q.s1, q.t0, q.t1);
         if (cls == CELL_OUTSIDE) continue;

@@ -24,13 +24,8 @@ struct Patch {
   const compute::Motion* frame = nullptr;  // the body's placement: its rotation gives those axes in the world
   bool inside = false;           // the whole patch lies inside the face's trims
   int corners_on_face = -1;      // bit k: corner k is on the face (inside or on an exact trim); -1 not yet known
-  // The corners' box grown by K (set_box), which holds the patch; the everything box until set.
-  Vec3 lo{-INFINITY, -INFINITY, -INFINITY}, hi{INFINITY, INFINITY, INFINITY};
   std::shared_ptr<const TrimClip> clip;  // a boundary patch's triangles clipped to the trims
 };
-
-// Sets p.lo, p.hi from its corners and K: made once per patch, read by every pair's bound.
-void set_box(Patch& p);
 
 // Clips a boundary patch to its face's trims (sets p.clip); false when no point of
 // the face lies in the patch.
@@ -39,8 +34,9 @@ bool clip_patch(const Body& body, Patch& p);
 // The placed point of body b's face fi at (s, t), in body then world frame.
 Vec3 placed_point(const Body& b, int fi, double s, double t);
 
-// The patch flattened onto the end of `set`, for the backends' certified lower bound of
-// a patch pair (kernels/shared/patch_bound.h patch_pair_lower): boxes, separating axes,
+// The patch flattened onto the end of `set` (with its corners' box grown by K), for the
+// backends' certified lower bound of a patch pair (kernels/shared/patch_bound.h
+// patch_pair_lower): boxes, separating axes,
 // the hulls and triangles of the corners or, for a boundary patch, of its pieces inside
 // the trims, less K and the trims' allowance.
 void append_record(const Patch& p, compute::PatchSet& set);

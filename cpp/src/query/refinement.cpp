@@ -75,8 +75,10 @@ Refinement::Refinement(Query& q, const std::vector<int>& leaf_pairs) : q_(q) {
     if (patch_b[ib[i]] < 0) { patch_b[ib[i]] = int(used_b.size()); used_b.push_back(nb[ib[i]]); }
     pairs_.push_back({patch_a[ia[i]], patch_b[ib[i]], 0});
   }
-  sa_.surfaces = surface_records(q.A.body());
-  sb_.surfaces = surface_records(q.B.body());
+  if (q.floors.any()) {  // the bound reads them only then
+    sa_.surfaces = surface_records(q.A.body());
+    sb_.surfaces = surface_records(q.B.body());
+  }
   make_patches(q.A, used_a, pa_, sa_);
   make_patches(q.B, used_b, pb_, sb_);
   bound_pairs(pairs_, 0);
@@ -129,13 +131,17 @@ size_t Refinement::bound_on_backend(const std::vector<int>& pairs, const std::ve
   args.settles = args.cutoff - q_.target;
   args.surfaces = q_.floors.any();
   // A device takes the batch whole: a launch costs more than a look at the clock saves.
-  const size_t slice = host ? kSlicePairs : n;
+  if (!host || n <= kSlicePairs) {
+    if (q_.out_of_time()) return 0;
+    be.patch_pair_bounds(*held, pairs, floors, args, out);
+    return n;
+  }
   out.resize(n);
   std::vector<int> part_pairs;
   std::vector<double> part_floors, got;
   size_t done = 0;
   while (done < n && !q_.out_of_time()) {
-    const size_t m = std::min(slice, n - done);
+    const size_t m = std::min(kSlicePairs, n - done);
     part_pairs.assign(pairs.begin() + 2 * done, pairs.begin() + 2 * (done + m));
     part_floors.assign(floors.begin() + done, floors.begin() + done + m);
     be.patch_pair_bounds(*held, part_pairs, part_floors, args, got);
@@ -145,34 +151,26 @@ size_t Refinement::bound_on_backend(const std::vector<int>& pairs, const std::ve
   return done;
 }
 
-// The face pairs' floors on the host (cached per face pair), the pairs they leave open
-// on a backend (kernels/shared/patch_bound.h patch_pair_bound), with `best` as it was
-// before the batch; the corners where a pair can still beat it after. Every pair keeps
-// at least its parent's bound, and those the time limit leaves unbounded just that.
+// The face pairs' floors on the host (cached per face pair), the bounds on a backend
+// (kernels/shared/patch_bound.h patch_pair_bound: a floor that settles its pair stands),
+// with `best` as it was before the batch; the corners where a pair can still beat it
+// after. Every pair keeps at least its parent's bound, and those the time limit leaves
+// unbounded just that.
 void Refinement::bound_pairs(std::vector<Pair>& list, size_t from) {
-  const int n = int(list.size() - from);
-  const double settles = q_.cutoff() - q_.target;
-  std::vector<int> asked, at;  // the patch pairs the floors leave open, and their places in list
-  std::vector<double> floors;
-  for (int i = 0; i < n; ++i) {
-    Pair& p = list[from + i];
-    const double floor = q_.floors(pa_[p.a].face, pb_[p.b].face, settles + q_.margin);
-    if (floor > settles) {  // a continuum settles it
-      p.lower = std::max(p.lower, floor);
-      continue;
-    }
-    asked.insert(asked.end(), {p.a, p.b});
-    floors.push_back(floor);
-    at.push_back(i);
+  const size_t n = list.size() - from;
+  const double needed = q_.cutoff() - q_.target + q_.margin;
+  std::vector<int> pairs(2 * n);
+  std::vector<double> floors(n), bound;
+  for (size_t i = 0; i < n; ++i) {
+    const Pair& p = list[from + i];
+    pairs[2 * i] = p.a;
+    pairs[2 * i + 1] = p.b;
+    floors[i] = q_.floors(pa_[p.a].face, pb_[p.b].face, needed);
   }
-  std::vector<double> bound;
-  const size_t done = bound_on_backend(asked, floors, bound);
-  for (size_t k = 0; k < done; ++k) {
-    Pair& p = list[from + at[k]];
-    p.lower = std::max(p.lower, bound[k]);
-  }
-  q_.res.stats.pairs_bounded += long(n - at.size() + done);
-  for (int i = 0; i < n; ++i) offer_corners(list[from + i]);
+  const size_t done = bound_on_backend(pairs, floors, bound);
+  for (size_t i = 0; i < done; ++i) list[from + i].lower = std::max(list[from + i].lower, bound[i]);
+  q_.res.stats.pairs_bounded += long(done);
+  for (size_t i = 0; i < n; ++i) offer_corners(list[from + i]);
 }
 
 void Refinement::polish(const Pair& p) {

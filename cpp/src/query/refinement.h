@@ -18,8 +18,8 @@ namespace clearance {
 
 class Refinement {
  public:
-  // The leaf pairs' patches, made and bounded on the thread pool (those whose leaves'
-  // discs part them go first, query/leaf_disc.h).
+  // The leaf pairs' patches, made on the thread pool and bounded on a backend (those
+  // whose leaves' discs part them go first, query/leaf_disc.h).
   Refinement(Query& q, const std::vector<int>& leaf_pairs);
 
   // Rounds until a stop, which it returns. `floor`: a lower bound of what the traversal

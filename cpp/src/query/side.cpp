@@ -55,7 +55,6 @@ Patch BodySide::leaf_patch(int n) const {
   p.k_axis = (1 + 1e-7) * Vec3{b_.k[4 * c], b_.k[4 * c + 1], b_.k[4 * c + 2]};
   p.frame = &b_.placement;
   p.inside = b_.classes[c] == CELL_INSIDE;
-  set_box(p);
   // A boundary cell's pieces, clipped at preparation, placed (an empty clip makes every
   // bound of the patch infinite).
   if (b_.classes[c] == CELL_BOUNDARY && !b_.pieces.first.empty()) {
@@ -180,7 +179,6 @@ Patch PointSide::leaf_patch(int) const {
   Patch p;
   p.corner = {point_, point_, point_, point_};
   p.inside = true;
-  set_box(p);
   return p;
 }
 
