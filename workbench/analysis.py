@@ -15,33 +15,39 @@ import FreeCAD
 from FreeCAD import Qt
 
 from . import settings
-from .pairs import BoxResult, pair_row
+from .pairs import INF, BoxResult, distance_shown, pair_row
 
 GROUP_TYPE = "Clearance::Analysis"
 QT_TRANSLATE_NOOP = Qt.QT_TRANSLATE_NOOP  # marks strings for translation; FreeCAD translates at display
 
 
 class PairResult:
-    """One analysed pair: object1, object2, the clearance.Result (a
-    clearance.pairs.BoxResult when the parts' boxes alone show that it passes;
-    None on error, with the message in `error`), whether it passes the minimum
-    clearance, and the seconds it took."""
+    """One analysed pair: object1, object2 (clearance.document.DocumentPart:
+    `.name` its label path), the clearance.Result (a clearance.pairs.BoxResult
+    when the parts' boxes alone show that it passes; None on an error, with the
+    message in `error`), whether it passes the minimum clearance, and the
+    seconds it took. `fastener`: one of the parts is a fastener (it passes
+    unless it interferes)."""
 
-    def __init__(self, object1, object2, result, minimum_clearance, seconds, error=""):
+    def __init__(self, object1, object2, result, minimum_clearance, seconds, error="", fastener=False):
         self.object1, self.object2, self.result, self.error, self.seconds = object1, object2, result, error, seconds
-        self.minimum_clearance = minimum_clearance
-        status = result.status if result else "error"
-        self.status = status
-        lower, upper = (result.lower, result.upper) if result else (0.0, None)
-        tolerance = result.tolerance if result else 0.0
-        self.passes = settings.passes(status, lower, minimum_clearance, upper, tolerance)
-        self.verdict = settings.verdict(status, lower, minimum_clearance, upper, tolerance)
-        self.at_limit = bool(result) and status == "clear" and settings.at_limit(lower, upper, minimum_clearance, tolerance)
+        self.minimum_clearance, self.fastener = minimum_clearance, fastener
+        self.row = pair_row(object1.name, object2.name, result, minimum_clearance, seconds, error, fastener)
+        self.status = self.row["status"]
+        self.passes, self.verdict, self.at_limit = self.row["passes"], self.row["verdict"], self.row["at_limit"]
 
     @property
     def distance(self):
-        """The certified upper bound; infinite when only the boxes were looked at."""
-        return self.result.distance if self.result else float("inf")
+        """The measured distance (the certified upper bound of an interval that met
+        the tolerance); None for a pair only decided (see `lower`), infinite when
+        only the boxes were looked at."""
+        if not self.result:
+            return INF
+        return self.row["distance"] if self.measured else INF
+
+    @property
+    def lower(self):
+        return self.row["lower"]
 
     @property
     def measured(self):
@@ -50,16 +56,16 @@ class PairResult:
 
     @property
     def label(self):
-        return f"{self.object1.Label} - {self.object2.Label}"
+        return f"{self.object1.name} - {self.object2.name}"
 
     def sort_key(self):
-        """Errors last; measured pairs by distance, then box-passed pairs by their boxes' gap."""
-        return (self.result is None, not self.measured, self.distance if self.measured else self.result.lower)
+        """Errors last; measured pairs by their certified lower bound, then box-passed pairs by their boxes' gap."""
+        return (self.result is None, not self.measured, self.result.lower if self.result else 0.0)
 
     def as_dict(self):
-        """The pair as the reports take it (clearance.pairs.pair_row), with the objects' names."""
-        row = pair_row(self.object1.Label, self.object2.Label, self.result, self.minimum_clearance, self.seconds, self.error)
-        row.update(object1=self.object1.Name, object2=self.object2.Name)
+        """The pair as the reports take it (clearance.pairs.pair_row), with the parts' names."""
+        row = dict(self.row)
+        row.update(object1=self.object1.name, object2=self.object2.name)
         return row
 
     def __repr__(self):
@@ -67,125 +73,136 @@ class PairResult:
             return f"<clearance.PairResult {self.label}: error: {self.error}>"
         if not self.measured:
             return f"<clearance.PairResult {self.label}: clear, boxes {self.result.lower:.6g} apart>"
-        return (f"<clearance.PairResult {self.label}: {self.status} {self.distance:.6g} "
+        shown = distance_shown(self.row)
+        return (f"<clearance.PairResult {self.label}: {self.status} {shown} "
                 f"[{self.result.lower:.6g}, {self.result.upper:.6g}]{'' if self.passes else ' FAIL'}"
                 f"{' (at the limit)' if self.at_limit else ''}>")
 
 
-def _passive_parent(p):
-    """A parent that holds or measures an object without consuming it as a feature's input."""
-    from .feature import is_clearance
-    return (p.isDerivedFrom("App::DocumentObjectGroup") or p.isDerivedFrom("App::Part")
-            or p.isDerivedFrom("App::Origin") or p.isDerivedFrom("App::Link") or is_clearance(p))
-
-
-def parts(doc_or_objects):
-    """The objects that are parts of an assembly: those with a non-empty shape
-    holding a solid, shell or face, that are not a feature's input (a Cut's
-    tool, a Body's features), not containers, not Clearance objects."""
-    objects = doc_or_objects.Objects if hasattr(doc_or_objects, "Objects") else list(doc_or_objects)
-    out = []
-    for obj in objects:
-        shape = getattr(obj, "Shape", None)
-        if shape is None or shape.isNull() or not shape.Faces:
-            continue
-        if obj.isDerivedFrom("App::Part") or obj.isDerivedFrom("PartDesign::Feature") \
-                or obj.isDerivedFrom("App::DocumentObjectGroup"):
-            continue
-        if any(not _passive_parent(p) for p in obj.InList):
-            continue
-        out.append(obj)
-    return out
+def parts(source, include_hidden=False):
+    """The parts of a document or of a selection (clearance.document.parts)."""
+    from .document import parts as document_parts
+    return document_parts(source, include_hidden)
 
 
 def _name(x):
-    return x if isinstance(x, str) else x.Name
+    return x if isinstance(x, str) else getattr(x, "Name", str(x))
 
 
-def _excluded(exclude):
-    """(objects, pairs) named by exclude: objects or names, and 2-tuples of them."""
-    objects, pairs = set(), set()
-    for e in exclude or ():
-        if isinstance(e, (tuple, list)) and len(e) == 2:
-            pairs.add(frozenset((_name(e[0]), _name(e[1]))))
-        else:
-            objects.add(_name(e))
-    return objects, pairs
+def _excluded_by(part, pattern):
+    """A part is left out by a glob on its name (label path or last label), or by an
+    object on its path (the object, its Name or its Label)."""
+    from .document import matches
+    if not isinstance(pattern, str):
+        return any(o is pattern or getattr(o, "Name", None) == _name(pattern) for o in part.chain)
+    return matches(part.name, [pattern]) or any(pattern in (o.Name, o.Label) for o in part.chain)
 
 
-def pairs_to_check(objects, against=None, exclude=()):
-    """The (a, b) object pairs an analysis measures, exclusions applied."""
-    skip_objects, skip_pairs = _excluded(exclude)
-    objects = [o for o in objects if o.Name not in skip_objects]
+def pairs_to_check(objects, against=None, exclude=(), components=False):
+    """The (a, b) part pairs an analysis measures, exclusions applied. exclude:
+    globs on part names, objects, and 2-tuples of them (a pair left out).
+    components: only pairs between different top-level components (a
+    sub-assembly is one component; clearance.document.component_of)."""
+    singles = [e for e in exclude or () if not (isinstance(e, (tuple, list)) and len(e) == 2)]
+    pairs_out = [e for e in exclude or () if isinstance(e, (tuple, list)) and len(e) == 2]
+
+    def kept(ps):
+        return [p for p in ps if not any(_excluded_by(p, e) for e in singles)]
+
+    objects = kept(objects)
     if against is None:
         pairs = [(objects[i], objects[j]) for i in range(len(objects)) for j in range(i + 1, len(objects))]
     else:
-        others = [o for o in against if o.Name not in skip_objects and o not in objects]
+        names = {p.name for p in objects}
+        others = [p for p in kept(against) if p.name not in names]
         pairs = [(a, b) for a in objects for b in others]
-    return [(a, b) for a, b in pairs if frozenset((a.Name, b.Name)) not in skip_pairs]
+    if components:
+        from .document import component_of
+        everyone = objects + (others if against is not None else [])
+        of = {p.name: component_of(p, everyone) for p in everyone}
+        pairs = [(a, b) for a, b in pairs if of[a.name] != of[b.name]]
+
+    def skipped(a, b):
+        return any((_excluded_by(a, x) and _excluded_by(b, y)) or (_excluded_by(a, y) and _excluded_by(b, x))
+                   for x, y in pairs_out)
+    return [(a, b) for a, b in pairs if not skipped(a, b)]
 
 
 def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=None, relative_tolerance=None,
-            device=None, time_limit=None, progress=None, cancel=None, all_distances=False, jobs=1, client=None):
-    """Certified clearance of every pair among `objects` (or of each of them
-    against each of `against`), sorted by distance (errors last).
+            device=None, time_limit=None, progress=None, cancel=None, all_distances=False, jobs=1, client=None,
+            include_hidden=False, components=False, fasteners=()):
+    """Certified clearance of every pair among the parts of `objects` (or of each
+    of them against each part of `against`), sorted by distance (errors last).
+
+    objects, against: a document, its Objects, or a selection of objects; their
+    parts are what clearance.document.parts finds (bodies, Part features, link
+    and array elements, the solids of a merged import, placed through every
+    container and link; containers are never parts, hidden objects are left out
+    unless include_hidden). Parts that are one shape share one preparation.
 
     Pairs whose parts' boxes lie at least `minimum_clearance` apart (and apart at
     all) pass without a query: their result is a clearance.pairs.BoxResult whose
     `lower` is the boxes' gap. The others are decided at the minimum clearance
     (clearance.distance's minimum_clearance), and those that fail are measured to
     the tolerance. all_distances=True measures every pair to the tolerance instead.
-    A pair whose interval met the tolerance around the minimum passes, at the limit
-    (PairResult.at_limit; see clearance.settings.at_limit).
 
-    exclude: objects (or names) to leave out, and (a, b) pairs to skip.
+    exclude: globs on part names (label paths such as 'Assembly/Bolts[2]', or
+    their last label such as 'nut*'), objects (every part under them), and
+    (a, b) pairs of these to skip. components=True treats each sub-assembly
+    as one component: only pairs between the top-level components are checked.
+    fasteners: globs (as exclude) or objects naming fasteners: a pair with one
+    passes unless it interferes (a bolt's contact with its hole passes at any
+    minimum clearance, its interference still fails).
     tolerance / relative_tolerance / device / time_limit (seconds per pair): as
     clearance.distance, defaulting to the preferences. progress(done, total, label)
     is called before each measured pair; cancel() returning True stops the analysis
     (the pairs not measured are reported with the error "not done"). progress=True
     shows it where the user is: the open analysis panel (whose Cancel then stops
-    it), else FreeCAD's status bar, else the console. Each object is prepared once,
-    and only when one of its pairs is measured. jobs > 1 measures that many pairs
-    at once (threads; same results, same order); progress and cancel are then
+    it), else FreeCAD's status bar, else the console. jobs > 1 measures that many
+    pairs at once (threads; same results, same order); progress and cancel are then
     called from this thread as pairs finish. client: a Dask distributed Client;
     the pairs are then measured on its cluster (clearance.cluster), with the same
     answers, and cancel is not polled."""
     from . import api
-    from .pairs import Item, check, placed_box
-    from .shapes import placed_input, placement_motion
+    from .document import instances
+    from .pairs import Item, Preparation, check, placed_box
+    from .shapes import placement_motion
     if progress is True:
         progress, shown_cancel = _progress_where_the_user_is()
         cancel = cancel or shown_cancel
-    objects = parts(objects)
-    against = parts(against) if against is not None else None
-    todo = pairs_to_check(objects, against, exclude)
+    found = parts(objects, include_hidden)
+    others = parts(against, include_hidden) if against is not None else None
+    todo = pairs_to_check(found, others, exclude, components)
     rel = relative_tolerance if relative_tolerance is not None else settings.relative_tolerance()
     device = device if device is not None else settings.device()
     time_limit = time_limit if time_limit is not None else settings.time_limit()
     budget = settings.memory_budget_mb() or None
 
-    index, items = {}, []
-    for obj in [o for pair in todo for o in pair]:
-        if obj.Name in index:
-            continue
-        index[obj.Name] = len(items)
+    index, used = {}, []
+    for part in [p for pair in todo for p in pair]:
+        if part.name not in index:
+            index[part.name] = len(used)
+            used.append(part)
+    first = instances(used)
+    items, boxes, preparations = [], {}, {}
+    for k, part in enumerate(used):
         try:
-            found = placed_input(obj)
-            if found.point is not None:
-                raise api.InputError(f"clearance: '{obj.Label}' is a single point, not a part")
-            motion = placement_motion(found.placement)
-            box = placed_box(api.holding_box(found.shape), motion)
-            # Through the prepared-body cache: a second analysis of unchanged parts prepares nothing.
-            prepare = (lambda shape, name: lambda: api.prepared(shape, device, name, budget))(found.shape, obj.Name)
-            items.append(Item(obj.Name, obj.Label, box, prepare, motion))
+            motion = placement_motion(part.placement)
+            source = used[first[k]]
+            if first[k] not in preparations:  # one preparation and one local box per shape
+                boxes[first[k]] = api.holding_box(source.shape)
+                preparations[first[k]] = Preparation(
+                    (lambda shape: lambda: api.prepare(shape, device, memory_budget_mb=budget))(source.shape))
+            item = Item(part.name, part.name, placed_box(boxes[first[k]], motion), None, motion,
+                        preparation=preparations[first[k]])
             if client is not None:  # what travels to the cluster: the local shape
-                items[-1].shape = api.read(found.shape)
+                item.shape = api.read(source.shape)
         except Exception as exc:  # noqa: BLE001 - reported per pair, the analysis goes on
-            broken = Item(obj.Name, obj.Label, None, None)
-            broken.error = str(exc)
-            items.append(broken)
+            item = Item(part.name, part.name, None, None)
+            item.error = str(exc)
+        items.append(item)
 
-    pairs = [(index[a.Name], index[b.Name]) for a, b in todo]
+    pairs = [(index[a.name], index[b.name]) for a, b in todo]
     # With jobs > 1 the queries run on other threads: cancel (which may touch the GUI) is polled here, between pairs.
     request = {"tolerance": tolerance, "relative_tolerance": rel, "time_limit": time_limit,
                "cancel": cancel if jobs <= 1 else None,
@@ -193,7 +210,7 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
 
     def report(done, total, failed, k):
         if progress:
-            progress(done, total, f"{todo[k][0].Label} - {todo[k][1].Label}" if k is not None else "")
+            progress(done, total, f"{todo[k][0].name} - {todo[k][1].name}" if k is not None else "")
 
     if client is not None:
         from . import cluster
@@ -202,7 +219,10 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
     else:
         outcome = check(items, pairs, minimum_clearance, request, all_distances, progress=report, cancel=cancel,
                         jobs=jobs)
-    results = [PairResult(a, b, r, minimum_clearance, seconds, error) for (a, b), (r, seconds, error) in zip(todo, outcome)]
+    fastened = [f for f in fasteners or ()]
+    results = [PairResult(a, b, r, minimum_clearance, seconds, error,
+                          fastener=any(_excluded_by(p, f) for p in (a, b) for f in fastened))
+               for (a, b), (r, seconds, error) in zip(todo, outcome)]
     results.sort(key=PairResult.sort_key)
     return results
 
@@ -256,16 +276,12 @@ def export_report(results, folder, title="Clearance analysis"):
     """Writes folder/index.html: the table of every pair and a picture of each
     failing pair around its closest points (clearance.html_report). Returns the page."""
     from .html_report import write_report
-    from .shapes import placed_input
-    objects = {o.Label: o for p in results for o in (p.object1, p.object2)}
+    objects = {o.name: o for p in results for o in (p.object1, p.object2)}
     shapes = {}
 
     def shape(label):  # in the document's frame, as the results' points are
         if label not in shapes:
-            found = placed_input(objects[label])
-            s = found.shape.copy()
-            s.Placement = found.placement
-            shapes[label] = s
+            shapes[label] = objects[label].global_shape()
         return shapes[label]
 
     def mesh(label):
@@ -372,8 +388,8 @@ def keep_in_document(results, doc, objects="measured"):
                 continue
             fp = doc.addObject("App::FeaturePython", "Clearance")
             ClearancePair(fp)
-            fp.Object1 = (p.object1, [])
-            fp.Object2 = (p.object2, [])
+            fp.Object1 = p.object1.link()
+            fp.Object2 = p.object2.link()
             fp.MinimumClearance = p.minimum_clearance
             fp.Label = f"Clearance {p.label}"
             fp.Proxy.apply(fp, p.result, p.seconds)

@@ -2,7 +2,7 @@
 
 from .core import DeviceError, InputError, _core
 from .result import Result
-from .shapes import as_point, placement_motion, resolve, to_source
+from .shapes import as_point, placed_input, placement_motion, resolve, same_local_shape, to_source
 
 __all__ = ["Body", "DeviceError", "InputError", "Result", "Shape", "describe", "devices", "distance", "holding_box",
            "prepare", "prepared", "read", "read_parts", "version"]
@@ -107,7 +107,8 @@ def prepared(obj, device=None, key=None, memory_budget_mb=None):
     kind, value = resolve(obj)
     key = (device, key, memory_budget_mb)
     for source, k, body in _CACHE:
-        if k == key and (source == value if kind == "file" else not isinstance(source, str) and source.isEqual(value)):
+        if k == key and (source == value if kind == "file" else not isinstance(source, str)
+                         and same_local_shape(source, value)):
             return body
     body = _prepare(kind, value, {"device": device, "memory_budget_mb": memory_budget_mb})
     if len(_CACHE) >= _CACHE_SIZE:
@@ -117,6 +118,23 @@ def prepared(obj, device=None, key=None, memory_budget_mb=None):
         value = Part.Shape(value)
     _CACHE.append((value, key, body))
     return body
+
+
+def _local(obj, placement):
+    """(what to prepare, its placement): a document object as its local shape, placed
+    globally (and by `placement` on top), so that moving it costs a refit only."""
+    if not (hasattr(obj, "TypeId") and hasattr(obj, "Document")):
+        return obj, placement
+    found = placed_input(obj)
+    if found.point is not None:
+        return found.point, None
+    if placement is None:
+        return found.shape, found.placement
+    if isinstance(placement, (list, tuple)):
+        import FreeCAD
+        m = FreeCAD.Matrix(*placement[0:3], placement[9], *placement[3:6], placement[10], *placement[6:9], placement[11])
+        placement = FreeCAD.Placement(m)
+    return found.shape, placement.multiply(found.placement)
 
 
 def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, placement2=None, device=None,
@@ -148,9 +166,11 @@ def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, pla
         raise TypeError("clearance.distance: at least one of a, b must be a shape")
     if pa is not None or pb is not None:
         point, other, placement = (pa, b, placement2) if pa is not None else (pb, a, placement1)
+        other, placement = _local(other, placement)
         body = prepared(other, device, "b", memory_budget_mb)
         body.set_placement(placement_motion(placement))
         return Result(_core.distance_point(point, body, request), swap=pa is None)
+    (a, placement1), (b, placement2) = _local(a, placement1), _local(b, placement2)
     ba, bb = prepared(a, device, "a", memory_budget_mb), prepared(b, device, "b", memory_budget_mb)
     if ba is bb:
         raise ValueError("clearance.distance: a and b are the same prepared body; prepare the second one separately")

@@ -16,7 +16,6 @@ Exit status: 0 when every pair meets --min-clearance (and none interferes),
 """
 
 import argparse
-import fnmatch
 import json
 import os
 import sys
@@ -26,26 +25,68 @@ EXIT_OK, EXIT_VIOLATION, EXIT_ERROR = 0, 1, 2
 MODEL_EXTENSIONS = (".step", ".stp", ".iges", ".igs", ".brep", ".brp")
 
 
-def _item(name, label, shape, device):
+def _item(name, label, shape, device, preparation=None):
     """A part of the check: a clearance.Shape, prepared when a pair first needs it."""
     from .pairs import Item
-    return Item(name, label, shape.box, lambda: shape.prepare({"device": device}), shape=shape)
+    return Item(name, label, shape.box, lambda: shape.prepare({"device": device}), shape=shape, preparation=preparation)
 
 
-def _parts_from_fcstd(path, device):
-    sys.path.append("/usr/lib/freecad/lib")
+def _freecad():
+    """FreeCAD's modules for /usr/bin/python3 too: its library, and its Mod folder,
+    where FreeCAD finds the module of each object type a document names (PartDesign
+    bodies, sketches, spreadsheets) as it restores them."""
+    for folder in ("/usr/lib/freecad/lib", "/usr/share/freecad/Mod"):
+        if folder not in sys.path:
+            sys.path.append(folder)
     import FreeCAD  # noqa: F401  (before Part)
-    import Part
+    return FreeCAD
+
+
+def _stored_objects(path):
+    """(name, type) of every object a saved document holds (its Document.xml)."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+    try:
+        with zipfile.ZipFile(path) as z:
+            root = ET.fromstring(z.read("Document.xml"))
+    except (OSError, KeyError, zipfile.BadZipFile, ET.ParseError) as exc:
+        raise OSError(f"{path}: not a FreeCAD document ({exc})") from exc
+    objects = root.find("Objects")
+    return [(o.get("name"), o.get("type")) for o in (objects if objects is not None else [])
+            if o.tag == "Object" and o.get("name")]
+
+
+def _parts_from_fcstd(path, device, include_hidden=False):
+    """The document's parts (clearance.document.parts) as Items, instances of one
+    shape sharing one preparation. Raises OSError naming every object that did
+    not restore (its workbench missing): a part never goes missing without a word."""
+    FreeCAD = _freecad()
     from . import api
-    from .analysis import parts
+    from .document import instances, parts
+    from .pairs import Preparation
+    from .shapes import placement_motion
+    stored = _stored_objects(path)
     doc = FreeCAD.openDocument(path)
     try:
-        out = []
-        for obj in parts(doc):
-            shape = Part.getShape(obj)
-            if not shape.Solids:
-                continue
-            out.append(_item(obj.Name, obj.Label, api.read(shape), device))
+        missing = [f"{name} ({kind})" for name, kind in stored if doc.getObject(name) is None]
+        if missing:
+            raise OSError(f"{path}: {len(missing)} objects could not be restored (is their workbench installed?): "
+                          + ", ".join(missing))
+        errors = []
+        found = parts(doc, include_hidden, errors)
+        if errors:
+            raise OSError(f"{path}: " + "; ".join(f"{name}: {why}" for name, why in errors))
+        first = instances(found)
+        shapes, preparations, out = {}, {}, []
+        for k, part in enumerate(found):
+            f = first[k]
+            if f not in shapes:
+                shapes[f] = api.read(found[f].shape)
+                preparations[f] = Preparation((lambda s: lambda: s.prepare({"device": device}))(shapes[f]))
+            from .pairs import Item, placed_box
+            motion = placement_motion(part.placement)
+            out.append(Item(part.name, part.name, placed_box(shapes[f].box, motion), None, motion, shape=shapes[f],
+                            preparation=preparations[f]))
         return out
     finally:
         FreeCAD.closeDocument(doc.Name)
@@ -64,12 +105,12 @@ def _model_files(paths):
     return out
 
 
-def _parts(paths, device):
+def _parts(paths, device, include_hidden=False):
     from . import api
     if len(paths) == 1 and paths[0].lower().endswith(".fcstd"):
         if not os.path.isfile(paths[0]):
             raise FileNotFoundError(f"no such file: {paths[0]}")
-        return _parts_from_fcstd(paths[0], device)
+        return _parts_from_fcstd(paths[0], device, include_hidden)
     out = []
     for f in _model_files(paths):
         solids = api.read_parts(f)  # one per solid; shells or faces: the file's shape as one part
@@ -122,7 +163,18 @@ def main(argv=None):
                     help="measure the pairs on a Dask distributed cluster (tcp://HOST:PORT of its dask-scheduler); "
                          "the answers are those of a local run")
     ap.add_argument("--exclude", action="append", default=[], metavar="NAME",
-                    help="leave out the parts whose name matches (shell pattern; repeatable)")
+                    help="leave out the parts whose name matches (shell pattern on the label path, such as "
+                         "'Assembly/Bolts[2]', or on its last label, such as 'nut*'; repeatable)")
+    ap.add_argument("--include-hidden", action="store_true",
+                    help="FCStd: check hidden objects too (hidden link sources and prototypes never)")
+    ap.add_argument("--components", action="store_true",
+                    help="treat sub-assemblies as components: only pairs between the top-level components")
+    ap.add_argument("--fastener", action="append", default=[], metavar="NAME",
+                    help="parts whose name matches are fasteners (pattern as --exclude; repeatable): their pairs "
+                         "pass unless they interfere")
+    ap.add_argument("--baseline", metavar="JSON",
+                    help="an earlier run's --json output: each failing pair is marked new or existing, each pair "
+                         "that failed then and passes now resolved; exit 1 only for new failures")
     ap.add_argument("--list-boxed", action="store_true",
                     help="list the pairs that passed on their boxes too (else they are counted)")
     ap.add_argument("--json", action="store_true", help="print JSON instead of a table")
@@ -138,9 +190,9 @@ def main(argv=None):
     started = time.perf_counter()
     try:
         from . import api
-        from .pairs import check, near_pairs, pair_row
-        items = [p for p in _parts(args.files, args.device)
-                 if not any(fnmatch.fnmatch(p.label, pat) for pat in args.exclude)]
+        from .pairs import check, distance_shown, near_pairs, pair_row
+        from .document import matches
+        items = [p for p in _parts(args.files, args.device, args.include_hidden) if not matches(p.label, args.exclude)]
         if len(items) < 2:
             raise api.InputError(f"{' '.join(args.files)}: needs at least two parts to check, found {len(items)}")
         times = {"read": time.perf_counter() - started}
@@ -151,7 +203,11 @@ def main(argv=None):
             pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
         else:  # the pairs the boxes leave, found without listing the others (10,000 parts: 50 million pairs)
             pairs = sorted(near_pairs([it.box for it in items], args.min_clearance))
-        boxed_unlisted = n * (n - 1) // 2 - len(pairs)
+        if args.components:
+            from .document import component_of
+            of = [component_of(it, items) for it in items]
+            pairs = [(i, j) for i, j in pairs if of[i] != of[j]]
+        boxed_unlisted = (n * (n - 1) // 2 - len(pairs)) if not args.components else 0
         times["broadphase"] = time.perf_counter() - t0
         t0 = time.perf_counter()
         request = {"tolerance": args.absolute_tolerance, "relative_tolerance": args.tolerance,
@@ -178,7 +234,10 @@ def main(argv=None):
     prepared = [it for it in items if it.memory_bytes]
     # Preparing happens inside the pairs' work (a part when its first pair needs it): its share, summed over threads.
     times["prepare_cpu"] = sum(it.prepare_seconds for it in items)
-    every_row = [pair_row(items[i].label, items[j].label, r, args.min_clearance, seconds, error)
+    from .document import matches
+    every_row = [pair_row(items[i].label, items[j].label, r, args.min_clearance, seconds, error,
+                          fastener=bool(args.fastener) and (matches(items[i].label, args.fastener)
+                                                            or matches(items[j].label, args.fastener)))
                  for (i, j), (r, seconds, error) in zip(pairs, outcome)]
     errors = [{"a": r["label1"], "b": r["label2"], "error": r["error"]} for r in every_row if r["error"]]
     # The JSON's and the table's rows: measured pairs, and box-passed ones with --list-boxed.
@@ -186,20 +245,27 @@ def main(argv=None):
              **{k: v for k, v in r.items() if k not in ("label1", "label2", "passes", "error")}}
             for r in every_row if not r["error"] and (r["measured"] or args.list_boxed)]
     boxed = boxed_unlisted + sum(1 for r in every_row if not r["error"] and not r["measured"] and not args.list_boxed)
-    rows.sort(key=lambda r: (not r["measured"], r["distance"] if r["measured"] else r["lower"]))
+    rows.sort(key=lambda r: (not r["measured"], r["lower"]))
     failed = [r for r in rows if not r["ok"]]
+    try:
+        resolved = _compare(args.baseline, rows) if args.baseline else None
+    except (OSError, ValueError) as exc:
+        print(f"clearance-check: error: --baseline: {exc}", file=sys.stderr)
+        return EXIT_ERROR
+    new_failures = [r for r in failed if r.get("baseline") != "existing"]
     if args.json:
         print(json.dumps({"min_clearance": args.min_clearance, "pairs": rows, "failed": len(failed),
+                          **({"new_failures": len(new_failures), "resolved": resolved} if args.baseline else {}),
                           "passed_on_boxes": boxed + sum(1 for r in rows if not r["measured"]), "errors": errors,
                           "stage_seconds": times, "prepared_parts": len(prepared),
                           "prepared_mib_per_part": (sum(it.memory_bytes for it in prepared) / len(prepared) / 2 ** 20
                                                     if prepared else None)}, indent=2))
     else:
-        from .result import distance_text
         print(f"{'pair':<44} {'distance':>12} {'certified interval':>29} {'status':<12} {'elements':<18} {'s':>6}  result")
         for r in rows:
+            mark = f" [{r['baseline']}]" if "baseline" in r else ""
             if not r["measured"]:
-                print(f"{r['a'] + ' - ' + r['b']:<44} {'>= ' + format(r['lower'], '.6g'):>12} "
+                print(f"{r['a'] + ' - ' + r['b']:<44} {distance_shown(r):>12} "
                       f"{'[' + format(r['lower'], '.6g') + ', -]':>29} {r['status']:<12} {'boxes apart':<18} "
                       f"{r['seconds']:6.2f}  ok")
                 continue
@@ -209,10 +275,11 @@ def main(argv=None):
             verdict = "ok" if r["ok"] else "FAIL"
             if r["at_limit"]:
                 verdict += " (at the limit)"
-            # A decided pair's upper bound is not its distance: only the interval is shown.
-            distance = f"{distance_text(r['status'], r['distance']):>12}" if r["tolerance_reached"] else f"{'-':>12}"
-            print(f"{r['a'] + ' - ' + r['b']:<44} {distance} {interval:>29} {r['status']:<12} "
-                  f"{elements:<18} {r['seconds']:6.2f}  {verdict}{note}")
+            if r["fastener"]:
+                verdict += " (fastener)"
+            # A decided pair's upper bound is not its distance: it shows ">= lower".
+            print(f"{r['a'] + ' - ' + r['b']:<44} {distance_shown(r):>12} {interval:>29} {r['status']:<12} "
+                  f"{elements:<18} {r['seconds']:6.2f}  {verdict}{note}{mark}")
         for r in rows:
             for w in r["warnings"]:
                 print(f"warning: {r['a']} - {r['b']}: {w}")
@@ -222,6 +289,9 @@ def main(argv=None):
         print(f"{len(rows) + len(errors) + boxed} pairs ({boxes} passed on their boxes"
               + (", not listed: --list-boxed lists them" if boxed else "") + f"), {len(failed)} below the minimum "
               f"clearance {args.min_clearance:g} or interfering" + (f", {len(errors)} not measured" if errors else ""))
+        if args.baseline:
+            print(f"against {args.baseline}: {len(new_failures)} new failures, {len(failed) - len(new_failures)} "
+                  f"existing, {len(resolved)} resolved" + "".join(f"\nresolved: {a} - {b}" for a, b in resolved))
     try:
         _write_outputs(args, items, every_row)
     except OSError as exc:
@@ -229,7 +299,24 @@ def main(argv=None):
         return EXIT_ERROR
     if errors:
         return EXIT_ERROR
-    return EXIT_VIOLATION if failed else EXIT_OK
+    return EXIT_VIOLATION if new_failures else EXIT_OK
+
+
+def _compare(path, rows):
+    """Marks each failing row new or existing against an earlier --json run (its
+    'baseline' key); returns the pairs that failed then and pass now."""
+    with open(path) as f:
+        earlier = json.load(f)
+    if not isinstance(earlier, dict) or not isinstance(earlier.get("pairs"), list):
+        raise ValueError(f"{path} is not clearance-check --json output")
+    before = {frozenset((r["a"], r["b"])) for r in earlier["pairs"] if not r.get("ok", True)}
+    now_failing = set()
+    for r in rows:
+        if not r["ok"]:
+            key = frozenset((r["a"], r["b"]))
+            now_failing.add(key)
+            r["baseline"] = "existing" if key in before else "new"
+    return sorted(tuple(sorted(k)) for k in before - now_failing)
 
 
 def _write_outputs(args, items, rows):

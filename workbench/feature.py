@@ -28,7 +28,8 @@ QT_TRANSLATE_NOOP = Qt.QT_TRANSLATE_NOOP  # marks strings for translation; FreeC
 # literals inside QT_TRANSLATE_NOOP, where the translation tools find them.
 RESULTS = [
     ("Distance", "App::PropertyDistance",
-     QT_TRANSLATE_NOOP("App::Property", "Certified upper bound: the distance between Point1 and Point2")),
+     QT_TRANSLATE_NOOP("App::Property", "The distance: the certified upper bound (Point1 to Point2) when the "
+                                        "tolerance was met (ToleranceReached), else the certified lower bound")),
     ("Lower", "App::PropertyDistance",
      QT_TRANSLATE_NOOP("App::Property", "Certified lower bound of the minimum distance")),
     ("Upper", "App::PropertyDistance",
@@ -150,6 +151,10 @@ class ClearancePair:
         if add("App::PropertyBool", "Live", "Input",
                QT_TRANSLATE_NOOP("App::Property", "Update while an input moves (GUI)")):
             fp.Live = True
+        if add("App::PropertyLinkListGlobal", "Chain", "Input",
+               QT_TRANSLATE_NOOP("App::Property", "Every object whose placement moves an input (containers, links, "
+                                                  "arrays): a change of one recomputes this object")):
+            fp.setEditorMode("Chain", 2)
         for name, kind, tip in RESULTS:
             if add(kind, name, "Result", tip):
                 fp.setEditorMode(name, 1)  # read-only in the property editor
@@ -180,8 +185,34 @@ class ClearancePair:
             return found.point, None
         return found.shape, found.placement
 
+    def onChanged(self, fp, prop):
+        if prop in ("Object1", "Object2") and "Chain" in fp.PropertiesList:
+            self.follow_chain(fp)
+
+    def follow_chain(self, fp):
+        """Chain: the objects whose placement moves the inputs, so that moving a
+        container, a link or an array recomputes this object (doc.recompute())."""
+        from .document import chain_of
+        holders = {o.Name for o in fp.InListRecursive}  # a container holding this object: no cycle
+        chain = {}
+        for link in (fp.Object1, fp.Object2):
+            obj, subs = _link(link)
+            if obj is None:
+                continue
+            try:
+                found = chain_of(obj, subs)
+            except Exception:  # noqa: BLE001 - an input being rebuilt: the chain follows at execute
+                continue
+            for o in found:
+                if o.Document is fp.Document and o.Name not in holders and o is not obj:
+                    chain[o.Name] = o
+        if sorted(chain) != sorted(o.Name for o in fp.Chain):
+            fp.Chain = list(chain.values())
+
     def execute(self, fp):
         t0 = time.perf_counter()
+        if "Chain" in fp.PropertiesList:
+            self.follow_chain(fp)
         try:
             from . import api
             a, pa = self._side(fp.Object1, fp.QueryPoint)
@@ -218,7 +249,9 @@ class ClearancePair:
         fp.Passes = settings.passes(r.status, r.lower, fp.MinimumClearance.Value, r.upper, r.tolerance)
         fp.Status = r.status
         fp.UpdateTime = 1000.0 * seconds
-        fp.Distance = r.upper  # last: the view provider redraws on it
+        # A pair only decided (its interval did not meet the tolerance) shows its certified
+        # lower bound, never its upper bound (the label reads ">= Lower").
+        fp.Distance = r.upper if r.tolerance_reached else r.lower  # last: the view provider redraws on it
 
     def fail(self, fp, exc):
         fp.Status = "error"

@@ -14,41 +14,101 @@ import time
 INF = float("inf")
 
 
-class Item:
-    """One part of a check: a name and label, a box holding it (world
-    coordinates, (xmin, ymin, zmin, xmax, ymax, zmax), or None when unknown),
-    and how to get its prepared body and placement (motion: 12 numbers, x' = R x + t)
-    when a pair needs it; preparing happens at most once."""
+class Preparation:
+    """One shape's prepared body, made when a pair first needs it and shared by
+    every part that is this shape (instances: array elements, links to one
+    source, STEP instances of one product), each placed at its own motion.
+    A preparation used by one part is placed once and then only read, so its
+    pairs can run at once; a shared one is placed per query, under its lock."""
 
-    def __init__(self, name, label, box, prepare, motion=None, shape=None):
-        self.name, self.label, self.box = name, label, box
-        self._prepare, self.motion = prepare, motion
-        self._body, self.error, self._lock = None, "", threading.Lock()
+    def __init__(self, prepare):
+        self._prepare = prepare
+        self.body_, self.error, self.lock = None, "", threading.RLock()
+        self.shared = False
+        self.twin = None  # a second body of the same shape, for a pair of two of its instances
         self.prepare_seconds, self.memory_bytes = 0.0, 0  # what preparing it took (the benchmark's stages)
-        self.shape = shape  # the unprepared clearance.Shape, where known (pictures, a cluster's workers)
 
     def body(self):
-        """The prepared body, placed at the item's motion, or None (with the reason in
-        `error`). The placement is set once, here: a check's queries then only read
-        the body, so pairs sharing it can run at once (check(jobs=N))."""
-        with self._lock:
-            if self._body is None and not self.error:
+        """The prepared body, or None (with the reason in `error`)."""
+        with self.lock:
+            if self.body_ is None and not self.error:
                 try:
-                    from .shapes import placement_motion
                     t0 = time.perf_counter()
                     body = self._prepare()
-                    body.set_placement(placement_motion(self.motion))
                     self.prepare_seconds += time.perf_counter() - t0
                     self.memory_bytes = max(self.memory_bytes, body.summary.memory_bytes)
-                    self._body = body
+                    self.body_ = body
                 except Exception as exc:  # noqa: BLE001 - reported per pair, the check goes on
                     self.error = str(exc) or type(exc).__name__
-        return self._body
+        return self.body_
+
+    def second(self):
+        """The twin preparation (made once): two instances of one shape in one query."""
+        with self.lock:
+            if self.twin is None:
+                self.twin = Preparation(self._prepare)
+                self.twin.shared = True
+            return self.twin
 
     def release(self):
         """Drops the prepared body (its last pair is done): memory follows the pairs in flight."""
-        with self._lock:
-            self._body = None
+        with self.lock:
+            self.body_ = None
+            if self.twin is not None:
+                self.twin.release()
+
+
+class Item:
+    """One part of a check: a name and label, a box holding it (world
+    coordinates, (xmin, ymin, zmin, xmax, ymax, zmax), or None when unknown),
+    its motion (12 numbers, x' = R x + t) and the Preparation of its shape,
+    which instances of one shape share; preparing happens at most once."""
+
+    def __init__(self, name, label, box, prepare, motion=None, shape=None, preparation=None):
+        self.name, self.label, self.box, self.motion = name, label, box, motion
+        self.preparation = preparation if preparation is not None else Preparation(prepare)
+        self.shape = shape  # the unprepared clearance.Shape, where known (pictures, a cluster's workers)
+
+    @property
+    def error(self):
+        return self.preparation.error
+
+    @error.setter
+    def error(self, text):
+        self.preparation.error = text
+
+    @property
+    def prepare_seconds(self):
+        return self.preparation.prepare_seconds
+
+    @property
+    def memory_bytes(self):
+        return self.preparation.memory_bytes
+
+    def body(self):
+        """The prepared body placed at the item's motion, or None (the reason in `error`).
+        An unshared body is placed once, here; a shared one by each query (placed_bodies)."""
+        body = self.preparation.body()
+        if body is not None and not self.preparation.shared:
+            try:
+                from .shapes import placement_motion
+                body.set_placement(placement_motion(self.motion))
+            except Exception as exc:  # noqa: BLE001 - a placement that is no rigid motion
+                self.preparation.error = str(exc)
+                return None
+        return body
+
+    def release(self):
+        self.preparation.release()
+
+
+def share(items):
+    """Marks the preparations that several items use as shared (placed per query)."""
+    count = {}
+    for it in items:
+        count[id(it.preparation)] = count.get(id(it.preparation), 0) + 1
+    for it in items:
+        it.preparation.shared = it.preparation.shared or count[id(it.preparation)] > 1
 
 
 def placed_box(box, motion):
@@ -138,21 +198,40 @@ _BLANK_ROW = {"distance": None, "lower": None, "upper": None, "tolerance": None,
               "t1": None, "t2": None, "overlap_volume": None, "model_tolerance": None, "stats": {}, "warnings": []}
 
 
-def pair_row(label1, label2, result, minimum_clearance, seconds=0.0, error=""):
+def pair_row(label1, label2, result, minimum_clearance, seconds=0.0, error="", fastener=False):
     """One pair as every table takes it (clearance-check's JSON, JUnit, HTML, the
     analysis's table): the labels, the result's fields (Result.as_dict), the verdict
     at the minimum clearance; `error` set (and `passes` False) when the pair was
-    not measured."""
-    from .settings import at_limit, passes
+    not measured. A pair only decided (its interval did not meet the tolerance)
+    has no `distance` (None): its certified `lower` is what it shows (">= lower"),
+    never its upper bound. fastener: one part is a fastener, and the pair passes
+    unless it interferes."""
+    from .settings import at_limit, passes, verdict
     row = dict(_BLANK_ROW)
     row.update(result.as_dict() if result is not None else {"stop_reason": error})
     status, lower, upper, tolerance = row["status"], row["lower"], row["upper"], row["tolerance"] or 0.0
-    row.update(label1=label1, label2=label2, minimum_clearance=minimum_clearance, seconds=seconds,
-               passes=result is not None and passes(status, lower, minimum_clearance, upper, tolerance),
+    if not row["tolerance_reached"]:
+        row["distance"] = None
+    ok = result is not None and passes(status, lower, minimum_clearance, upper, tolerance, fastener)
+    row.update(label1=label1, label2=label2, minimum_clearance=minimum_clearance, seconds=seconds, passes=ok,
                at_limit=result is not None and status == "clear" and at_limit(lower, upper, minimum_clearance, tolerance),
-               measured=result is not None and not isinstance(result, BoxResult),
+               verdict=verdict(status, lower, minimum_clearance, upper, tolerance, fastener) if result is not None
+               else "error",
+               fastener=fastener, measured=result is not None and not isinstance(result, BoxResult),
                warnings=list(row["warnings"]), error=error if result is None else "")
     return row
+
+
+def distance_shown(row):
+    """A row's distance as a reader takes it: the measured distance ("0" for surfaces
+    that touch or cross), or ">= lower" for a pair only decided or passed on its boxes."""
+    if row["distance"] is not None and row["status"] in ("contact", "interference"):
+        return "0"
+    if row["distance"] is not None:
+        return f"{row['distance']:.6g}"
+    if row["lower"] is None:
+        return "-"
+    return f">= {row['lower']:.6g}"
 
 
 def failing(result, minimum_clearance):
@@ -182,21 +261,32 @@ def broadphase(parts, pairs, minimum_clearance, all_distances):
 def measure_pair(a, b, request, minimum_clearance, all_distances):
     """One near pair of Items: (result, seconds, error). Decided at the minimum
     clearance (or measured to the tolerance with all_distances), and measured to
-    the tolerance when it fails."""
+    the tolerance when it fails. Shared preparations are held, in a fixed order,
+    while they are placed and queried."""
+    import contextlib
+
     from .api import distance
     t0 = time.perf_counter()
-    ba, bb = a.body(), b.body()
-    if ba is None or bb is None:
-        return None, 0.0, (a if ba is None else b).error
-    try:
-        # The placements the bodies already have (Item.body): setting them changes nothing.
-        placed = dict(request, placement1=a.motion, placement2=b.motion)
-        r = distance(ba, bb, minimum_clearance=None if all_distances else minimum_clearance, **placed)
-        if r.decision == "fail":  # the failing pairs get their whole interval
-            r = distance(ba, bb, **placed)
-        return r, time.perf_counter() - t0, ""
-    except Exception as exc:  # noqa: BLE001 - reported per pair, the check goes on
-        return None, time.perf_counter() - t0, str(exc)
+    pa, pb = a.preparation, b.preparation
+    if pa is pb:
+        pb = pa.second()
+    held = sorted((p for p in (pa, pb) if p.shared), key=id)
+    with contextlib.ExitStack() as stack:
+        for p in held:
+            stack.enter_context(p.lock)
+        ba = a.body() if pa is a.preparation else pa.body()
+        bb = b.body() if pb is b.preparation else pb.body()
+        if ba is None or bb is None:
+            return None, 0.0, (pa if ba is None else pb).error
+        try:
+            # Unshared bodies already have their placements (Item.body): setting them changes nothing.
+            placed = dict(request, placement1=a.motion, placement2=b.motion)
+            r = distance(ba, bb, minimum_clearance=None if all_distances else minimum_clearance, **placed)
+            if r.decision == "fail":  # the failing pairs get their whole interval
+                r = distance(ba, bb, **placed)
+            return r, time.perf_counter() - t0, ""
+        except Exception as exc:  # noqa: BLE001 - reported per pair, the check goes on
+            return None, time.perf_counter() - t0, str(exc)
 
 
 def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False, progress=None, cancel=None,
@@ -213,24 +303,26 @@ def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False
     done"). jobs > 1 measures that many pairs at once on a pool of threads (the
     core releases the GIL; each part's body is prepared and placed once, then
     only read); the results are the same as with one, in the same order. A
-    part's body is dropped after its last pair."""
+    shape's body is dropped after its last pair."""
     request = dict(request or {})
     out, order = broadphase(parts, pairs, minimum_clearance, all_distances)
 
     # Pairs left per part: a part's body goes when its last pair is done (1000 parts of
     # 0.7 MiB each need not all be held at once).
+    share(parts)
     left = {}
     for k in order:
         for i in pairs[k]:
-            left[i] = left.get(i, 0) + 1
+            left[id(parts[i].preparation)] = left.get(id(parts[i].preparation), 0) + 1
     counting = threading.Lock()
 
     def measure(k):
         result = measure_pair(parts[pairs[k][0]], parts[pairs[k][1]], request, minimum_clearance, all_distances)
         with counting:
             for i in pairs[k]:
-                left[i] -= 1
-                if left[i] == 0:
+                key = id(parts[i].preparation)
+                left[key] -= 1
+                if left[key] == 0:
                     parts[i].release()
         return result
 

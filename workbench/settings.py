@@ -89,27 +89,36 @@ def save(device=None, relative_tolerance=None, time_limit=None, memory_budget_mb
 
 
 def at_limit(lower, upper, minimum_clearance, tolerance):
-    """A fit at its specification: the certified lower bound lies below the
-    minimum clearance X by no more than the tolerance (X - tolerance <= lower < X),
-    so the distance is X to within what was asked for. Such a pair passes:
-    failing it would fail it on the last micrometre of the tolerance. (upper is
-    not needed: the lower bound alone decides; it is taken for symmetry.)"""
-    return minimum_clearance - tolerance <= lower < minimum_clearance
+    """A fit at its specification: the certified interval met the tolerance and
+    holds the minimum clearance X (lower < X <= upper), so the distance is X to
+    within what was asked for. Such a pair passes: failing it would fail it on
+    the last micrometre of the tolerance. A pair only decided (its interval
+    wider than the tolerance) is never at the limit, whatever its lower bound."""
+    if upper is None or lower is None:
+        return False
+    return lower < minimum_clearance <= upper and upper - lower <= tolerance * (1 + 1e-9)
 
 
-def verdict(status, lower, minimum_clearance, upper=None, tolerance=0.0):
+def verdict(status, lower, minimum_clearance, upper=None, tolerance=0.0, fastener=False):
     """The colour class of a result: its status, or "under_minimum" for a clear
     pair whose certified lower bound is below the minimum acceptable clearance
-    (and that is not at the limit, see at_limit)."""
-    if status == "clear" and lower < minimum_clearance and not at_limit(lower, upper, minimum_clearance, tolerance):
+    (and that is not at the limit, see at_limit, nor a fastener's)."""
+    if status == "clear" and not fastener and not passes(status, lower, minimum_clearance, upper, tolerance):
         return "under_minimum"
     return status
 
 
-def passes(status, lower, minimum_clearance, upper=None, tolerance=0.0):
+def passes(status, lower, minimum_clearance, upper=None, tolerance=0.0, fastener=False):
     """Whether a pair meets the minimum clearance: never for interference or
-    containment (nor for an error); contact passes only a minimum of 0; otherwise
-    when the certified lower bound reaches it, or the pair is at the limit (at_limit)."""
+    containment (nor for an error); a fastener's pair (fastener=True) whenever
+    it does not interfere; contact otherwise only a minimum of 0; otherwise
+    when the certified lower bound reaches it to within the tolerance and the
+    upper bound does not fall below it (a decision at the minimum, or a pair at
+    the limit: at_limit)."""
     if status in ("interference", "containment", "error"):
         return False
-    return lower >= minimum_clearance or (status == "clear" and at_limit(lower, upper, minimum_clearance, tolerance))
+    if fastener and status in ("clear", "contact"):
+        return True
+    if lower >= minimum_clearance:
+        return True
+    return status == "clear" and lower >= minimum_clearance - tolerance and upper is not None and upper >= minimum_clearance

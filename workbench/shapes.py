@@ -1,8 +1,9 @@
 """What users pass as a shape, turned into what the core reads.
 
-Accepted: a Part.Shape, a document object with a Shape (App::Link and
-App::Part placements applied through Part.getShape), or a path to a STEP, IGES
-or BREP file. Shapes cross into C++ as BREP strings.
+Accepted: a Part.Shape, a document object with a Shape (in global
+coordinates: the placements of its containers and links applied, see
+clearance.document.placed), or a path to a STEP, IGES or BREP file. Shapes
+cross into C++ as BREP strings.
 """
 
 import os
@@ -37,8 +38,8 @@ def resolve(obj, what="shape"):
         return "file", path
     if _is_document_object(obj):
         import FreeCAD  # noqa: F401  (FreeCAD before Part, or Part may crash)
-        import Part
-        shape = Part.getShape(obj)
+        from .document import placed
+        shape = placed(obj)
         label = getattr(obj, "Label", obj.Name)
         if shape.isNull():
             raise InputError(f"clearance: object '{label}' has no shape")
@@ -92,40 +93,33 @@ def placement_motion(placement):
     return out
 
 
-def _sub_shape(obj, sub):
-    """obj's shape (or its element `sub`) in global coordinates: placements of
-    the App::Part containers above obj included."""
-    import Part
-    if sub:
-        return Part.getShape(obj, sub, needSubElement=True)
-    shape = Part.getShape(obj)  # with obj's own placement only
-    parent = obj.getParentGeoFeatureGroup() if hasattr(obj, "getParentGeoFeatureGroup") else None
-    outer = None
-    while parent is not None:
-        outer = parent.Placement if outer is None else parent.Placement.multiply(outer)
-        parent = parent.getParentGeoFeatureGroup()
-    if outer is not None:
-        shape.Placement = outer.multiply(shape.Placement)
-    return shape
+def same_local_shape(a, b):
+    """Whether two Part.Shapes are one OCCT shape at one placement. FreeCAD makes a
+    new location each time a placement is set, so OCCT's isEqual fails for shapes
+    placed alike; their underlying shape (isPartner), orientation and placement's
+    numbers tell."""
+    return a.isPartner(b) and a.Orientation == b.Orientation and a.Placement.toMatrix() == b.Placement.toMatrix()
 
 
 def placed_input(obj, subs=()):
     """What a document object (or its sub-elements, e.g. ['Face3']) measures, as a
-    PlacedInput: a local shape and its placement, or the point of a single vertex. Container placements (App::Part,
-    App::Link) are applied: subs may be paths such as 'Part.Box.Face3' from the
-    top-level object. The placement is split off so that moving the object
-    leaves the local shape, and so its prepared body, unchanged."""
+    PlacedInput: a local shape and its global placement, or the point of a single
+    vertex. Wherever obj sits (App::Parts, link groups, links, arrays: see
+    clearance.document.placed), and subs may be paths such as 'Part.Box.Face3'
+    from obj. The placement is split off so that moving the object leaves the
+    local shape, and so its prepared body, unchanged."""
     import FreeCAD
     import Part
+    from .document import placed
     label = getattr(obj, "Label", "?")
     subs = [s for s in (subs or ()) if s]
     if len(subs) == 1 and subs[0].split(".")[-1].startswith("Vertex"):
-        vertex = _sub_shape(obj, subs[0])
+        vertex = placed(obj, subs)
         if vertex.isNull() or not vertex.Vertexes:
             raise InputError(f"clearance: '{label}' has no {subs[0]}")
         p = vertex.Vertexes[0].Point
         return PlacedInput(point=(p.x, p.y, p.z))
-    parts = [_sub_shape(obj, s) for s in subs] if subs else [_sub_shape(obj, "")]
+    parts = [placed(obj, [s]) for s in subs] if subs else [placed(obj)]
     for s, name in zip(parts, subs or [""]):
         if s.isNull():
             raise InputError(f"clearance: '{label}' has no shape{' ' + name if name else ''}")

@@ -9,13 +9,20 @@ from FreeCAD import Qt
 import FreeCADGui
 
 from .. import analysis, resources, settings
-from ..result import distance_text
+from ..pairs import distance_shown
 
 ORDER = {"interference": 0, "containment": 0, "error": 1, "undetermined": 2, "under_minimum": 2, "contact": 3,
          "clear": 4}
 
 
 translate = Qt.translate
+
+
+def _link_key(link):
+    """A Clearance input (object, [subname]) as a key: the object and its path."""
+    subs = link[1] if len(link) > 1 else ()
+    subs = [subs] if isinstance(subs, str) else list(subs or ())
+    return (link[0].Name, subs[0] if subs else "")
 
 
 class AnalysisPanel:
@@ -89,13 +96,10 @@ class AnalysisPanel:
         showing its progress here."""
         from ..commands import console
         f = self.form
-        everything = analysis.parts(self.doc)
-        chosen = analysis.parts(self.selected) if self.selected else None
-        against = [o for o in everything if o not in chosen] if chosen and f.mode.currentIndex() == 1 else None
         doc = f"FreeCAD.getDocument({self.doc.Name!r})"
-        args = [console.expression(chosen) if chosen else f"{doc}.Objects"]
-        if against is not None:
-            args.append(f"against={console.expression(against)}")
+        args = [console.expression(self.selected) if self.selected else f"{doc}.Objects"]
+        if self.selected and f.mode.currentIndex() == 1:  # the selection against the rest of the document
+            args.append(f"against={doc}.Objects")
         args.append(f"minimum_clearance={f.minimumClearance.value()!r}")
         if self.exclusions():
             args.append(f"exclude={analysis.exclusions_from_strings(self.exclusions())!r}")
@@ -150,11 +154,11 @@ class AnalysisPanel:
         for row, p in enumerate(self.results):
             r = p.result
             if r is not None and not p.measured:  # passed on the parts' boxes alone
-                cells = [p.label, f">= {r.lower:.6g}", f"[{r.lower:.6g}, -]", p.verdict,
+                cells = [p.label, distance_shown(p.row), f"[{r.lower:.6g}, -]", p.verdict,
                          translate("Clearance", "boxes apart"), "0"]
             else:
                 cells = [p.label,
-                         distance_text(r.status, r.distance) if r else "",
+                         distance_shown(p.row) if r else "",
                          f"[{r.lower:.6g}, {r.upper:.6g}]" if r else "",
                          p.verdict.replace("_", " ") + ("" if p.passes else " - fails")
                          + (translate("Clearance", " (at the limit)") if p.at_limit else ""),
@@ -175,7 +179,7 @@ class AnalysisPanel:
         for fp in (group.Group if group else []):
             link1, link2 = fp.Object1, fp.Object2
             if link1 and link2:
-                out[(link1[0].Name, link2[0].Name)] = fp
+                out[(_link_key(link1), _link_key(link2))] = fp
         return out
 
     def show_row(self):
@@ -185,16 +189,17 @@ class AnalysisPanel:
         p = self.results[min(rows)]
         objects = self.pair_objects()
         for key, fp in objects.items():
-            fp.Visibility = key == (p.object1.Name, p.object2.Name)
+            fp.Visibility = key == (_link_key(p.object1.link()), _link_key(p.object2.link()))
         FreeCADGui.Selection.clearSelection()
-        FreeCADGui.Selection.addSelection(p.object1)
-        FreeCADGui.Selection.addSelection(p.object2)
+        for part in (p.object1, p.object2):
+            top, subs = part.link()
+            FreeCADGui.Selection.addSelection(top, subs[0] if subs else "")
 
     def paint(self):
         """Colours each object by its worst status (restored when the panel closes)."""
         worst = {}
         for p in self.results:
-            for obj in (p.object1, p.object2):
+            for obj in (p.object1.obj, p.object2.obj):
                 if obj.Name not in worst or ORDER[p.verdict] < ORDER[worst[obj.Name][1]]:
                     worst[obj.Name] = (obj, p.verdict)
         for name, (obj, verdict) in worst.items():

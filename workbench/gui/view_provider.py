@@ -11,16 +11,14 @@ from ..result import distance_text
 
 
 def _element(link, element):
-    """The face or edge of `link`'s object that carries a witness, global; None if gone."""
-    import Part
+    """The face or edge of `link`'s object that carries a witness, in global
+    coordinates (placed through the object's containers and links); None if gone."""
+    from ..document import placed
     obj = link[0] if link else None
-    if obj is None or not element:
+    if obj is None or not element or not element.split(".")[-1].startswith(("Face", "Edge")):
         return None
-    prefix = element[:element.rfind(".") + 1] if "." in element else ""
-    whole = Part.getShape(obj, prefix) if prefix else Part.getShape(obj)
-    name = element[len(prefix):]
     try:
-        return whole.getElement(name) if name.startswith(("Face", "Edge")) else None
+        return placed(obj, [element])
     except Exception:  # noqa: BLE001 - a stale element name after a change: nothing to highlight
         return None
 
@@ -153,7 +151,8 @@ class ViewProviderClearance:
         self.line.numVertices.setValue(2)
         mid = (p1 + p2) * 0.5
         self.label_at.translation.setValue(mid.x, mid.y, mid.z)
-        head = f"{distance_text(status, fp.Distance.Value)} mm  {status}" + ("" if fp.Passes else "  (fails)")
+        shown = distance_text(status, fp.Distance.Value) if fp.ToleranceReached else f">= {fp.Lower.Value:.6g}"
+        head = f"{shown} mm  {status}" + ("" if fp.Passes else "  (fails)")
         interval = f"[{fp.Lower.Value:.6g}, {fp.Upper.Value:.6g}]"
         self.set_label([head, interval], rgb)
         self._highlight(fp, rgb)
