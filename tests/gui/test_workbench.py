@@ -349,8 +349,10 @@ def run():
             QtCore.QTimer.singleShot(0, panel.form.cancel.click)
             panel.run()
             settle()
-            check("cancel stops the run", panel.form.results.rowCount() < 6 and "cancelled" in
-                  panel.form.summary.text(), f"{panel.form.results.rowCount()} {panel.form.summary.text()}")
+            # The near pairs are left "not done"; the pairs the boxes decided before any query stay decided.
+            check("cancel stops the run", "cancelled" in panel.form.summary.text()
+                  and any(p.error.startswith("not done") for p in panel.results),
+                  f"{panel.form.results.rowCount()} {panel.form.summary.text()}")
             panel.reject()
             settle()
 
