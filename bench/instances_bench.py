@@ -1,8 +1,9 @@
 """Instances share their preparation: a generated document of SHAPES unique
 shapes, each shown by a link array of COUNT elements in a grid (SHAPES x COUNT
-instances), analysed with clearance.analyze; prints the parts, the unique
-preparations, preparation time and memory, and the same with one shape per part
-(every instance a copy) side by side.
+instances), analysed with clearance.analyze; prints the parts, the pairs
+measured, the preparations made, their time and memory, and the same analysis
+with sharing switched off (every part prepared for itself, as before
+clearance.document.instances) side by side in one run.
 
     freecadcmd bench/instances_bench.py            # 10 shapes x 100 elements
     CLEARANCE_BENCH_ARGS="10 20" freecadcmd bench/instances_bench.py
@@ -20,6 +21,12 @@ from clearance import pairs
 V = FreeCAD.Vector
 
 
+def _at(s, k):
+    """Instance k of shape s: a grid 7.5 mm apart, turned: neighbours' boxes come
+    within the minimum clearance of 1, so most neighbours are queried."""
+    return FreeCAD.Placement(V(7.5 * k, 7.5 * s, 0.5 * (k % 3)), FreeCAD.Rotation(V(0, 0, 1), 7 * k))
+
+
 def build(shapes, count, copies):
     doc = FreeCAD.newDocument("Instances")
     for s in range(shapes):
@@ -28,7 +35,7 @@ def build(shapes, count, copies):
         src.Visibility = False
         doc.recompute()
         for k in range(count):
-            at = FreeCAD.Placement(V(12 * k, 12 * s, 0.5 * (k % 3)), FreeCAD.Rotation(V(0, 0, 1), 7 * k))
+            at = _at(s, k)
             if copies:  # every instance its own shape (a copy): no sharing possible
                 obj = doc.addObject("Part::Feature", f"Copy{s}_{k}")
                 obj.Shape = src.Shape.copy()
@@ -37,15 +44,19 @@ def build(shapes, count, copies):
             arr = doc.addObject("App::Link", f"Array{s}")
             arr.LinkedObject = src
             arr.ElementCount = count
+            arr.ShowElement = False  # the placements in PlacementList (with elements shown FreeCAD syncs them back)
             doc.recompute()
-            arr.PlacementList = [FreeCAD.Placement(V(12 * k, 12 * s, 0.5 * (k % 3)), FreeCAD.Rotation(V(0, 0, 1), 7 * k))
-                                 for k in range(count)]
+            arr.PlacementList = [_at(s, k) for k in range(count)]
     doc.recompute()
     return doc
 
 
-def measure(shapes, count, copies):
-    doc = build(shapes, count, copies)
+def measure(shapes, count, shared):
+    doc = build(shapes, count, False)
+    from clearance import document
+    instances = document.instances
+    if not shared:
+        document.instances = lambda parts: list(range(len(parts)))
     made = []
     original = pairs.Preparation.body
 
@@ -63,6 +74,7 @@ def measure(shapes, count, copies):
         seconds = time.perf_counter() - t0
     finally:
         pairs.Preparation.body = original
+        document.instances = instances
     n_parts = len(clearance.document.parts(doc))
     FreeCAD.closeDocument(doc.Name)
     return {"parts": n_parts, "pairs": len(results), "measured": sum(p.measured for p in results),
@@ -74,9 +86,9 @@ def main():
     shapes, count = (int(x) for x in os.environ.get("CLEARANCE_BENCH_ARGS", "10 100").split())
     print(f"{shapes} shapes x {count} instances")
     print(f"{'':<22} {'parts':>6} {'measured':>9} {'preparations':>13} {'prepare s':>10} {'MiB':>8} {'analyze s':>10}")
-    for copies in (False, True):
-        m = measure(shapes, count, copies)
-        name = "copies (no sharing)" if copies else "link arrays (shared)"
+    for shared in (True, False):
+        m = measure(shapes, count, shared)
+        name = "shared" if shared else "each part its own"
         print(f"{name:<22} {m['parts']:>6} {m['measured']:>9} {m['preparations']:>13} {m['prepare_s']:>10.2f} "
               f"{m['memory_mib']:>8.1f} {m['analyze_s']:>10.2f}")
 

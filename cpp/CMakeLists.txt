@@ -72,6 +72,7 @@ target_link_libraries(clearance_core PUBLIC Threads::Threads)
 find_package(OpenCASCADE CONFIG REQUIRED)
 add_library(clearance_brep STATIC
   src/brep/read_shape.cpp
+  src/brep/named_solids.cpp
   src/brep/surface_to_nurbs.cpp
   src/brep/chord_bound.cpp
   src/brep/holding_box.cpp
@@ -86,4 +87,5 @@ add_library(clearance_brep STATIC
 target_include_directories(clearance_brep PUBLIC include src ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(clearance_brep PUBLIC clearance_core
   TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKShHealing
-  TKXSBase TKSTEP TKIGES TKBO TKBool TKMesh)
+  TKXSBase TKSTEP TKIGES TKBO TKBool TKMesh
+  TKLCAF TKCAF TKXCAF TKXDESTEP)  # XCAF: the product names of a STEP assembly (brep/named_solids.h)

@@ -7,6 +7,8 @@ faces and solids, for FreeCAD.
     body = clearance.prepare(shape)  # grids, bounds, hierarchy on a device; body.summary
     body = clearance.prepared(shape) # the same through a cache of recent inputs
     parts = clearance.read_parts("assembly.step")  # one Shape per solid: .box, .prepare(), .tessellate()
+    named = clearance.read_named_parts("assembly.step")  # (product path, Shape) per solid
+    clearance.document.parts(doc)  # the parts of a FreeCAD document, placed (containers, links, arrays)
     r = clearance.distance(a, b)   # certified [r.lower, r.upper], witnesses, status
     fp = clearance.make_clearance(obj1, (obj2, ['Face3']))  # a Clearance object in the document
     results = clearance.analyze(doc.Objects, minimum_clearance=0.5)   # every pair, sorted
@@ -17,7 +19,7 @@ Works in FreeCAD's GUI console, in freecadcmd scripts, and in /usr/bin/python3
 
 try:
     from .api import (Body, DeviceError, InputError, Result, Shape, describe, devices, distance, prepare, prepared,
-                      read, read_parts, version)
+                      read, read_named_parts, read_parts, version)
     __version__ = version()
 except ImportError as _missing:
     # The compiled library is missing: the package still imports, so that a document
@@ -33,13 +35,13 @@ except ImportError as _missing:
     def _unavailable(*args, **kwargs):
         raise ImportError(MISSING)
 
-    describe = devices = distance = prepare = prepared = read = read_parts = version = _unavailable
+    describe = devices = distance = prepare = prepared = read = read_named_parts = read_parts = version = _unavailable
     Result = Body = Shape = None
     __version__ = "unavailable"
 else:
     MISSING = ""
 __all__ = ["Body", "DeviceError", "InputError", "Result", "Shape", "describe", "devices", "distance", "prepare",
-           "prepared", "read", "read_parts", "version",
+           "prepared", "read", "read_named_parts", "read_parts", "version",
            "make_clearance", "analyze", "keep_in_document", "export_csv", "export_report", "export_json", "__version__"]
 
 

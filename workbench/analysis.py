@@ -184,19 +184,19 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
             index[part.name] = len(used)
             used.append(part)
     first = instances(used)
-    items, boxes, preparations = [], {}, {}
+    items, boxes, preparations, shapes = [], {}, {}, {}
     for k, part in enumerate(used):
         try:
             motion = placement_motion(part.placement)
             source = used[first[k]]
-            if first[k] not in preparations:  # one preparation and one local box per shape
+            if first[k] not in preparations:  # one preparation, one local box and one shape per shape
                 boxes[first[k]] = api.holding_box(source.shape)
                 preparations[first[k]] = Preparation(
                     (lambda shape: lambda: api.prepare(shape, device, memory_budget_mb=budget))(source.shape))
+                if client is not None:  # what travels to the cluster: the local shape
+                    shapes[first[k]] = api.read(source.shape)
             item = Item(part.name, part.name, placed_box(boxes[first[k]], motion), None, motion,
-                        preparation=preparations[first[k]])
-            if client is not None:  # what travels to the cluster: the local shape
-                item.shape = api.read(source.shape)
+                        preparation=preparations[first[k]], shape=shapes.get(first[k]))
         except Exception as exc:  # noqa: BLE001 - reported per pair, the analysis goes on
             item = Item(part.name, part.name, None, None)
             item.error = str(exc)

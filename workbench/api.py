@@ -5,7 +5,7 @@ from .result import Result
 from .shapes import as_point, placed_input, placement_motion, resolve, same_local_shape, to_source
 
 __all__ = ["Body", "DeviceError", "InputError", "Result", "Shape", "describe", "devices", "distance", "holding_box",
-           "prepare", "prepared", "read", "read_parts", "version"]
+           "prepare", "prepared", "read", "read_named_parts", "read_parts", "version"]
 
 Body = _core.Body    # a prepared body: prepare(), prepared(), Shape.prepare()
 Shape = _core.Shape  # an OCCT shape read in, not yet prepared: read(), read_parts()
@@ -94,6 +94,14 @@ def read_parts(path):
     """The parts of a STEP/IGES/BREP file as Shapes (see read()): one per solid, in
     file order, or the whole shape when it has no solid (shells, faces)."""
     return _core.read_solids_file(path) or [_core.read_file(path)]
+
+
+def read_named_parts(path):
+    """The parts of a STEP/IGES/BREP file as (name, Shape) pairs, in file order: a
+    STEP assembly's solids named by their product path ('as1/rod-assembly/nut[1]',
+    '[k]' for a product held more than once), other files' solids 'SolidN' (''
+    for a file of one part)."""
+    return _core.read_named_solids_file(path)
 
 
 def prepared(obj, device=None, key=None, memory_budget_mb=None):

@@ -1,7 +1,8 @@
 """clearance-check: certified clearance of CAD files, headless.
 
   clearance-check A B [C ...]      STEP/IGES/BREP files: every solid of each is a part
-  clearance-check FILE             every pair of solids in one file
+  clearance-check FILE             every pair of solids in one file (STEP: named by their
+                                   products, e.g. as1/rod-assembly/nut[1])
   clearance-check FOLDER           every STEP/IGES/BREP file in it
   clearance-check ASSEMBLY.FCStd   every pair of parts in a FreeCAD document
 
@@ -111,12 +112,17 @@ def _parts(paths, device, include_hidden=False):
         if not os.path.isfile(paths[0]):
             raise FileNotFoundError(f"no such file: {paths[0]}")
         return _parts_from_fcstd(paths[0], device, include_hidden)
+    files = _model_files(paths)
     out = []
-    for f in _model_files(paths):
-        solids = api.read_parts(f)  # one per solid; shells or faces: the file's shape as one part
-        name = os.path.basename(f)
-        for i, s in enumerate(solids):
-            label = name if len(solids) == 1 else f"{name}#solid{i + 1}"
+    for f in files:
+        # One part per solid, named by the file's product tree (STEP: 'as1/rod-assembly/nut[1]'), else 'SolidN'.
+        base = os.path.basename(f)
+        named = api.read_named_parts(f)
+        for name, s in named:
+            if len(named) == 1:  # a file of one part is named by the file
+                label = base
+            else:
+                label = name if len(files) == 1 else f"{base}/{name}"
             out.append(_item(label, label, s, device))
     return out
 
@@ -261,11 +267,12 @@ def main(argv=None):
                           "prepared_mib_per_part": (sum(it.memory_bytes for it in prepared) / len(prepared) / 2 ** 20
                                                     if prepared else None)}, indent=2))
     else:
-        print(f"{'pair':<44} {'distance':>12} {'certified interval':>29} {'status':<12} {'elements':<18} {'s':>6}  result")
+        w = max([44] + [len(r["a"]) + len(r["b"]) + 3 for r in rows])  # the pair column fits the longest names
+        print(f"{'pair':<{w}} {'distance':>12} {'certified interval':>29} {'status':<12} {'elements':<18} {'s':>6}  result")
         for r in rows:
             mark = f" [{r['baseline']}]" if "baseline" in r else ""
             if not r["measured"]:
-                print(f"{r['a'] + ' - ' + r['b']:<44} {distance_shown(r):>12} "
+                print(f"{r['a'] + ' - ' + r['b']:<{w}} {distance_shown(r):>12} "
                       f"{'[' + format(r['lower'], '.6g') + ', -]':>29} {r['status']:<12} {'boxes apart':<18} "
                       f"{r['seconds']:6.2f}  ok")
                 continue
@@ -278,7 +285,7 @@ def main(argv=None):
             if r["fastener"]:
                 verdict += " (fastener)"
             # A decided pair's upper bound is not its distance: it shows ">= lower".
-            print(f"{r['a'] + ' - ' + r['b']:<44} {distance_shown(r):>12} {interval:>29} {r['status']:<12} "
+            print(f"{r['a'] + ' - ' + r['b']:<{w}} {distance_shown(r):>12} {interval:>29} {r['status']:<12} "
                   f"{elements:<18} {r['seconds']:6.2f}  {verdict}{note}{mark}")
         for r in rows:
             for w in r["warnings"]:

@@ -3,10 +3,11 @@ tcp://HOST:PORT`, `clearance.analyze(..., client=...)`).
 
 The broadphase runs here; the near pairs are cut into shards of parts that
 belong together (pairs sorted by their first part), each shard a task. A part's
-shape travels to the cluster once (scattered, as its BREP text), and on to a
-worker only when a shard there needs it; each worker prepares a part once
-(prepared bodies are kept per worker process, the most recent first) and
-measures exactly as the local check does, so the answers are the local run's.
+shape travels to the cluster once (scattered, as its BREP text; instances of
+one shape send it once), and on to a worker only when a shard there needs it;
+each worker prepares a shape once (preparations are kept per worker process,
+the most recent first, and placed per query) and measures exactly as the local
+check does, so the answers are the local run's.
 A shard whose worker dies is run again elsewhere by Dask; a shard that cannot
 be run is reported as not done, pair by pair.
 """
@@ -16,36 +17,35 @@ import threading
 
 from .pairs import broadphase, failing
 
-# Prepared bodies on this worker process: part key -> body, most recently used last.
+# Preparations on this worker process: shape key -> Preparation, most recently used last.
+# One per shape, shared by the worker's threads: each query places the body under its lock.
 _BODIES = collections.OrderedDict()
 _BODIES_LOCK = threading.Lock()
 _BODIES_KEPT = 256  # a prepared part is 0.2 - 5 MiB: a few hundred stay well within a worker's memory
 
 
-def _body(key, shape, motion, device):
-    """The prepared, placed body of a part on this worker (prepared once per process)."""
-    from .shapes import placement_motion
+def _preparation(key, shape, device):
+    """This worker's Preparation of a shape (its body made once per process, placed per query)."""
+    from .pairs import Preparation
     with _BODIES_LOCK:
-        body = _BODIES.get(key)
-        if body is not None:
-            _BODIES.move_to_end(key)
-            return body
-    body = shape.prepare({"device": device})
-    body.set_placement(placement_motion(motion))
-    with _BODIES_LOCK:
-        _BODIES[key] = body
-        while len(_BODIES) > _BODIES_KEPT:
-            _BODIES.popitem(last=False)
-    return body
+        prep = _BODIES.get(key)
+        if prep is None:
+            prep = Preparation(lambda: shape.prepare({"device": device}), twin=lambda: shape.prepare({"device": device}))
+            prep.shared = True
+            _BODIES[key] = prep
+            while len(_BODIES) > _BODIES_KEPT:
+                _BODIES.popitem(last=False)
+        _BODIES.move_to_end(key)
+        return prep
 
 
 def measure_shard(shard, parts, request, minimum_clearance, all_distances, device):
     """Runs on a worker: [(k, result, seconds, error)] for the shard's (k, i, j)
-    pairs; parts maps a part index to (key, shape, motion)."""
+    pairs; parts maps a part index to (shape key, shape, motion): instances of one
+    shape share the key, and so one preparation."""
     from .pairs import Item, measure_pair
-    items = {}
-    for i, (key, shape, motion) in parts.items():
-        items[i] = Item(key, key, None, (lambda k, s, m: lambda: _body(k, s, m, device))(key, shape, motion), motion)
+    items = {i: Item(str(i), str(i), None, None, motion, preparation=_preparation(key, shape, device))
+             for i, (key, shape, motion) in parts.items()}
     out = []
     for k, i, j in shard:
         r, seconds, error = measure_pair(items[i], items[j], request, minimum_clearance, all_distances)
@@ -84,11 +84,17 @@ def check(client, parts, pairs, shapes, minimum_clearance=0.0, request=None, all
     # Shards of pairs sharing parts: sorted by their first part, cut every shard_size.
     near.sort(key=lambda p: (min(p[1], p[2]), max(p[1], p[2])))
     shards = [near[n:n + shard_size] for n in range(0, len(near), shard_size)]
+    # One shape travels per preparation: instances of one shape (clearance.pairs.Preparation) share it.
     needed = sorted({i for s in shards for _, a, b in s for i in (a, b)})
-    scattered = dict(zip(needed, client.scatter([shapes[i] for i in needed]))) if needed else {}
+    first = {}
+    for i in needed:
+        first.setdefault(id(parts[i].preparation), i)
+    groups = sorted(set(first.values()))
+    scattered = dict(zip(groups, client.scatter([shapes[i] for i in groups]))) if groups else {}
+    key = {i: first[id(parts[i].preparation)] for i in needed}
     futures = {}
     for s in shards:
-        own = {i: (f"{parts[i].name}#{i}", scattered[i], parts[i].motion) for _, a, b in s for i in (a, b)}
+        own = {i: (f"{parts[key[i]].name}#{key[i]}", scattered[key[i]], parts[i].motion) for _, a, b in s for i in (a, b)}
         futures[client.submit(measure_shard, s, own, request, minimum_clearance, all_distances, device,
                               pure=False)] = s
     done = failed = 0

@@ -21,8 +21,8 @@ class Preparation:
     A preparation used by one part is placed once and then only read, so its
     pairs can run at once; a shared one is placed per query, under its lock."""
 
-    def __init__(self, prepare):
-        self._prepare = prepare
+    def __init__(self, prepare, twin=None):
+        self._prepare, self._twin_prepare = prepare, twin  # twin: how to make the second body, if not prepare
         self.body_, self.error, self.lock = None, "", threading.RLock()
         self.shared = False
         self.twin = None  # a second body of the same shape, for a pair of two of its instances
@@ -46,7 +46,7 @@ class Preparation:
         """The twin preparation (made once): two instances of one shape in one query."""
         with self.lock:
             if self.twin is None:
-                self.twin = Preparation(self._prepare)
+                self.twin = Preparation(self._twin_prepare or self._prepare)
                 self.twin.shared = True
             return self.twin
 

@@ -11,6 +11,7 @@
 
 #include "brep/holding_box.h"
 #include "brep/measure.h"
+#include "brep/named_solids.h"
 #include "brep/model_from_shape.h"
 #include "clearance/distance.h"
 #include "brep/read_shape.h"
@@ -250,6 +251,12 @@ PYBIND11_MODULE(_core, m) {
         "The whole shape of a STEP, IGES or BREP file.");
   m.def("read_solids_file", [](const std::string& path) { return brep::solids_of(brep::read_shape_file(path)); },
         py::arg("path"), "The solids of a STEP, IGES or BREP file, in file order.");
+  m.def("read_named_solids_file", [](const std::string& path) {
+        py::list out;
+        for (const brep::NamedSolid& s : brep::read_named_solids_file(path)) out.append(py::make_tuple(s.name, s.shape));
+        return out;
+      }, py::arg("path"),
+      "(name, Shape) of every solid of a file: STEP product paths ('as1/rod-assembly/nut[1]'), else 'SolidN'.");
   m.def("distance", [](const std::shared_ptr<PreparedShape>& a, const std::shared_ptr<PreparedShape>& b,
                        const DistanceRequest& request, bool volume) {
         py::gil_scoped_release release;

@@ -39,10 +39,18 @@
 #include <TColStd_Array2OfReal.hxx>
 #include <TColgp_Array1OfPnt.hxx>
 #include <TColgp_Array2OfPnt.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_Printer.hxx>
+#include <STEPControl_Writer.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <algorithm>
 #include <filesystem>
+#include <stdexcept>
+#include <unistd.h>
+
+#include "brep/read_shape.h"
 
 namespace clearance::test {
 
@@ -194,6 +202,28 @@ static std::vector<std::string> model_files_in(const fs::path& dir) {
 
 std::vector<std::string> bundled_model_files() { return model_files_in(CLEARANCE_TEST_DATA); }
 std::vector<std::string> shared_model_files() { return model_files_in(CLEARANCE_SHARED_MODELS); }
+
+TopoDS_Shape step_round_trip(const TopoDS_Shape& shape, const std::string& name) {
+  const fs::path path = fs::temp_directory_path() / ("clearance_test_" + std::to_string(getpid()) + "_" + name + ".step");
+  {
+    // The writer's statistics go to OCCT's messenger; keep them off the test's output.
+    std::vector<Message_Gravity> levels;
+    for (Message_SequenceOfPrinters::Iterator it(Message::DefaultMessenger()->Printers()); it.More(); it.Next()) {
+      levels.push_back(it.Value()->GetTraceLevel());
+      it.Value()->SetTraceLevel(Message_Fail);
+    }
+    STEPControl_Writer writer;
+    const bool written = writer.Transfer(shape, STEPControl_AsIs) == IFSelect_RetDone &&
+                         writer.Write(path.c_str()) == IFSelect_RetDone;
+    size_t i = 0;
+    for (Message_SequenceOfPrinters::Iterator it(Message::DefaultMessenger()->Printers()); it.More() && i < levels.size(); it.Next())
+      it.Value()->SetTraceLevel(levels[i++]);
+    if (!written) throw std::runtime_error("could not write " + path.string());
+  }
+  TopoDS_Shape back = brep::read_shape_file(path.string());
+  fs::remove(path);
+  return back;
+}
 
 NurbsSurface random_surface(std::mt19937& rng, int max_degree, bool rational) {
   std::uniform_int_distribution<int> deg(1, max_degree), extra(0, 4);

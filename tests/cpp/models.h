@@ -21,6 +21,9 @@ std::vector<NamedShape> generated_shapes();
 // ellipse, hyperbola, parabola, B-spline, Bezier, offset), and one loose vertex.
 TopoDS_Shape free_elements_shape();
 std::vector<std::string> bundled_model_files();   // tests/data
+// The shape written to a STEP file (a temporary one, `name` in its name) and read
+// back with brep::read_shape_file, as a STEP export from FreeCAD comes back.
+TopoDS_Shape step_round_trip(const TopoDS_Shape& shape, const std::string& name);
 std::vector<std::string> shared_model_files();    // ../shared/models, empty when absent
 
 // A random clamped NURBS surface: degrees 1..max_degree, random interior knot

@@ -3,6 +3,14 @@
 // minimum), OCCT evaluation of the witnesses at the returned (u, v), and
 // BRepExtrema_DistShapeShape (our upper <= its distance + tolerance).
 #include <BRepAdaptor_Curve.hxx>
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakeWire.hxx>
+#include <BRepPrimAPI_MakePrism.hxx>
+#include <BRep_Builder.hxx>
+#include <TopoDS_Compound.hxx>
+#include <gp_Circ.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepClass_FaceClassifier.hxx>
 #include <BRepExtrema_DistShapeShape.hxx>
@@ -348,6 +356,56 @@ TEST(Distance, SharedSolidPairs) {
     // As modelled: parts seated in each other (a ball in its socket) are continua of
     // minima, which may stop at a cap; certified all the same.
     solid_pair(std::string(f) + " as modelled", solids[0], solids[1], kIdentity, false);
+  }
+}
+
+
+// Issue 25, item 8: a shaft (radius 5) through a collar (a tube of inner radius 6),
+// both in one STEP file as FreeCAD writes them. Padded from sketches (a prism of a
+// circle, of a ring), their cylinders come back with u from -4.1e-13, which left
+// them out of the models (the distance was then certified above 0 only); made as
+// cylinders, or mirrored (left-handed frames), they must measure the same 1.0.
+TEST(Distance, ShaftThroughCollarFromStep) {
+  auto disc = [](double r, double z) {
+    const TopoDS_Edge circle = BRepBuilderAPI_MakeEdge(gp_Circ(gp_Ax2(gp_Pnt(0, 0, z), gp_Dir(0, 0, 1)), r)).Edge();
+    return BRepBuilderAPI_MakeFace(BRepBuilderAPI_MakeWire(circle).Wire()).Face();
+  };
+  const TopoDS_Shape padded_shaft = BRepPrimAPI_MakePrism(disc(5, -20), gp_Vec(0, 0, 60)).Shape();
+  const TopoDS_Shape padded_collar = BRepPrimAPI_MakePrism(BRepAlgoAPI_Cut(disc(10, 0), disc(6, 0)).Shape(), gp_Vec(0, 0, 20)).Shape();
+  const TopoDS_Shape shaft = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -20), gp_Dir(0, 0, 1)), 5, 60).Shape();
+  const TopoDS_Shape collar = BRepAlgoAPI_Cut(BRepPrimAPI_MakeCylinder(10, 20).Shape(),
+                                              BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -10), gp_Dir(0, 0, 1)), 6, 40).Shape()).Shape();
+  gp_Trsf mirror;
+  mirror.SetMirror(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(1, 0, 0)));
+  auto mirrored = [&](const TopoDS_Shape& s) { return BRepBuilderAPI_Transform(s, mirror, true).Shape(); };
+  struct Case {
+    std::string name;
+    TopoDS_Shape a, b;
+  };
+  const std::vector<Case> cases = {{"padded", padded_shaft, padded_collar},
+                                   {"cylinders", shaft, collar},
+                                   {"padded_mirrored", mirrored(padded_shaft), mirrored(padded_collar)}};
+  for (const Case& c : cases) {
+    TopoDS_Compound both;
+    BRep_Builder builder;
+    builder.MakeCompound(both);
+    builder.Add(both, c.a);
+    builder.Add(both, c.b);
+    const std::vector<TopoDS_Shape> solids = brep::solids_of(step_round_trip(both, "shaft_collar_" + c.name));
+    ASSERT_EQ(solids.size(), 2u) << c.name;
+    for (const auto& [name, solid] : {std::pair{c.name + " (in memory)", std::pair{c.a, c.b}},
+                                      std::pair{c.name + " (STEP)", std::pair{solids[0], solids[1]}}}) {
+      for (const TopoDS_Shape& part : {solid.first, solid.second})
+        for (const ElementIssue& f : brep::model_from_shape(part).failed)
+          ADD_FAILURE() << name << ": " << f.element << " left out: " << f.reason;
+      const Placed a = place(solid.first, kIdentity), b = place(solid.second, kIdentity);
+      const DistanceResult r = distance(*a.body, *b.body);
+      EXPECT_NE(r.stop, StopReason::faces_left_out) << name;
+      EXPECT_LE(r.lower, 1.0 + 1e-12) << name;
+      EXPECT_GE(r.upper, 1.0 - 1e-12) << name;
+      EXPECT_NEAR(r.lower, 1.0, r.tolerance) << name;
+      check_result(name, r, &a, b);
+    }
   }
 }
 

@@ -375,6 +375,8 @@ def run():
             check("the echoed analysis replays headless: 10 pairs", any(line.startswith("analysis 10 ")
                                                                         for line in out.splitlines()), out[-1500:])
 
+        check_as1_imports()
+
         # Preferences page.
         from clearance.gui.preferences_page import PreferencesPage
         page = PreferencesPage()
@@ -401,6 +403,77 @@ def run():
             f.write(f"{'ok  ' if ok else 'FAIL'} {name}" + ("" if ok else f": {detail}") + "\n")
         f.write(f"gui: {len(checks) - len(failed)} passed, {len(failed)} failed\n")
     os._exit(0 if checks and not failed else 1)
+
+
+AS1 = os.path.join(ROOT, "..", "shared", "models", "gmsh", "as1-tu-203.stp")
+
+
+def check_as1_imports():
+    """AS1 (needs ../shared/models; left out without it) imported the ways FreeCAD
+    imports STEP (App::Parts, link groups; Import.insert needs the GUI), each
+    analysed in the document and by clearance-check on the saved .FCStd, and
+    the .stp read directly: the same 18 parts (the same product names, FreeCAD's
+    numeric suffixes and array indices aside), 32 contacts, no interference."""
+    import contextlib
+    import io
+    import re
+
+    import ImportGui
+
+    import clearance
+    from clearance import cli
+    if not os.path.isfile(AS1):
+        return
+    prefs = FreeCAD.ParamGet("User parameter:BaseApp/Preferences/Mod/Import")
+    step = FreeCAD.ParamGet("User parameter:BaseApp/Preferences/Mod/Import/hSTEP")
+    before = (prefs.GetBool("UseLinkGroup", True), step.GetBool("ReadShapeCompoundMode", True))
+
+    def product(name):  # 'as1/l-bracket-assembly001[1]/nut-bolt-assembly003/nut005' -> 'nut'
+        return re.sub(r"(\d{3})?(\[\d+\])?$", "", name.rsplit("/", 1)[-1])
+
+    def cli_rows(path):
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(io.StringIO()):
+            code = cli.main([path, "--json"])
+        data = json.loads(out.getvalue())
+        return code, data["pairs"]
+
+    code, rows = cli_rows(AS1)
+    direct = sorted(product(n) for n, _ in clearance.read_named_parts(AS1))
+    check("AS1 read directly: 18 parts named by product, 32 contacts",
+          code == 0 and len(direct) == 18 and sum(r["status"] == "contact" for r in rows) == 32,
+          f"{code} {direct} {sum(r['status'] == 'contact' for r in rows)}")
+    try:
+        # FreeCAD's defaults (link groups, compound merge) make one compound of the 18 solids: its
+        # solids are the parts, named SolidN (a merged compound keeps no product names).
+        for mode, link_groups, merge in (("App::Part", False, False), ("LinkGroup", True, False),
+                                         ("merged", True, True)):
+            prefs.SetBool("UseLinkGroup", link_groups)
+            step.SetBool("ReadShapeCompoundMode", merge)
+            doc = FreeCAD.newDocument("AS1")
+            ImportGui.insert(AS1, doc.Name)
+            doc.recompute()
+            found = clearance.document.parts(doc)
+            results = clearance.analyze(doc, minimum_clearance=0.0)
+            contacts = sum(p.status == "contact" for p in results)
+            bad = [p.label for p in results if p.status in ("interference", "containment")]
+            names = sorted(product(p.name) for p in found)
+            compounds = [o for o in doc.Objects if o.TypeId == "Part::Feature" and len(o.Shape.Solids) == 18]
+            same = len(compounds) == 1 if mode == "merged" else names == direct
+            check(f"AS1 imported with {mode}: 18 parts, {'one compound' if mode == 'merged' else 'the same products'}, "
+                  "32 contacts, no interference",
+                  len(found) == 18 and same and contacts == 32 and not bad,
+                  f"{len(found)} parts {names} {contacts} contacts {bad}")
+            path = os.path.join(OUT, f"as1-{mode.replace('::', '')}.FCStd")
+            doc.saveAs(path)
+            FreeCAD.closeDocument(doc.Name)
+            code, rows = cli_rows(path)
+            check(f"clearance-check on AS1 imported with {mode}: 32 contacts, exit 0",
+                  code == 0 and sum(r["status"] == "contact" for r in rows) == 32,
+                  f"{code} {sum(r['status'] == 'contact' for r in rows)}")
+    finally:
+        prefs.SetBool("UseLinkGroup", before[0])
+        step.SetBool("ReadShapeCompoundMode", before[1])
 
 
 def mw_report_text():

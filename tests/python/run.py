@@ -1,7 +1,7 @@
 """Runs tests/python/test_*.py and ends with 'python: N passed, M failed'.
 
 Under freecadcmd (`freecadcmd tests/python/run.py`) or /usr/bin/python3, where
-/usr/lib/freecad/lib is put on sys.path first. The exit code is set with
+/usr/lib/freecad/lib and FreeCAD's Mod folder are put on sys.path first. The exit code is set with
 os._exit, since freecadcmd would otherwise return 0 whatever happened."""
 
 import os
@@ -9,6 +9,7 @@ import sys
 import unittest
 
 sys.path.append("/usr/lib/freecad/lib")
+sys.path.append("/usr/share/freecad/Mod")  # as freecadcmd has it: each workbench's objects restore (PartDesign)
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 

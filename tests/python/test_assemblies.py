@@ -10,6 +10,7 @@ import contextlib
 import io
 import json
 import os
+import subprocess
 import tempfile
 import unittest
 
@@ -156,6 +157,36 @@ class AssemblyDocuments(unittest.TestCase):
         # The four instances are one shape: one preparation.
         self.assertEqual(len(set(document.instances(found))), 1)
 
+    def test_kept_objects_measure_the_same_parts(self):
+        """keep_in_document's Clearance objects point at the parts through their paths:
+        recomputed, each gives the analysis's distance, and follows its containers."""
+        from clearance import analysis
+        asm, sub, b1, top = self.nested()
+        arr = self.doc.addObject("App::Link", "Row")
+        arr.LinkedObject = self.doc.getObject("Top")
+        arr.ElementCount = 2
+        arr.ShowElement = False
+        self.doc.recompute()
+        arr.PlacementList = [FreeCAD.Placement(V(0, -30 - 14 * i, 0), FreeCAD.Rotation()) for i in range(2)]
+        self.doc.recompute()
+        results = clearance.analyze(self.doc, all_distances=True)
+        group = analysis.keep_in_document(results, self.doc)
+        kept = {o.Label: o for o in group.Group}
+        self.assertEqual(len(kept), len(results))
+        for p in results:
+            fp = kept[f"Clearance {p.label}"]
+            fp.touch()
+        self.doc.recompute()
+        for p in results:
+            fp = kept[f"Clearance {p.label}"]
+            self.assertEqual(fp.Status, p.status, p.label)
+            self.assertAlmostEqual(fp.Distance.Value, p.result.upper, delta=1e-6, msg=p.label)
+        inner = kept["Clearance Assembly/SubAsm/Box1 - Assembly/Box2"]
+        self.assertIn("SubAsm", [o.Name for o in inner.Chain])
+        sub.Placement = FreeCAD.Placement(V(0, 51, 0), FreeCAD.Rotation())
+        self.doc.recompute()
+        self.assertAlmostEqual(inner.Distance.Value, 1.0, delta=1e-6)
+
     def test_link_to_another_saved_document(self):
         self.save(self.doc, "Assemblies.FCStd")  # FreeCAD links across saved documents only
         lib = FreeCAD.newDocument("Library")
@@ -232,12 +263,34 @@ class AssemblyDocuments(unittest.TestCase):
                 self.assertAlmostEqual(p.result.upper, exact, delta=1e-6, msg=p.label)
         overlap = [p for p in results if {p.object1.name, p.object2.name} == {"Import/Solid1", "Import/Solid2"}]
         self.assertEqual(overlap[0].status, "interference")
-        # The CLI restores the body under /usr/bin/python3 too, and checks it.
+        # clearance-check (a fresh /usr/bin/python3, as the installed command runs) restores the body too.
         path = self.save(d, "Assemblies.FCStd")
-        code, out, _ = run_cli(path, "--json", "--all-distances")
-        rows = json.loads(out)["pairs"]
+        p = subprocess.run(["/usr/bin/python3", "-m", "clearance.cli", path, "--json", "--all-distances"],
+                           capture_output=True, text=True, timeout=600)
+        code, rows = p.returncode, json.loads(p.stdout)["pairs"]
         self.assertEqual(sorted({x for r in rows for x in (r["a"], r["b"])}), sorted(found))
         self.assertEqual(code, 1)
+
+    def test_step_parts_named_by_their_products(self):
+        """A STEP assembly written by FreeCAD's exporter: clearance-check names its parts
+        by product path, so globs on product names work; the names are FreeCAD's labels."""
+        asm = self.doc.addObject("App::Part", "Asm")
+        asm.Label = "bracket-assembly"
+        for label, at in (("bolt", V(0, 0, 0)), ("nut", V(12, 0, 0)), ("nut", V(24, 0, 0))):
+            b = self.box(label.capitalize(), at, parent=asm)
+            b.Label = label
+        self.doc.recompute()
+        import Import
+        path = os.path.join(self.tmp.name, "asm.step")
+        Import.export([asm], path)
+        names = [n for n, _ in clearance.read_named_parts(path)]
+        self.assertEqual(names, ["bracket-assembly/bolt", "bracket-assembly/nut", "bracket-assembly/nut001"])
+        code, out, _ = run_cli(path, "--json", "--all-distances")
+        self.assertEqual({frozenset((r["a"], r["b"])) for r in json.loads(out)["pairs"]},
+                         {frozenset(p) for p in (names[:2], names[1:], names[::2])})
+        code, out, err = run_cli(path, "--json", "--all-distances", "--exclude", "nut*")  # both nuts left out
+        self.assertEqual(code, 2)
+        self.assertIn("needs at least two parts to check, found 1", err)
 
     def test_cli_names_objects_that_do_not_restore(self):
         self.box("Box", V(0, 0, 0))

@@ -128,6 +128,35 @@ class ClusterTest(unittest.TestCase):
         finally:
             FreeCAD.closeDocument(doc.Name)
 
+    def test_instances_on_the_cluster_equal_the_local_run(self):
+        """A link array (instances of one shape, one preparation per worker, placed per
+        query) and an App::Part of copies: the cluster's answers are the local run's."""
+        V = FreeCAD.Vector
+        doc = FreeCAD.newDocument("ClusterInstances")
+        try:
+            src = doc.addObject("Part::Cylinder", "Pin")
+            src.Radius, src.Height = 2, 10
+            src.Visibility = False
+            doc.recompute()
+            row = doc.addObject("App::Link", "Pins")
+            row.LinkedObject = src
+            row.ElementCount = 6
+            row.ShowElement = False
+            doc.recompute()
+            row.PlacementList = [FreeCAD.Placement(V(4.7 * k - (0.6 if k == 5 else 0), 0, 0), FreeCAD.Rotation())
+                                 for k in range(6)]
+            doc.recompute()
+
+            def table(results):
+                return [(p.object1.name, p.object2.name, p.status, p.result.lower if p.result else None,
+                         p.result.upper if p.result else None, p.passes) for p in results]
+            local = clearance.analyze(doc, minimum_clearance=0.6, time_limit=0)
+            remote = clearance.analyze(doc, minimum_clearance=0.6, time_limit=0, client=self.client)
+            self.assertEqual(table(remote), table(local))
+            self.assertEqual({p.label for p in local if not p.passes}, {"Pins[4] - Pins[5]"})
+        finally:
+            FreeCAD.closeDocument(doc.Name)
+
     def test_unreachable_scheduler(self):
         code, _, err = self.run_check("--scheduler", f"tcp://127.0.0.1:{free_port()}")
         self.assertEqual(code, 2)

@@ -198,7 +198,8 @@ class CheckCommandTest(unittest.TestCase):
             self.assertEqual(code, 0, out + err)
             self.assertIn("10 pairs", out)                       # 5 parts
             self.assertIn("at the limit", out)                   # the pin: 0.5 all round
-            self.assertIn("blocks.step#solid3", out)
+            self.assertIn("blocks.step/", out)                  # a file's parts named by its product tree
+            self.assertIn("/Solid3", out)
             self.assertIn("pairs measured", err)
             code, out, err = self.run_check(tmp, "--min-clearance", "0.6", "--exclude", "blocks*", "--json")
             self.assertEqual(code, 1, err)

@@ -1,5 +1,9 @@
 #include "brep/surface_to_nurbs.h"
 
+#include <Convert_ConeToBSplineSurface.hxx>
+#include <Convert_CylinderToBSplineSurface.hxx>
+#include <Convert_SphereToBSplineSurface.hxx>
+#include <Convert_TorusToBSplineSurface.hxx>
 #include <GeomConvert.hxx>
 #include <GeomConvert_ApproxCurve.hxx>
 #include <GeomConvert_ApproxSurface.hxx>
@@ -18,6 +22,8 @@
 #include <Geom_ToroidalSurface.hxx>
 #include <TColStd_Array1OfReal.hxx>
 #include <TColStd_Array1OfInteger.hxx>
+#include <TColStd_Array2OfReal.hxx>
+#include <TColgp_Array2OfPnt.hxx>
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -183,6 +189,50 @@ void snap_to_knots(const Handle(Geom_Surface)& basis, bool along_u, double& a, d
     }
 }
 
+Handle(Geom_BSplineSurface) from_convert(const Convert_ElementarySurfaceToBSplineSurface& c) {
+  TColgp_Array2OfPnt poles(1, c.NbUPoles(), 1, c.NbVPoles());
+  TColStd_Array2OfReal weights(1, c.NbUPoles(), 1, c.NbVPoles());
+  TColStd_Array1OfReal uk(1, c.NbUKnots()), vk(1, c.NbVKnots());
+  TColStd_Array1OfInteger um(1, c.NbUKnots()), vm(1, c.NbVKnots());
+  for (int i = 1; i <= c.NbUPoles(); ++i)
+    for (int j = 1; j <= c.NbVPoles(); ++j) {
+      poles(i, j) = c.Pole(i, j);
+      weights(i, j) = c.Weight(i, j);
+    }
+  for (int i = 1; i <= c.NbUKnots(); ++i) { uk(i) = c.UKnot(i); um(i) = c.UMultiplicity(i); }
+  for (int i = 1; i <= c.NbVKnots(); ++i) { vk(i) = c.VKnot(i); vm(i) = c.VMultiplicity(i); }
+  return new Geom_BSplineSurface(poles, weights, uk, vk, um, vm, c.UDegree(), c.VDegree(), c.IsUPeriodic(), c.IsVPeriodic());
+}
+
+// A cylinder, cone, sphere or torus (or an offset of one, as its equivalent
+// surface: what OCCT's conversion converts too) over exactly [u0, u1] x [v0, v1],
+// in arcs of at most 150 degrees from u0 (and v0); null for any other surface.
+//
+// GeomConvert converts a range that closes a period otherwise: it converts the
+// whole period from the surface's own seam (u = 0) and cuts the periodic B-spline
+// at the range (CheckAndSegment). A range a rounding's worth off the seam, as STEP
+// files written by FreeCAD come back (a cone or cylinder whose axis the writer
+// turned over: u from -4.1e-13, 2 pi less the file's 6.28318530718), makes a
+// sliver span it cannot allocate (NCollection_Array2::Allocate), or keeps a third
+// of the period and drops the rest (u from +4e-13); a range from elsewhere (u from
+// 1) gives part arcs whose parameter no law maps, and the face is approximated.
+// Its conversion of a part range is this one, and the arcs' parameters are
+// half-angle laws of u for any frame, left-handed ones (gp_Ax3::Direct() false)
+// included.
+Handle(Geom_BSplineSurface) elementary_to_bspline(Handle(Geom_Surface) s, double u0, double u1, double v0, double v1) {
+  if (auto o = Handle(Geom_OffsetSurface)::DownCast(s)) s = o->Surface();
+  if (s.IsNull()) return {};
+  if (auto c = Handle(Geom_CylindricalSurface)::DownCast(s))
+    return from_convert(Convert_CylinderToBSplineSurface(c->Cylinder(), u0, u1, v0, v1));
+  if (auto c = Handle(Geom_ConicalSurface)::DownCast(s))
+    return from_convert(Convert_ConeToBSplineSurface(c->Cone(), u0, u1, v0, v1));
+  if (auto c = Handle(Geom_SphericalSurface)::DownCast(s))
+    return from_convert(Convert_SphereToBSplineSurface(c->Sphere(), u0, u1, v0, v1));
+  if (auto c = Handle(Geom_ToroidalSurface)::DownCast(s))
+    return from_convert(Convert_TorusToBSplineSurface(c->Torus(), u0, u1, v0, v1));
+  return {};
+}
+
 ConvertedSurface approximate(const Handle(Geom_Surface)& surface, const Handle(Geom_Surface)& source, double tolerance) {
   // C2 where the surface is (offsets of C1 faces are C0): the approximation fits
   // spans between the creases instead of smoothing over them.
@@ -215,10 +265,16 @@ ConvertedSurface surface_to_nurbs(const Handle(Geom_Surface)& surface, double u0
   basis->Bounds(U1, U2, V1, V2);
   snap_to_knots(basis, true, u0, u1);
   snap_to_knots(basis, false, v0, v1);
+  // Periodic ones: at most one period, to the last double whose distance from the
+  // start is not over it (u0 + period may round up by one).
+  auto one_period = [](double a, double& b, double period) {
+    b = std::min(b, a + period);
+    while (b - a > period) b = std::nextafter(b, -INFINITY);
+  };
   if (!basis->IsUPeriodic()) { u0 = std::max(u0, U1); u1 = std::min(u1, U2); }
-  else u1 = std::min(u1, u0 + basis->UPeriod());
+  else one_period(u0, u1, basis->UPeriod());
   if (!basis->IsVPeriodic()) { v0 = std::max(v0, V1); v1 = std::min(v1, V2); }
-  else v1 = std::min(v1, v0 + basis->VPeriod());
+  else one_period(v0, v1, basis->VPeriod());
   if (!(u1 > u0) || !(v1 > v0)) throw InputError("face has an empty parameter domain (degenerate face)");
 
   // Freeform surfaces are converted whole (the trims cull the rest): cutting
@@ -251,7 +307,11 @@ ConvertedSurface surface_to_nurbs(const Handle(Geom_Surface)& surface, double u0
     return out;
   }
 
-  Handle(Geom_BSplineSurface) b = GeomConvert::SurfaceToBSplineSurface(source);
+  // Elementary surfaces over the range itself (their knots start at u0, v0);
+  // any other through OCCT's conversion of the trimmed surface.
+  Handle(Geom_BSplineSurface) b = elementary_to_bspline(basis, u0, u1, v0, v1);
+  const bool elementary = !b.IsNull();
+  if (!elementary) b = GeomConvert::SurfaceToBSplineSurface(source);
   if (b->IsUPeriodic()) b->SetUNotPeriodic();
   if (b->IsVPeriodic()) b->SetVNotPeriodic();
 
@@ -263,8 +323,8 @@ ConvertedSurface surface_to_nurbs(const Handle(Geom_Surface)& surface, double u0
     const double k = std::round((wanted - first) / period);
     if (k != 0) for (double& x : knots) x += k * period;
   };
-  if (source != basis && basis->IsUPeriodic()) realign(out.nurbs.knots_u, out.nurbs.u_min(), u0, basis->UPeriod());
-  if (source != basis && basis->IsVPeriodic()) realign(out.nurbs.knots_v, out.nurbs.v_min(), v0, basis->VPeriod());
+  if (!elementary && source != basis && basis->IsUPeriodic()) realign(out.nurbs.knots_u, out.nurbs.u_min(), u0, basis->UPeriod());
+  if (!elementary && source != basis && basis->IsVPeriodic()) realign(out.nurbs.knots_v, out.nurbs.v_min(), v0, basis->VPeriod());
   const std::string problem = validate(out.nurbs);
   if (!problem.empty()) throw InputError("converted surface is invalid: " + problem);
   bool exact = true;

@@ -1,0 +1,128 @@
+#include "brep/named_solids.h"
+
+#include <IFSelect_ReturnStatus.hxx>
+#include <STEPCAFControl_Reader.hxx>
+#include <Standard_Failure.hxx>
+#include <TCollection_AsciiString.hxx>
+#include <TDF_Label.hxx>
+#include <TDF_LabelSequence.hxx>
+#include <TDataStd_Name.hxx>
+#include <TDocStd_Document.hxx>
+#include <TopAbs_ShapeEnum.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopLoc_Location.hxx>
+#include <XCAFApp_Application.hxx>
+#include <XCAFDoc_DocumentTool.hxx>
+#include <XCAFDoc_ShapeTool.hxx>
+#include <algorithm>
+#include <map>
+
+#include "brep/read_shape.h"
+#include "clearance/errors.h"
+
+namespace clearance::brep {
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  std::string ext = dot == std::string::npos ? std::string() : path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+std::string label_name(const TDF_Label& label) {
+  Handle(TDataStd_Name) name;
+  if (!label.FindAttribute(TDataStd_Name::GetID(), name)) return "";
+  return TCollection_AsciiString(name->Get()).ToCString();
+}
+
+// A shape's solids under one name: the name itself for one solid, "/SolidN" for
+// several; a shape without solids (shells, faces) is one part.
+void add_solids(const std::string& name, const TopoDS_Shape& shape, std::vector<NamedSolid>& out) {
+  std::vector<TopoDS_Shape> solids;
+  for (TopExp_Explorer e(shape, TopAbs_SOLID); e.More(); e.Next()) solids.push_back(e.Current());
+  if (solids.empty() && !shape.IsNull()) solids.push_back(shape);
+  if (solids.size() == 1) {
+    out.push_back({name, solids[0]});
+    return;
+  }
+  for (size_t i = 0; i < solids.size(); ++i)
+    out.push_back({(name.empty() ? "" : name + "/") + "Solid" + std::to_string(i + 1), solids[i]});
+}
+
+// The solids of a product (a part, or an assembly of components referring to
+// products), placed at `where` and named below `path`.
+void walk_product(const TDF_Label& product, const TopLoc_Location& where, const std::string& path,
+                  std::vector<NamedSolid>& out) {
+  if (!XCAFDoc_ShapeTool::IsAssembly(product)) {
+    add_solids(path, XCAFDoc_ShapeTool::GetShape(product).Moved(where), out);
+    return;
+  }
+  struct Component {
+    TDF_Label product;
+    TopLoc_Location location;
+    std::string name;
+  };
+  TDF_LabelSequence labels;
+  XCAFDoc_ShapeTool::GetComponents(product, labels, false);
+  std::vector<Component> components;
+  std::map<std::string, int> count, seen;
+  for (Standard_Integer i = 1; i <= labels.Length(); ++i) {
+    TDF_Label referred;
+    if (!XCAFDoc_ShapeTool::GetReferredShape(labels.Value(i), referred)) continue;
+    std::string name = label_name(referred);
+    components.push_back({referred, XCAFDoc_ShapeTool::GetLocation(labels.Value(i)), name.empty() ? "part" : name});
+    ++count[components.back().name];
+  }
+  for (const Component& c : components) {
+    const std::string step = count[c.name] > 1 ? c.name + "[" + std::to_string(seen[c.name]++) + "]" : c.name;
+    walk_product(c.product, where * c.location, path + "/" + step, out);
+  }
+}
+
+std::vector<NamedSolid> step_products(const std::string& path) {
+  Handle(XCAFApp_Application) app = XCAFApp_Application::GetApplication();
+  Handle(TDocStd_Document) doc;
+  app->NewDocument("MDTV-XCAF", doc);
+  std::vector<NamedSolid> out;
+  try {
+    STEPCAFControl_Reader reader;
+    reader.SetNameMode(true);
+    reader.SetColorMode(false);
+    reader.SetLayerMode(false);
+    if (reader.ReadFile(path.c_str()) != IFSelect_RetDone || !reader.Transfer(doc))
+      throw InputError("cannot read " + path + ": not a valid STEP file");
+    const Handle(XCAFDoc_ShapeTool) tool = XCAFDoc_DocumentTool::ShapeTool(doc->Main());
+    TDF_LabelSequence roots;
+    tool->GetFreeShapes(roots);
+    for (Standard_Integer i = 1; i <= roots.Length(); ++i) {
+      const std::string name = label_name(roots.Value(i));
+      walk_product(roots.Value(i), TopLoc_Location(), name.empty() ? "part" : name, out);
+    }
+  } catch (const Standard_Failure& e) {
+    app->Close(doc);
+    throw InputError("cannot read " + path + ": " + e.GetMessageString());
+  } catch (...) {
+    app->Close(doc);
+    throw;
+  }
+  app->Close(doc);
+  return out;
+}
+
+}  // namespace
+
+std::vector<NamedSolid> read_named_solids_file(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == "step" || ext == "stp") {
+    read_shape_file(path);  // the plain reader's checks and errors first (a missing or invalid file)
+    std::vector<NamedSolid> named = step_products(path);
+    if (!named.empty()) return named;
+  }
+  std::vector<NamedSolid> out;
+  add_solids("", read_shape_file(path), out);
+  return out;
+}
+
+}  // namespace clearance::brep
