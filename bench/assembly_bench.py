@@ -78,7 +78,7 @@ def check(path, minimum, jobs, scheduler=None):
             # the largest child so far: this run's unless an earlier one was larger
             "peak_mib": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0,
             "query_seconds": sum(r["seconds"] for r in data["pairs"]),
-            "stages": data.get("stage_seconds", {}), "mib_per_part": data.get("prepared_mib_per_part")}
+            "stages": data.get("stage_seconds", {}), "mib_per_part": data.get("prepared_mib_per_shape")}
 
 
 def naive(path):

@@ -9,7 +9,6 @@ remembers the analysis settings and exclusions.
 
 import csv
 import json
-import time
 
 import FreeCAD
 from FreeCAD import Qt
@@ -89,25 +88,17 @@ def _name(x):
     return x if isinstance(x, str) else getattr(x, "Name", str(x))
 
 
-def _excluded_by(part, pattern):
-    """A part is left out by a glob on its name (label path or last label), or by an
-    object on its path (the object, its Name or its Label)."""
-    from .document import matches
-    if not isinstance(pattern, str):
-        return any(o is pattern or getattr(o, "Name", None) == _name(pattern) for o in part.chain)
-    return matches(part.name, [pattern]) or any(pattern in (o.Name, o.Label) for o in part.chain)
-
-
 def pairs_to_check(objects, against=None, exclude=(), components=False):
     """The (a, b) part pairs an analysis measures, exclusions applied. exclude:
     globs on part names, objects, and 2-tuples of them (a pair left out).
     components: only pairs between different top-level components (a
     sub-assembly is one component; clearance.document.component_of)."""
+    from .document import named_by
     singles = [e for e in exclude or () if not (isinstance(e, (tuple, list)) and len(e) == 2)]
     pairs_out = [e for e in exclude or () if isinstance(e, (tuple, list)) and len(e) == 2]
 
     def kept(ps):
-        return [p for p in ps if not any(_excluded_by(p, e) for e in singles)]
+        return [p for p in ps if not any(named_by(p, e) for e in singles)]
 
     objects = kept(objects)
     if against is None:
@@ -123,7 +114,7 @@ def pairs_to_check(objects, against=None, exclude=(), components=False):
         pairs = [(a, b) for a, b in pairs if of[a.name] != of[b.name]]
 
     def skipped(a, b):
-        return any((_excluded_by(a, x) and _excluded_by(b, y)) or (_excluded_by(a, y) and _excluded_by(b, x))
+        return any((named_by(a, x) and named_by(b, y)) or (named_by(a, y) and named_by(b, x))
                    for x, y in pairs_out)
     return [(a, b) for a, b in pairs if not skipped(a, b)]
 
@@ -150,9 +141,11 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
     their last label such as 'nut*'), objects (every part under them), and
     (a, b) pairs of these to skip. components=True treats each sub-assembly
     as one component: only pairs between the top-level components are checked.
-    fasteners: globs (as exclude) or objects naming fasteners: a pair with one
-    passes unless it interferes (a bolt's contact with its hole passes at any
-    minimum clearance, its interference still fails).
+    fasteners: globs (as exclude) or objects (a group of them) naming fasteners,
+    and "auto" for the Fasteners workbench's objects and objects with a true
+    `Fastener` property: a pair with one passes unless it interferes (a bolt's
+    contact with its hole passes at any minimum clearance, its interference
+    still fails).
     tolerance / relative_tolerance / device / time_limit (seconds per pair): as
     clearance.distance, defaulting to the preferences. progress(done, total, label)
     is called before each measured pair; cancel() returning True stops the analysis
@@ -219,9 +212,9 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
     else:
         outcome = check(items, pairs, minimum_clearance, request, all_distances, progress=report, cancel=cancel,
                         jobs=jobs)
-    fastened = [f for f in fasteners or ()]
+    from .document import is_fastener
     results = [PairResult(a, b, r, minimum_clearance, seconds, error,
-                          fastener=any(_excluded_by(p, f) for p in (a, b) for f in fastened))
+                          fastener=is_fastener(a, fasteners) or is_fastener(b, fasteners))
                for (a, b), (r, seconds, error) in zip(todo, outcome)]
     results.sort(key=PairResult.sort_key)
     return results
@@ -318,6 +311,13 @@ class AnalysisGroup:
                 ("App::PropertyLinkListGlobal", "Selection", QT_TRANSLATE_NOOP("App::Property", "The objects analysed")),
                 ("App::PropertyStringList", "Exclusions", QT_TRANSLATE_NOOP(
                     "App::Property", "Objects ('Name') and pairs ('Name1|Name2') left out")),
+                ("App::PropertyStringList", "Fasteners", QT_TRANSLATE_NOOP(
+                    "App::Property", "Patterns of the parts that are fasteners ('auto': the Fasteners workbench's "
+                                     "objects): their pairs pass unless they interfere")),
+                ("App::PropertyBool", "Components", QT_TRANSLATE_NOOP(
+                    "App::Property", "Sub-assemblies as components: only pairs between the top-level components")),
+                ("App::PropertyBool", "IncludeHidden", QT_TRANSLATE_NOOP(
+                    "App::Property", "Check hidden objects too")),
                 ("App::PropertyString", "Results", QT_TRANSLATE_NOOP(
                     "App::Property", "The last analysis: every measured pair (JSON), and how many passed on their boxes"))):
             if name not in fp.PropertiesList:

@@ -57,13 +57,13 @@ def _stored_objects(path):
             if o.tag == "Object" and o.get("name")]
 
 
-def _parts_from_fcstd(path, device, include_hidden=False):
+def _parts_from_fcstd(path, device, include_hidden=False, fasteners=()):
     """The document's parts (clearance.document.parts) as Items, instances of one
     shape sharing one preparation. Raises OSError naming every object that did
     not restore (its workbench missing): a part never goes missing without a word."""
     FreeCAD = _freecad()
     from . import api
-    from .document import instances, parts
+    from .document import instances, is_fastener, parts
     from .pairs import Preparation
     from .shapes import placement_motion
     stored = _stored_objects(path)
@@ -88,6 +88,7 @@ def _parts_from_fcstd(path, device, include_hidden=False):
             motion = placement_motion(part.placement)
             out.append(Item(part.name, part.name, placed_box(shapes[f].box, motion), None, motion, shape=shapes[f],
                             preparation=preparations[f]))
+            out[-1].fastener = is_fastener(part, fasteners)
         return out
     finally:
         FreeCAD.closeDocument(doc.Name)
@@ -106,12 +107,13 @@ def _model_files(paths):
     return out
 
 
-def _parts(paths, device, include_hidden=False):
+def _parts(paths, device, include_hidden=False, fasteners=()):
     from . import api
+    from .document import matches
     if len(paths) == 1 and paths[0].lower().endswith(".fcstd"):
         if not os.path.isfile(paths[0]):
             raise FileNotFoundError(f"no such file: {paths[0]}")
-        return _parts_from_fcstd(paths[0], device, include_hidden)
+        return _parts_from_fcstd(paths[0], device, include_hidden, fasteners)
     files = _model_files(paths)
     out = []
     for f in files:
@@ -124,6 +126,7 @@ def _parts(paths, device, include_hidden=False):
             else:
                 label = name if len(files) == 1 else f"{base}/{name}"
             out.append(_item(label, label, s, device))
+            out[-1].fastener = matches(label, [p for p in fasteners if p != "auto"])
     return out
 
 
@@ -176,8 +179,9 @@ def main(argv=None):
     ap.add_argument("--components", action="store_true",
                     help="treat sub-assemblies as components: only pairs between the top-level components")
     ap.add_argument("--fastener", action="append", default=[], metavar="NAME",
-                    help="parts whose name matches are fasteners (pattern as --exclude; repeatable): their pairs "
-                         "pass unless they interfere")
+                    help="parts whose name matches are fasteners (pattern as --exclude; repeatable; 'auto': "
+                         "the Fasteners workbench's objects and objects with a true Fastener property): their "
+                         "pairs pass unless they interfere")
     ap.add_argument("--baseline", metavar="JSON",
                     help="an earlier run's --json output: each failing pair is marked new or existing, each pair "
                          "that failed then and passes now resolved; exit 1 only for new failures")
@@ -198,7 +202,8 @@ def main(argv=None):
         from . import api
         from .pairs import check, distance_shown, near_pairs, pair_row
         from .document import matches
-        items = [p for p in _parts(args.files, args.device, args.include_hidden) if not matches(p.label, args.exclude)]
+        items = [p for p in _parts(args.files, args.device, args.include_hidden, args.fastener)
+                 if not matches(p.label, args.exclude)]
         if len(items) < 2:
             raise api.InputError(f"{' '.join(args.files)}: needs at least two parts to check, found {len(items)}")
         times = {"read": time.perf_counter() - started}
@@ -237,13 +242,12 @@ def main(argv=None):
         return EXIT_ERROR
 
     times["pairs"] = time.perf_counter() - t0
-    prepared = [it for it in items if it.memory_bytes]
-    # Preparing happens inside the pairs' work (a part when its first pair needs it): its share, summed over threads.
-    times["prepare_cpu"] = sum(it.prepare_seconds for it in items)
-    from .document import matches
+    # One preparation per shape (instances share it), made inside the pairs' work when a first pair needs it.
+    preparations = list({id(it.preparation): it.preparation for it in items}.values())
+    prepared = [p for p in preparations if p.memory_bytes]
+    times["prepare_cpu"] = sum(p.prepare_seconds for p in preparations)  # summed over threads
     every_row = [pair_row(items[i].label, items[j].label, r, args.min_clearance, seconds, error,
-                          fastener=bool(args.fastener) and (matches(items[i].label, args.fastener)
-                                                            or matches(items[j].label, args.fastener)))
+                          fastener=items[i].fastener or items[j].fastener)
                  for (i, j), (r, seconds, error) in zip(pairs, outcome)]
     errors = [{"a": r["label1"], "b": r["label2"], "error": r["error"]} for r in every_row if r["error"]]
     # The JSON's and the table's rows: measured pairs, and box-passed ones with --list-boxed.
@@ -263,8 +267,8 @@ def main(argv=None):
         print(json.dumps({"min_clearance": args.min_clearance, "pairs": rows, "failed": len(failed),
                           **({"new_failures": len(new_failures), "resolved": resolved} if args.baseline else {}),
                           "passed_on_boxes": boxed + sum(1 for r in rows if not r["measured"]), "errors": errors,
-                          "stage_seconds": times, "prepared_parts": len(prepared),
-                          "prepared_mib_per_part": (sum(it.memory_bytes for it in prepared) / len(prepared) / 2 ** 20
+                          "stage_seconds": times, "prepared_shapes": len(prepared),
+                          "prepared_mib_per_shape": (sum(p.memory_bytes for p in prepared) / len(prepared) / 2 ** 20
                                                     if prepared else None)}, indent=2))
     else:
         w = max([44] + [len(r["a"]) + len(r["b"]) + 3 for r in rows])  # the pair column fits the longest names

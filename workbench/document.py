@@ -21,9 +21,9 @@ A part is named by its label path from the top of the document:
 container) are left out unless asked for; hidden link sources and prototypes
 (objects that links show elsewhere) are always left out.
 
-Parts whose local shapes are the same OCCT shape (instances: array elements,
-links to one source, STEP instances of one product) are found out,
-so a check prepares that shape once and places it per instance (`instances`).
+Parts that are one shape in their own frames (instances: array elements,
+links to one source, STEP instances of one product) are told by `instances`,
+so that a check prepares that shape once and places it per instance.
 """
 
 import fnmatch
@@ -44,12 +44,12 @@ class DocumentPart:
     (placement cleared); placement: its global FreeCAD.Placement; chain: the
     objects whose placement moves it (top, containers, links, arrays, obj)."""
 
-    __slots__ = ("name", "top", "subname", "obj", "solid", "shape", "placement", "chain", "_key")
+    __slots__ = ("name", "top", "subname", "obj", "solid", "shape", "placement", "chain", "_brep_text")
 
     def __init__(self, name, top, subname, obj, solid, shape, placement, chain):
         self.name, self.top, self.subname, self.obj, self.solid = name, top, subname, obj, solid
         self.shape, self.placement, self.chain = shape, placement, chain
-        self._key = None
+        self._brep_text = None
 
     @property
     def Name(self):  # noqa: N802 - read like a document object's, by the tables and exclusions
@@ -58,9 +58,9 @@ class DocumentPart:
     Label = Name
 
     def _brep(self):
-        if self._key is None:
-            self._key = self.shape.exportBrepToString()
-        return self._key
+        if self._brep_text is None:
+            self._brep_text = self.shape.exportBrepToString()
+        return self._brep_text
 
     def same_shape(self, other):
         """Whether two parts are one shape in their own frames (instances): one OCCT
@@ -80,8 +80,15 @@ class DocumentPart:
             return (self.top, [self.subname + f for f in faces])
         return (self.top, [self.subname]) if self.subname else (self.top, [])
 
+    @property
+    def where(self):
+        """What tells this part from every other: its path, and its solid."""
+        return (self.top.FullName, self.subname, self.solid)
+
     def global_shape(self):
-        s = self.shape.copy()
+        """The part where the document shows it (a handle on the same OCCT shape)."""
+        import Part
+        s = Part.Shape(self.shape)
         s.Placement = self.placement
         return s
 
@@ -123,7 +130,7 @@ def _link_sources(doc):
     out = set()
     for o in doc.Objects:
         if is_link(o):
-            target = o.getLinkedObject(False) if hasattr(o, "getLinkedObject") else None
+            target = o.getLinkedObject(False)
             if target is not None and target is not o:
                 out.add(target.FullName)
     return out
@@ -272,11 +279,17 @@ def parts(source, include_hidden=False, errors=None):
         walk.node(top, subname, obj, labels, chain)
     if errors is not None:
         errors.extend(walk.errors)
-    seen, out = set(), []
+    # A part reached twice (a selection holding an object and its container) counts once;
+    # two parts that share a label path (labels need not be unique) are told apart by "#N".
+    seen, names, out = set(), {}, []
     for p in walk.parts:
-        if p.name not in seen:
-            seen.add(p.name)
-            out.append(p)
+        if p.where in seen:
+            continue
+        seen.add(p.where)
+        n = names[p.name] = names.get(p.name, 0) + 1
+        if n > 1:
+            p.name = f"{p.name}#{n}"
+        out.append(p)
     return out
 
 
@@ -297,6 +310,32 @@ def matches(name, patterns):
     """Whether a part's name matches one of the glob patterns (on the whole path or its last label)."""
     leaf = name.rsplit("/", 1)[-1]
     return any(fnmatch.fnmatchcase(name, p) or fnmatch.fnmatchcase(leaf, p) for p in patterns)
+
+
+def named_by(part, spec):
+    """Whether `spec` names the part: a glob on its name (label path, or its last
+    label), or an object on its path (the object itself, its Name or its Label:
+    a container names every part in it)."""
+    if not isinstance(spec, str):
+        name = getattr(spec, "Name", None)
+        return any(o is spec or (name is not None and o.Name == name) for o in part.chain)
+    return matches(part.name, [spec]) or any(spec in (o.Name, o.Label) for o in part.chain)
+
+
+def is_fastener_object(obj):
+    """An object of the Fasteners workbench (its proxy an FSBaseObject), or one
+    given a true boolean property `Fastener`."""
+    if getattr(obj, "Fastener", False) is True:
+        return True
+    proxy = getattr(obj, "Proxy", None)
+    return proxy is not None and any(c.__name__ == "FSBaseObject" for c in type(proxy).__mro__)
+
+
+def is_fastener(part, specs):
+    """Whether the part is a fastener by `specs`: globs or objects as named_by, and
+    "auto" for the Fasteners workbench's objects and objects with a true `Fastener` property."""
+    return any(any(is_fastener_object(o) for o in part.chain) if spec == "auto" else named_by(part, spec)
+               for spec in specs or ())
 
 
 def component_of(part, all_parts):
@@ -331,10 +370,10 @@ def chain_of(obj, subs=()):
     for s in subs or ():
         path = subname + s[:s.rfind(".") + 1]
         walked = ""
-        for name in [x for x in path.split(".") if x][:-0 or None]:
+        for name in [x for x in path.split(".") if x]:
             walked += name + "."
             o = top.getSubObject(walked, retType=1)
-            if o is not None and o.Document is obj.Document:
+            if o is not None and o.Document.Name == obj.Document.Name:
                 out[o.Name] = o
             named = obj.Document.getObject(name)
             if named is not None:
@@ -344,7 +383,7 @@ def chain_of(obj, subs=()):
             t = o.getLinkedObject(False)
             if t is None or t is o or t.Name in out:
                 break
-            if t.Document is obj.Document:
+            if t.Document.Name == obj.Document.Name:
                 out[t.Name] = t
             o = t
     return list(out.values())

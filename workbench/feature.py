@@ -204,7 +204,7 @@ class ClearancePair:
             except Exception:  # noqa: BLE001 - an input being rebuilt: the chain follows at execute
                 continue
             for o in found:
-                if o.Document is fp.Document and o.Name not in holders and o is not obj:
+                if o.Document.Name == fp.Document.Name and o.Name not in holders and o.Name != obj.Name:
                     chain[o.Name] = o
         if sorted(chain) != sorted(o.Name for o in fp.Chain):
             fp.Chain = list(chain.values())

@@ -8,6 +8,7 @@ import html
 import os
 
 from . import pair_picture
+from .pairs import distance_shown
 
 STYLE = """body{font-family:sans-serif;margin:1.5em;color:#222}
 table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ccc;padding:3px 8px;text-align:left}
@@ -65,15 +66,16 @@ def write_report(folder, rows, minimum_clearance, meshes, box=lambda label: None
                        f"<figcaption>{e(r['label1'])} ({e(str(r.get('element1')))}) - {e(r['label2'])} "
                        f"({e(str(r.get('element2')))}): {e(r['status'])}, closest points {_point(r['point1'])} and "
                        f"{_point(r['point2'])}</figcaption></figure>")
-    out.append("<table><tr><th>pair</th><th>status</th><th>lower</th><th>upper</th><th>elements</th>"
+    out.append("<table><tr><th>pair</th><th>status</th><th>distance</th><th>lower</th><th>upper</th><th>elements</th>"
                "<th>seconds</th><th>result</th><th>note</th></tr>")
     for r in rows:
         cls = "error" if r.get("error") else "" if r["passes"] else "fail"
         note = r.get("error") or ("boxes apart" if not r["measured"] else
                                   "" if r.get("tolerance_reached") else r.get("stop_reason", ""))
         elements = f"{r['element1']}/{r['element2']}" if r.get("element1") else ""
+        shown = "" if r.get("error") else distance_shown(r)  # a pair only decided: ">= lower", never its upper bound
         out.append(f"<tr class='{cls}'><td>{e(r['label1'])} - {e(r['label2'])}</td><td>{e(r.get('status') or '')}</td>"
-                   f"<td class='n'>{_fmt(r.get('lower'))}</td><td class='n'>{_fmt(r.get('upper'))}</td>"
+                   f"<td class='n'>{e(shown)}</td><td class='n'>{_fmt(r.get('lower'))}</td><td class='n'>{_fmt(r.get('upper'))}</td>"
                    f"<td>{e(elements)}</td><td class='n'>{(r.get('seconds') or 0.0):.2f}</td>"
                    f"<td>{_verdict(r)}</td><td>{e(note or '')}</td></tr>")
     out.append("</table></body></html>")

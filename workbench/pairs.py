@@ -68,6 +68,7 @@ class Item:
         self.name, self.label, self.box, self.motion = name, label, box, motion
         self.preparation = preparation if preparation is not None else Preparation(prepare)
         self.shape = shape  # the unprepared clearance.Shape, where known (pictures, a cluster's workers)
+        self.fastener = False  # a fastener's pairs pass unless they interfere (clearance-check --fastener)
 
     @property
     def error(self):

@@ -341,11 +341,17 @@ def run():
             select((doc.getObject("Rod"), "", None))
             panel.form.excludeObjects.click()
             check("exclusion added from the selection", panel.exclusions() == ["Rod"], str(panel.exclusions()))
+            panel.form.fasteners.setText("Pin")  # the pin (0.5 in its hole, under the minimum of 1) as a fastener
             panel.run()
             settle()
             check("excluded object left out (6 pairs)", panel.form.results.rowCount() == 6,
                   str(panel.form.results.rowCount()))
             check("exclusions stored in the group", list(analysis.analysis_group(doc).Exclusions) == ["Rod"])
+            pin = [p for p in panel.results if {p.object1.Name, p.object2.Name} == {"Plate", "Pin"}]
+            check("a fastener's pair passes; the fasteners stored in the group",
+                  pin and pin[0].passes and pin[0].fastener and list(analysis.analysis_group(doc).Fasteners) == ["Pin"],
+                  str(pin))
+            panel.form.fasteners.setText("")
             QtCore.QTimer.singleShot(0, panel.form.cancel.click)
             panel.run()
             settle()

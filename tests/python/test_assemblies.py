@@ -196,7 +196,7 @@ class AssemblyDocuments(unittest.TestCase):
         part.addObject(b)
         lib.recompute()
         lib_path = self.save(lib, "Library.FCStd")
-        other = self.box("Base", V(0, 0, -20))
+        self.box("Base", V(0, 0, -20))
         link = self.doc.addObject("App::Link", "BracketLink")
         link.LinkedObject = part
         link.Placement.Base = V(0, 0, -2)  # the link's placement replaces Bracket's: the plate at z in [-2, 8]
@@ -223,7 +223,7 @@ class AssemblyDocuments(unittest.TestCase):
         b = self.box("B", V(12, 0, 0))
         group.setLink([a, b])
         a.Visibility = b.Visibility = False  # as FreeCAD's import leaves them: the group shows them
-        ground = self.box("Ground", V(0, 0, 0))
+        self.box("Ground", V(0, 0, 0))
         ghost = self.box("Ghost", V(3, 3, 3))  # hidden, and inside Ground
         ghost.Visibility = False
         d.recompute()
@@ -331,6 +331,21 @@ class AssemblyDocuments(unittest.TestCase):
         self.assertTrue(all("Box1" not in p.label for p in results))
         fastened = clearance.analyze(self.doc, minimum_clearance=2.5, fasteners=["Box2"])
         self.assertTrue(all(p.passes for p in fastened), fastened)
+        self.assertEqual({p.label for p in fastened if p.fastener}, {p.label for p in fastened if "Box2" in p.label})
+        self.assertEqual(len([p for p in fastened if p.fastener]), 2)
+        self.assertFalse(any(p.passes for p in clearance.analyze(self.doc, minimum_clearance=2.5, fasteners=["auto"])
+                             if p.label == "Assembly/SubAsm/Box1 - Assembly/Box2"))
+        box2 = self.doc.getObject("Box2")
+        box2.addProperty("App::PropertyBool", "Fastener", "Clearance", "A fastener: its pairs pass unless it interferes")
+        box2.Fastener = True
+        self.assertTrue(all(p.passes for p in clearance.analyze(self.doc, minimum_clearance=2.5, fasteners=["auto"])))
+        # A fastener that interferes still fails.
+        sub.Placement = FreeCAD.Placement(V(0, 55, 0), FreeCAD.Rotation())
+        self.doc.recompute()
+        crossing = clearance.analyze(self.doc, minimum_clearance=2.5, fasteners=["auto"])
+        self.assertEqual([p.status for p in crossing if not p.passes], ["interference"])
+        sub.Placement = FreeCAD.Placement(V(0, 50, 0), FreeCAD.Rotation())
+        self.doc.recompute()
         path = self.save(self.doc, "Assemblies.FCStd")
         before = os.path.join(self.tmp.name, "before.json")
         code, out, _ = run_cli(path, "--json", "--min-clearance", "2.5")

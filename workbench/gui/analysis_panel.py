@@ -46,6 +46,9 @@ class AnalysisPanel:
         f.mode.setCurrentIndex(1 if group and group.AgainstRest else 0)
         for e in (group.Exclusions if group else []):
             f.exclusions.addItem(e)
+        f.fasteners.setText(", ".join(getattr(group, "Fasteners", []) or []))
+        f.components.setChecked(bool(getattr(group, "Components", False)))
+        f.includeHidden.setChecked(bool(getattr(group, "IncludeHidden", False)))
         if not self.selected and group:
             self.selected = [o for o in group.Selection if o is not None]
         f.run.clicked.connect(self.run)
@@ -81,7 +84,13 @@ class AnalysisPanel:
         group.RelativeTolerance = self.relative_tolerance()
         group.AgainstRest = self.form.mode.currentIndex() == 1
         group.Exclusions = self.exclusions()
+        group.Fasteners = self.fasteners()
+        group.Components = self.form.components.isChecked()
+        group.IncludeHidden = self.form.includeHidden.isChecked()
         group.Selection = self.selected
+
+    def fasteners(self):
+        return [p.strip() for p in self.form.fasteners.text().split(",") if p.strip()]
 
     def relative_tolerance(self):
         try:
@@ -103,6 +112,12 @@ class AnalysisPanel:
         args.append(f"minimum_clearance={f.minimumClearance.value()!r}")
         if self.exclusions():
             args.append(f"exclude={analysis.exclusions_from_strings(self.exclusions())!r}")
+        if self.fasteners():
+            args.append(f"fasteners={self.fasteners()!r}")
+        if f.components.isChecked():
+            args.append("components=True")
+        if f.includeHidden.isChecked():
+            args.append("include_hidden=True")
         args += [f"relative_tolerance={self.relative_tolerance()!r}", f"time_limit={settings.time_limit() or None!r}",
                  "progress=True"]
         self.cancelled = False

@@ -11,8 +11,9 @@ _observer = None
 
 def _inputs(fp):
     """The objects a Clearance object depends on, containers included (a moved
-    App::Part moves what it holds)."""
-    out = set()
+    App::Part moves what it holds), and every object of its Chain (links,
+    arrays, link groups along its inputs' paths)."""
+    out = {o.Name for o in getattr(fp, "Chain", None) or [] if o is not None}
     for link in (fp.Object1, fp.Object2):
         if link and link[0] is not None:
             obj = link[0]
@@ -33,7 +34,8 @@ class LiveObserver:
         self.busy = False
 
     def slotChangedObject(self, obj, prop):
-        if self.busy or prop != "Placement":  # shape changes come with a recompute, which updates us
+        # Placements (an array's elements: PlacementList); shape changes come with a recompute, which updates us.
+        if self.busy or prop not in ("Placement", "PlacementList"):
             return
         from ..feature import is_clearance
         if is_clearance(obj):
