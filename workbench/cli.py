@@ -66,10 +66,12 @@ def _parts_from_fcstd(path, device, include_hidden=False, fasteners=()):
     from .document import instances, is_fastener, parts
     from .pairs import Preparation
     from .shapes import placement_motion
-    stored = _stored_objects(path)
-    doc = FreeCAD.openDocument(path)
+    stored = _stored_objects(path)  # also: a file that is no FreeCAD document fails here, clearly
+    # A document already open (clearance-check run from FreeCAD's console) is read as it is and left open.
+    already = [d for d in FreeCAD.listDocuments().values() if os.path.realpath(d.FileName) == os.path.realpath(path)]
+    doc = already[0] if already else FreeCAD.openDocument(path)
     try:
-        missing = [f"{name} ({kind})" for name, kind in stored if doc.getObject(name) is None]
+        missing = [] if already else [f"{name} ({kind})" for name, kind in stored if doc.getObject(name) is None]
         if missing:
             raise OSError(f"{path}: {len(missing)} objects could not be restored (is their workbench installed?): "
                           + ", ".join(missing))
@@ -91,7 +93,8 @@ def _parts_from_fcstd(path, device, include_hidden=False, fasteners=()):
             out[-1].fastener = is_fastener(part, fasteners)
         return out
     finally:
-        FreeCAD.closeDocument(doc.Name)
+        if not already:
+            FreeCAD.closeDocument(doc.Name)
 
 
 def _model_files(paths):

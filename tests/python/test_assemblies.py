@@ -154,6 +154,15 @@ class AssemblyDocuments(unittest.TestCase):
                     self.assertEqual(p.status, "clear", p.label)
             bad = {p.label for p in results if p.status == "interference"}
             self.assertEqual(bad, {"Bolts[1] - Bolts[2]"}, (show, [(p.name, p.placement.Base) for p in found]))
+            # clearance-check on the saved document: the same interference, the same distances.
+            code, out, _ = run_cli(self.save(d, "Assemblies.FCStd"), "--json", "--all-distances")
+            rows = json.loads(out)["pairs"]
+            self.assertEqual(code, 1)
+            self.assertEqual({f"{r['a']} - {r['b']}" for r in rows if r["status"] == "interference"},
+                             {"Bolts[1] - Bolts[2]"})
+            for r in rows:
+                if r["status"] == "clear":
+                    self.assertAlmostEqual(r["upper"], occt(g[r["a"]], g[r["b"]]), delta=1e-6)
         # The four instances are one shape: one preparation.
         self.assertEqual(len(set(document.instances(found))), 1)
 
@@ -243,6 +252,14 @@ class AssemblyDocuments(unittest.TestCase):
         # Sub-assemblies as components: the pair inside the group is not checked.
         components = clearance.analyze(d, all_distances=True, components=True)
         self.assertEqual(len(components), 2)
+        # clearance-check: the same parts, hidden ones on request only.
+        path = self.save(d, "Assemblies.FCStd")
+        code, out, _ = run_cli(path, "--json", "--all-distances")
+        self.assertEqual((code, len(json.loads(out)["pairs"])), (0, 3))
+        code, out, _ = run_cli(path, "--json", "--all-distances", "--include-hidden")
+        self.assertEqual(code, 1)  # Ghost inside Ground
+        code, out, _ = run_cli(path, "--json", "--all-distances", "--components")
+        self.assertEqual(len(json.loads(out)["pairs"]), 2)
 
     def test_partdesign_body_and_merged_compound(self):
         d = self.doc
