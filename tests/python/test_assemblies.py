@@ -216,6 +216,20 @@ class AssemblyDocuments(unittest.TestCase):
         self.assertAlmostEqual(exact, 8.0, delta=1e-9)  # 8 above Base's top (-10)
         r = clearance.analyze(self.doc, all_distances=True)[0]
         self.assertAlmostEqual(r.result.upper, exact, delta=1e-6)
+        # A link to that link (a chain across the documents): placed by both links.
+        again = self.doc.addObject("App::Link", "Again")
+        again.LinkedObject = link
+        again.Placement.Base = V(40, 0, 0)
+        self.doc.recompute()
+        found = {p.name: p for p in clearance.document.parts(self.doc)}
+        self.assertIn("Again/Plate", found)
+        shown = Part.getShape(again, "Plate.")  # where FreeCAD shows it
+        self.assertLess(found["Again/Plate"].global_shape().BoundBox.Center.distanceToPoint(shown.BoundBox.Center), 1e-9)
+        for p in clearance.analyze(self.doc, all_distances=True):
+            self.assertAlmostEqual(p.result.upper, occt(found[p.object1.name].global_shape(),
+                                                        found[p.object2.name].global_shape()), delta=1e-6)
+        self.doc.removeObject("Again")
+        self.doc.recompute()
         path = self.save(self.doc, "Assemblies.FCStd")
         self.assertTrue(os.path.isfile(lib_path))
         code, out, _ = run_cli(path, "--json", "--all-distances")
