@@ -79,9 +79,17 @@ class PairResult:
 
 
 def parts(source, include_hidden=False):
-    """The parts of a document or of a selection (clearance.document.parts)."""
+    """The parts of a document or of a selection (clearance.document.parts).
+    Raises clearance.InputError naming every object the walk could not
+    evaluate (a broken link, a shape FreeCAD cannot make): no part goes
+    missing without a word."""
+    from .core import InputError
     from .document import parts as document_parts
-    return document_parts(source, include_hidden)
+    errors = []
+    found = document_parts(source, include_hidden, errors)
+    if errors:
+        raise InputError("clearance: " + "; ".join(f"{name}: {why}" for name, why in errors))
+    return found
 
 
 def _name(x):
@@ -104,8 +112,8 @@ def pairs_to_check(objects, against=None, exclude=(), components=False):
     if against is None:
         pairs = [(objects[i], objects[j]) for i in range(len(objects)) for j in range(i + 1, len(objects))]
     else:
-        names = {p.name for p in objects}
-        others = [p for p in kept(against) if p.name not in names]
+        chosen = {p.where for p in objects}  # by their place in the tree: names of two walks may differ (#N)
+        others = [p for p in kept(against) if p.where not in chosen]
         pairs = [(a, b) for a in objects for b in others]
     if components:
         from .document import component_of
@@ -173,8 +181,8 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
 
     index, used = {}, []
     for part in [p for pair in todo for p in pair]:
-        if part.name not in index:
-            index[part.name] = len(used)
+        if part.where not in index:
+            index[part.where] = len(used)
             used.append(part)
     first = instances(used)
     items, boxes, preparations, shapes = [], {}, {}, {}
@@ -195,7 +203,7 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
             item.error = str(exc)
         items.append(item)
 
-    pairs = [(index[a.name], index[b.name]) for a, b in todo]
+    pairs = [(index[a.where], index[b.where]) for a, b in todo]
     # With jobs > 1 the queries run on other threads: cancel (which may touch the GUI) is polled here, between pairs.
     request = {"tolerance": tolerance, "relative_tolerance": rel, "time_limit": time_limit,
                "cancel": cancel if jobs <= 1 else None,
@@ -391,6 +399,7 @@ def keep_in_document(results, doc, objects="measured"):
             fp.Object1 = p.object1.link()
             fp.Object2 = p.object2.link()
             fp.MinimumClearance = p.minimum_clearance
+            fp.Fastener = p.fastener
             fp.Label = f"Clearance {p.label}"
             fp.Proxy.apply(fp, p.result, p.seconds)
             group.addObject(fp)

@@ -13,6 +13,7 @@ be run is reported as not done, pair by pair.
 """
 
 import collections
+import hashlib
 import threading
 
 from .pairs import broadphase, failing
@@ -27,9 +28,10 @@ _BODIES_KEPT = 256  # a prepared part is 0.2 - 5 MiB: a few hundred stay well wi
 def _preparation(key, shape, device):
     """This worker's Preparation of a shape (its body made once per process, placed per query)."""
     from .pairs import Preparation
+    key = (key, device)
     with _BODIES_LOCK:
         prep = _BODIES.get(key)
-        if prep is None:
+        if prep is None or prep.error:  # a shape that failed once is tried again by the next run
             prep = Preparation(lambda: shape.prepare({"device": device}), twin=lambda: shape.prepare({"device": device}))
             prep.shared = True
             _BODIES[key] = prep
@@ -92,9 +94,12 @@ def check(client, parts, pairs, shapes, minimum_clearance=0.0, request=None, all
     groups = sorted(set(first.values()))
     scattered = dict(zip(groups, client.scatter([shapes[i] for i in groups]))) if groups else {}
     key = {i: first[id(parts[i].preparation)] for i in needed}
+    # A worker keeps its preparations between runs: a shape is known there by its content, never by a
+    # name that another file, or the same part changed, may carry too.
+    content = {g: hashlib.sha256(shapes[g].to_brep().encode()).hexdigest() for g in groups}
     futures = {}
     for s in shards:
-        own = {i: (f"{parts[key[i]].name}#{key[i]}", scattered[key[i]], parts[i].motion) for _, a, b in s for i in (a, b)}
+        own = {i: (content[key[i]], scattered[key[i]], parts[i].motion) for _, a, b in s for i in (a, b)}
         futures[client.submit(measure_shard, s, own, request, minimum_clearance, all_distances, device,
                               pure=False)] = s
     done = failed = 0

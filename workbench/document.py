@@ -71,13 +71,10 @@ class DocumentPart:
         return (a.isPartner(b) and a.Orientation == b.Orientation) or self._brep() == other._brep()
 
     def link(self):
-        """This part as a PropertyLinkSub value: (top, [subname]), (obj, []), or for a
-        solid of a merged compound the faces of that solid (FreeCAD names no solids)."""
+        """This part as a PropertyLinkSub value: (top, [subname]), (top, []), or for a
+        solid of a merged compound (top, [subname + 'SolidN']) (see element_shape)."""
         if self.solid is not None:
-            whole = self.obj.Shape
-            solid = whole.Solids[self.solid]
-            faces = [f"Face{i + 1}" for i, f in enumerate(whole.Faces) if any(f.isSame(g) for g in solid.Faces)]
-            return (self.top, [self.subname + f for f in faces])
+            return (self.top, [f"{self.subname}Solid{self.solid + 1}"])
         return (self.top, [self.subname]) if self.subname else (self.top, [])
 
     @property
@@ -104,12 +101,45 @@ def is_link(obj):
     return any(obj.isDerivedFrom(t) for t in LINK_TYPES)
 
 
+# Link properties through which a feature refers to an object without consuming it: an
+# attachment (a sketch on a face, a binder) leaves the object in the tree where it was.
+_NOT_CONSUMING = {"Support", "AttachmentSupport", "ExpressionEngine"}
+
+
+def _linked(value):
+    """The document objects a link property's value names (an object, a list, (object, subs) pairs)."""
+    if value is None:
+        return []
+    if hasattr(value, "TypeId"):
+        return [value]
+    if isinstance(value, (list, tuple)):
+        if len(value) == 2 and hasattr(value[0], "TypeId") and isinstance(value[1], (str, list, tuple)) \
+                and not (isinstance(value[1], (list, tuple)) and value[1] and hasattr(value[1][0], "TypeId")):
+            return [value[0]]
+        return [o for v in value for o in _linked(v)]
+    return []
+
+
+def _consumes(feature, obj):
+    """Whether a shape feature takes obj as an input of its shape (a Cut its base and
+    tool, a mirror its source), not through an attachment or an expression."""
+    for prop in feature.PropertiesList:
+        if prop in _NOT_CONSUMING or "Link" not in feature.getTypeIdOfProperty(prop):
+            continue
+        try:
+            if any(o is obj or getattr(o, "FullName", None) == obj.FullName for o in _linked(getattr(feature, prop))):
+                return True
+        except Exception:  # noqa: BLE001 - a property that cannot be read holds nothing
+            continue
+    return False
+
+
 def _holds(parent, obj):
-    """Whether `parent` holds obj in the tree (so obj is not a top-level object):
-    groups, App::Parts and bodies their Group (and Origin), link groups and
-    arrays their elements, a shape feature its inputs (a Cut its base and tool).
-    A link only shows its target, a Clearance object or a spreadsheet only
-    refers to it: those do not hold it."""
+    """Whether `parent` holds obj in the tree (so obj is walked from parent, not on
+    its own): groups, App::Parts and bodies their Group (and Origin), link groups
+    and arrays their elements, a shape feature the inputs it consumes (a Cut its
+    base and tool). A link only shows its target; a sketch attached to a face,
+    an expression, a Clearance object or a spreadsheet only refers to it."""
     from .feature import is_clearance
     if is_clearance(parent) or getattr(getattr(parent, "Proxy", None), "Type", None) == "Clearance::Analysis":
         return False
@@ -117,7 +147,7 @@ def _holds(parent, obj):
         return obj in (getattr(parent, "ElementList", None) or [])
     if obj in (getattr(parent, "Group", None) or []) or obj is getattr(parent, "Origin", None):
         return True
-    return parent.isDerivedFrom("Part::Feature")
+    return parent.isDerivedFrom("Part::Feature") and _consumes(parent, obj)
 
 
 def top_objects(doc):
@@ -174,11 +204,14 @@ def _split(shape):
 class _Walk:
     """One walk over the tree: the parts found, and what could not be evaluated."""
 
-    def __init__(self, include_hidden):
-        self.include_hidden, self.parts, self.errors = include_hidden, [], []
+    def __init__(self, include_hidden, sources):
+        self.include_hidden, self.sources, self.parts, self.errors = include_hidden, sources, [], []
 
     def node(self, top, subname, obj, path, chain):
         """The parts at (top, subname), where FreeCAD resolves obj."""
+        if is_link(obj) and obj.getLinkedObject(True) in (None, obj) and not getattr(obj, "ElementCount", 0):
+            self.errors.append(("/".join(path), "its linked object is missing (a moved or deleted source)"))
+            return
         target = _target(obj)
         array = is_link(obj) and getattr(obj, "ElementCount", 0) > 0
         if array or is_container(target):
@@ -186,7 +219,8 @@ class _Walk:
             for child_sub in owner.getSubObjects():
                 name = child_sub.rstrip(".")
                 child = top.getSubObject(subname + child_sub, retType=1)
-                if child is None or not (self.include_hidden or _child_visible(owner, name, child)):
+                if child is None:
+                    self.errors.append(("/".join(path + [name]), "FreeCAD cannot resolve it"))
                     continue
                 if array:
                     child_path = path[:-1] + [f"{path[-1]}[{name}]"]
@@ -194,6 +228,14 @@ class _Walk:
                 else:
                     own = owner.Document.getObject(name) or child
                     child_path = path + [own.Label]
+                    # Walked from whatever holds it inside the container (a group's member, a Cut's tool).
+                    above = {c.FullName for c in chain} | {owner.FullName}
+                    if any(p.FullName not in above and p.Document.Name == own.Document.Name and _holds(p, own)
+                           for p in own.InList):
+                        continue
+                visible = _child_visible(owner, name, child)
+                if not visible and (not self.include_hidden or own.FullName in self.sources):
+                    continue
                 self.node(top, subname + child_sub, own, child_path, chain + [own])
             return
         if target.isDerivedFrom("App::OriginFeature") or not _is_part(target):
@@ -250,7 +292,6 @@ def parts(source, include_hidden=False, errors=None):
     that is itself a part gives itself. Hidden objects are left out unless
     include_hidden; hidden link sources always. Objects the walk cannot
     evaluate are added to `errors` (a list of (name, reason)) when given."""
-    walk = _Walk(include_hidden)
     if hasattr(source, "Objects") and not isinstance(source, (list, tuple)):
         doc, objects = source, None
     else:
@@ -261,6 +302,7 @@ def parts(source, include_hidden=False, errors=None):
     if doc is None:
         return []
     sources = _link_sources(doc)
+    walk = _Walk(include_hidden, sources)
     if objects is None:
         starts = [(o, "", [o.Label], [o]) for o in top_objects(doc)]
     else:
@@ -349,16 +391,39 @@ def component_of(part, all_parts):
     return "/".join(part.name.split("/")[:common + 1])
 
 
+def element_shape(shape, name):
+    """A sub-element of a shape by FreeCAD's name (FaceN, EdgeN, VertexN), and SolidN
+    (the N-th solid, in the order of shape.Solids), which FreeCAD does not name."""
+    if name.startswith("Solid") and name[5:].isdigit():
+        k = int(name[5:])
+        if not 1 <= k <= len(shape.Solids):
+            raise ValueError(f"no {name} (the shape has {len(shape.Solids)} solids)")
+        return shape.Solids[k - 1]
+    return shape.getElement(name)
+
+
+def _global(top, path):
+    """The global shape at a path from top: an object ('A.B.'), or an element of it ('A.B.Face3', 'A.Solid2')."""
+    import Part
+    cut = path.rfind(".") + 1
+    prefix, name = path[:cut], path[cut:]
+    if name.startswith("Solid"):
+        return element_shape(Part.getShape(top, prefix) if prefix else Part.getShape(top), name)
+    if not path:
+        return Part.getShape(top)
+    return Part.getShape(top, path, needSubElement=True) if name else Part.getShape(top, path)
+
+
 def placed(obj, subs=()):
-    """The global shape of a document object, or of its elements (['Face3'], or
-    paths such as 'SubAsm.Box1.Face3' from obj), wherever obj sits in the
-    document: placements of its containers and links applied."""
+    """The global shape of a document object, or of its elements (['Face3'],
+    ['Solid2'], or paths such as 'SubAsm.Box1.Face3' from obj), wherever obj
+    sits in the document: placements of its containers and links applied."""
     import Part
     top, subname, _, _ = _path_to(obj)
     subs = [s for s in (subs or ()) if s]
     if not subs:
-        return Part.getShape(top, subname) if subname else Part.getShape(top)
-    shapes = [Part.getShape(top, subname + s, needSubElement=True) for s in subs]
+        return _global(top, subname)
+    shapes = [_global(top, subname + s) for s in subs]
     return shapes[0] if len(shapes) == 1 else Part.makeCompound(shapes)
 
 

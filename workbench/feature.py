@@ -94,6 +94,8 @@ def element_name(obj, subs, element):
     if not element or not subs:
         return element or ""
     import Part
+
+    from .document import element_shape
     if len(subs) == 1 and not _split(subs[0])[1]:  # a whole object inside a container: 'Part.Box.'
         return subs[0] + element
     kind = next(k for k in ("Face", "Edge", "Vertex") if element.startswith(k))
@@ -105,7 +107,7 @@ def element_name(obj, subs, element):
         if not name:
             return element
         whole = Part.getShape(obj, prefix) if prefix else Part.getShape(obj)
-        for e in getattr(whole.getElement(name), plural):
+        for e in getattr(element_shape(whole, name), plural):
             if not any(e.isSame(x[0]) for x in seen):
                 seen.append((e, prefix, whole))
     if not 1 <= index <= len(seen):
@@ -148,6 +150,8 @@ class ClearancePair:
                QT_TRANSLATE_NOOP("App::Property",
                                  "Seconds an update may refine before reporting its interval as it stands; 0: no limit")):
             fp.TimeLimit = settings.time_limit()
+        add("App::PropertyBool", "Fastener", "Input",
+            QT_TRANSLATE_NOOP("App::Property", "One input is a fastener: the pair passes unless it interferes"))
         if add("App::PropertyBool", "Live", "Input",
                QT_TRANSLATE_NOOP("App::Property", "Update while an input moves (GUI)")):
             fp.Live = True
@@ -246,7 +250,8 @@ class ClearancePair:
         fp.Warnings = list(r.warnings)
         for w in r.warnings:
             FreeCAD.Console.PrintWarning(f"Clearance: {fp.Label}: {w}\n")
-        fp.Passes = settings.passes(r.status, r.lower, fp.MinimumClearance.Value, r.upper, r.tolerance)
+        fp.Passes = settings.passes(r.status, r.lower, fp.MinimumClearance.Value, r.upper, r.tolerance,
+                                    getattr(fp, "Fastener", False))
         fp.Status = r.status
         fp.UpdateTime = 1000.0 * seconds
         # A pair only decided (its interval did not meet the tolerance) shows its certified

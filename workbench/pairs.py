@@ -225,7 +225,10 @@ def pair_row(label1, label2, result, minimum_clearance, seconds=0.0, error="", f
 
 def distance_shown(row):
     """A row's distance as a reader takes it: the measured distance ("0" for surfaces
-    that touch or cross), or ">= lower" for a pair only decided or passed on its boxes."""
+    that touch or cross, "inside" for a part inside the other), or ">= lower" for a
+    pair only decided or passed on its boxes."""
+    if row["status"] == "containment":
+        return "inside"  # one part inside the other: its surfaces' gap is no clearance
     if row["distance"] is not None and row["status"] in ("contact", "interference"):
         return "0"
     if row["distance"] is not None:

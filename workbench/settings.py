@@ -96,7 +96,9 @@ def at_limit(lower, upper, minimum_clearance, tolerance):
     wider than the tolerance) is never at the limit, whatever its lower bound."""
     if upper is None or lower is None:
         return False
-    return lower < minimum_clearance <= upper and upper - lower <= tolerance * (1 + 1e-9)
+    # The width with a rounding's slack (a decision stops at lower = X - tolerance, computed in floating
+    # point); the lower bound without: at the limit is always a pass (passes()).
+    return minimum_clearance - tolerance <= lower < minimum_clearance <= upper and upper - lower <= tolerance * (1 + 1e-9)
 
 
 def verdict(status, lower, minimum_clearance, upper=None, tolerance=0.0, fastener=False):

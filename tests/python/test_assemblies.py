@@ -323,6 +323,65 @@ class AssemblyDocuments(unittest.TestCase):
         self.assertEqual(code, 2)
         self.assertIn("needs at least two parts to check, found 1", err)
 
+    def test_references_consumers_and_groups(self):
+        """A sketch attached to a part's face, or an expression, leaves the part a part;
+        a Cut consumes its inputs; a group inside an App::Part holds its member once;
+        a broken link is named, never dropped."""
+        d = self.doc
+        plate = self.box("Plate", V(0, 0, 0))
+        sketch = d.addObject("Sketcher::SketchObject", "Sketch")
+        sketch.Support = [(plate, "Face6")]
+        sketch.MapMode = "FlatFace"
+        block = self.box("Block", V(5, 5, 5))  # interferes with the plate
+        block.setExpression("Length", "Plate.Length")
+        base, tool = self.box("CutBase", V(0, 0, 40)), self.box("CutTool", V(5, 0, 40))
+        cut = d.addObject("Part::Cut", "Cut")
+        cut.Base, cut.Tool = base, tool
+        asm = d.addObject("App::Part", "Asm")
+        asm.Placement.Base = V(0, 100, 0)
+        grp = d.addObject("App::DocumentObjectGroup", "Grp")
+        asm.addObject(grp)
+        self.box("Member", V(0, 0, 0), parent=grp)
+        d.recompute()
+        names = sorted(p.name for p in clearance.document.parts(d))
+        self.assertEqual(names, ["Asm/Grp/Member", "Block", "Cut", "Plate"])
+        results = clearance.analyze(d, minimum_clearance=0.5)
+        self.assertEqual([p.label for p in results if p.status == "interference"], ["Plate - Block"])
+        # A link whose source is gone: analyze and clearance-check name it.
+        lib = FreeCAD.newDocument("Library")
+        src = lib.addObject("Part::Box", "Source")
+        lib.recompute()
+        self.save(d, "Assemblies.FCStd")
+        self.save(lib, "Library.FCStd")
+        link = d.addObject("App::Link", "Lost")
+        link.LinkedObject = src
+        d.recompute()
+        path = self.save(d, "Assemblies.FCStd")
+        FreeCAD.closeDocument(lib.Name)
+        os.remove(os.path.join(self.tmp.name, "Library.FCStd"))
+        with self.assertRaises(clearance.InputError) as raised:
+            clearance.analyze(d)
+        self.assertIn("Lost", str(raised.exception))
+        FreeCAD.closeDocument(d.Name)
+        code, _, err = run_cli(path)
+        self.assertEqual(code, 2)
+        self.assertIn("Lost", err)
+
+    def test_kept_solid_of_a_merged_compound_stays_a_solid(self):
+        """A Clearance object kept for a solid of a merged compound measures that solid
+        (containment stays containment when it is recomputed)."""
+        from clearance import analysis
+        merged = self.doc.addObject("Part::Feature", "Merged")
+        merged.Shape = Part.makeCompound([Part.makeBox(10, 10, 10), Part.makeBox(2, 2, 2, V(4, 4, 4))])
+        self.doc.recompute()
+        results = clearance.analyze(self.doc, all_distances=True)
+        self.assertEqual([p.status for p in results], ["containment"])
+        group = analysis.keep_in_document(results, self.doc)
+        fp = group.Group[0]
+        fp.touch()
+        self.doc.recompute()
+        self.assertEqual((fp.Status, fp.Passes), ("containment", False))
+
     def test_cli_names_objects_that_do_not_restore(self):
         self.box("Box", V(0, 0, 0))
         self.box("Other", V(20, 0, 0))

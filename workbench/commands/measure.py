@@ -63,7 +63,8 @@ def _make(a, b, what):
         FreeCAD.Console.PrintError(f"Clearance: {what}: {exc}\n")
         return None
     FreeCAD.Console.PrintMessage(
-        f"Clearance: {fp.Label}: {fp.Distance.Value:.9g} in [{fp.Lower.Value:.9g}, {fp.Upper.Value:.9g}], "
+        f"Clearance: {fp.Label}: {'' if fp.ToleranceReached else '>= '}{fp.Distance.Value:.9g} in "
+        f"[{fp.Lower.Value:.9g}, {fp.Upper.Value:.9g}], "
         f"{fp.Status}; {fp.Element1 or 'point'} - {fp.Element2} ({fp.UpdateTime:.1f} ms)\n")
     FreeCADGui.Selection.clearSelection()
     FreeCADGui.Selection.addSelection(fp)

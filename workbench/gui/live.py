@@ -75,7 +75,8 @@ class LiveObserver:
             self.busy = False
         if done:
             ms = 1000 * (time.perf_counter() - t0)
-            text = ", ".join(f"{fp.Label}: {fp.Distance.Value:.6g} ({fp.Status})" for fp in done[:3])
+            text = ", ".join(f"{fp.Label}: {'' if fp.ToleranceReached else '>= '}{fp.Distance.Value:.6g} ({fp.Status})"
+                             for fp in done[:3])
             import FreeCADGui
             FreeCADGui.getMainWindow().statusBar().showMessage(f"Clearance updated in {ms:.1f} ms - {text}", 4000)
 
