@@ -154,6 +154,13 @@ class ClusterTest(unittest.TestCase):
             remote = clearance.analyze(doc, minimum_clearance=0.6, time_limit=0, client=self.client)
             self.assertEqual(table(remote), table(local))
             self.assertEqual({p.label for p in local if not p.passes}, {"Pins[4] - Pins[5]"})
+            # The pin grows: the workers keep preparations between runs, and must not measure the old pin.
+            src.Radius = 2.4
+            doc.recompute()
+            local = clearance.analyze(doc, minimum_clearance=0.6, time_limit=0)
+            remote = clearance.analyze(doc, minimum_clearance=0.6, time_limit=0, client=self.client)
+            self.assertEqual(table(remote), table(local))
+            self.assertEqual([p.status for p in local if p.label == "Pins[4] - Pins[5]"], ["interference"])
         finally:
             FreeCAD.closeDocument(doc.Name)
 
