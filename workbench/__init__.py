@@ -7,7 +7,7 @@ faces and solids, for FreeCAD.
     body = clearance.prepare(shape)  # grids, bounds, hierarchy on a device; body.summary
     body = clearance.prepared(shape) # the same through a cache of recent inputs
     parts = clearance.read_parts("assembly.step")  # one Shape per solid: .box, .prepare(), .tessellate()
-    named = clearance.read_named_parts("assembly.step")  # (product path, Shape) per solid
+    named = clearance.read_named_parts("assembly.step")  # per solid: product path, local Shape, placement, instance_of
     clearance.document.parts(doc)  # the parts of a FreeCAD document, placed (containers, links, arrays)
     r = clearance.distance(a, b)   # certified [r.lower, r.upper], witnesses, status
     fp = clearance.make_clearance(obj1, (obj2, ['Face3']))  # a Clearance object in the document

@@ -100,7 +100,7 @@ def pairs_to_check(objects, against=None, exclude=(), components=False):
     """The (a, b) part pairs an analysis measures, exclusions applied. exclude:
     globs on part names, objects, and 2-tuples of them (a pair left out).
     components: only pairs between different top-level components (a
-    sub-assembly is one component; clearance.document.component_of)."""
+    sub-assembly is one component; clearance.document.component_names)."""
     from .document import named_by
     singles = [e for e in exclude or () if not (isinstance(e, (tuple, list)) and len(e) == 2)]
     pairs_out = [e for e in exclude or () if isinstance(e, (tuple, list)) and len(e) == 2]
@@ -116,10 +116,10 @@ def pairs_to_check(objects, against=None, exclude=(), components=False):
         others = [p for p in kept(against) if p.where not in chosen]
         pairs = [(a, b) for a in objects for b in others]
     if components:
-        from .document import component_of
+        from .document import component_names
         everyone = objects + (others if against is not None else [])
-        of = {p.name: component_of(p, everyone) for p in everyone}
-        pairs = [(a, b) for a, b in pairs if of[a.name] != of[b.name]]
+        of = dict(zip((p.where for p in everyone), component_names(everyone)))
+        pairs = [(a, b) for a, b in pairs if of[a.where] != of[b.where]]
 
     def skipped(a, b):
         return any((named_by(a, x) and named_by(b, y)) or (named_by(a, y) and named_by(b, x))
@@ -166,7 +166,7 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
     answers, and cancel is not polled."""
     from . import api
     from .document import instances
-    from .pairs import Item, Preparation, check, placed_box
+    from .pairs import check, instance_items
     from .shapes import placement_motion
     if progress is True:
         progress, shown_cancel = _progress_where_the_user_is()
@@ -184,24 +184,13 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
         if part.where not in index:
             index[part.where] = len(used)
             used.append(part)
-    first = instances(used)
-    items, boxes, preparations, shapes = [], {}, {}, {}
-    for k, part in enumerate(used):
-        try:
-            motion = placement_motion(part.placement)
-            source = used[first[k]]
-            if first[k] not in preparations:  # one preparation, one local box and one shape per shape
-                boxes[first[k]] = api.holding_box(source.shape)
-                preparations[first[k]] = Preparation(
-                    (lambda shape: lambda: api.prepare(shape, device, memory_budget_mb=budget))(source.shape))
-                if client is not None:  # what travels to the cluster: the local shape
-                    shapes[first[k]] = api.read(source.shape)
-            item = Item(part.name, part.name, placed_box(boxes[first[k]], motion), None, motion,
-                        preparation=preparations[first[k]], shape=shapes.get(first[k]))
-        except Exception as exc:  # noqa: BLE001 - reported per pair, the analysis goes on
-            item = Item(part.name, part.name, None, None)
-            item.error = str(exc)
-        items.append(item)
+
+    def prepare(f, shape, twin):
+        # Through the prepared-body cache: a second analysis of unchanged parts prepares nothing.
+        return api.prepared(used[f].shape, device, ("analysis", used[f].where, twin), budget)
+
+    items = instance_items([(p.name, placement_motion(p.placement)) for p in used], instances(used),
+                           lambda f: api.read(used[f].shape), prepare)
 
     pairs = [(index[a.where], index[b.where]) for a, b in todo]
     # With jobs > 1 the queries run on other threads: cancel (which may touch the GUI) is polled here, between pairs.

@@ -1,10 +1,12 @@
 """The Python API: thin functions over the compiled core."""
 
+from typing import NamedTuple
+
 from .core import DeviceError, InputError, _core
 from .result import Result
 from .shapes import as_point, placed_input, placement_motion, resolve, same_local_shape, to_source
 
-__all__ = ["Body", "DeviceError", "InputError", "Result", "Shape", "describe", "devices", "distance", "holding_box",
+__all__ = ["Body", "DeviceError", "InputError", "NamedPart", "Result", "Shape", "describe", "devices", "distance", "holding_box",
            "prepare", "prepared", "read", "read_named_parts", "read_parts", "version"]
 
 Body = _core.Body    # a prepared body: prepare(), prepared(), Shape.prepare()
@@ -96,12 +98,23 @@ def read_parts(path):
     return _core.read_solids_file(path) or [_core.read_file(path)]
 
 
+class NamedPart(NamedTuple):
+    """A part of a file: its name, its shape in its own frame (a Shape), the
+    placement that puts it where the file does (12 numbers, x' = R x + t, as
+    Body.set_placement takes them), and the index of the first part that is the
+    same shape (its own index when none before is: instances of one product)."""
+    name: str
+    shape: object
+    placement: list
+    instance_of: int
+
+
 def read_named_parts(path):
-    """The parts of a STEP/IGES/BREP file as (name, Shape) pairs, in file order: a
-    STEP assembly's solids named by their product path ('as1/rod-assembly/nut[1]',
+    """The parts of a STEP/IGES/BREP file as NamedParts, in file order: a STEP
+    assembly's solids named by their product path ('as1/rod-assembly/nut[1]',
     '[k]' for a product held more than once), other files' solids 'SolidN' (''
     for a file of one part)."""
-    return _core.read_named_solids_file(path)
+    return [NamedPart(*p) for p in _core.read_named_solids_file(path)]
 
 
 def prepared(obj, device=None, key=None, memory_budget_mb=None):

@@ -26,10 +26,11 @@ EXIT_OK, EXIT_VIOLATION, EXIT_ERROR = 0, 1, 2
 MODEL_EXTENSIONS = (".step", ".stp", ".iges", ".igs", ".brep", ".brp")
 
 
-def _item(name, label, shape, device, preparation=None):
-    """A part of the check: a clearance.Shape, prepared when a pair first needs it."""
-    from .pairs import Item
-    return Item(name, label, shape.box, lambda: shape.prepare({"device": device}), shape=shape, preparation=preparation)
+def _items(entries, first, shapes, device):
+    """Items for (name, motion) entries whose shapes are clearance.Shapes, instances
+    of one shape (the same first) sharing one preparation."""
+    from .pairs import instance_items
+    return instance_items(entries, first, lambda f: shapes[f], lambda f, shape, twin: shape.prepare({"device": device}))
 
 
 def _freecad():
@@ -60,11 +61,12 @@ def _stored_objects(path):
 def _parts_from_fcstd(path, device, include_hidden=False, fasteners=()):
     """The document's parts (clearance.document.parts) as Items, instances of one
     shape sharing one preparation. Raises OSError naming every object that did
-    not restore (its workbench missing): a part never goes missing without a word."""
+    not restore (its workbench missing), and InputError naming what the walk
+    could not evaluate (a broken link): a part never goes missing without a word."""
     FreeCAD = _freecad()
     from . import api
-    from .document import instances, is_fastener, parts
-    from .pairs import Preparation
+    from .analysis import parts
+    from .document import instances, is_fastener
     from .shapes import placement_motion
     stored = _stored_objects(path)  # also: a file that is no FreeCAD document fails here, clearly
     # A document already open (clearance-check run from FreeCAD's console) is read as it is and left open.
@@ -75,22 +77,12 @@ def _parts_from_fcstd(path, device, include_hidden=False, fasteners=()):
         if missing:
             raise OSError(f"{path}: {len(missing)} objects could not be restored (is their workbench installed?): "
                           + ", ".join(missing))
-        errors = []
-        found = parts(doc, include_hidden, errors)
-        if errors:
-            raise OSError(f"{path}: " + "; ".join(f"{name}: {why}" for name, why in errors))
+        found = parts(doc, include_hidden)
         first = instances(found)
-        shapes, preparations, out = {}, {}, []
-        for k, part in enumerate(found):
-            f = first[k]
-            if f not in shapes:
-                shapes[f] = api.read(found[f].shape)
-                preparations[f] = Preparation((lambda s: lambda: s.prepare({"device": device}))(shapes[f]))
-            from .pairs import Item, placed_box
-            motion = placement_motion(part.placement)
-            out.append(Item(part.name, part.name, placed_box(shapes[f].box, motion), None, motion, shape=shapes[f],
-                            preparation=preparations[f]))
-            out[-1].fastener = is_fastener(part, fasteners)
+        shapes = {f: api.read(found[f].shape) for f in set(first)}
+        out = _items([(p.name, placement_motion(p.placement)) for p in found], first, shapes, device)
+        for item, part in zip(out, found):
+            item.fastener = is_fastener(part, fasteners)
         return out
     finally:
         if not already:
@@ -118,18 +110,23 @@ def _parts(paths, device, include_hidden=False, fasteners=()):
             raise FileNotFoundError(f"no such file: {paths[0]}")
         return _parts_from_fcstd(paths[0], device, include_hidden, fasteners)
     files = _model_files(paths)
-    out = []
+    entries, first, shapes = [], [], {}
     for f in files:
-        # One part per solid, named by the file's product tree (STEP: 'as1/rod-assembly/nut[1]'), else 'SolidN'.
-        base = os.path.basename(f)
+        # One part per solid, named by the file's product tree (STEP: 'as1/rod-assembly/nut[1]'), else 'SolidN';
+        # instances of one product are one shape.
+        base, start = os.path.basename(f), len(entries)
         named = api.read_named_parts(f)
-        for name, s in named:
+        for p in named:
             if len(named) == 1:  # a file of one part is named by the file
                 label = base
             else:
-                label = name if len(files) == 1 else f"{base}/{name}"
-            out.append(_item(label, label, s, device))
-            out[-1].fastener = matches(label, [p for p in fasteners if p != "auto"])
+                label = p.name if len(files) == 1 else f"{base}/{p.name}"
+            entries.append((label, p.placement))
+            first.append(start + p.instance_of)
+            shapes.setdefault(first[-1], p.shape)
+    out = _items(entries, first, shapes, device)
+    for item in out:
+        item.fastener = matches(item.label, [p for p in fasteners if p != "auto"])
     return out
 
 
@@ -218,8 +215,8 @@ def main(argv=None):
         else:  # the pairs the boxes leave, found without listing the others (10,000 parts: 50 million pairs)
             pairs = sorted(near_pairs([it.box for it in items], args.min_clearance))
         if args.components:
-            from .document import component_of
-            of = [component_of(it, items) for it in items]
+            from .document import component_names
+            of = component_names(items)
             pairs = [(i, j) for i, j in pairs if of[i] != of[j]]
         boxed_unlisted = (n * (n - 1) // 2 - len(pairs)) if not args.components else 0
         times["broadphase"] = time.perf_counter() - t0

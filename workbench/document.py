@@ -380,15 +380,15 @@ def is_fastener(part, specs):
                for spec in specs or ())
 
 
-def component_of(part, all_parts):
-    """The top-level component a part belongs to: the first label below the
-    path all the parts share (the assembly's children, or the document's top
-    objects), so that a sub-assembly is one component."""
-    paths = [p.name.split("/") for p in all_parts]
+def component_names(parts):
+    """The top-level component of each part (by name, in order): the first label
+    below the path all the parts share (the assembly's children, or the
+    document's top objects), so that a sub-assembly is one component."""
+    paths = [p.name.split("/") for p in parts]
     common = 0
     while all(len(x) > common + 1 for x in paths) and len({x[common] for x in paths}) == 1:
         common += 1
-    return "/".join(part.name.split("/")[:common + 1])
+    return ["/".join(x[:common + 1]) for x in paths]
 
 
 def element_shape(shape, name):

@@ -78,17 +78,9 @@ class Item:
     def error(self, text):
         self.preparation.error = text
 
-    @property
-    def prepare_seconds(self):
-        return self.preparation.prepare_seconds
-
-    @property
-    def memory_bytes(self):
-        return self.preparation.memory_bytes
-
     def body(self):
         """The prepared body placed at the item's motion, or None (the reason in `error`).
-        An unshared body is placed once, here; a shared one by each query (placed_bodies)."""
+        An unshared body is placed once, here; a shared one by each query (measure_pair)."""
         body = self.preparation.body()
         if body is not None and not self.preparation.shared:
             try:
@@ -101,6 +93,30 @@ class Item:
 
     def release(self):
         self.preparation.release()
+
+
+def instance_items(parts, first, shape_of, prepare_of):
+    """Items for parts, a (name, motion) each, where first[k] is the first part that
+    is part k's shape (instances share it): shape_of(f) gives shape f's clearance.Shape
+    (its box, what travels to a cluster) and prepare_of(f, shape, twin) its prepared
+    body (twin: the second body, for a pair of two instances), each asked once per
+    shape. A part that cannot be read becomes an Item with its error (reported per pair)."""
+    items, made = [], {}
+    for k, (name, motion) in enumerate(parts):
+        f = first[k]
+        try:
+            if f not in made:
+                shape = shape_of(f)
+                made[f] = (shape, Preparation((lambda f, s: lambda: prepare_of(f, s, False))(f, shape),
+                                              twin=(lambda f, s: lambda: prepare_of(f, s, True))(f, shape)))
+            shape, preparation = made[f]
+            items.append(Item(name, name, placed_box(shape.box, motion), None, motion, shape=shape,
+                              preparation=preparation))
+        except Exception as exc:  # noqa: BLE001 - reported per pair, the check goes on
+            broken = Item(name, name, None, None)
+            broken.error = str(exc) or type(exc).__name__
+            items.append(broken)
+    return items
 
 
 def share(items):
@@ -278,7 +294,7 @@ def measure_pair(a, b, request, minimum_clearance, all_distances):
     with contextlib.ExitStack() as stack:
         for p in held:
             stack.enter_context(p.lock)
-        ba = a.body() if pa is a.preparation else pa.body()
+        ba = a.body()
         bb = b.body() if pb is b.preparation else pb.body()
         if ba is None or bb is None:
             return None, 0.0, (pa if ba is None else pb).error
@@ -305,13 +321,14 @@ def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False
     k the pair measured next, or just measured with jobs > 1) and once at the end
     with k None; cancel() returning True stops (the pairs left get the error "not
     done"). jobs > 1 measures that many pairs at once on a pool of threads (the
-    core releases the GIL; each part's body is prepared and placed once, then
-    only read); the results are the same as with one, in the same order. A
-    shape's body is dropped after its last pair."""
+    core releases the GIL; each shape's body is prepared once, a part's own body
+    placed once and then only read, a shared one placed per query under its
+    lock); the results are the same as with one, in the same order. A shape's
+    body is dropped after its last pair."""
     request = dict(request or {})
     out, order = broadphase(parts, pairs, minimum_clearance, all_distances)
 
-    # Pairs left per part: a part's body goes when its last pair is done (1000 parts of
+    # Pairs left per shape: its body goes when its last pair is done (1000 parts of
     # 0.7 MiB each need not all be held at once).
     share(parts)
     left = {}

@@ -253,10 +253,12 @@ PYBIND11_MODULE(_core, m) {
         py::arg("path"), "The solids of a STEP, IGES or BREP file, in file order.");
   m.def("read_named_solids_file", [](const std::string& path) {
         py::list out;
-        for (const brep::NamedSolid& s : brep::read_named_solids_file(path)) out.append(py::make_tuple(s.name, s.shape));
+        for (const brep::NamedSolid& s : brep::read_named_solids_file(path))
+          out.append(py::make_tuple(s.name, s.shape, s.placement, s.instance_of));
         return out;
       }, py::arg("path"),
-      "(name, Shape) of every solid of a file: STEP product paths ('as1/rod-assembly/nut[1]'), else 'SolidN'.");
+      "(name, Shape in its own frame, placement: 12 numbers, index of the first solid that is the same shape) of "
+      "every solid of a file: STEP product paths ('as1/rod-assembly/nut[1]'), else 'SolidN'.");
   m.def("distance", [](const std::shared_ptr<PreparedShape>& a, const std::shared_ptr<PreparedShape>& b,
                        const DistanceRequest& request, bool volume) {
         py::gil_scoped_release release;

@@ -445,7 +445,7 @@ def check_as1_imports():
         return code, data["pairs"]
 
     code, rows = cli_rows(AS1)
-    direct = sorted(product(n) for n, _ in clearance.read_named_parts(AS1))
+    direct = sorted(product(p.name) for p in clearance.read_named_parts(AS1))
     check("AS1 read directly: 18 parts named by product, 32 contacts",
           code == 0 and len(direct) == 18 and sum(r["status"] == "contact" for r in rows) == 32,
           f"{code} {direct} {sum(r['status'] == 'contact' for r in rows)}")

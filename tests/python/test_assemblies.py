@@ -18,7 +18,8 @@ import FreeCAD
 import Part
 
 import clearance
-from clearance import cli, document
+from clearance import cli, document, pairs
+from documents import link_array
 
 V = FreeCAD.Vector
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -129,14 +130,7 @@ class AssemblyDocuments(unittest.TestCase):
         link = d.addObject("App::Link", "Link")
         link.LinkedObject = src
         link.Placement.Base = V(0, 0, 14)  # 4.0 above the first element
-        arr = d.addObject("App::Link", "Bolts")
-        arr.LinkedObject = src
-        arr.ElementCount = 3
-        arr.ShowElement = False
-        d.recompute()
-        arr.PlacementList = [FreeCAD.Placement(V(15 * i - (7 if i == 2 else 0), 0, 0), FreeCAD.Rotation())
-                             for i in range(3)]  # element 2 overlaps element 1 by 2 mm
-        d.recompute()
+        arr = link_array(d, "Bolts", src, [V(0, 0, 0), V(15, 0, 0), V(23, 0, 0)])  # element 2 overlaps 1 by 2 mm
         for show in (False, True):
             if arr.ShowElement != show:
                 arr.ShowElement = show
@@ -171,13 +165,7 @@ class AssemblyDocuments(unittest.TestCase):
         recomputed, each gives the analysis's distance, and follows its containers."""
         from clearance import analysis
         asm, sub, b1, top = self.nested()
-        arr = self.doc.addObject("App::Link", "Row")
-        arr.LinkedObject = self.doc.getObject("Top")
-        arr.ElementCount = 2
-        arr.ShowElement = False
-        self.doc.recompute()
-        arr.PlacementList = [FreeCAD.Placement(V(0, -30 - 14 * i, 0), FreeCAD.Rotation()) for i in range(2)]
-        self.doc.recompute()
+        link_array(self.doc, "Row", self.doc.getObject("Top"), [V(0, -30 - 14 * i, 0) for i in range(2)])
         results = clearance.analyze(self.doc, all_distances=True)
         group = analysis.keep_in_document(results, self.doc)
         kept = {o.Label: o for o in group.Group}
@@ -314,7 +302,7 @@ class AssemblyDocuments(unittest.TestCase):
         import Import
         path = os.path.join(self.tmp.name, "asm.step")
         Import.export([asm], path)
-        names = [n for n, _ in clearance.read_named_parts(path)]
+        names = [p.name for p in clearance.read_named_parts(path)]
         self.assertEqual(names, ["bracket-assembly/bolt", "bracket-assembly/nut", "bracket-assembly/nut001"])
         code, out, _ = run_cli(path, "--json", "--all-distances")
         self.assertEqual({frozenset((r["a"], r["b"])) for r in json.loads(out)["pairs"]},
@@ -480,3 +468,14 @@ class AS1Imported(unittest.TestCase):
         data = json.loads(out)
         self.assertEqual(sum(1 for r in data["pairs"] if r["status"] == "contact"), 32)
         self.assertEqual(data["failed"], 0)
+        # The file's 18 solids are instances of 5 products: each prepared once, placed per instance.
+        named = clearance.read_named_parts(AS1)
+        self.assertEqual((len(named), len({p.instance_of for p in named})), (18, 5))
+        self.assertLessEqual(data["prepared_shapes"], 5)
+        # Each instance where OCCT's plain reader puts the file's solids, one for one.
+        plain = [s.box for s in clearance.read_parts(AS1)]
+        for p in named:
+            moved = pairs.placed_box(p.shape.box, p.placement)
+            match = [b for b in plain if all(abs(x - y) < 1e-6 for x, y in zip(b, moved))]
+            self.assertEqual(len(match), 1, (p.name, moved))
+            plain.remove(match[0])

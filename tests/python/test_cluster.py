@@ -19,6 +19,7 @@ import FreeCAD
 import Part
 
 import clearance
+from documents import link_array
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PYTHON = sys.executable if os.path.basename(sys.executable).startswith("python") else "/usr/bin/python3"
@@ -138,14 +139,7 @@ class ClusterTest(unittest.TestCase):
             src.Radius, src.Height = 2, 10
             src.Visibility = False
             doc.recompute()
-            row = doc.addObject("App::Link", "Pins")
-            row.LinkedObject = src
-            row.ElementCount = 6
-            row.ShowElement = False
-            doc.recompute()
-            row.PlacementList = [FreeCAD.Placement(V(4.7 * k - (0.6 if k == 5 else 0), 0, 0), FreeCAD.Rotation())
-                                 for k in range(6)]
-            doc.recompute()
+            link_array(doc, "Pins", src, [V(4.7 * k - (0.6 if k == 5 else 0), 0, 0) for k in range(6)])
 
             def table(results):
                 return [(p.object1.name, p.object2.name, p.status, p.result.lower if p.result else None,

@@ -11,10 +11,13 @@
 #include <TopAbs_ShapeEnum.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopLoc_Location.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <gp_Trsf.hxx>
 #include <XCAFApp_Application.hxx>
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "brep/read_shape.h"
@@ -37,26 +40,60 @@ std::string label_name(const TDF_Label& label) {
   return TCollection_AsciiString(name->Get()).ToCString();
 }
 
-// A shape's solids under one name: the name itself for one solid, "/SolidN" for
-// several; a shape without solids (shells, faces) is one part.
-void add_solids(const std::string& name, const TopoDS_Shape& shape, std::vector<NamedSolid>& out) {
+// A rigid location as the 12 numbers of x' = R x + t; false for one that scales.
+bool rigid_motion(const TopLoc_Location& where, std::array<double, 12>& out) {
+  const gp_Trsf t = where.Transformation();
+  if (std::fabs(t.ScaleFactor() - 1.0) > 1e-12) return false;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) out[3 * i + j] = t.Value(i + 1, j + 1);
+    out[9 + i] = t.Value(i + 1, 4);
+  }
+  return true;
+}
+
+// The solids met so far, each with the index in the output of the first that is it.
+struct Instances {
+  TopTools_IndexedMapOfShape shapes;
+  std::vector<int> first;  // first[k - 1]: the output index of shapes(k)
+};
+
+// A shape's solids under one name, at `where`: the name itself for one solid,
+// "/SolidN" for several; a shape without solids (shells, faces) is one part.
+// A solid met before (the same product again) is an instance of the first.
+void add_solids(const std::string& name, const TopoDS_Shape& shape, const TopLoc_Location& where,
+                Instances& seen, std::vector<NamedSolid>& out) {
   std::vector<TopoDS_Shape> solids;
   for (TopExp_Explorer e(shape, TopAbs_SOLID); e.More(); e.Next()) solids.push_back(e.Current());
   if (solids.empty() && !shape.IsNull()) solids.push_back(shape);
-  if (solids.size() == 1) {
-    out.push_back({name, solids[0]});
-    return;
+  for (size_t i = 0; i < solids.size(); ++i) {
+    NamedSolid s;
+    s.name = solids.size() == 1 ? name : (name.empty() ? "" : name + "/") + "Solid" + std::to_string(i + 1);
+    s.shape = solids[i];
+    if (!rigid_motion(where, s.placement)) {  // a scaled instance: placed in its own geometry, never shared
+      s.shape = solids[i].Moved(where);
+      rigid_motion(TopLoc_Location(), s.placement);
+      s.instance_of = int(out.size());
+      out.push_back(s);
+      continue;
+    }
+    const int known = seen.shapes.FindIndex(solids[i]);
+    if (known > 0) {
+      s.instance_of = seen.first[known - 1];
+    } else {
+      s.instance_of = int(out.size());
+      seen.shapes.Add(solids[i]);
+      seen.first.push_back(s.instance_of);
+    }
+    out.push_back(s);
   }
-  for (size_t i = 0; i < solids.size(); ++i)
-    out.push_back({(name.empty() ? "" : name + "/") + "Solid" + std::to_string(i + 1), solids[i]});
 }
 
 // The solids of a product (a part, or an assembly of components referring to
 // products), placed at `where` and named below `path`.
 void walk_product(const TDF_Label& product, const TopLoc_Location& where, const std::string& path,
-                  std::vector<NamedSolid>& out) {
+                  Instances& seen, std::vector<NamedSolid>& out) {
   if (!XCAFDoc_ShapeTool::IsAssembly(product)) {
-    add_solids(path, XCAFDoc_ShapeTool::GetShape(product).Moved(where), out);
+    add_solids(path, XCAFDoc_ShapeTool::GetShape(product), where, seen, out);
     return;
   }
   struct Component {
@@ -67,7 +104,7 @@ void walk_product(const TDF_Label& product, const TopLoc_Location& where, const 
   TDF_LabelSequence labels;
   XCAFDoc_ShapeTool::GetComponents(product, labels, false);
   std::vector<Component> components;
-  std::map<std::string, int> count, seen;
+  std::map<std::string, int> count, used;
   for (Standard_Integer i = 1; i <= labels.Length(); ++i) {
     TDF_Label referred;
     if (!XCAFDoc_ShapeTool::GetReferredShape(labels.Value(i), referred)) continue;
@@ -76,8 +113,8 @@ void walk_product(const TDF_Label& product, const TopLoc_Location& where, const 
     ++count[components.back().name];
   }
   for (const Component& c : components) {
-    const std::string step = count[c.name] > 1 ? c.name + "[" + std::to_string(seen[c.name]++) + "]" : c.name;
-    walk_product(c.product, where * c.location, path + "/" + step, out);
+    const std::string step = count[c.name] > 1 ? c.name + "[" + std::to_string(used[c.name]++) + "]" : c.name;
+    walk_product(c.product, where * c.location, path + "/" + step, seen, out);
   }
 }
 
@@ -96,9 +133,10 @@ std::vector<NamedSolid> step_products(const std::string& path) {
     const Handle(XCAFDoc_ShapeTool) tool = XCAFDoc_DocumentTool::ShapeTool(doc->Main());
     TDF_LabelSequence roots;
     tool->GetFreeShapes(roots);
+    Instances seen;
     for (Standard_Integer i = 1; i <= roots.Length(); ++i) {
       const std::string name = label_name(roots.Value(i));
-      walk_product(roots.Value(i), TopLoc_Location(), name.empty() ? "part" : name, out);
+      walk_product(roots.Value(i), TopLoc_Location(), name.empty() ? "part" : name, seen, out);
     }
   } catch (const Standard_Failure& e) {
     app->Close(doc);
@@ -121,7 +159,8 @@ std::vector<NamedSolid> read_named_solids_file(const std::string& path) {
     if (!named.empty()) return named;
   }
   std::vector<NamedSolid> out;
-  add_solids("", read_shape_file(path), out);
+  Instances seen;
+  add_solids("", read_shape_file(path), TopLoc_Location(), seen, out);
   return out;
 }
 
