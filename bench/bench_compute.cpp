@@ -16,10 +16,10 @@
 #include <vector>
 
 #include "brep/model_from_shape.h"
-#include "brep/read_shape.h"
+#include "clearance/shape_io.h"
 #include "compute/select.h"
-#include "query/body.h"
-#include "query/patch.h"
+#include "prepare/body.h"
+#include "query/refinement/patch.h"
 
 namespace clearance::bench {
 double measure_peak_flops();

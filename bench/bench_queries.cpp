@@ -50,11 +50,11 @@
 #include <fcl/math/bv/OBBRSS.h>
 
 #include "brep/model_from_shape.h"
-#include "brep/read_shape.h"
+#include "clearance/shape_io.h"
 #include "clearance/distance.h"
 #include "fits.h"
 #include "paper_surfaces.h"
-#include "query/body.h"
+#include "prepare/body.h"
 
 namespace clearance::bench {
 double measure_peak_flops();
@@ -311,7 +311,7 @@ std::string json_str(const std::string& s) {
 std::string num(double x) {
   if (!std::isfinite(x)) return "null";
   char b[32];
-  std::snprintf(b, sizeof b, "%.10g", x);
+  std::snprintf(b, sizeof b, "%.17g", x);  // round-trips a double: runs compare bit for bit
   return b;
 }
 

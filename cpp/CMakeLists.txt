@@ -3,6 +3,7 @@
 configure_file(include/clearance/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/clearance/version.h)
 
 add_library(clearance_core STATIC
+  # nurbs/, model/: the surfaces and the faces' model, plain math
   src/nurbs/basis.cpp
   src/nurbs/surface_eval.cpp
   src/nurbs/derivative_bounds.cpp
@@ -10,32 +11,38 @@ add_library(clearance_core STATIC
   src/model/param_map.cpp
   src/model/trim_loops.cpp
   src/model/elementary_bounds.cpp
+  # compute/: the backends that run the element functions in bulk
   src/compute/devices.cpp
   src/compute/select.cpp
   src/compute/cpu/thread_pool.cpp
   src/compute/cpu/cpu_backend.cpp
-  src/query/grid_plan.cpp
-  src/query/body_layout.cpp
-  src/query/voxel_occupancy.cpp
-  src/query/prepare.cpp
-  src/query/patch.cpp
-  src/query/continuum.cpp
-  src/query/trim_index.cpp
-  src/query/trim_clip.cpp
-  src/query/newton.cpp
-  src/query/traversal.cpp
-  src/query/face_tree.cpp
-  src/query/leaf_disc.cpp
-  src/query/broadphase.cpp
-  src/query/voxel_pairing.cpp
+  # trims/: a face's trims, for the preparation and the queries alike
+  src/trims/trim_index.cpp
+  src/trims/trim_clip.cpp
+  # prepare/: what builds a body, once per shape (and its placement)
+  src/prepare/grid_plan.cpp
+  src/prepare/body_layout.cpp
+  src/prepare/leaf_disc.cpp
+  src/prepare/face_tree.cpp
+  src/prepare/voxel_occupancy.cpp
+  src/prepare/prepare.cpp
+  # query/: what answers a query, stage by stage (docs/ARCHITECTURE.md)
+  src/query/bounds/continuum.cpp
+  src/query/bounds/face_pair_floors.cpp
+  src/query/witness/newton.cpp
+  src/query/witness/upper_bound.cpp
+  src/query/traversal/traversal.cpp
+  src/query/traversal/broadphase.cpp
+  src/query/traversal/voxel_pairing.cpp
+  src/query/traversal/hierarchy_traversal.cpp
+  src/query/refinement/patch.cpp
+  src/query/refinement/refinement.cpp
   src/query/side.cpp
-  src/query/upper_bound.cpp
-  src/query/face_pair_floors.cpp
   src/query/query.cpp
-  src/query/hierarchy_traversal.cpp
-  src/query/refinement.cpp
   src/query/distance.cpp)
-target_include_directories(clearance_core PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include src kernels)
+# The public API is include/clearance/ only; src/ and kernels/ are the layers' own
+# (what reaches past them is the internal target below, for tests and benchmarks).
+target_include_directories(clearance_core PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include PRIVATE src kernels)
 
 # Kernels: the shared element headers in dependency order, then the .cl files,
 # embedded as one string (cmake/EmbedKernels.cmake).
@@ -80,12 +87,19 @@ add_library(clearance_brep STATIC
   src/brep/free_elements.cpp
   src/brep/model_from_shape.cpp
   src/brep/classify.cpp
+  src/brep/verdict.cpp
   src/brep/prepared_shape.cpp
   src/brep/witness_check.cpp
   src/brep/measure.cpp
   src/brep/tessellate.cpp)
-target_include_directories(clearance_brep PUBLIC include src ${OpenCASCADE_INCLUDE_DIR})
+target_include_directories(clearance_brep PUBLIC include ${OpenCASCADE_INCLUDE_DIR} PRIVATE src kernels)
 target_link_libraries(clearance_brep PUBLIC clearance_core
   TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKShHealing
   TKXSBase TKSTEP TKIGES TKBO TKBool TKMesh
   TKLCAF TKCAF TKXCAF TKXDESTEP)  # XCAF: the product names of a STEP assembly (brep/named_solids.h)
+
+# The layers' own headers, for the C++ tests, the benchmarks and the fuzzers, which
+# look inside them; the bindings link clearance_brep alone and see the public API.
+add_library(clearance_internal INTERFACE)
+target_include_directories(clearance_internal INTERFACE src kernels)
+target_link_libraries(clearance_internal INTERFACE clearance_brep)

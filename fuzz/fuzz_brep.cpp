@@ -11,10 +11,10 @@
 #include <string>
 
 #include "brep/model_from_shape.h"
-#include "brep/read_shape.h"
+#include "clearance/shape_io.h"
 #include "clearance/distance.h"
 #include "clearance/errors.h"
-#include "query/body.h"
+#include "prepare/body.h"
 
 using namespace clearance;
 

@@ -18,7 +18,7 @@
 #include "clearance/distance.h"
 #include "clearance/errors.h"
 #include "clearance/trims.h"
-#include "query/body.h"
+#include "prepare/body.h"
 
 #include "bytes.h"
 

@@ -51,9 +51,9 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "brep/measure.h"
+#include "clearance/measure.h"
 #include "clearance/errors.h"
-#include "query/body.h"
+#include "prepare/body.h"
 
 #include "bytes.h"
 #include "../tests/cpp/spiked_plane.h"

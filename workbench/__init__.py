@@ -20,6 +20,7 @@ Works in FreeCAD's GUI console, in freecadcmd scripts, and in /usr/bin/python3
 try:
     from .api import (Body, DeviceError, InputError, Result, Shape, describe, devices, distance, prepare, prepared,
                       read, read_named_parts, read_parts, version)
+    from .enums import Decision, Status, StopReason  # a result's words, as enums that are also their words
     __version__ = version()
 except ImportError as _missing:
     # The compiled library is missing: the package still imports, so that a document
@@ -36,11 +37,11 @@ except ImportError as _missing:
         raise ImportError(MISSING)
 
     describe = devices = distance = prepare = prepared = read = read_named_parts = read_parts = version = _unavailable
-    Result = Body = Shape = None
+    Result = Body = Shape = Decision = Status = StopReason = None
     __version__ = "unavailable"
 else:
     MISSING = ""
-__all__ = ["Body", "DeviceError", "InputError", "Result", "Shape", "describe", "devices", "distance", "prepare",
+__all__ = ["Body", "Decision", "DeviceError", "InputError", "Result", "Shape", "Status", "StopReason", "describe", "devices", "distance", "prepare",
            "prepared", "read", "read_named_parts", "read_parts", "version",
            "make_clearance", "analyze", "keep_in_document", "export_csv", "export_report", "export_json", "__version__"]
 

@@ -1,5 +1,7 @@
 """The result of a distance query: a certified interval and its witnesses."""
 
+from .enums import Decision, Status, StopReason
+
 
 def _vector(t):
     try:
@@ -20,7 +22,7 @@ def _element(w):
 def distance_text(status, distance):
     """The distance as a reader takes it: surfaces that touch or cross are at 0 (their
     witnesses' certified distance is then a rounding's 1e-15, which the interval shows)."""
-    return "0" if status in ("contact", "interference") else f"{distance:.6g}"
+    return "0" if status in (Status.contact, Status.interference) else f"{distance:.6g}"
 
 
 class Result:
@@ -66,16 +68,16 @@ class Result:
         self.uv2 = tuple(w2.uv) if w2.face_id else None
         self.t1 = w1.t if w1.edge_id else None                     # as element1's valueAt(t) takes it, on an edge
         self.t2 = w2.t if w2.edge_id else None
-        self.status = m.status
+        self.status = Status(str(m.status))
         self.overlap_volume = m.overlap_volume
         self.tolerance_reached = m.tolerance_reached
-        self.stop_reason = m.stop_reason
+        self.stop_reason = StopReason(m.stop_reason)
         # With a minimum clearance asked for (a decision): "pass" (lower reached it),
         # "fail" (upper fell below it), or None (the interval holds it, or none was asked).
-        self.decision = m.decision
+        self.decision = None if m.decision == m.decision.none else Decision(str(m.decision))
         self.theorem1_bound = m.theorem1_bound
         self.theorem2_bound = m.theorem2_bound
-        self.stats = m.stats
+        self.stats = m.stats.as_dict()  # plain data: results travel pickled and as JSON
         self.warnings = list(m.warnings)  # faces left out, approximated faces, an invalid input shape
         self.model_tolerance = m.model_tolerance
         # How far each witness of the model lay from its element of the shape before it was

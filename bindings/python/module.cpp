@@ -8,19 +8,13 @@
 
 #include <BRepTools.hxx>
 
-
-#include "brep/holding_box.h"
-#include "brep/measure.h"
-#include "brep/named_solids.h"
-#include "brep/model_from_shape.h"
-#include "clearance/distance.h"
-#include "brep/read_shape.h"
-#include "brep/tessellate.h"
 #include "clearance/body.h"
 #include "clearance/devices.h"
+#include "clearance/distance.h"
 #include "clearance/errors.h"
+#include "clearance/measure.h"
+#include "clearance/shape_io.h"
 #include "clearance/version.h"
-#include "query/body.h"
 
 namespace py = pybind11;
 using namespace clearance;
@@ -113,6 +107,7 @@ DistanceRequest make_request(std::optional<double> tolerance, double relative_to
   return r;
 }
 
+// The statistics as a dict, under the names the JSON and Result.stats["..."] use.
 py::dict stats_dict(const DistanceStats& s) {
   py::dict st;
   st["pairs_per_level"] = s.pairs_per_level;
@@ -129,6 +124,23 @@ py::dict stats_dict(const DistanceStats& s) {
   return st;
 }
 
+// A warning as the Python API words it: which input it is about, then what.
+std::string worded(const brep::Warning& w) {
+  switch (w.about) {
+    case brep::Warning::About::first: return "first: " + w.text;
+    case brep::Warning::About::second: return "second: " + w.text;
+    case brep::Warning::About::pair: break;
+  }
+  return w.text;
+}
+
+// An enum bound with its values' words: str() is what the JSON and the reports print.
+template <class E>
+void word_enum(py::enum_<E>& e) {
+  // Replaces enum_'s own __str__ ("Status.contact"), which an added overload would not.
+  e.attr("__str__") = py::cpp_function([](E v) { return std::string(describe(v)); }, py::name("__str__"), py::is_method(e));
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -136,6 +148,50 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = kVersion;
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
   py::register_exception<DeviceError>(m, "DeviceError", PyExc_RuntimeError);
+
+  py::enum_<ContactStatus> status(m, "Status", "A pair's class (clearance/verdict.h); str() gives its word.");
+  status.value("clear", ContactStatus::clear).value("contact", ContactStatus::contact)
+      .value("interference", ContactStatus::interference).value("containment", ContactStatus::containment)
+      .value("undetermined", ContactStatus::undetermined);
+  word_enum(status);
+  py::enum_<Decision> decision(m, "Decision", "The answer to a minimum clearance; str(): '', 'pass', 'fail'.");
+  decision.value("none", Decision::none).value("passes", Decision::passes).value("fails", Decision::fails);
+  word_enum(decision);
+  py::enum_<StopReason> stop(m, "StopReason", "Why a query stopped where it did; str() words it.");
+  stop.value("tolerance_met", StopReason::tolerance_met).value("decided", StopReason::decided)
+      .value("refinement_cap", StopReason::refinement_cap).value("traversal_pair_cap", StopReason::traversal_pair_cap)
+      .value("refinement_pair_cap", StopReason::refinement_pair_cap).value("time_limit", StopReason::time_limit)
+      .value("cancelled", StopReason::cancelled).value("faces_left_out", StopReason::faces_left_out)
+      .value("approximation_allowance", StopReason::approximation_allowance)
+      .value("witness_moved", StopReason::witness_moved);
+  word_enum(stop);
+  py::enum_<BackendKind>(m, "BackendKind", "What ran a query: the C++ thread backend or an OpenCL device.")
+      .value("cpu", BackendKind::cpu).value("opencl", BackendKind::opencl);
+  m.def("meets_minimum", &meets_minimum, py::arg("status"), py::arg("lower"), py::arg("upper"),
+        py::arg("minimum_clearance"), py::arg("tolerance"), py::arg("fastener") = false,
+        "Whether a pair meets a minimum clearance: the one rule (clearance/verdict.h).");
+  m.def("at_limit", &at_limit, py::arg("lower"), py::arg("upper"), py::arg("minimum_clearance"), py::arg("tolerance"),
+        "A fit at its specification: the interval met the tolerance and holds the minimum clearance.");
+
+  py::class_<DistanceStats>(m, "Stats", "A query's counters and times per stage; also readable as stats['time_total'].")
+      .def_readonly("pairs_per_level", &DistanceStats::pairs_per_level, "hierarchy traversal, root pairs first")
+      .def_readonly("leaf_pairs", &DistanceStats::leaf_pairs)
+      .def_readonly("candidate_face_pairs", &DistanceStats::candidate_face_pairs)
+      .def_readonly("broadphase_pairs", &DistanceStats::broadphase_pairs)
+      .def_readonly("refinement_rounds", &DistanceStats::refinements)
+      .def_readonly("pairs_bounded", &DistanceStats::pairs_bounded)
+      .def_readonly("polishes", &DistanceStats::polishes).def_readonly("polish_gains", &DistanceStats::polish_gains)
+      .def_readonly("time_voxels", &DistanceStats::t_voxels).def_readonly("time_traverse", &DistanceStats::t_traverse)
+      .def_readonly("time_refine", &DistanceStats::t_refine).def_readonly("time_polish", &DistanceStats::t_polish)
+      .def_readonly("time_total", &DistanceStats::t_total)
+      .def_readonly("device", &DistanceStats::device).def_readonly("backend", &DistanceStats::backend)
+      .def("as_dict", &stats_dict, "the names and values the JSON carries")
+      .def("__getitem__", [](const DistanceStats& s, const std::string& key) -> py::object {
+        py::dict d = stats_dict(s);
+        if (!d.contains(key)) throw py::key_error(key);
+        return d[py::str(key)]; })
+      .def("__repr__", [](const DistanceStats& s) {
+        return "<clearance.Stats " + std::to_string(s.t_total * 1e3) + " ms on " + s.device + ">"; });
 
   py::class_<PrepareTimes>(m, "PrepareTimes", "Seconds per stage of a preparation.")
       .def_readonly("plan", &PrepareTimes::plan).def_readonly("grid", &PrepareTimes::grid)
@@ -183,10 +239,9 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("upper", [](const brep::Measurement& x) { return x.distance.upper; })
       .def_property_readonly("tolerance", [](const brep::Measurement& x) { return x.distance.tolerance; })
       .def_property_readonly("tolerance_reached", [](const brep::Measurement& x) { return x.distance.tolerance_reached; })
+      .def_property_readonly("stop", [](const brep::Measurement& x) { return x.distance.stop; })
       .def_property_readonly("stop_reason", [](const brep::Measurement& x) { return x.distance.stop_reason(); })
-      .def_property_readonly("decision", [](const brep::Measurement& x) -> py::object {
-        const int d = x.distance.decision;
-        return d > 0 ? py::cast("pass") : d < 0 ? py::cast("fail") : py::none(); })
+      .def_property_readonly("decision", [](const brep::Measurement& x) { return x.distance.decision; })
       .def_property_readonly("theorem1_bound", [](const brep::Measurement& x) { return x.distance.theorem1_bound; })
       .def_property_readonly("theorem2_bound", [](const brep::Measurement& x) { return x.distance.theorem2_bound; })
       .def_property_readonly("witness1", [](const brep::Measurement& x) { return x.distance.w1; })
@@ -196,10 +251,13 @@ PYBIND11_MODULE(_core, m) {
         return unset_below_zero(x.classification.overlap_volume); })
       .def_property_readonly("witness_offsets", [](const brep::Measurement& x) {
         return py::make_tuple(x.check.offset[0], x.check.offset[1]); })
-      .def_property_readonly("warnings", [](const brep::Measurement& x) { return x.warnings; })
+      .def_property_readonly("warnings", [](const brep::Measurement& x) {
+        std::vector<std::string> out;
+        for (const brep::Warning& w : x.warnings) out.push_back(worded(w));
+        return out; })
       .def_property_readonly("model_tolerance", [](const brep::Measurement& x) { return x.model_tolerance; },
                              "the shapes' own (OCCT) tolerance at the witnesses' elements, the larger of the two")
-      .def_property_readonly("stats", [](const brep::Measurement& x) { return stats_dict(x.distance.stats); },
+      .def_property_readonly("stats", [](const brep::Measurement& x) { return x.distance.stats; },
                              "time per stage, pairs per hierarchy level, candidate face pairs, device");
 
   py::class_<PreparedShape, std::shared_ptr<PreparedShape>>(m, "Body", "A prepared body: grids, bounds, hierarchy and voxels on a compute device.")
@@ -207,7 +265,7 @@ PYBIND11_MODULE(_core, m) {
       .def("set_placement", [](PreparedShape& p, const std::array<double, 12>& motion) { set_placement(*p.body, motion); },
            py::arg("motion"), "Refits the boxes for x' = R x + t: R row-major (9 numbers), then t (3).")
       .def("__repr__", [](const PreparedShape& p) {
-        const BodySummary& s = p.body->summary;
+        const BodySummary s = summarize(*p.body);
         return "<clearance.Body " + std::to_string(s.faces) + " faces, " + std::to_string(s.cells) + " cells (" +
                std::to_string(s.boundary_cells) + " boundary), " + std::to_string(s.memory_bytes >> 10) + " KiB on " +
                s.device + ">";

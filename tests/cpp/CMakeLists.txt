@@ -24,7 +24,7 @@ add_executable(clearance_tests
   test_voxel_pairing.cpp
   test_traversal.cpp
   test_broadphase.cpp)
-target_link_libraries(clearance_tests PRIVATE clearance_brep GTest::gtest_main
+target_link_libraries(clearance_tests PRIVATE clearance_internal GTest::gtest_main
   TKPrim TKBO TKFillet TKOffset TKBool)
 # Bundled models always; ../shared/models only when it sits beside the checkout.
 target_compile_definitions(clearance_tests PRIVATE

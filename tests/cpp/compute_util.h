@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "brep/model_from_shape.h"
-#include "brep/read_shape.h"
+#include "clearance/shape_io.h"
 #include "compute/select.h"
 #include "models.h"
-#include "query/body.h"
+#include "prepare/body.h"
 
 namespace clearance::test {
 

@@ -50,7 +50,7 @@
 #include <stdexcept>
 #include <unistd.h>
 
-#include "brep/read_shape.h"
+#include "clearance/shape_io.h"
 
 namespace clearance::test {
 

@@ -51,8 +51,8 @@
 #include <set>
 
 #include "brep/model_from_shape.h"
-#include "query/grid_plan.h"
-#include "brep/read_shape.h"
+#include "prepare/grid_plan.h"
+#include "clearance/shape_io.h"
 #include "clearance/trims.h"
 #include "models.h"
 #include "occt_oracle.h"

@@ -1,4 +1,4 @@
-// The face-level broadphase (query/face_tree.h, query/broadphase.h): the faces' tree
+// The face-level broadphase (prepare/face_tree.h, query/traversal/broadphase.h): the faces' tree
 // holds every face once with boxes that enclose their children's at every placement,
 // and the broadphase hands the hierarchy every face pair that can hold a point pair
 // nearer than its upper bound (brute force over all face pairs: their boxes, and
@@ -9,8 +9,8 @@
 #include "clearance/distance.h"
 #include "clearance/trims.h"
 #include "compute_util.h"
-#include "query/broadphase.h"
-#include "query/patch.h"
+#include "query/traversal/broadphase.h"
+#include "query/refinement/patch.h"
 
 namespace clearance::test {
 
@@ -99,7 +99,7 @@ TEST(Broadphase, KeepsEveryFacePairNearerThanItsUpperBound) {
         std::set<std::pair<int, int>> kept;
         for (size_t i = 0; i < out.size(); i += 2) kept.insert({out[i], out[i + 1]});
         EXPECT_EQ(kept.size(), out.size() / 2) << "a face pair handed on twice";
-        const double upper = q.best.d;
+        const double upper = q.best.d();
         ASSERT_TRUE(std::isfinite(upper)) << "the faces' real points gave no upper bound";
         for (int x : A.roots())
           for (int y : B.roots()) {

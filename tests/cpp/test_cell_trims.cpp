@@ -12,8 +12,8 @@
 #include <memory>
 
 #include "clearance/trims.h"
-#include "query/trim_clip.h"
-#include "query/triangle_distance.h"
+#include "trims/trim_clip.h"
+#include "query/bounds/triangle_distance.h"
 #include "compute_util.h"
 
 namespace clearance::test {

@@ -7,8 +7,8 @@
 
 #include "compute_util.h"
 #include "model/elementary_bounds.h"
-#include "query/continuum.h"
-#include "query/patch.h"
+#include "query/bounds/continuum.h"
+#include "query/refinement/patch.h"
 
 namespace clearance::test {
 

@@ -1,4 +1,4 @@
-// Continua of minima: the bound for a whole face pair (query/continuum.h) holds
+// Continua of minima: the bound for a whole face pair (query/bounds/continuum.h) holds
 // against dense samples of both faces, is refused where the distance is not
 // constant along them, and lets a pin in its hole, a ball in its socket, stacked
 // plates and nested cones meet the tolerance; decisions at a minimum clearance
@@ -15,8 +15,8 @@
 #include "clearance/distance.h"
 #include "compute_util.h"
 #include "fits.h"
-#include "query/continuum.h"
-#include "query/patch.h"
+#include "query/bounds/continuum.h"
+#include "query/refinement/patch.h"
 
 namespace clearance::test {
 
@@ -261,7 +261,7 @@ TEST(Continuum, DecisionsAgreeWithTheInterval) {
     SCOPED_TRACE(x);
     EXPECT_LE(r.lower, full.upper + 1e-12);
     EXPECT_GE(r.upper, full.lower - 1e-12);
-    const int expected = x - full.tolerance <= 0.5 ? 1 : -1;  // within the tolerance of 0.5: passes
+    const Decision expected = x - full.tolerance <= 0.5 ? Decision::passes : Decision::fails;  // within the tolerance of 0.5: passes
     EXPECT_EQ(r.decision, expected) << r.stop_reason() << " [" << r.lower << ", " << r.upper << "]";
   }
   const auto far = body(BRepBuilderAPI_Transform(pin.inner, gp_Trsf(), true).Shape());
@@ -271,7 +271,7 @@ TEST(Continuum, DecisionsAgreeWithTheInterval) {
   DistanceRequest req;
   req.minimum_clearance = 1;
   const DistanceResult r = distance(*a, *far, req);
-  EXPECT_EQ(r.decision, 1);
+  EXPECT_EQ(r.decision, Decision::passes);
   EXPECT_GE(r.lower, 1.0 - r.tolerance);  // decided to within the tolerance
   EXPECT_LE(r.lower, 100.0);
 }

@@ -7,9 +7,9 @@
 #include <random>
 #include <vector>
 
-#include "query/convex_distance.h"
-#include "query/triangle_distance.h"
-#include "query/trim_clip.h"
+#include "convex_distance.h"
+#include "query/bounds/triangle_distance.h"
+#include "trims/trim_clip.h"
 
 using namespace clearance;
 

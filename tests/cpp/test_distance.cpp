@@ -29,7 +29,7 @@
 #include "clearance/devices.h"
 #include "clearance/distance.h"
 #include "clearance/trims.h"
-#include "query/patch.h"
+#include "query/refinement/patch.h"
 #include "compute_util.h"
 
 namespace clearance::test {

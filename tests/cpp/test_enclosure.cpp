@@ -2,7 +2,7 @@
 // lie inside their cell's leaf box and within K_dist of the cell's two
 // triangles, and, those inside the trims, inside the refit box after random rigid
 // motions (a boundary cell's refit box holds its pieces inside the trims, not the
-// whole cell); every sample lies in its cell's disc (query/leaf_disc.h), whose gap to a
+// whole cell); every sample lies in its cell's disc (prepare/leaf_disc.h), whose gap to a
 // random point after two of the motions is no more than the moved sample's distance to it; every
 // sample lies in an occupied voxel that lists its face. Over the
 // generated and bundled models, 1000 random NURBS faces, and ../shared/models when present.

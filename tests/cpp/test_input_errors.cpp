@@ -8,10 +8,10 @@
 #include <random>
 
 #include "brep/model_from_shape.h"
-#include "brep/read_shape.h"
+#include "clearance/shape_io.h"
 #include "clearance/errors.h"
 #include "models.h"
-#include "query/body.h"
+#include "prepare/body.h"
 
 namespace clearance::test {
 

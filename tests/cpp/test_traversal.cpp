@@ -1,4 +1,4 @@
-// The traversal driver (query/traversal.h) with a node type of its own: two binary
+// The traversal driver (query/traversal/traversal.h) with a node type of its own: two binary
 // trees over intervals of the line. It must hand on exactly the leaf pairs within the
 // cutoff (brute force over all leaf pairs), stop where the node type says, and give
 // up before a level that the node type refuses.
@@ -9,7 +9,7 @@
 #include <random>
 #include <set>
 
-#include "query/traversal.h"
+#include "query/traversal/traversal.h"
 
 namespace clearance::test {
 

@@ -9,10 +9,10 @@
 #include <random>
 
 #include "brep/model_from_shape.h"
-#include "brep/read_shape.h"
+#include "clearance/shape_io.h"
 #include "clearance/trims.h"
 #include "models.h"
-#include "query/trim_index.h"
+#include "trims/trim_index.h"
 
 namespace clearance::test {
 

@@ -5,8 +5,8 @@
 #include "clearance/distance.h"
 #include "clearance/trims.h"
 #include "compute_util.h"
-#include "query/patch.h"
-#include "query/voxel_pairing.h"
+#include "query/refinement/patch.h"
+#include "query/traversal/voxel_pairing.h"
 
 namespace clearance::test {
 

@@ -96,14 +96,39 @@ class TypedCoreTest(unittest.TestCase):
         self.assertIsInstance(m.witness1, _core.Witness)
         self.assertLessEqual(m.lower, 2.0)
         self.assertAlmostEqual(m.upper, 2.0, delta=1e-9)
-        self.assertEqual((m.status, m.decision, m.overlap_volume), ("clear", None, None))
+        self.assertEqual((m.status, m.decision, m.stop, m.overlap_volume),
+                         (_core.Status.clear, _core.Decision.none, _core.StopReason.tolerance_met, None))
+        self.assertEqual((str(m.status), m.stop_reason), ("clear", "tolerance met"))
+        self.assertIsInstance(m.stats, _core.Stats)
+        self.assertEqual(m.stats.backend, _core.BackendKind.cpu if m.stats.device == "CPU backend" else _core.BackendKind.opencl)
+        self.assertEqual(m.stats["time_total"], m.stats.time_total)
+        self.assertEqual(m.stats.as_dict()["leaf_pairs"], m.stats.leaf_pairs)
         self.assertAlmostEqual(m.witness1.point[0], 1.0, delta=1e-12)
         self.assertAlmostEqual(m.witness2.point[0], 3.0, delta=1e-12)
         self.assertGreater(m.witness1.face_id, 0)
         r = clearance.Result(m)
         self.assertEqual((r.point1[0], r.face1), (m.witness1.point[0], f"Face{m.witness1.face_id}"))
+        # The Python result's words are enums that are also their words (user scripts, the JSON).
+        self.assertIs(r.status, clearance.Status.clear)
+        self.assertEqual((r.status, r.stop_reason, r.decision), ("clear", "tolerance met", None))
         decided = _core.distance(a, b, _core.Request(minimum_clearance=1.0))
-        self.assertEqual(decided.decision, "pass")
+        self.assertEqual((decided.decision, str(decided.decision)), (_core.Decision.passes, "pass"))
+        self.assertEqual(clearance.Result(decided).decision, "pass")
+
+    def test_the_one_pass_rule(self):
+        # meets_minimum (C++, clearance/verdict.h) is the rule every caller takes.
+        from clearance import _core
+        S = _core.Status
+        self.assertTrue(_core.meets_minimum(S.clear, 1.0, 1.1, 1.0, 1e-3))
+        self.assertTrue(_core.meets_minimum(S.clear, 0.9995, 1.0, 1.0, 1e-3))   # decided at X within the tolerance
+        self.assertFalse(_core.meets_minimum(S.clear, 0.9995, 0.9999, 1.0, 1e-3))  # its upper bound is below X
+        self.assertFalse(_core.meets_minimum(S.undetermined, 0.9995, 1.0, 1.0, 1e-3))
+        self.assertFalse(_core.meets_minimum(S.interference, 0.0, 0.0, 0.0, 1e-3))
+        self.assertTrue(_core.meets_minimum(S.contact, 0.0, 0.0, 0.0, 1e-3))
+        self.assertFalse(_core.meets_minimum(S.contact, 0.0, 0.0, 0.5, 1e-3))
+        self.assertTrue(_core.meets_minimum(S.contact, 0.0, 0.0, 0.5, 1e-3, fastener=True))
+        self.assertTrue(_core.at_limit(0.9995, 1.0, 1.0, 1e-3))
+        self.assertFalse(_core.at_limit(0.99, 1.0, 1.0, 1e-3))  # wider than the tolerance: only decided
 
     def test_public_reading_and_cache(self):
         with tempfile.TemporaryDirectory() as tmp:

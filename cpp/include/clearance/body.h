@@ -44,7 +44,7 @@ struct BodySummary {
   PrepareTimes times;
 };
 
-class Body;  // defined in cpp/src/query/body.h
+class Body;  // defined in cpp/src/prepare/body.h
 
 // Throws InputError for a model without convertible faces, DeviceError when the
 // requested device cannot be used.

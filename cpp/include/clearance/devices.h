@@ -7,6 +7,10 @@
 
 namespace clearance {
 
+// What runs a body's element functions: the C++ thread backend, or an OpenCL device
+// (PoCL on the CPU, or a GPU). The answers are the same on both.
+enum class BackendKind { cpu, opencl };
+
 struct DeviceInfo {
   std::string platform;  // OpenCL platform name, or "CPU backend"
   std::string name;      // device name

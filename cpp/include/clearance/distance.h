@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "clearance/body.h"
+#include "clearance/devices.h"
 
 namespace clearance {
 
@@ -56,13 +57,14 @@ struct DistanceStats {
   std::vector<long> pairs_per_level;  // hierarchy traversal, root pairs first (paper Fig. 12)
   long leaf_pairs = 0;                // leaf pairs entering the refinement
   long candidate_face_pairs = 0;      // face pairs after the broadphase or the voxel stage
-  long broadphase_pairs = 0;          // node pairs of the faces' trees bounded (query/face_tree.h)
+  long broadphase_pairs = 0;          // node pairs of the faces' trees bounded (prepare/face_tree.h)
   int refinements = 0;                // rounds of the refinement
   long pairs_bounded = 0;             // patch pairs whose lower bound was computed (leaf pairs and their splits)
   long polishes = 0;                  // witness searches (Newton on both faces)
   long polish_gains = 0;              // of them, those that lowered the upper bound
   double t_voxels = 0, t_traverse = 0, t_refine = 0, t_polish = 0, t_total = 0;  // seconds
-  std::string device;
+  std::string device;                 // the bodies' backend, by name
+  BackendKind backend = BackendKind::cpu;
 };
 
 // Why a query stopped where it did (DistanceResult::stop); describe() words it.
@@ -83,13 +85,19 @@ enum class StopReason {
 // "tolerance met", "decided", "refinement cap", "pair cap in the traversal", ...
 const char* describe(StopReason reason);
 
+// The answer to a minimum_clearance (DistanceRequest): passes, fails, or neither
+// (no decision asked for, or the query stopped before it was made).
+enum class Decision { none, passes, fails };
+// "", "pass", "fail"
+const char* describe(Decision decision);
+
 struct DistanceResult {
   double lower = 0, upper = 0;        // certified: lower <= minimum distance <= upper
   Witness w1, w2;                     // |w1.point - w2.point| == upper
   double tolerance = 0;               // the absolute tolerance asked for
   bool tolerance_reached = false;     // upper - lower <= tolerance
   StopReason stop = StopReason::none;  // why it stopped; stop_reason() in words
-  int decision = 0;                   // with minimum_clearance: +1 passes, -1 fails (as above), 0 neither
+  Decision decision = Decision::none;  // with minimum_clearance (as above)
   double theorem1_bound = 0;          // the paper's |d - d*| < K at the leaf resolution (Theorem 1)
   double theorem2_bound = 0;          // closest-point radius sqrt(4 K d + K^2) (Theorem 2)
   DistanceStats stats;

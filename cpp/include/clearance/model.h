@@ -47,7 +47,7 @@ struct EdgeUse {
 // where two faces' distance is constant along them (parallel planes, coaxial
 // cylinders, concentric spheres, coaxial tori of one major radius, coaxial cones
 // of one angle opening the same way: a pin in its hole, a ball in its socket) the
-// query bounds the whole continuum at once (query/continuum.h) instead of
+// query bounds the whole continuum at once (query/bounds/continuum.h) instead of
 // subdividing it cell by cell.
 struct Analytic {
   enum class Kind { none, plane, cylinder, sphere, cone, torus };

@@ -3,10 +3,10 @@
  * separating axes, the hulls of their corners or of their pieces inside the trims
  * (GJK), and their triangles' exact distance, less both surface deviations K. The
  * same function bounds a round's pairs on the CPU backend's threads and in one
- * OpenCL launch; query/patch.h says what each step is for.
+ * OpenCL launch; query/refinement/patch.h says what each step is for.
  *
  * Points are 3 doubles in a row. A patch's pieces are its trim clip's convex polygons
- * (query/trim_clip.h), or, for a patch inside its trims, its two triangles
+ * (trims/trim_clip.h), or, for a patch inside its trims, its two triangles
  * (c0, c1, c3) and (c0, c3, c2): the leaf kernels' diagonal. */
 #ifndef CLEARANCE_PATCH_BOUND_H
 #define CLEARANCE_PATCH_BOUND_H
@@ -267,7 +267,7 @@ FN HullGap convex_gap(GLOBAL const double* a, int na, GLOBAL const double* b, in
 
 /* ---- A patch pair's lower bound ---- */
 
-/* One patch of a refinement (query/patch.h Patch), flattened: the same layout in C++
+/* One patch of a refinement (query/refinement/patch.h Patch), flattened: the same layout in C++
  * and OpenCL C (doubles first). */
 typedef struct {
   double corner[12];      /* (s0,t0), (s1,t0), (s0,t1), (s1,t1), placed */
@@ -450,7 +450,7 @@ FN double patch_pair_lower(GLOBAL const PatchRecord* a, GLOBAL const int* ends_a
   return max2(0.0, best - margin);
 }
 
-/* ---- Floors against a whole elementary surface (query/continuum.h) ---- */
+/* ---- Floors against a whole elementary surface (query/bounds/continuum.h) ---- */
 
 FN double to_line(D3 p, D3 o, D3 d) { return d3_norm(d3_cross(d3_sub(p, o), d)); }
 
@@ -547,7 +547,7 @@ FN double patch_surface_floor(GLOBAL const PatchRecord* p, GLOBAL const int* end
 
 /* ---- The refinement's bound of a pair ---- */
 
-/* Its face pair's floor (a continuum's, query/face_pair_floors.h) when that settles it,
+/* Its face pair's floor (a continuum's, query/bounds/face_pair_floors.h) when that settles it,
  * else the best of that, the patches' bound and, where that does not settle it, each
  * patch's floor against the other face's whole elementary surface (one at or below the
  * patches' bound raises nothing; one that raises it without settling the pair still

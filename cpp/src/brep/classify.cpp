@@ -18,7 +18,8 @@
 #include <TopoDS.hxx>
 #include <algorithm>
 
-#include "query/body.h"
+#include "brep/prepared_shape.h"
+#include "prepare/body.h"
 
 namespace clearance::brep {
 
@@ -184,21 +185,21 @@ Classification classify_pair(const PreparedShape* a, const PreparedShape& b, con
   const bool touching = r.lower <= r.tolerance;
   const bool solid_a = a && has_solid(a->shape), solid_b = has_solid(b.shape);
   if (!solid_a && !solid_b) {
-    c.status = touching ? "contact" : "clear";
+    c.status = touching ? ContactStatus::contact : ContactStatus::clear;
     return c;
   }
   const double tol = std::max(r.tolerance, 1e-7);
   const TopoDS_Shape sb = placed_shape(b), sa = a ? placed_shape(*a) : TopoDS_Shape();
   if (!a) {  // a point: inside a solid, on its boundary, or apart
     const Vec3 p = r.w1.point;
-    c.status = touching ? "contact" : inside_solid(sb, gp_Pnt(p.x, p.y, p.z), tol) ? "containment" : "clear";
+    c.status = touching ? ContactStatus::contact : inside_solid(sb, gp_Pnt(p.x, p.y, p.z), tol) ? ContactStatus::containment : ContactStatus::clear;
     return c;
   }
   double volume = -1;
   if (!touching) {
     const bool contained = (solid_b && contains_a_piece(sb, hull_of(b), sa, tol)) ||
                            (solid_a && contains_a_piece(sa, hull_of(*a), sb, tol));
-    c.status = contained ? "containment" : "clear";
+    c.status = contained ? ContactStatus::containment : ContactStatus::clear;
     if (contained && want_volume && solid_a && solid_b) {
       BRepAlgoAPI_Common common(sa, sb);
       if (common.IsDone()) c.overlap_volume = std::max(0.0, volume_of(common.Shape()));
@@ -206,12 +207,12 @@ Classification classify_pair(const PreparedShape* a, const PreparedShape& b, con
     return c;
   }
   if (solid_a && solid_b) {
-    c.status = interfere(sa, sb, tol, want_volume ? &volume : nullptr) ? "interference" : "contact";
+    c.status = interfere(sa, sb, tol, want_volume ? &volume : nullptr) ? ContactStatus::interference : ContactStatus::contact;
     if (want_volume) c.overlap_volume = std::max(volume, 0.0);
     return c;
   }
   // A shell or a wire against a solid: does some of it lie inside?
-  c.status = passes_inside(solid_a ? sa : sb, solid_a ? sb : sa, tol) ? "interference" : "contact";
+  c.status = passes_inside(solid_a ? sa : sb, solid_a ? sb : sa, tol) ? ContactStatus::interference : ContactStatus::contact;
   return c;
 }
 
@@ -223,11 +224,11 @@ Classification classify(const PreparedShape* a, const PreparedShape& b, const Di
     c = classify_pair(a, b, r, want_volume);
   } catch (const Standard_Failure& e) {
     // OCCT could not classify: touching may be interference, apart may be containment.
-    c.status = r.lower > r.tolerance ? "undetermined" : "interference";
+    c.status = r.lower > r.tolerance ? ContactStatus::undetermined : ContactStatus::interference;
   }
   // A query that stopped early with lower <= tolerance < upper has not shown
   // that the two touch: nothing of one inside the other, and no gap proven.
-  if (c.status == "contact" && !r.tolerance_reached && r.upper > r.tolerance) c.status = "undetermined";
+  if (c.status == ContactStatus::contact && !r.tolerance_reached && r.upper > r.tolerance) c.status = ContactStatus::undetermined;
   return c;
 }
 

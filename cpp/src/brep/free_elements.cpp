@@ -12,7 +12,7 @@
 #include <cmath>
 
 #include "brep/surface_to_nurbs.h"
-#include "query/body.h"
+#include "prepare/body.h"
 #include "clearance/errors.h"
 #include "query/motion.h"
 

@@ -1,4 +1,4 @@
-#include "brep/holding_box.h"
+#include "clearance/shape_io.h"
 
 #include <BRepBndLib.hxx>
 #include <Bnd_Box.hxx>

@@ -1,4 +1,4 @@
-#include "brep/measure.h"
+#include "clearance/measure.h"
 
 #include <BRep_Tool.hxx>
 #include <TopoDS.hxx>
@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "brep/classify.h"
 #include "brep/free_elements.h"
-#include "query/body.h"
+#include "brep/witness_check.h"
+#include "prepare/body.h"
 
 namespace clearance::brep {
 
@@ -30,7 +32,7 @@ void note_model_tolerance(const PreparedShape* a, const PreparedShape& b, Measur
                   "the tolerance asked for (%.3g): the interval is certified for the faces as given; the model's edges "
                   "may lie that far from them",
                   m.model_tolerance, m.distance.tolerance);
-    m.warnings.push_back(line);
+    m.warnings.push_back({Warning::About::pair, line});
   }
 }
 
@@ -43,8 +45,8 @@ Measurement measure(const PreparedShape& a, const PreparedShape& b, const Distan
   exact_edge_parameter(b, m.distance.w2);
   m.check = check_witnesses(&a, b, m.distance);
   m.classification = classify(&a, b, m.distance, want_volume);
-  for (const PreparedShape* s : {&a, &b})
-    for (const std::string& x : s->warnings) m.warnings.push_back((s == &a ? "first: " : "second: ") + x);
+  for (const std::string& x : a.warnings) m.warnings.push_back({Warning::About::first, x});
+  for (const std::string& x : b.warnings) m.warnings.push_back({Warning::About::second, x});
   note_model_tolerance(&a, b, m);
   return m;
 }
@@ -55,7 +57,7 @@ Measurement measure(const Vec3& point, const PreparedShape& b, const DistanceReq
   exact_edge_parameter(b, m.distance.w2);
   m.check = check_witnesses(nullptr, b, m.distance);
   m.classification = classify(nullptr, b, m.distance, false);
-  m.warnings = b.warnings;
+  for (const std::string& x : b.warnings) m.warnings.push_back({Warning::About::pair, x});
   note_model_tolerance(nullptr, b, m);
   return m;
 }

@@ -20,7 +20,7 @@
 #include <cstdio>
 
 #include "brep/free_elements.h"
-#include "brep/holding_box.h"
+#include "clearance/shape_io.h"
 #include "brep/surface_to_nurbs.h"
 #include "brep/trim_polylines.h"
 #include "clearance/errors.h"
@@ -39,7 +39,7 @@ void refuse_loose(const Face& f, double size) {
 
 Vec3 vec(const gp_XYZ& p) { return {p.X(), p.Y(), p.Z()}; }
 
-// The elementary surface a face lies on (query/continuum.h), from its exact OCCT
+// The elementary surface a face lies on (query/bounds/continuum.h), from its exact OCCT
 // form (an offset of one is one of the same kind); none for any other.
 Analytic analytic_of(const TopoDS_Face& f) {
   Analytic a;

@@ -1,9 +1,8 @@
-// The brep adapter's entry: a TopoDS_Shape becomes a Model (clearance/model.h).
+// The brep adapter's entry, model_from_shape (clearance/shape_io.h): a TopoDS_Shape
+// becomes a Model (clearance/model.h), to these tolerances.
 #pragma once
 
-#include <TopoDS_Shape.hxx>
-
-#include "clearance/model.h"
+#include "clearance/shape_io.h"
 
 namespace clearance::brep {
 
@@ -16,10 +15,5 @@ constexpr double kTrimTolerance = 1e-6;
 // the model size, is refused and left out (its box bounds it): such a face is
 // one OCCT's approximation could not follow (an offset past a curvature radius).
 constexpr double kMaxAllowance = 1e-4;
-
-// Throws InputError for a null shape or one with nothing to measure. Faces,
-// then edges no face uses, then vertices no edge uses (brep/free_elements.h).
-// Those that cannot be converted are listed in Model::failed with the reason.
-Model model_from_shape(const TopoDS_Shape& shape);
 
 }  // namespace clearance::brep

@@ -1,4 +1,4 @@
-#include "brep/named_solids.h"
+#include "clearance/shape_io.h"
 
 #include <IFSelect_ReturnStatus.hxx>
 #include <STEPCAFControl_Reader.hxx>
@@ -20,7 +20,6 @@
 #include <cmath>
 #include <map>
 
-#include "brep/read_shape.h"
 #include "clearance/errors.h"
 
 namespace clearance::brep {

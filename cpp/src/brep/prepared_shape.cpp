@@ -8,7 +8,7 @@
 #include <gp_Trsf.hxx>
 
 #include "brep/model_from_shape.h"
-#include "query/body.h"
+#include "prepare/body.h"
 
 namespace clearance::brep {
 

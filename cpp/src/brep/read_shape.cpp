@@ -1,4 +1,4 @@
-#include "brep/read_shape.h"
+#include "clearance/shape_io.h"
 
 #include <BRepTools.hxx>
 #include <BRep_Tool.hxx>

@@ -1,4 +1,4 @@
-#include "brep/tessellate.h"
+#include "clearance/shape_io.h"
 
 #include <BRepBuilderAPI_Copy.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
@@ -9,7 +9,6 @@
 #include <TopoDS.hxx>
 #include <cmath>
 
-#include "brep/holding_box.h"
 
 namespace clearance::brep {
 

@@ -12,7 +12,7 @@
 #include <TopoDS.hxx>
 #include <cmath>
 
-#include "query/body.h"
+#include "prepare/body.h"
 #include "query/motion.h"
 
 namespace clearance::brep {

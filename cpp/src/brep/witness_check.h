@@ -10,14 +10,9 @@
 // two reasons is a bug, and the tests look.
 #pragma once
 
-#include "brep/prepared_shape.h"
-#include "clearance/distance.h"
+#include "clearance/measure.h"
 
 namespace clearance::brep {
-
-struct WitnessCheck {
-  double offset[2] = {0, 0};  // how far each witness lay from its element (0 for a query point)
-};
 
 // `a` null: a point query (r.w1 is the point). Moves r.w1 and r.w2 onto their
 // elements, then sets r.upper and r.tolerance_reached from them.

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "clearance/devices.h"
 #include "compute/body_tables.h"
 
 namespace clearance::compute {
@@ -45,6 +46,7 @@ class Backend {
  public:
   virtual ~Backend() = default;
   virtual std::string name() const = 0;
+  virtual BackendKind kind() const = 0;
 
   // Preparation (once per body).
   virtual void grid_points(const BodyTables& t, std::vector<double>& points, std::vector<float>& normals) = 0;

@@ -11,7 +11,7 @@ namespace clearance::compute {
 
 using Motion = std::array<double, 12>;  // x' = R x + t: R row-major, then t
 
-// The pieces of the boundary cells inside their faces' trims (query/trim_clip.h), in the
+// The pieces of the boundary cells inside their faces' trims (trims/trim_clip.h), in the
 // body frame: a refit boxes them, grown by K and their radius, instead of the whole
 // cell, so that the traversal drops what only the cell's part outside the trims
 // brought near. Cell c's points are points[3 first[c] .. 3 first[c + 1]); none: the

@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "clearance/errors.h"
 #include "compute/backend.h"
 
 namespace clearance::compute {
@@ -26,5 +27,19 @@ std::shared_ptr<Backend> host_backend();
 // The default device failed (no platform, a build failure, out of memory, a
 // fault mid-query): says why on stderr and returns the CPU backend.
 std::shared_ptr<Backend> fall_back_to_cpu_backend(const std::string& why);
+
+// Runs `work`; after a device fault, once more when `move_to_cpu(why)` says the work
+// now runs on the CPU backend (what was made for the default device), and otherwise
+// the fault is the caller's (a device asked for by name). The same element functions
+// give the same answers there.
+template <class Work, class MoveToCpu>
+auto retry_on_cpu(Work&& work, MoveToCpu&& move_to_cpu) -> decltype(work()) {
+  try {
+    return work();
+  } catch (const DeviceError& e) {
+    if (!move_to_cpu(e.what())) throw;
+    return work();
+  }
+}
 
 }  // namespace clearance::compute

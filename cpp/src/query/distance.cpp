@@ -8,8 +8,9 @@
 //     and pruned until upper - lower <= tolerance;
 //  3. upper bounds come only from real surface points inside the trims (grid
 //     points, patch corners, Newton-polished pairs), so `upper` is the distance
-//     of the two witnesses (query/upper_bound.h).
-// A query is these stages' calls on a Query (query/query.h), the state they share;
+//     of the two witnesses (query/witness/upper_bound.h).
+// A query is these stages' calls on a Query (query/query.h), the state they share,
+// and finalize(), which alone makes their proofs the result;
 // a query point and a body are two node types of one Side interface (query/side.h).
 #include <algorithm>
 #include <chrono>
@@ -17,12 +18,23 @@
 
 #include "clearance/distance.h"
 #include "clearance/errors.h"
-#include "query/hierarchy_traversal.h"
+#include "compute/select.h"
+#include "prepare/body.h"
+#include "query/traversal/hierarchy_traversal.h"
 #include "query/query.h"
-#include "query/refinement.h"
+#include "query/refinement/refinement.h"
 #include "query/side.h"
 
 namespace clearance {
+
+const char* describe(Decision decision) {
+  switch (decision) {
+    case Decision::none: return "";
+    case Decision::passes: return "pass";
+    case Decision::fails: return "fail";
+  }
+  return "";
+}
 
 const char* describe(StopReason reason) {
   switch (reason) {
@@ -69,60 +81,64 @@ double left_out_floor(const Side& A, const Side& B) {
   return floor;
 }
 
-// The stages in turn; then the model's interval, widened by the approximations'
-// allowances and never above what the left-out faces' boxes allow.
-DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
-  Query q(A, B, req);
-  DistanceResult& res = q.res;
-  const TraversalOutcome traversal = traverse_hierarchies(q);
-
-  const auto t0 = Query::Clock::now();
-  const double polish_before = res.stats.t_polish;  // the traversal's: not the refinement's
-  Refinement refinement(q, traversal.leaf_pairs);
-  res.stop = refinement.run(std::min(traversal.floor, traversal.settled), traversal.stop);
-  res.stats.t_refine =
-      std::chrono::duration<double>(Query::Clock::now() - t0).count() - (res.stats.t_polish - polish_before);
-
-  const double left_out = left_out_floor(A, B);
-  const double lower = std::min({refinement.lower(), q.best.d, traversal.floor, traversal.settled});
-  res.lower = std::min(std::max(0.0, lower - q.allowance), left_out);
-  res.upper = q.best.d;
-  res.w1 = q.best.a;
-  res.w2 = q.best.b;
-  A.name_element(res.w1);
-  B.name_element(res.w2);
+// The one place where a query's stage results become its answer: the model's
+// interval, widened by the approximations' allowances and never above what the
+// left-out faces' boxes allow; the stop reason as the user needs it; the decision.
+DistanceResult finalize(const Query& q, const TraversalOutcome& traversal, const StageProof& refinement, double theorem_k) {
+  const QueryContext& c = q.ctx;
+  DistanceResult res;
+  res.stats = q.stats;
+  res.tolerance = c.tolerance;
+  const double left_out = left_out_floor(c.A, c.B);
+  const double lower = std::min({refinement.floor, q.best.d(), traversal.floor, traversal.settled});
+  res.lower = std::min(std::max(0.0, lower - c.allowance), left_out);
+  res.upper = q.best.d();
+  res.w1 = q.best.a();
+  res.w2 = q.best.b();
+  c.A.name_element(res.w1);
+  c.B.name_element(res.w2);
   res.tolerance_reached = res.upper - res.lower <= res.tolerance;
-  if (q.deciding) res.decision = res.lower >= q.X ? 1 : res.upper < q.X ? -1 : 0;
-  // Why it stopped, as the user needs it: what the traversal gave up, unless met anyway.
+  res.decision = c.decide(res.lower, res.upper);
+  // Why it stopped: the refinement's reason, unless what the traversal gave up is
+  // what kept the tolerance from being met; a decision that met the tolerance anyway
+  // met it; faces left out or the approximations' allowance where they are what
+  // keeps it from being met.
+  res.stop = refinement.stop;
   if (traversal.floor < INFINITY && !res.tolerance_reached && traversal.stop != StopReason::decided)
     res.stop = traversal.stop;
   if (res.tolerance_reached && res.stop == StopReason::decided) res.stop = StopReason::tolerance_met;
   if (!res.tolerance_reached && left_out < res.upper) res.stop = StopReason::faces_left_out;
-  else if (!res.tolerance_reached && q.allowance > 0 && res.stop == StopReason::tolerance_met)
+  else if (!res.tolerance_reached && c.allowance > 0 && res.stop == StopReason::tolerance_met)
     res.stop = StopReason::approximation_allowance;
-  const double k = refinement.theorem_k();
-  res.theorem1_bound = k;
-  res.theorem2_bound = std::sqrt(4 * k * res.upper + k * k);
-  res.stats.t_total = q.seconds();
+  res.theorem1_bound = theorem_k;
+  res.theorem2_bound = std::sqrt(4 * theorem_k * res.upper + theorem_k * theorem_k);
+  res.stats.t_total = c.seconds();
   return res;
 }
 
-}  // namespace
+// The stages in turn, then finalize.
+DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
+  Query q(A, B, req);
+  const TraversalOutcome traversal = traverse_hierarchies(q);
+  const StageTimer timer(q.stats);
+  Refinement refinement(q, traversal.leaf_pairs);
+  const StageProof proof = refinement.run(std::min(traversal.floor, traversal.settled), traversal.stop);
+  q.stats.t_refine = timer.seconds();
+  return finalize(q, traversal, proof, refinement.theorem_k());
+}
 
-namespace {
 // A query whose device fails mid-way runs again on the CPU backend, when every
 // body in it was prepared for the default device (fall_back_to_cpu). The bodies
 // are caches of their models: moving them to another backend changes no answer,
 // hence the const_cast.
 DistanceResult run_with_fallback(const Side& A, const Side& B, const DistanceRequest& request) {
-  try {
-    return run(A, B, request);
-  } catch (const DeviceError& e) {
+  return compute::retry_on_cpu([&] { return run(A, B, request); }, [&](const std::string& why) {
     for (const Side* s : {&A, &B})
-      if (s->body() && !fall_back_to_cpu(const_cast<Body&>(*s->body()), e.what())) throw;
-    return run(A, B, request);
-  }
+      if (s->body() && !fall_back_to_cpu(const_cast<Body&>(*s->body()), why)) return false;
+    return true;
+  });
 }
+
 }  // namespace
 
 DistanceResult distance(const Body& a, const Body& b, const DistanceRequest& request) {

@@ -35,9 +35,28 @@ double scene_magnitude(const Side& a, const Side& b) {
 
 const Body& any_body(const Side& a, const Side& b) { return a.body() ? *a.body() : *b.body(); }
 
+// The pair caps: max_pairs, lowered to fit the memory budget (a smaller budget stops
+// sooner, with a wider certified interval).
+long pair_cap(const DistanceRequest& req, long factor, double bytes_per_pair) {
+  long cap = factor * req.max_pairs;
+  if (req.memory_budget > 0) {
+    const double n = req.memory_budget / bytes_per_pair;  // compared as a double: the budget may be huge
+    if (n < double(cap)) cap = std::max(1L, long(n));
+  }
+  return cap;
+}
+
+double absolute_tolerance(const DistanceRequest& req, double size) {
+  return req.tolerance >= 0 ? req.tolerance : req.relative_tolerance * size;
+}
+
+double decision_threshold(const DistanceRequest& req, double tolerance) {
+  return req.minimum_clearance >= 0 ? std::max(req.minimum_clearance - tolerance, 2 * tolerance) : -1;
+}
+
 }  // namespace
 
-Query::Query(const Side& a, const Side& b, const DistanceRequest& request)
+QueryContext::QueryContext(const Side& a, const Side& b, const DistanceRequest& request)
     : A(a),
       B(b),
       req(request),
@@ -47,41 +66,35 @@ Query::Query(const Side& a, const Side& b, const DistanceRequest& request)
       magnitude(scene_magnitude(a, b)),
       margin(1e-13 * (size + magnitude)),
       allowance(a.allowance() + b.allowance()),
-      best(a, b, res.stats),
-      floors(a, b, size, magnitude, margin) {
-  res.stats.device = backend->name();
-  res.tolerance = req.tolerance >= 0 ? req.tolerance : req.relative_tolerance * size;
-  target = std::max(res.tolerance - 2 * allowance, 0.1 * res.tolerance);
-  X = req.minimum_clearance >= 0 ? std::max(req.minimum_clearance - res.tolerance, 2 * res.tolerance) : -1;
-  deciding = X >= 0;
-  decide_at = deciding ? X + allowance : INFINITY;
-  refinement_cap = req.max_pairs;
-  traversal_cap = kTraversalPairFactor * req.max_pairs;
-  if (req.memory_budget > 0) {  // a smaller budget stops sooner, with a wider certified interval
-    auto fit = [&](long& cap, double bytes_per_pair) {
-      const double n = req.memory_budget / bytes_per_pair;  // compared as a double: the budget may be huge
-      if (n < double(cap)) cap = std::max(1L, long(n));
-    };
-    fit(refinement_cap, kBytesPerRefinedPair);
-    fit(traversal_cap, kBytesPerTraversalPair);
-  }
+      tolerance(absolute_tolerance(request, size)),
+      target(std::max(tolerance - 2 * allowance, 0.1 * tolerance)),
+      X(decision_threshold(request, tolerance)),
+      deciding(X >= 0),
+      decide_at(deciding ? X + allowance : INFINITY),
+      refinement_cap(pair_cap(request, 1, kBytesPerRefinedPair)),
+      traversal_cap(pair_cap(request, kTraversalPairFactor, kBytesPerTraversalPair)) {}
+
+Decision QueryContext::decide(double certified_lower, double model_upper) const {
+  if (!deciding) return Decision::none;
+  if (certified_lower >= X) return Decision::passes;
+  return model_upper + 2 * allowance < X ? Decision::fails : Decision::none;
 }
 
-int Query::decided(double low) const {
-  if (!deciding) return 0;
-  if (low - allowance >= X) return 1;
-  return best.d + 2 * allowance < X ? -1 : 0;
+Query::Query(const Side& a, const Side& b, const DistanceRequest& request)
+    : ctx(a, b, request), best(a, b, stats), floors(a, b, ctx.size, ctx.magnitude, ctx.margin) {
+  stats.device = ctx.backend->name();
+  stats.backend = ctx.backend->kind();
 }
 
-bool Query::out_of_time() const { return req.time_limit > 0 && seconds() > req.time_limit; }
+bool QueryContext::out_of_time() const { return req.time_limit > 0 && seconds() > req.time_limit; }
 
-StopReason Query::interrupted() const {
+StopReason QueryContext::interrupted() const {
   if (out_of_time()) return StopReason::time_limit;
   if (req.cancelled && req.cancelled()) return StopReason::cancelled;
   return StopReason::none;
 }
 
-compute::Backend& Query::backend_for(size_t pairs) const {
+compute::Backend& QueryContext::backend_for(size_t pairs) const {
   return long(pairs) < req.device_min_pairs ? *host : *backend;
 }
 

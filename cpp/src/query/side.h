@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "clearance/distance.h"
-#include "query/body.h"
+#include "prepare/body.h"
 #include "query/motion.h"
-#include "query/patch.h"
+#include "query/refinement/patch.h"
 
 namespace clearance {
 
@@ -23,7 +23,7 @@ class Side {
   // The nodes: placed boxes, and four children per node (-1: a leaf).
   virtual const std::vector<compute::Box>& boxes() const = 0;
   virtual const std::vector<int>& children() const = 0;
-  // The faces' roots in a tree of their own (query/face_tree.h): its leaves are the root
+  // The faces' roots in a tree of their own (prepare/face_tree.h): its leaves are the root
   // of each face that kept a point inside its trims.
   virtual const FaceTree& face_tree() const = 0;
   std::vector<int> roots() const;
@@ -36,7 +36,7 @@ class Side {
 
   // The patch of a leaf node, clipped to its face's trims.
   virtual Patch leaf_patch(int n) const = 0;
-  // The disc that holds a leaf node's surface, placed (query/leaf_disc.h).
+  // The disc that holds a leaf node's surface, placed (prepare/leaf_disc.h).
   virtual PlacedDisc leaf_disc(int n) const = 0;
   // False for the point: a patch of zero size, never quartered.
   virtual bool can_split() const = 0;

@@ -19,6 +19,7 @@ struct CpuResident : Resident {
 class CpuBackend : public Backend {
  public:
   std::string name() const override { return "CPU backend"; }
+  BackendKind kind() const override { return BackendKind::cpu; }
 
   void grid_points(const BodyTables& t, std::vector<double>& points, std::vector<float>& normals) override {
     points.assign(3 * size_t(t.npoints), 0.0);

@@ -81,6 +81,7 @@ class OpenClBackend : public Backend {
   }
 
   std::string name() const override { return name_; }
+  BackendKind kind() const override { return BackendKind::opencl; }
 
   void grid_points(const BodyTables& t, std::vector<double>& points, std::vector<float>& normals) override {
     ClMem faces = upload(t.faces), first = upload(t.grid_first), knots = upload(t.knots), poles = upload(t.poles),

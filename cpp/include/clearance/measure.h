@@ -1,0 +1,66 @@
+// A query on shapes, start to end (the OCCT side of the public API): a shape and its
+// prepared body (PreparedShape), measured against another or against a point. The
+// certified distance of the models (clearance/distance.h), the witnesses moved onto
+// the original shapes and checked there (brep/witness_check.h), and the pair's class
+// (brep/classify.h), with everything the result cannot vouch for in `warnings`.
+#pragma once
+
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS_Shape.hxx>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "clearance/body.h"
+#include "clearance/distance.h"
+#include "clearance/verdict.h"
+
+namespace clearance {
+
+namespace brep {
+
+struct PreparedShape {
+  TopoDS_Shape shape;                 // as read, without the body's placement
+  std::shared_ptr<Body> body;
+  std::vector<std::string> warnings;  // what the result cannot vouch for: faces left out, approximations, an invalid shape
+  // The shape's elements in TopExp::MapShapes order: FaceN is faces(N).
+  TopTools_IndexedMapOfShape faces, edges, vertices;
+};
+
+// Converts and prepares a shape (model_from_shape, then prepare()), and says what
+// the result cannot vouch for: elements left out, faces approximated, a shape
+// failing OCCT's validity check (BRepCheck).
+std::shared_ptr<PreparedShape> prepare_shape(const TopoDS_Shape& shape, const PrepareOptions& options);
+
+struct Classification {
+  ContactStatus status = ContactStatus::clear;
+  double overlap_volume = -1;  // when asked and both are solids; -1 otherwise
+};
+
+struct WitnessCheck {
+  double offset[2] = {0, 0};  // how far each witness lay from its element (0 for a query point)
+};
+
+// What a result cannot vouch for, and which input it is about.
+struct Warning {
+  enum class About { pair, first, second } about = About::pair;  // pair: both, or a point query's one shape
+  std::string text;
+};
+
+struct Measurement {
+  DistanceResult distance;
+  Classification classification;
+  WitnessCheck check;
+  std::vector<Warning> warnings;
+  // The shapes' own tolerance at the witnesses (OCCT's, BRep_Tool::Tolerance of the
+  // vertex, edge or face each lies on; the larger of the two): how far the shape's
+  // edges may lie from its faces there. The certificate is of the faces as given; a
+  // requested tolerance below this is finer than the model itself (a warning says so).
+  double model_tolerance = 0;
+};
+
+Measurement measure(const PreparedShape& a, const PreparedShape& b, const DistanceRequest& request, bool want_volume);
+Measurement measure(const Vec3& point, const PreparedShape& b, const DistanceRequest& request);
+
+}  // namespace brep
+}  // namespace clearance

@@ -1,0 +1,89 @@
+// The prepared body's arrays (see clearance/body.h), for the queries and tests.
+#pragma once
+
+#include <array>
+
+#include "clearance/body.h"
+#include "compute/backend.h"
+#include "prepare/face_tree.h"
+#include "prepare/leaf_disc.h"
+#include "trims/trim_clip.h"
+
+namespace clearance {
+
+struct FaceGrid {
+  int face = 0;                          // index into model.faces
+  std::vector<std::pair<int, int>> levels;  // hierarchy level dims, leaves first
+  std::vector<int> level_offset;         // first node of each level
+};
+
+class Body {
+ public:
+  Model model;
+  PrepareOptions options;
+  std::shared_ptr<compute::Backend> backend;
+  compute::BodyTables tables;
+  std::vector<FaceGrid> grids;           // one per face of the model, same order
+
+  std::vector<double> points;            // grid points, body frame, 3 per point
+  std::vector<float> normals;            // unit normals, 3 per point (display)
+  std::vector<uint8_t> classes;          // CELL_INSIDE / OUTSIDE / BOUNDARY per cell
+  std::vector<float> k;                  // per cell: K_axis x, y, z, K_dist
+  std::vector<CellDisc> discs;           // per cell: the cylinder that holds it (prepare/leaf_disc.h)
+  std::vector<compute::Box> nodes;       // hierarchy, body frame (leaves expanded by K_axis)
+  std::vector<compute::Box> placed;      // hierarchy after the placement (expanded by K_dist)
+  // The boundary cells' pieces inside the trims, body frame: their points, which the refit
+  // boxes instead of the cells', and (CSR over cells) where each piece of a cell ends,
+  // counted from the cell's first point (TrimClip::ends). Both empty without boundary cells.
+  compute::CellPieces pieces;
+  std::vector<int> piece_ends_first, piece_ends;
+  compute::Motion placement{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+
+  // A grid point inside the trims under each node (index into points), or -1:
+  // real surface points that give the traversal upper bounds from its first level.
+  std::vector<int> node_rep;
+  // The faces' roots in a tree of their own: the broadphase (prepare/face_tree.h).
+  FaceTree face_tree;
+
+  compute::VoxelGrid voxel_grid{};
+  std::vector<int> voxel_first;          // CSR: faces of voxel v are voxel_faces[voxel_first[v] .. voxel_first[v+1])
+  std::vector<int> voxel_faces;          // indices into model.faces
+
+  std::vector<TrimIndex> trims;           // per face: its trim polygon, for clipping boundary patches and on_face
+  std::vector<std::array<double, 4>> domains;  // per face: its trims' parameter box s0, s1, t0, t1 (face_domain)
+
+  // The largest Face::allowance (approximated surfaces): a query's bounds are those of
+  // the model, and the shape lies within this of it.
+  double allowance = 0;
+
+  std::unique_ptr<compute::Resident> resident;
+  BodySummary summary;
+};
+
+// A cell of a face (li: its index within the face, u-major): its rectangle in our (s, t)
+// and its four grid points in the body frame, in the patches' order (s0,t0), (s1,t0),
+// (s0,t1), (s1,t1).
+struct CellGeometry {
+  double s0, s1, t0, t1;
+  std::array<Vec3, 4> corner;
+};
+inline CellGeometry cell_geometry(const Body& b, int face, int li) {
+  const auto& f = b.tables.faces[face];
+  const auto& L = b.tables.lines;
+  const int i = li / f.nv, j = li % f.nv;
+  auto grid = [&](int a, int d) {
+    const double* q = b.points.data() + 3 * (f.grid + (i + a) * (f.nv + 1) + j + d);
+    return Vec3{q[0], q[1], q[2]};
+  };
+  return {L[f.lines_u + i], L[f.lines_u + i + 1], L[f.lines_v + j], L[f.lines_v + j + 1],
+          {grid(0, 0), grid(1, 0), grid(0, 1), grid(1, 1)}};
+}
+
+// After a device fault in a query or a refit: a body prepared for the default
+// device moves to the CPU backend, with a one-line notice. Its host arrays are
+// complete, so only the backend's resident copy is made again; the answers stay
+// those of the same element functions. False for a body whose device was asked
+// for by name: that fault is the caller's to see.
+bool fall_back_to_cpu(Body& body, const std::string& why);
+
+}  // namespace clearance

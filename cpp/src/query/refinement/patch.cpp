@@ -1,0 +1,120 @@
+#include "query/refinement/patch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "query/bounds/continuum.h"
+#include "query/motion.h"
+
+namespace clearance {
+
+Vec3 placed_point(const Body& b, int fi, double s, double t) {
+  return place(b.placement, evaluate(b.model.faces[fi].surface, s, t));
+}
+
+bool clip_patch(const Body& body, Patch& p) {
+  if (p.inside || p.face < 0) return true;
+  p.clip = std::make_shared<const TrimClip>(clip_to_trims(body.trims[p.face], p.s0, p.s1, p.t0, p.t1, p.corner));
+  return !p.clip->empty();
+}
+
+void append_record(const Patch& p, compute::PatchSet& set) {
+  compute::PatchRecord r{};
+  for (int i = 0; i < 4; ++i) {
+    r.corner[3 * i] = p.corner[i].x; r.corner[3 * i + 1] = p.corner[i].y; r.corner[3 * i + 2] = p.corner[i].z;
+  }
+  Vec3 lo = p.corner[0], hi = p.corner[0];  // the corners' box grown by K holds the patch
+  for (const Vec3& c : p.corner) {
+    lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
+    hi = max(hi, c);
+  }
+  const Vec3 e{p.k, p.k, p.k};
+  lo = lo - e;
+  hi = hi + e;
+  r.lo[0] = lo.x; r.lo[1] = lo.y; r.lo[2] = lo.z;
+  r.hi[0] = hi.x; r.hi[1] = hi.y; r.hi[2] = hi.z;
+  r.k = p.k;
+  r.k_axis[0] = p.k_axis.x; r.k_axis[1] = p.k_axis.y; r.k_axis[2] = p.k_axis.z;
+  r.face = p.face;
+  r.has_frame = p.frame != nullptr;
+  r.clipped = p.clip != nullptr;
+  r.radius = p.clip ? p.clip->radius : 0.0;
+  r.piece0 = int(set.ends.size());
+  r.point0 = int(set.points.size() / 3);
+  auto add = [&](const Vec3& v) { set.points.insert(set.points.end(), {v.x, v.y, v.z}); };
+  if (p.clip) {
+    for (const Vec3& v : p.clip->points) add(v);
+    for (int e : p.clip->ends) set.ends.push_back(r.point0 + e);
+    r.npieces = int(p.clip->ends.size());
+  } else {  // its two triangles, (c0, c1, c3) and (c0, c3, c2)
+    for (int i : {0, 1, 3, 0, 3, 2}) add(p.corner[i]);
+    set.ends.insert(set.ends.end(), {r.point0 + 3, r.point0 + 6});
+    r.npieces = 2;
+  }
+  set.records.push_back(r);
+}
+
+std::vector<compute::SurfaceRecord> surface_records(const Body* b) {
+  std::vector<compute::SurfaceRecord> out;
+  if (b)
+    for (const Face& f : b->model.faces) out.push_back(surface_record(f.analytic, b->placement));
+  return out;
+}
+
+double patch_surface_floor(const Patch& p, const Analytic& s, const compute::Motion& m, double needed) {
+  compute::PatchSet one;
+  append_record(p, one);
+  const compute::SurfaceRecord surface = surface_record(s, m);
+  return compute::patch_surface_floor(one.records.data(), one.ends.data(), one.points.data(), &surface, needed);
+}
+
+int split_patch(const Body& body, const Patch& p, Patch out[4]) {
+  const double sm = 0.5 * (p.s0 + p.s1), tm = 0.5 * (p.t0 + p.t1);
+  const double ss[3] = {p.s0, sm, p.s1}, ts[3] = {p.t0, tm, p.t1};
+  Vec3 g[3][3];
+  g[0][0] = p.corner[0];
+  g[2][0] = p.corner[1];
+  g[0][2] = p.corner[2];
+  g[2][2] = p.corner[3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if ((i == 1 || j == 1)) g[i][j] = placed_point(body, p.face, ss[i], ts[j]);
+  const compute::FaceTable& f = body.tables.faces[p.face];
+  // A free edge does not change along t, a free vertex not at all (brep/free_elements.h):
+  // halving those directions would only copy the patch. K still scales with the
+  // square of the halved direction.
+  const Face& face = body.model.faces[p.face];
+  const int ns = face.free_vertex ? 1 : 2, nt = face.free_vertex || face.free_edge ? 1 : 2;
+  const int step_s = 2 / ns, step_t = 2 / nt;
+  int n = 0;
+  for (int a = 0; a < 2; a += step_s)
+    for (int b = 0; b < 2; b += step_t) {
+      Patch q;
+      q.face = p.face;
+      q.s0 = ss[a]; q.s1 = ss[a + step_s]; q.t0 = ts[b]; q.t1 = ts[b + step_t];
+      q.corner = {g[a][b], g[a + step_s][b], g[a][b + step_t], g[a + step_s][b + step_t]};
+      // K / 4 from the parent, or the quarter's own bound from the span pieces it meets
+      // (second_derivative_bounds cuts knot spans: a leaf over several pieces takes the
+      // worst of them, its quarters only their own), whichever is smaller: both hold.
+      const double shrink = ns * nt > 1 ? 0.25 : 1.0;
+      float own[4];
+      compute::cell_deviation(f, body.tables.lines.data(), body.tables.span_bounds.data(), q.s0, q.s1, q.t0, q.t1, own);
+      constexpr double kRounding = 1 + 1e-7;  // as the leaves': float K, and the motion's rounding
+      q.k = std::min(p.k * shrink, own[3] * kRounding);
+      q.k_axis = {std::min(shrink * p.k_axis.x, own[0] * kRounding), std::min(shrink * p.k_axis.y, own[1] * kRounding),
+                  std::min(shrink * p.k_axis.z, own[2] * kRounding)};
+      q.frame = p.frame;
+      q.inside = p.inside;
+      if (!q.inside) {
+        const int cls = compute::classify_cell(f, body.tables.segs.data(), q.s0, q.s1, q.t0, q.t1);
+        if (cls == CELL_OUTSIDE) continue;
+        q.inside = cls == CELL_INSIDE;
+        if (!clip_patch(body, q)) continue;  // in the trims' band, yet no point of the face
+      }
+      out[n++] = q;
+    }
+  return n;
+}
+
+}  // namespace clearance
