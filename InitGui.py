@@ -18,7 +18,7 @@ class ClearanceWorkbench(FreeCADGui.Workbench):
 
     def Initialize(self):
         from clearance import commands
-        from clearance.gui import live
+        from clearance.observers import live
         self.appendToolbar("Clearance", commands.TOOLBAR)
         self.appendMenu("Clearance", commands.MENU)
         live.start()  # Clearance objects follow moving parts from now on

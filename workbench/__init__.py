@@ -45,10 +45,13 @@ __all__ = ["Body", "DeviceError", "InputError", "Result", "Shape", "describe", "
            "make_clearance", "analyze", "keep_in_document", "export_csv", "export_report", "export_json", "__version__"]
 
 
+from .exports import export_csv, export_json, export_report  # noqa: E402 - after the compiled library's fallback
+
+
 # The document-level API needs FreeCAD: imported on first use, so that plain
 # python3 can `import clearance` without FreeCAD on its path.
 def make_clearance(a, b, minimum_clearance=0.0, tolerance=None, name="Clearance", group=None):
-    from .feature import make_clearance as make
+    from .make.clearance import make_clearance as make
     return make(a, b, minimum_clearance=minimum_clearance, tolerance=tolerance, name=name, group=group)
 
 
@@ -58,27 +61,11 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), **options)
 
 
 def keep_in_document(results, doc, objects="measured"):
-    from .analysis import keep_in_document as keep
+    from .make.analysis_group import keep_in_document as keep
     return keep(results, doc, objects=objects)
 
 
-def export_report(results, folder, title="Clearance analysis"):
-    from .analysis import export_report as write
-    return write(results, folder, title=title)
-
-
-def export_csv(results, path):
-    from .analysis import export_csv as write
-    write(results, path)
-
-
-def export_json(results, path):
-    from .analysis import export_json as write
-    write(results, path)
-
-
-make_clearance.__doc__ = "A Clearance object measuring a against b; see clearance.feature.make_clearance."
+make_clearance.__doc__ = "A Clearance object measuring a against b; see clearance.make.clearance.make_clearance."
 analyze.__doc__ = "Certified clearance of every pair; see clearance.analysis.analyze."
-export_report.__doc__ = "An HTML report with a picture of each failing pair; see clearance.analysis.export_report."
-keep_in_document.__doc__ = "The analysis kept in the document (a group, its table); see clearance.analysis.keep_in_document."
-
+keep_in_document.__doc__ = ("The analysis kept in the document (a group, its table); "
+                            "see clearance.make.analysis_group.keep_in_document.")

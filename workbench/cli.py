@@ -21,6 +21,16 @@ import json
 import os
 import sys
 import time
+import xml.etree.ElementTree as ET
+import zipfile
+
+from . import api, cluster
+from .document import component_names, instances, is_fastener, matches
+from .exports import write_junit
+from .html_report import write_report
+from .pairs import check, distance_shown, instance_items, near_pairs, pair_row
+from .selection import parts
+from .shapes import placement_motion
 
 EXIT_OK, EXIT_VIOLATION, EXIT_ERROR = 0, 1, 2
 MODEL_EXTENSIONS = (".step", ".stp", ".iges", ".igs", ".brep", ".brp")
@@ -29,7 +39,6 @@ MODEL_EXTENSIONS = (".step", ".stp", ".iges", ".igs", ".brep", ".brp")
 def _items(entries, first, shapes, device):
     """Items for (name, motion) entries whose shapes are clearance.Shapes, instances
     of one shape (the same first) sharing one preparation."""
-    from .pairs import instance_items
     return instance_items(entries, first, lambda f: shapes[f], lambda f, shape, twin: shape.prepare({"device": device}))
 
 
@@ -46,8 +55,6 @@ def _freecad():
 
 def _stored_objects(path):
     """(name, type) of every object a saved document holds (its Document.xml)."""
-    import xml.etree.ElementTree as ET
-    import zipfile
     try:
         with zipfile.ZipFile(path) as z:
             root = ET.fromstring(z.read("Document.xml"))
@@ -64,10 +71,6 @@ def _parts_from_fcstd(path, device, include_hidden=False, fasteners=()):
     not restore (its workbench missing), and InputError naming what the walk
     could not evaluate (a broken link): a part never goes missing without a word."""
     FreeCAD = _freecad()
-    from . import api
-    from .analysis import parts
-    from .document import instances, is_fastener
-    from .shapes import placement_motion
     stored = _stored_objects(path)  # also: a file that is no FreeCAD document fails here, clearly
     # A document already open (clearance-check run from FreeCAD's console) is read as it is and left open.
     already = [d for d in FreeCAD.listDocuments().values() if os.path.realpath(d.FileName) == os.path.realpath(path)]
@@ -103,8 +106,6 @@ def _model_files(paths):
 
 
 def _parts(paths, device, include_hidden=False, fasteners=()):
-    from . import api
-    from .document import matches
     if len(paths) == 1 and paths[0].lower().endswith(".fcstd"):
         if not os.path.isfile(paths[0]):
             raise FileNotFoundError(f"no such file: {paths[0]}")
@@ -199,9 +200,6 @@ def main(argv=None):
 
     started = time.perf_counter()
     try:
-        from . import api
-        from .pairs import check, distance_shown, near_pairs, pair_row
-        from .document import matches
         items = [p for p in _parts(args.files, args.device, args.include_hidden, args.fastener)
                  if not matches(p.label, args.exclude)]
         if len(items) < 2:
@@ -215,7 +213,6 @@ def main(argv=None):
         else:  # the pairs the boxes leave, found without listing the others (10,000 parts: 50 million pairs)
             pairs = sorted(near_pairs([it.box for it in items], args.min_clearance))
         if args.components:
-            from .document import component_names
             of = component_names(items)
             pairs = [(i, j) for i, j in pairs if of[i] != of[j]]
         boxed_unlisted = (n * (n - 1) // 2 - len(pairs)) if not args.components else 0
@@ -227,7 +224,6 @@ def main(argv=None):
         if args.jobs < 1:
             raise ValueError(f"--jobs must be at least 1, not {args.jobs}")
         if args.scheduler:
-            from . import cluster
             client = cluster.connect(args.scheduler)
             try:
                 outcome = cluster.check(client, items, pairs, [it.shape for it in items], args.min_clearance, request,
@@ -336,11 +332,9 @@ def _write_outputs(args, items, rows):
         return
     rows = sorted(rows, key=lambda r: (bool(r["error"]), not r["measured"], r["lower"] or 0.0))
     if args.junit:
-        from .junit import write_junit
         write_junit(args.junit, rows, args.min_clearance)
         print(f"JUnit XML: {args.junit}", file=sys.stderr)
     if args.report:
-        from .html_report import write_report
         by_label = {it.label: it for it in reversed(items)}
         meshes = {}
 

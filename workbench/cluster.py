@@ -16,7 +16,7 @@ import collections
 import hashlib
 import threading
 
-from .pairs import broadphase, failing
+from .pairs import Item, Preparation, broadphase, failing, measure_pair
 
 # Preparations on this worker process: shape key -> Preparation, most recently used last.
 # One per shape, shared by the worker's threads: each query places the body under its lock.
@@ -27,7 +27,6 @@ _BODIES_KEPT = 256  # a prepared part is 0.2 - 5 MiB: a few hundred stay well wi
 
 def _preparation(key, shape, device):
     """This worker's Preparation of a shape (its body made once per process, placed per query)."""
-    from .pairs import Preparation
     key = (key, device)
     with _BODIES_LOCK:
         prep = _BODIES.get(key)
@@ -45,7 +44,6 @@ def measure_shard(shard, parts, request, minimum_clearance, all_distances, devic
     """Runs on a worker: [(k, result, seconds, error)] for the shard's (k, i, j)
     pairs; parts maps a part index to (shape key, shape, motion): instances of one
     shape share the key, and so one preparation."""
-    from .pairs import Item, measure_pair
     items = {i: Item(str(i), str(i), None, None, motion, preparation=_preparation(key, shape, device))
              for i, (key, shape, motion) in parts.items()}
     out = []

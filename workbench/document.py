@@ -28,6 +28,8 @@ so that a check prepares that shape once and places it per instance.
 
 import fnmatch
 
+from .objects.base import ANALYSIS_GROUP, is_clearance, type_of
+
 # Types whose objects hold other objects and are walked, never measured.
 CONTAINER_TYPES = ("App::Part", "App::LinkGroup", "App::DocumentObjectGroup", "App::Origin")
 LINK_TYPES = ("App::Link", "App::LinkElement", "App::LinkPython")
@@ -140,8 +142,7 @@ def _holds(parent, obj):
     and arrays their elements, a shape feature the inputs it consumes (a Cut its
     base and tool). A link only shows its target; a sketch attached to a face,
     an expression, a Clearance object or a spreadsheet only refers to it."""
-    from .feature import is_clearance
-    if is_clearance(parent) or getattr(getattr(parent, "Proxy", None), "Type", None) == "Clearance::Analysis":
+    if is_clearance(parent) or type_of(parent) == ANALYSIS_GROUP:
         return False
     if is_link(parent) or parent.isDerivedFrom("App::LinkGroup"):
         return obj in (getattr(parent, "ElementList", None) or [])
@@ -306,7 +307,6 @@ def parts(source, include_hidden=False, errors=None):
     if objects is None:
         starts = [(o, "", [o.Label], [o]) for o in top_objects(doc)]
     else:
-        from .feature import is_clearance
         given = {o.Name for o in objects}
         starts = []
         for obj in objects:

@@ -7,9 +7,13 @@ interval only for the pairs that fail. Shared by clearance.analyze() and
 clearance-check; results come in the order of the pairs asked for.
 """
 
+import contextlib
 import math
 import threading
 import time
+from concurrent.futures import ThreadPoolExecutor, as_completed
+
+from .settings import at_limit, passes, verdict
 
 INF = float("inf")
 
@@ -84,7 +88,7 @@ class Item:
         body = self.preparation.body()
         if body is not None and not self.preparation.shared:
             try:
-                from .shapes import placement_motion
+                from .shapes import placement_motion  # the compiled library: see measure_pair
                 body.set_placement(placement_motion(self.motion))
             except Exception as exc:  # noqa: BLE001 - a placement that is no rigid motion
                 self.preparation.error = str(exc)
@@ -223,7 +227,6 @@ def pair_row(label1, label2, result, minimum_clearance, seconds=0.0, error="", f
     has no `distance` (None): its certified `lower` is what it shows (">= lower"),
     never its upper bound. fastener: one part is a fastener, and the pair passes
     unless it interferes."""
-    from .settings import at_limit, passes, verdict
     row = dict(_BLANK_ROW)
     row.update(result.as_dict() if result is not None else {"stop_reason": error})
     status, lower, upper, tolerance = row["status"], row["lower"], row["upper"], row["tolerance"] or 0.0
@@ -256,7 +259,6 @@ def distance_shown(row):
 
 def failing(result, minimum_clearance):
     """A measured result below the minimum clearance or interfering (None: not measured)."""
-    from .settings import passes
     return result is not None and not passes(result.status, result.lower, minimum_clearance, result.upper,
                                              result.tolerance)
 
@@ -283,8 +285,8 @@ def measure_pair(a, b, request, minimum_clearance, all_distances):
     clearance (or measured to the tolerance with all_distances), and measured to
     the tolerance when it fails. Shared preparations are held, in a fixed order,
     while they are placed and queried."""
-    import contextlib
-
+    # The compiled library only when a pair is measured: the reports (pair_row) and
+    # analysis.py, which old documents' analysis groups import, need this module without it.
     from .api import distance
     t0 = time.perf_counter()
     pa, pb = a.preparation, b.preparation
@@ -362,7 +364,6 @@ def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False
             out[k] = measure(k)
             failed += fails(out[k])
     else:
-        from concurrent.futures import ThreadPoolExecutor, as_completed
         with ThreadPoolExecutor(max_workers=jobs) as pool:
             running = {pool.submit(measure, k): k for k in order}
             for n, done in enumerate(as_completed(running)):

@@ -10,6 +10,7 @@ import os
 from typing import NamedTuple, Optional
 
 from .core import InputError
+from .document import placed
 
 
 class PlacedInput(NamedTuple):
@@ -38,7 +39,6 @@ def resolve(obj, what="shape"):
         return "file", path
     if _is_document_object(obj):
         import FreeCAD  # noqa: F401  (FreeCAD before Part, or Part may crash)
-        from .document import placed
         shape = placed(obj)
         label = getattr(obj, "Label", obj.Name)
         if shape.isNull():
@@ -110,7 +110,6 @@ def placed_input(obj, subs=()):
     local shape, and so its prepared body, unchanged."""
     import FreeCAD
     import Part
-    from .document import placed
     label = getattr(obj, "Label", "?")
     subs = [s for s in (subs or ()) if s]
     if len(subs) == 1 and subs[0].split(".")[-1].startswith("Vertex"):

@@ -3,17 +3,17 @@
 import FreeCAD
 from FreeCAD import Qt
 import FreeCADGui
+from PySide import QtGui
 
-from .. import resources
+from .. import devices, resources, version
 
 QT_TRANSLATE_NOOP = Qt.QT_TRANSLATE_NOOP  # marks strings for translation; FreeCAD translates at display
 
 
 def about_text():
     """The About text, also printed to the report view."""
-    import clearance
-    found, notice = clearance.devices()
-    lines = [f"Clearance {clearance.version()}",
+    found, notice = devices()
+    lines = [f"Clearance {version()}",
              "Certified minimum distance and clearance between trimmed NURBS faces and solids.",
              "",
              "Compute devices:"]
@@ -42,7 +42,6 @@ class AboutCommand:
             text = f"Clearance could not load its library: {exc}"
             FreeCAD.Console.PrintError(text + "\n")
         FreeCAD.Console.PrintMessage(text + "\n")
-        from PySide import QtGui
         QtGui.QMessageBox.information(FreeCADGui.getMainWindow(), "About Clearance", text)
 
 

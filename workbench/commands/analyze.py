@@ -6,6 +6,7 @@ from FreeCAD import Qt
 import FreeCADGui
 
 from .. import resources
+from ..taskpanels.analysis import AnalysisPanel
 
 QT_TRANSLATE_NOOP = Qt.QT_TRANSLATE_NOOP  # marks strings for translation; FreeCAD translates at display
 
@@ -22,7 +23,6 @@ class Analysis:
         return FreeCAD.ActiveDocument is not None and FreeCADGui.Control.activeDialog() is False
 
     def Activated(self):
-        from ..gui.analysis_panel import AnalysisPanel
         panel = AnalysisPanel(FreeCAD.ActiveDocument, FreeCADGui.Selection.getSelection())
         FreeCADGui.Control.showDialog(panel)
         return panel

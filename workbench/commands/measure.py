@@ -1,7 +1,7 @@
 """The measuring commands: point to face, face clearance, solid clearance.
 Each reads the selection (containers' placements kept: paths from the
 top-level object), makes one Clearance object in one undo step through the
-Python console (echoed, recorded in macros: commands/console.py), and is
+Python console (echoed, recorded in macros: gui/console.py), and is
 active only when the selection fits."""
 
 import FreeCAD
@@ -9,6 +9,7 @@ from FreeCAD import Qt
 import FreeCADGui
 
 from .. import resources
+from ..gui import console
 
 QT_TRANSLATE_NOOP = Qt.QT_TRANSLATE_NOOP  # marks strings for translation; FreeCAD translates at display
 
@@ -55,7 +56,6 @@ def selection():
 
 
 def _make(a, b, what):
-    from . import console
     try:
         fp = console.run(f"clearance_object = clearance.make_clearance({console.expression(a)}, "
                            f"{console.expression(b)})")["clearance_object"]

@@ -3,8 +3,9 @@ CPU backend), default tolerance, time limit of a GUI update, memory budget,
 and the status colours."""
 
 from FreeCAD import Qt
+from PySide import QtGui
 
-from .. import settings
+from .. import devices, settings
 
 
 translate = Qt.translate
@@ -12,7 +13,6 @@ translate = Qt.translate
 
 class PreferencesPage:
     def __init__(self, parent=None):
-        from PySide import QtGui
         self.form = QtGui.QWidget(parent)
         self.form.setWindowTitle(translate("Clearance", "Clearance"))
         layout = QtGui.QFormLayout(self.form)
@@ -48,7 +48,6 @@ class PreferencesPage:
         button.setStyleSheet(f"background-color: rgb({r}, {g}, {b})")
 
     def pick(self, kind):
-        from PySide import QtGui
         rgb = self.colors[kind][1]
         c = QtGui.QColorDialog.getColor(QtGui.QColor.fromRgbF(*rgb), self.form)
         if c.isValid():
@@ -56,10 +55,9 @@ class PreferencesPage:
             self._show(kind)
 
     def loadSettings(self):
-        import clearance
         self.device.clear()
         self.device.addItem(translate("Clearance", "Default (PoCL, else CPU)"), "")
-        found, notice = clearance.devices()
+        found, notice = devices()
         for i, d in enumerate(found):
             if d["platform"] == "CPU backend":
                 self.device.addItem(f"CPU backend: {d['name']}", "cpu")

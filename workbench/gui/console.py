@@ -3,6 +3,8 @@ the idiom of Draft's commands): each action is echoed in the console and
 recorded in a macro as the public API call that does it, and the recording
 replays headless in freecadcmd. expression() writes an input as Python source."""
 
+import __main__
+
 import FreeCAD
 import FreeCADGui
 
@@ -29,5 +31,4 @@ def run(*lines):
         FreeCADGui.addModule(module)
     for line in lines:
         FreeCADGui.doCommand(line)
-    import __main__
     return vars(__main__)

@@ -6,8 +6,10 @@ Python console (echoed, recorded in a macro) in one undo step and recomputes."""
 import FreeCAD
 from FreeCAD import Qt
 import FreeCADGui
+from PySide import QtGui
 
 from .. import resources
+from ..gui import console
 
 translate = Qt.translate
 
@@ -25,7 +27,6 @@ class EditPanel:
     current = None  # the open panel, for scripts and tests
 
     def __init__(self, fp):
-        from PySide import QtGui
         EditPanel.current = self
         self.fp = fp
         self.links = {"Object1": None, "Object2": None}  # a new (object, [subs]) from the selection
@@ -78,11 +79,10 @@ class EditPanel:
 
     def changes(self):
         """(property, Python expression) of what differs from the object now."""
-        from ..commands.console import expression
         fp, out = self.fp, []
         for prop, link in self.links.items():
             if link is not None:
-                out.append((prop, expression(link)))
+                out.append((prop, console.expression(link)))
         try:
             tolerance = max(0.0, float(self.tolerance.text()))
         except ValueError:
@@ -97,7 +97,6 @@ class EditPanel:
         return out
 
     def accept(self):
-        from ..commands import console
         doc = self.fp.Document
         changes = self.changes()
         if changes:

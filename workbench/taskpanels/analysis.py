@@ -7,8 +7,12 @@ while the panel is open, CSV / JSON export and an HTML report with pictures."""
 import FreeCAD
 from FreeCAD import Qt
 import FreeCADGui
+from PySide import QtCore, QtGui
 
-from .. import analysis, resources, settings
+from .. import exports, progress, resources, settings
+from ..gui import console
+from ..make.analysis_group import analysis_group
+from ..objects.analysis_group import exclusions_from_strings
 from ..pairs import distance_shown
 
 ORDER = {"interference": 0, "containment": 0, "error": 1, "undetermined": 2, "under_minimum": 2, "contact": 3,
@@ -29,7 +33,6 @@ class AnalysisPanel:
     current = None  # the open panel, for scripts and tests
 
     def __init__(self, doc, selected):
-        from PySide import QtGui
         AnalysisPanel.current = self
         self.doc = doc
         self.selected = list(selected)
@@ -40,7 +43,7 @@ class AnalysisPanel:
         self.form = FreeCADGui.PySideUic.loadUi(resources.ui("analysis"))
         self.form.setWindowIcon(QtGui.QIcon(resources.icon("Clearance_Analysis")))
         f = self.form
-        group = analysis.analysis_group(doc, create=False)
+        group = analysis_group(doc, create=False)
         f.minimumClearance.setValue(group.MinimumClearance.Value if group else 0.0)
         f.tolerance.setText(f"{group.RelativeTolerance if group else settings.relative_tolerance():g}")
         f.mode.setCurrentIndex(1 if group and group.AgainstRest else 0)
@@ -102,8 +105,7 @@ class AnalysisPanel:
     def run(self):
         """Runs the analysis through the Python console (echoed, recorded in a macro:
         the clearance.analyze and keep_in_document calls that replay it headless),
-        showing its progress here."""
-        from ..commands import console
+        showing its progress here (offered to its progress=True: clearance.progress)."""
         f = self.form
         doc = f"FreeCAD.getDocument({self.doc.Name!r})"
         args = [console.expression(self.selected) if self.selected else f"{doc}.Objects"]
@@ -111,7 +113,7 @@ class AnalysisPanel:
             args.append(f"against={doc}.Objects")
         args.append(f"minimum_clearance={f.minimumClearance.value()!r}")
         if self.exclusions():
-            args.append(f"exclude={analysis.exclusions_from_strings(self.exclusions())!r}")
+            args.append(f"exclude={exclusions_from_strings(self.exclusions())!r}")
         if self.fasteners():
             args.append(f"fasteners={self.fasteners()!r}")
         if f.components.isChecked():
@@ -126,8 +128,9 @@ class AnalysisPanel:
             w.setEnabled(False)
         f.cancel.setEnabled(True)
         try:
-            self.results = console.run(f"analysis_results = clearance.analyze({', '.join(args)})",
-                                       f"clearance.keep_in_document(analysis_results, {doc})")["analysis_results"]
+            with progress.shown_by(self.show_progress, self.cancel_requested):
+                self.results = console.run(f"analysis_results = clearance.analyze({', '.join(args)})",
+                                           f"clearance.keep_in_document(analysis_results, {doc})")["analysis_results"]
         except Exception as exc:  # noqa: BLE001 - reported; the document is unchanged
             FreeCAD.Console.PrintError(f"Clearance analysis: {exc}\n")
             self.results = []
@@ -136,7 +139,7 @@ class AnalysisPanel:
             for w in (f.run, f.exportCsv, f.exportJson, f.exportReport):
                 w.setEnabled(True)
             f.cancel.setEnabled(False)
-        group = analysis.analysis_group(self.doc)
+        group = analysis_group(self.doc)
         self.doc.openTransaction("Clearance analysis settings")
         self.store_settings(group)
         self.doc.commitTransaction()
@@ -148,14 +151,12 @@ class AnalysisPanel:
         FreeCAD.Console.PrintMessage(f"Clearance analysis: {len(self.results)} pairs, {failed} failing{note}\n")
 
     def show_progress(self, done, total, label):
-        from PySide import QtGui
         self.form.progress.setMaximum(max(total, 1))
         self.form.progress.setValue(done)
         self.form.summary.setText(label)
         QtGui.QApplication.processEvents()
 
     def cancel_requested(self):
-        from PySide import QtGui
         QtGui.QApplication.processEvents()  # lets the Cancel button be pressed during a long pair
         return self.cancelled
 
@@ -163,7 +164,6 @@ class AnalysisPanel:
         self.cancelled = True
 
     def fill_table(self):
-        from PySide import QtGui
         table = self.form.results
         table.setRowCount(len(self.results))
         for row, p in enumerate(self.results):
@@ -189,7 +189,7 @@ class AnalysisPanel:
 
     def pair_objects(self):
         """The Clearance objects of the results, by pair."""
-        group = analysis.analysis_group(self.doc, create=False)
+        group = analysis_group(self.doc, create=False)
         out = {}
         for fp in (group.Group if group else []):
             link1, link2 = fp.Object1, fp.Object2
@@ -233,11 +233,10 @@ class AnalysisPanel:
 
     # --- export ----------------------------------------------------------------
     def export(self, kind, path):
-        (analysis.export_csv if kind == "csv" else analysis.export_json)(self.results, path)
+        (exports.export_csv if kind == "csv" else exports.export_json)(self.results, path)
         FreeCAD.Console.PrintMessage(f"Clearance analysis: wrote {path}\n")
 
     def export_dialog(self, kind):
-        from PySide import QtGui
         pattern = "CSV (*.csv)" if kind == "csv" else "JSON (*.json)"
         path, _ = QtGui.QFileDialog.getSaveFileName(self.form, translate("Clearance", "Export clearance results"),
                                                     f"clearance.{kind}", pattern)
@@ -245,12 +244,11 @@ class AnalysisPanel:
             self.export(kind, path)
 
     def report(self, folder):
-        page = analysis.export_report(self.results, folder, title=f"Clearance analysis of {self.doc.Label}")
+        page = exports.export_report(self.results, folder, title=f"Clearance analysis of {self.doc.Label}")
         FreeCAD.Console.PrintMessage(f"Clearance analysis: wrote {page}\n")
         return page
 
     def report_dialog(self):
-        from PySide import QtCore, QtGui
         folder = QtGui.QFileDialog.getExistingDirectory(self.form, translate("Clearance", "Folder for the clearance report"))
         if folder:
             QtGui.QApplication.setOverrideCursor(QtGui.QCursor(QtCore.Qt.WaitCursor))

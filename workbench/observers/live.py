@@ -4,7 +4,13 @@ update at once, without waiting for a document recompute. Changes are
 coalesced: one update per event-loop turn, whatever the number of placement
 changes. The update time shows in the status bar."""
 
+import time
+
 import FreeCAD
+import FreeCADGui
+from PySide import QtCore
+
+from ..objects.base import is_clearance
 
 _observer = None
 
@@ -37,7 +43,6 @@ class LiveObserver:
         # Placements (an array's elements: PlacementList); shape changes come with a recompute, which updates us.
         if self.busy or prop not in ("Placement", "PlacementList"):
             return
-        from ..feature import is_clearance
         if is_clearance(obj):
             return
         doc = obj.Document
@@ -47,11 +52,9 @@ class LiveObserver:
             if is_clearance(fp) and getattr(fp, "Live", True) and obj.Name in _inputs(fp):
                 names.add(fp.Name)
         if len(names) > before:
-            from PySide import QtCore
             QtCore.QTimer.singleShot(0, self.flush)
 
     def flush(self):
-        import time
         pending, self.pending = self.pending, {}
         if not pending or self.busy:
             return
@@ -77,7 +80,6 @@ class LiveObserver:
             ms = 1000 * (time.perf_counter() - t0)
             text = ", ".join(f"{fp.Label}: {'' if fp.ToleranceReached else '>= '}{fp.Distance.Value:.6g} ({fp.Status})"
                              for fp in done[:3])
-            import FreeCADGui
             FreeCADGui.getMainWindow().statusBar().showMessage(f"Clearance updated in {ms:.1f} ms - {text}", 4000)
 
 

@@ -1,0 +1,1 @@
+"""Document observers: live updates of Clearance objects while parts move (GUI only)."""

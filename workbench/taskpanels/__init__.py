@@ -1,0 +1,1 @@
+"""The workbench's task panels: editing a Clearance object, the clearance analysis (GUI only)."""

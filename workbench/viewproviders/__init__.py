@@ -1,0 +1,1 @@
+"""How the workbench's objects look in the 3D view (GUI only)."""

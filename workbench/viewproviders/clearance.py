@@ -1,0 +1,209 @@
+"""How a Clearance object looks in the 3D view: a segment between the two
+closest points, a marker on each, a label with the distance and its certified
+interval, and the faces that carry the closest points highlighted, all in the
+colour of the pair's status (preferences: interference red, contact yellow,
+under the minimum orange, undetermined violet, clear green)."""
+
+import FreeCAD
+from FreeCAD import Qt
+import FreeCADGui
+from pivy import coin
+
+from .. import resources, settings
+from ..document import placed
+from ..result import distance_text
+from ..taskpanels.edit_clearance import EditPanel
+
+
+def _element(link, element):
+    """The face or edge of `link`'s object that carries a witness, in global
+    coordinates (placed through the object's containers and links); None if gone."""
+    obj = link[0] if link else None
+    if obj is None or not element or not element.split(".")[-1].startswith(("Face", "Edge")):
+        return None
+    try:
+        return placed(obj, [element])
+    except Exception:  # noqa: BLE001 - a stale element name after a change: nothing to highlight
+        return None
+
+
+class ViewProviderClearance:
+    def __init__(self, vobj):
+        vobj.Proxy = self  # FreeCAD calls attach() from here
+
+    def attach(self, vobj):
+        self.Object = vobj.Object
+        self.root = coin.SoSeparator()
+        self.pick = coin.SoPickStyle()
+        self.pick.style = coin.SoPickStyle.UNPICKABLE
+        self.root.addChild(self.pick)
+        self.color = coin.SoBaseColor()
+        self.root.addChild(self.color)
+        # Faces first, pulled towards the viewer so that they show over the part's own faces.
+        self.faces = coin.SoSeparator()
+        self.root.addChild(self.faces)
+        # Segment, markers and label drawn over the parts (an annotation): closest points
+        # often sit in a hole or behind a part, and the label must stay readable.
+        over = coin.SoAnnotation()
+        self.root.addChild(over)
+        light = coin.SoLightModel()  # flat colour
+        light.model = coin.SoLightModel.BASE_COLOR
+        over.addChild(light)
+        style = coin.SoDrawStyle()
+        style.lineWidth = 3
+        style.pointSize = 9
+        over.addChild(style)
+        self.coords = coin.SoCoordinate3()
+        over.addChild(self.coords)
+        self.line = coin.SoLineSet()
+        over.addChild(self.line)
+        self.markers = coin.SoMarkerSet()
+        self.markers.markerIndex = coin.SoMarkerSet.CIRCLE_FILLED_9_9
+        over.addChild(self.markers)
+        # The label: text on a filled, framed background in the status colour (FreeCAD's
+        # SoFrameLabel), readable over any part's colour; left out of the view's bounding
+        # box (a screen-space label would otherwise shrink Fit all).
+        label = coin.SoType.fromName("SoSkipBoundingGroup").createInstance()
+        label.getField("mode").setValue(1)  # EXCLUDE_BBOX
+        self.label_at = coin.SoTranslation()
+        self.text = coin.SoType.fromName("SoFrameLabel").createInstance()
+        self.text.getField("size").setValue(14)
+        self.text.getField("frame").setValue(True)
+        label.addChild(self.label_at)
+        label.addChild(self.text)
+        over.addChild(label)
+        vobj.addDisplayMode(self.root, "Clearance")
+        self.redraw(vobj.Object)
+
+    def getDisplayModes(self, vobj):
+        return ["Clearance"]
+
+    def getDefaultDisplayMode(self):
+        return "Clearance"
+
+    def setDisplayMode(self, mode):
+        return mode
+
+    def getIcon(self):
+        return resources.icon("Clearance_Object")
+
+    def updateData(self, fp, prop):
+        # An update writes Distance last (ClearancePair.apply), a failure only Status:
+        # one redraw (and one tessellation of the witness faces) per update.
+        if prop in ("Distance", "MinimumClearance") or (prop == "Status" and fp.Status == "error"):
+            self.redraw(fp)
+
+    def onChanged(self, vobj, prop):
+        pass
+
+    def claimChildren(self):
+        return []
+
+    # Double-click (or Edit) opens the edit panel; other edit modes (Transform) are FreeCAD's.
+    def doubleClicked(self, vobj):
+        FreeCADGui.ActiveDocument.setEdit(vobj.Object, 0)
+        return True
+
+    def setupContextMenu(self, vobj, menu):
+        action = menu.addAction(Qt.translate("Clearance", "Edit clearance"))
+        action.triggered.connect(lambda: self.doubleClicked(vobj))
+
+    def setEdit(self, vobj, mode=0):
+        if mode != 0:
+            return None
+        FreeCADGui.Control.showDialog(EditPanel(vobj.Object))
+        return True
+
+    def unsetEdit(self, vobj, mode=0):
+        if mode != 0:
+            return None
+        FreeCADGui.Control.closeDialog()
+        return True
+
+    def dumps(self):
+        return None
+
+    def loads(self, state):
+        return None
+
+    __getstate__ = dumps
+    __setstate__ = loads
+
+    def redraw(self, fp):
+        if not hasattr(self, "root") or "Status" not in fp.PropertiesList:
+            return
+        status = fp.Status or "error"
+        # The object's own verdict (Passes: the at-limit rule with the tolerance it used).
+        kind = "under_minimum" if status == "clear" and not getattr(fp, "Passes", True) else status
+        rgb = settings.color(kind)
+        self.color.rgb.setValue(*rgb)
+        p1, p2 = fp.Point1, fp.Point2
+        self.faces.removeAllChildren()
+        if status == "error":
+            self.coords.point.setNum(0)
+            self.line.numVertices.setValue(0)
+            self.set_label(["Clearance: error", fp.StopReason[:80]], rgb)
+            return
+        self.coords.point.setValues(0, 2, [[p1.x, p1.y, p1.z], [p2.x, p2.y, p2.z]])
+        self.line.numVertices.setValue(2)
+        mid = (p1 + p2) * 0.5
+        self.label_at.translation.setValue(mid.x, mid.y, mid.z)
+        shown = distance_text(status, fp.Distance.Value) if fp.ToleranceReached else f">= {fp.Lower.Value:.6g}"
+        head = f"{shown} mm  {status}" + ("" if fp.Passes else "  (fails)")
+        interval = f"[{fp.Lower.Value:.6g}, {fp.Upper.Value:.6g}]"
+        self.set_label([head, interval], rgb)
+        self._highlight(fp, rgb)
+
+    def set_label(self, lines, rgb):
+        """The label's lines on the status colour, in black or white, whichever reads."""
+        luminance = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]
+        self.text.getField("string").setValues(0, len(lines), lines)
+        self.text.getField("string").setNum(len(lines))
+        self.text.getField("backgroundColor").setValue(*rgb)
+        self.text.getField("textColor").setValue(*((0.0, 0.0, 0.0) if luminance > 0.45 else (1.0, 1.0, 1.0)))
+
+    def _highlight(self, fp, rgb):
+        found = [e for e in (_element(fp.Object1, fp.Element1), _element(fp.Object2, fp.Element2)) if e is not None]
+        faces = [e for e in found if e.ShapeType == "Face"]
+        for edge in (e for e in found if e.ShapeType == "Edge"):  # an edge witness: the edge, drawn thick
+            points = edge.discretize(64)
+            sep = coin.SoSeparator()
+            style = coin.SoDrawStyle()
+            style.lineWidth = 6
+            coords = coin.SoCoordinate3()
+            coords.point.setValues(0, len(points), [[p.x, p.y, p.z] for p in points])
+            line = coin.SoLineSet()
+            line.numVertices.setValue(len(points))
+            flat = coin.SoLightModel()
+            flat.model = coin.SoLightModel.BASE_COLOR
+            for node in (flat, style, coords, line):
+                sep.addChild(node)
+            self.faces.addChild(sep)
+        if not faces:
+            return
+        material = coin.SoMaterial()
+        material.diffuseColor.setValue(*rgb)
+        material.transparency.setValue(0.45)
+        offset = coin.SoPolygonOffset()
+        offset.factor = -2.0
+        offset.units = -2.0
+        self.faces.addChild(material)
+        self.faces.addChild(offset)
+        for face in faces:
+            try:
+                size = max(face.BoundBox.DiagonalLength, 1e-9)
+                points, triangles = face.tessellate(size * 0.01)
+            except Exception:  # noqa: BLE001 - a face OCCT cannot mesh: no highlight for it
+                continue
+            coords = coin.SoCoordinate3()
+            coords.point.setValues(0, len(points), [[p.x, p.y, p.z] for p in points])
+            mesh = coin.SoIndexedFaceSet()
+            index = []
+            for t in triangles:
+                index.extend([t[0], t[1], t[2], -1])
+            mesh.coordIndex.setValues(0, len(index), index)
+            sep = coin.SoSeparator()
+            sep.addChild(coords)
+            sep.addChild(mesh)
+            self.faces.addChild(sep)
+        FreeCAD.Console.PrintLog(f"Clearance: highlighted {len(faces)} faces of {fp.Label}\n")
