@@ -273,7 +273,7 @@ def run():
             # Double-click opens the edit panel; OK applies through the console in one undo step.
             FreeCADGui.ActiveDocument.setEdit(sc, 0)
             settle()
-            from clearance.gui.edit_panel import EditPanel
+            from clearance.taskpanels.edit_clearance import EditPanel
             editor = EditPanel.current
             check("double-click edit opens the edit panel", editor is not None and FreeCADGui.Control.activeDialog())
             if editor:
@@ -295,7 +295,7 @@ def run():
         FreeCADGui.Selection.clearSelection()
         FreeCADGui.runCommand("Clearance_Analysis")
         settle()
-        from clearance.gui import analysis_panel
+        from clearance.taskpanels import analysis as analysis_panel
         panel = analysis_panel.AnalysisPanel.current
         check("analysis panel open", panel is not None and FreeCADGui.Control.activeDialog())
         if panel:
@@ -329,8 +329,8 @@ def run():
                   html.count("<tr class=") == 10 and len(pictures) == failing_with_points > 0
                   and all(not_blank(os.path.join(os.path.dirname(page), f)) for f in pictures),
                   f"{html.count('<tr class=')} rows, {pictures}, {failing_with_points} failing")
-            from clearance import analysis
-            group = analysis.analysis_group(doc, create=False)
+            from clearance.make.analysis_group import analysis_group
+            group = analysis_group(doc, create=False)
             measured = sum(1 for p in panel.results if p.measured)
             kept = json.loads(group.Results) if group is not None else {}
             check("results kept in a group: an object per measured pair, the table of all",
@@ -346,10 +346,10 @@ def run():
             settle()
             check("excluded object left out (6 pairs)", panel.form.results.rowCount() == 6,
                   str(panel.form.results.rowCount()))
-            check("exclusions stored in the group", list(analysis.analysis_group(doc).Exclusions) == ["Rod"])
+            check("exclusions stored in the group", list(analysis_group(doc).Exclusions) == ["Rod"])
             pin = [p for p in panel.results if {p.object1.Name, p.object2.Name} == {"Plate", "Pin"}]
             check("a fastener's pair passes; the fasteners stored in the group",
-                  pin and pin[0].passes and pin[0].fastener and list(analysis.analysis_group(doc).Fasteners) == ["Pin"],
+                  pin and pin[0].passes and pin[0].fastener and list(analysis_group(doc).Fasteners) == ["Pin"],
                   str(pin))
             panel.form.fasteners.setText("")
             QtCore.QTimer.singleShot(0, panel.form.cancel.click)

@@ -163,11 +163,10 @@ class AssemblyDocuments(unittest.TestCase):
     def test_kept_objects_measure_the_same_parts(self):
         """keep_in_document's Clearance objects point at the parts through their paths:
         recomputed, each gives the analysis's distance, and follows its containers."""
-        from clearance import analysis
         asm, sub, b1, top = self.nested()
         link_array(self.doc, "Row", self.doc.getObject("Top"), [V(0, -30 - 14 * i, 0) for i in range(2)])
         results = clearance.analyze(self.doc, all_distances=True)
-        group = analysis.keep_in_document(results, self.doc)
+        group = clearance.keep_in_document(results, self.doc)
         kept = {o.Label: o for o in group.Group}
         self.assertEqual(len(kept), len(results))
         for p in results:
@@ -358,13 +357,12 @@ class AssemblyDocuments(unittest.TestCase):
     def test_kept_solid_of_a_merged_compound_stays_a_solid(self):
         """A Clearance object kept for a solid of a merged compound measures that solid
         (containment stays containment when it is recomputed)."""
-        from clearance import analysis
         merged = self.doc.addObject("Part::Feature", "Merged")
         merged.Shape = Part.makeCompound([Part.makeBox(10, 10, 10), Part.makeBox(2, 2, 2, V(4, 4, 4))])
         self.doc.recompute()
         results = clearance.analyze(self.doc, all_distances=True)
         self.assertEqual([p.status for p in results], ["containment"])
-        group = analysis.keep_in_document(results, self.doc)
+        group = clearance.keep_in_document(results, self.doc)
         fp = group.Group[0]
         fp.touch()
         self.doc.recompute()

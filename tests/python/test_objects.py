@@ -13,6 +13,9 @@ import FreeCAD
 import Part
 
 import clearance
+from clearance.make.analysis_group import analysis_group
+from clearance.objects import base
+from clearance.objects.analysis_group import exclusions_from_strings, exclusions_to_strings
 
 V = FreeCAD.Vector
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -122,13 +125,56 @@ class ObjectsTest(unittest.TestCase):
         FreeCAD.closeDocument(self.doc.Name)
         self.doc = FreeCAD.openDocument(path)
         fp = self.doc.getObject(name)
-        self.assertTrue(clearance.feature.is_clearance(fp))
+        self.assertTrue(base.is_clearance(fp))
         self.assertAlmostEqual(fp.Distance.Value, distance, delta=1e-12)
         self.assertEqual((fp.Object1[0].Name, tuple(fp.Object1[1])), ("Box", ("Face2",)))
         self.assertEqual(fp.MinimumClearance.Value, 2.5)
         self.doc.getObject("Cyl").Placement.Base = V(15, 5, 0)
         self.doc.recompute()
         self.assertAlmostEqual(fp.Distance.Value, 3.0, delta=1e-6)
+
+    def test_documents_naming_the_old_modules_restore(self):
+        """Documents store each proxy's module and class: one saved before the
+        objects/ layout (clearance.feature.ClearancePair, clearance.analysis.AnalysisGroup,
+        clearance.gui.view_provider.ViewProviderClearance) opens with the same classes."""
+        import zipfile
+        from clearance import analysis, feature
+        from clearance.objects.analysis_group import AnalysisGroup
+        from clearance.objects.clearance import ClearancePair
+        self.assertIs(feature.ClearancePair, ClearancePair)
+        self.assertIs(analysis.AnalysisGroup, AnalysisGroup)
+        fp = clearance.make_clearance((self.box, ["Face2"]), self.cyl)
+        clearance.keep_in_document([], self.doc)
+        new = os.path.join(tempfile.mkdtemp(), "new.FCStd")
+        self.doc.saveAs(new)
+        name, distance = fp.Name, fp.Distance.Value
+        FreeCAD.closeDocument(self.doc.Name)
+        old = os.path.join(os.path.dirname(new), "old.FCStd")
+        with zipfile.ZipFile(new) as z, zipfile.ZipFile(old, "w") as out:
+            for item in z.infolist():
+                data = z.read(item.filename)
+                if item.filename == "Document.xml":
+                    text = data.decode("utf-8")
+                    for now, before in (('module="clearance.objects.clearance"', 'module="clearance.feature"'),
+                                        ('module="clearance.objects.analysis_group"', 'module="clearance.analysis"')):
+                        self.assertIn(now, text)
+                        text = text.replace(now, before)
+                    data = text.encode("utf-8")
+                out.writestr(item, data)
+        self.doc = FreeCAD.openDocument(old)
+        fp = self.doc.getObject(name)
+        self.assertIsInstance(fp.Proxy, ClearancePair)
+        self.assertTrue(base.is_clearance(fp))
+        self.assertAlmostEqual(fp.Distance.Value, distance, delta=1e-12)
+        group = analysis_group(self.doc, create=False)
+        self.assertIsInstance(group.Proxy, AnalysisGroup)
+        self.doc.getObject("Cyl").Placement.Base = V(15, 5, 0)
+        self.doc.recompute()
+        self.assertAlmostEqual(fp.Distance.Value, distance - 5.0, delta=1e-6)
+        if FreeCAD.GuiUp:  # the view provider's old path, for GuiDocument.xml
+            from clearance.gui import view_provider
+            from clearance.viewproviders.clearance import ViewProviderClearance
+            self.assertIs(view_provider.ViewProviderClearance, ViewProviderClearance)
 
     def test_bad_inputs_leave_nothing_behind(self):
         self.doc.UndoMode = 1  # as in the GUI: the aborted transaction removes the half-made object
@@ -276,9 +322,8 @@ class AnalysisTest(unittest.TestCase):
         self.assertFalse(above.passes, above)
 
     def test_kept_in_the_document(self):
-        from clearance import analysis
         results = clearance.analyze([self.doc.getObject(n) for n in ("Block", "Rod", "Cap")])
-        group = analysis.keep_in_document(results, self.doc)
+        group = clearance.keep_in_document(results, self.doc)
         # The Cap's pairs pass on their boxes: counted in the table, no objects for them.
         self.assertEqual(len(group.Group), 1)
         table = json.loads(group.Results)
@@ -286,13 +331,13 @@ class AnalysisTest(unittest.TestCase):
         kept = {o.Label: o for o in group.Group}
         rod = next(o for o in kept.values() if {o.Object1[0].Name, o.Object2[0].Name} == {"Block", "Rod"})
         self.assertEqual(rod.Status, "interference")
-        group.Exclusions = analysis.exclusions_to_strings(["Cap", ("Block", "Rod")])
-        self.assertEqual(analysis.exclusions_from_strings(group.Exclusions), ["Cap", ("Block", "Rod")])
+        group.Exclusions = exclusions_to_strings(["Cap", ("Block", "Rod")])
+        self.assertEqual(exclusions_from_strings(group.Exclusions), ["Cap", ("Block", "Rod")])
         # Analysing again replaces the pairs, in one undo step.
-        analysis.keep_in_document(clearance.analyze([self.doc.getObject(n) for n in ("Block", "Rod", "Cap")],
+        clearance.keep_in_document(clearance.analyze([self.doc.getObject(n) for n in ("Block", "Rod", "Cap")],
                                                     all_distances=True), self.doc)
         self.assertEqual(len(group.Group), 3)
-        analysis.keep_in_document(results[:1], self.doc)
+        clearance.keep_in_document(results[:1], self.doc)
         self.assertEqual(len(group.Group), 1)
         # Objects for the failing pairs only, or none: the table stays whole.
         every = clearance.analyze([self.doc.getObject(n) for n in ("Plate", "Pin", "Block")], minimum_clearance=0.3,
@@ -308,7 +353,6 @@ class AnalysisTest(unittest.TestCase):
     def test_group_restores(self):
         """The group reopens as itself, with its table; a file from before the table
         (no Results property) gains it on restore."""
-        from clearance import analysis
         group = clearance.keep_in_document(clearance.analyze([self.doc.getObject(n) for n in ("Block", "Rod")]),
                                            self.doc)
         group.removeProperty("Results")  # as an older version wrote it
@@ -316,9 +360,9 @@ class AnalysisTest(unittest.TestCase):
         self.doc.saveAs(path)
         FreeCAD.closeDocument(self.doc.Name)
         self.doc = FreeCAD.openDocument(path)
-        group = analysis.analysis_group(self.doc, create=False)
+        group = analysis_group(self.doc, create=False)
         self.assertIsNotNone(group)
-        self.assertEqual(group.Proxy.Type, analysis.GROUP_TYPE)
+        self.assertEqual(group.Proxy.Type, base.ANALYSIS_GROUP)
         self.assertIn("Results", group.PropertiesList)
         self.assertEqual(len(group.Group), 1)
         clearance.keep_in_document(clearance.analyze([self.doc.getObject(n) for n in ("Block", "Rod")]), self.doc)
@@ -326,10 +370,9 @@ class AnalysisTest(unittest.TestCase):
 
     def test_report_pictures(self):
         """The analysis's HTML report: a row per pair, a picture per failing pair."""
-        from clearance import analysis
         results = clearance.analyze(self.doc.Objects, minimum_clearance=1.0, time_limit=5)
         folder = tempfile.mkdtemp()
-        page = open(analysis.export_report(results, folder), encoding="utf-8").read()
+        page = open(clearance.export_report(results, folder), encoding="utf-8").read()
         self.assertEqual(page.count("<tr class="), len(results))
         failing = [p for p in results if not p.passes]
         pictures = sorted(f for f in os.listdir(folder) if f.endswith(".png"))
