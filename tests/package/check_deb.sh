@@ -27,7 +27,7 @@ has_files() {
   for f in ./usr/bin/clearance-check ./usr/lib/python3/dist-packages/clearance.pth \
            ./usr/share/freecad/Mod/Clearance/Init.py ./usr/share/freecad/Mod/Clearance/InitGui.py \
            ./usr/share/freecad/Mod/Clearance/package.xml ./usr/share/freecad/Mod/Clearance/clearance/cli.py \
-           ./usr/share/freecad/Mod/Clearance/clearance/gui/view_provider.py \
+           ./usr/share/freecad/Mod/Clearance/clearance/viewproviders/clearance.py \
            ./usr/share/freecad/Mod/Clearance/Resources/icons/Clearance.svg; do
     grep -qxF "$f" "$WORK/files" || { echo "missing: $f"; return 1; }
   done
