@@ -382,6 +382,7 @@ def run():
                                                                         for line in out.splitlines()), out[-1500:])
 
         check_as1_imports()
+        check_old_module_paths(doc)
 
         # Preferences page.
         from clearance.gui.preferences_page import PreferencesPage
@@ -412,6 +413,41 @@ def run():
 
 
 AS1 = os.path.join(ROOT, "..", "shared", "models", "gmsh", "as1-tu-203.stp")
+
+
+def check_old_module_paths(doc):
+    """A document saved before the objects/ and viewproviders/ layout names
+    clearance.feature and clearance.gui.view_provider: it opens with its
+    Clearance objects drawn by their view provider."""
+    import tempfile
+    import zipfile
+    from clearance.viewproviders.clearance import ViewProviderClearance
+    with tempfile.TemporaryDirectory() as tmp:
+        new, old = os.path.join(tmp, "new.FCStd"), os.path.join(tmp, "old.FCStd")
+        doc.saveCopy(new)
+        renamed = {"Document.xml": ('module="clearance.objects.clearance"', 'module="clearance.feature"'),
+                   "GuiDocument.xml": ('module="clearance.viewproviders.clearance"', 'module="clearance.gui.view_provider"')}
+        seen = []
+        with zipfile.ZipFile(new) as z, zipfile.ZipFile(old, "w") as out:
+            for item in z.infolist():
+                data = z.read(item.filename)
+                if item.filename in renamed:
+                    now, before = renamed[item.filename]
+                    text = data.decode("utf-8")
+                    seen.append(now in text)
+                    data = text.replace(now, before).encode("utf-8")
+                out.writestr(item, data)
+        reopened = FreeCAD.openDocument(old)
+        settle()
+        try:
+            kept = [o for o in reopened.Objects if getattr(getattr(o, "Proxy", None), "Type", None) == "Clearance::Pair"]
+            drawn = [o for o in kept if isinstance(getattr(o.ViewObject, "Proxy", None), ViewProviderClearance)]
+            check("a document naming the old module paths opens, its Clearance objects drawn",
+                  seen == [True, True] and kept and len(drawn) == len(kept), f"{seen} {len(kept)} {len(drawn)}")
+        finally:
+            FreeCAD.closeDocument(reopened.Name)
+            FreeCAD.setActiveDocument(doc.Name)
+            settle()
 
 
 def check_as1_imports():
