@@ -21,6 +21,7 @@ try:
     from .api import (Body, DeviceError, InputError, Result, Shape, describe, devices, distance, prepare, prepared,
                       read, read_named_parts, read_parts, version)
     from .enums import Decision, Status, StopReason  # a result's words, as enums that are also their words
+    from .exports import export_csv, export_json, export_report
     __version__ = version()
 except ImportError as _missing:
     # The compiled library is missing: the package still imports, so that a document
@@ -37,16 +38,14 @@ except ImportError as _missing:
         raise ImportError(MISSING)
 
     describe = devices = distance = prepare = prepared = read = read_named_parts = read_parts = version = _unavailable
+    export_csv = export_json = export_report = _unavailable
     Result = Body = Shape = Decision = Status = StopReason = None
     __version__ = "unavailable"
 else:
     MISSING = ""
-__all__ = ["Body", "Decision", "DeviceError", "InputError", "Result", "Shape", "Status", "StopReason", "describe", "devices", "distance", "prepare",
-           "prepared", "read", "read_named_parts", "read_parts", "version",
+__all__ = ["Body", "Decision", "DeviceError", "InputError", "Result", "Shape", "Status", "StopReason", "describe",
+           "devices", "distance", "prepare", "prepared", "read", "read_named_parts", "read_parts", "version",
            "make_clearance", "analyze", "keep_in_document", "export_csv", "export_report", "export_json", "__version__"]
-
-
-from .exports import export_csv, export_json, export_report  # noqa: E402 - after the compiled library's fallback
 
 
 # The document-level API needs FreeCAD: imported on first use, so that plain

@@ -6,6 +6,7 @@ import csv
 import json
 import xml.etree.ElementTree as ET
 
+from .enums import Status
 from .html_report import write_report
 
 
@@ -83,7 +84,7 @@ def write_junit(path, rows, minimum_clearance, suite="clearance-check"):
         detail = (f"status {r['status']}, certified interval {_interval(r)}, minimum clearance {minimum_clearance:g}"
                   + (f", closest elements {r['element1']}/{r['element2']}" if r.get("element1") else ""))
         if not r["passes"]:
-            kind = "below minimum clearance" if r["status"] == "clear" else r["status"]
+            kind = "below minimum clearance" if r["status"] == Status.clear else str(r["status"])
             ET.SubElement(case, "failure", type=kind, message=f"{kind}: {detail}").text = (
                 detail + (f"\npoints {r['point1']} and {r['point2']}" if r.get("point1") else ""))
         else:

@@ -8,6 +8,7 @@ import html
 import os
 
 from . import pair_picture
+from .enums import Status
 from .pairs import distance_shown
 
 STYLE = """body{font-family:sans-serif;margin:1.5em;color:#222}
@@ -45,13 +46,13 @@ def write_report(folder, rows, minimum_clearance, meshes, box=lambda label: None
         if not r.get("point1") or not r.get("point2"):
             continue
         name = f"pair-{n + 1}.png"
-        verdict = r["status"] if r["status"] != "clear" else "below the minimum"
+        verdict = str(r["status"]) if r["status"] != Status.clear else "below the minimum"
         pair_picture.render(os.path.join(folder, name), meshes(r["label1"]), meshes(r["label2"]),
                             r["point1"], r["point2"],
                             f"{r['label1']} - {r['label2']}: {verdict}, certified [{_fmt(r['lower'])}, "
                             f"{_fmt(r['upper'])}], minimum {minimum_clearance:g}",
                             labels=(r["label1"], r["label2"]), boxes=(box(r["label1"]), box(r["label2"])),
-                            mark=None if r["status"] == "clear" else r["status"])
+                            mark=None if r["status"] == Status.clear else str(r["status"]))
         pictures[id(r)] = name
     e = html.escape
     out = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{e(title)}</title><style>{STYLE}</style></head><body>",

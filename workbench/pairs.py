@@ -13,7 +13,8 @@ import threading
 import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 
-from .settings import at_limit, passes, verdict
+from .enums import Decision, Status
+from .verdict import at_limit, color_class, passes
 
 INF = float("inf")
 
@@ -185,12 +186,12 @@ class BoxResult:
     """A pair decided by its parts' boxes alone: `lower` is their gap, a
     certified lower bound of the distance, which is not measured further."""
 
-    status = "clear"
+    status = Status.clear
     upper = distance = INF
     tolerance = 0.0
     tolerance_reached = False
     stop_reason = "boxes apart"
-    decision = "pass"
+    decision = Decision.passes
     element1 = element2 = point1 = point2 = face1 = face2 = uv1 = uv2 = t1 = t2 = None
     overlap_volume = None
     theorem1_bound = theorem2_bound = 0.0
@@ -214,7 +215,7 @@ class BoxResult:
 
 # What a pair's row holds when its result does not say (a pair passed on its boxes, or not measured).
 _BLANK_ROW = {"distance": None, "lower": None, "upper": None, "tolerance": None, "tolerance_reached": False,
-              "stop_reason": "", "status": "error", "decision": None, "point1": None, "point2": None,
+              "stop_reason": "", "status": Status.error, "decision": None, "point1": None, "point2": None,
               "element1": None, "element2": None, "face1": None, "face2": None, "uv1": None, "uv2": None,
               "t1": None, "t2": None, "overlap_volume": None, "model_tolerance": None, "stats": {}, "warnings": []}
 
@@ -234,9 +235,8 @@ def pair_row(label1, label2, result, minimum_clearance, seconds=0.0, error="", f
         row["distance"] = None
     ok = result is not None and passes(status, lower, minimum_clearance, upper, tolerance, fastener)
     row.update(label1=label1, label2=label2, minimum_clearance=minimum_clearance, seconds=seconds, passes=ok,
-               at_limit=result is not None and status == "clear" and at_limit(lower, upper, minimum_clearance, tolerance),
-               verdict=verdict(status, lower, minimum_clearance, upper, tolerance, fastener) if result is not None
-               else "error",
+               at_limit=result is not None and status == Status.clear and at_limit(lower, upper, minimum_clearance, tolerance),
+               verdict=color_class(status, ok or fastener) if result is not None else str(Status.error),
                fastener=fastener, measured=result is not None and not isinstance(result, BoxResult),
                warnings=list(row["warnings"]), error=error if result is None else "")
     return row
@@ -246,9 +246,9 @@ def distance_shown(row):
     """A row's distance as a reader takes it: the measured distance ("0" for surfaces
     that touch or cross, "inside" for a part inside the other), or ">= lower" for a
     pair only decided or passed on its boxes."""
-    if row["status"] == "containment":
+    if row["status"] == Status.containment:
         return "inside"  # one part inside the other: its surfaces' gap is no clearance
-    if row["distance"] is not None and row["status"] in ("contact", "interference"):
+    if row["distance"] is not None and row["status"] in (Status.contact, Status.interference):
         return "0"
     if row["distance"] is not None:
         return f"{row['distance']:.6g}"
@@ -304,7 +304,7 @@ def measure_pair(a, b, request, minimum_clearance, all_distances):
             # Unshared bodies already have their placements (Item.body): setting them changes nothing.
             placed = dict(request, placement1=a.motion, placement2=b.motion)
             r = distance(ba, bb, minimum_clearance=None if all_distances else minimum_clearance, **placed)
-            if r.decision == "fail":  # the failing pairs get their whole interval
+            if r.decision == Decision.fails:  # the failing pairs get their whole interval
                 r = distance(ba, bb, **placed)
             return r, time.perf_counter() - t0, ""
         except Exception as exc:  # noqa: BLE001 - reported per pair, the check goes on

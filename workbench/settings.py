@@ -5,7 +5,9 @@ by the Clearance objects, the analysis and the preferences page alike."""
 
 PARAM_PATH = "User parameter:BaseApp/Preferences/Mod/Clearance"
 
-# Status colours (RGB, 0-1): what the view provider and the analysis paint.
+# Colours (RGB, 0-1) of the colour classes (verdict.color_class: a status, or
+# under_minimum): what the view provider and the analysis paint. The keys name the
+# preferences (Color_<key>), which users have saved: they stay words.
 DEFAULT_COLORS = {
     "interference": (0.90, 0.10, 0.10),
     "containment": (0.90, 0.10, 0.10),
@@ -59,7 +61,7 @@ def _unpack(value):
 
 
 def color(kind):
-    """RGB of a status colour ("interference", "contact", "under_minimum", "clear", ...)."""
+    """RGB of a colour class (verdict.color_class: "interference", "contact", "under_minimum", "clear", ...)."""
     p = _params()
     default = DEFAULT_COLORS.get(kind, DEFAULT_COLORS["error"])
     if not p:
@@ -86,41 +88,3 @@ def save(device=None, relative_tolerance=None, time_limit=None, memory_budget_mb
         p.SetFloat("TimeLimit", float(time_limit))
     if memory_budget_mb is not None:
         p.SetInt("MemoryBudgetMB", int(memory_budget_mb))
-
-
-def at_limit(lower, upper, minimum_clearance, tolerance):
-    """A fit at its specification: the certified interval met the tolerance and
-    holds the minimum clearance X (lower < X <= upper), so the distance is X to
-    within what was asked for. Such a pair passes: failing it would fail it on
-    the last micrometre of the tolerance. A pair only decided (its interval
-    wider than the tolerance) is never at the limit, whatever its lower bound."""
-    if upper is None or lower is None:
-        return False
-    # The width with a rounding's slack (a decision stops at lower = X - tolerance, computed in floating
-    # point); the lower bound without: at the limit is always a pass (passes()).
-    return minimum_clearance - tolerance <= lower < minimum_clearance <= upper and upper - lower <= tolerance * (1 + 1e-9)
-
-
-def verdict(status, lower, minimum_clearance, upper=None, tolerance=0.0, fastener=False):
-    """The colour class of a result: its status, or "under_minimum" for a clear
-    pair whose certified lower bound is below the minimum acceptable clearance
-    (and that is not at the limit, see at_limit, nor a fastener's)."""
-    if status == "clear" and not fastener and not passes(status, lower, minimum_clearance, upper, tolerance):
-        return "under_minimum"
-    return status
-
-
-def passes(status, lower, minimum_clearance, upper=None, tolerance=0.0, fastener=False):
-    """Whether a pair meets the minimum clearance: never for interference or
-    containment (nor for an error); a fastener's pair (fastener=True) whenever
-    it does not interfere; contact otherwise only a minimum of 0; otherwise
-    when the certified lower bound reaches it to within the tolerance and the
-    upper bound does not fall below it (a decision at the minimum, or a pair at
-    the limit: at_limit)."""
-    if status in ("interference", "containment", "error"):
-        return False
-    if fastener and status in ("clear", "contact"):
-        return True
-    if lower >= minimum_clearance:
-        return True
-    return status == "clear" and lower >= minimum_clearance - tolerance and upper is not None and upper >= minimum_clearance

@@ -6,6 +6,8 @@ from FreeCAD import Qt
 from PySide import QtGui
 
 from .. import devices, settings
+from ..enums import Status
+from ..verdict import UNDER_MINIMUM
 
 
 translate = Qt.translate
@@ -36,7 +38,7 @@ class PreferencesPage:
         self.memory.setSpecialValueText(translate("Clearance", "library default (256 MiB)"))
         layout.addRow(translate("Clearance", "Memory budget per body and query"), self.memory)
         self.colors = {}
-        for kind in ("interference", "contact", "under_minimum", "undetermined", "clear"):
+        for kind in (Status.interference, Status.contact, UNDER_MINIMUM, Status.undetermined, Status.clear):
             button = QtGui.QPushButton()
             button.clicked.connect(lambda checked=False, k=kind: self.pick(k))
             self.colors[kind] = [button, settings.color(kind)]

@@ -3,6 +3,7 @@ document, measuring two inputs, in one undo step."""
 
 import FreeCAD
 
+from ..enums import Status
 from ..objects.clearance import ClearancePair
 from ..shapes import as_point
 
@@ -59,7 +60,7 @@ def make_clearance(a, b, minimum_clearance=0.0, tolerance=None, name="Clearance"
             from ..viewproviders.clearance import ViewProviderClearance
             ViewProviderClearance(fp.ViewObject)
         fp.recompute()
-        if fp.Status == "error":
+        if fp.Status == Status.error:
             raise ValueError(f"clearance.make_clearance: {fp.StopReason}")
     except Exception:
         doc.abortTransaction()  # nothing half-made stays behind

@@ -20,7 +20,21 @@ def is_clearance(obj):
     return type_of(obj) == CLEARANCE
 
 
-class Proxy:
+class Stateless:
+    """A proxy or view provider that FreeCAD stores with the document as its
+    module and class name only: nothing beyond the object's properties."""
+
+    def dumps(self):
+        return None
+
+    def loads(self, state):
+        return None
+
+    __getstate__ = dumps
+    __setstate__ = loads
+
+
+class Proxy(Stateless):
     """Base of the proxies: Type, no state of its own in the file, property upkeep."""
 
     Type = None
@@ -43,13 +57,3 @@ class Proxy:
 
     def onDocumentRestored(self, fp):
         self.ensure_properties(fp)
-
-    # FreeCAD stores the proxy's state with the document: nothing beyond the properties.
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads

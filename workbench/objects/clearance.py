@@ -228,8 +228,9 @@ class ClearancePair(Proxy):
         fp.Warnings = list(r.warnings)
         for w in r.warnings:
             FreeCAD.Console.PrintWarning(f"Clearance: {fp.Label}: {w}\n")
-        fp.Passes = settings.passes(r.status, r.lower, fp.MinimumClearance.Value, r.upper, r.tolerance,
-                                    getattr(fp, "Fastener", False))
+        from .. import verdict  # the compiled library's rule: only with a result to judge
+        fp.Passes = verdict.passes(r.status, r.lower, fp.MinimumClearance.Value, r.upper, r.tolerance,
+                                   getattr(fp, "Fastener", False))
         fp.Status = r.status
         fp.UpdateTime = 1000.0 * seconds
         # A pair only decided (its interval did not meet the tolerance) shows its certified
@@ -237,7 +238,7 @@ class ClearancePair(Proxy):
         fp.Distance = r.upper if r.tolerance_reached else r.lower  # last: the view provider redraws on it
 
     def fail(self, fp, exc):
-        fp.Status = "error"
+        fp.Status = "error"  # Status.error's word: this module imports no compiled code (documents open without it)
         fp.StopReason = str(exc)
         fp.Passes = False
         FreeCAD.Console.PrintError(f"Clearance: {fp.Label}: {exc}\n")

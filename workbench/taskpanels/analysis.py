@@ -13,10 +13,13 @@ from .. import exports, progress, resources, settings
 from ..gui import console
 from ..make.analysis_group import analysis_group
 from ..objects.analysis_group import exclusions_from_strings
+from ..enums import Status
 from ..pairs import distance_shown
+from ..verdict import UNDER_MINIMUM
 
-ORDER = {"interference": 0, "containment": 0, "error": 1, "undetermined": 2, "under_minimum": 2, "contact": 3,
-         "clear": 4}
+# The table's order of colour classes (verdict.color_class): the worst first.
+ORDER = {Status.interference: 0, Status.containment: 0, Status.error: 1, Status.undetermined: 2, UNDER_MINIMUM: 2,
+         Status.contact: 3, Status.clear: 4}
 
 
 translate = Qt.translate

@@ -11,7 +11,10 @@ from pivy import coin
 
 from .. import resources, settings
 from ..document import placed
+from ..enums import Status
+from ..objects.base import Stateless
 from ..result import distance_text
+from ..verdict import color_class
 from ..taskpanels.edit_clearance import EditPanel
 
 
@@ -27,7 +30,7 @@ def _element(link, element):
         return None
 
 
-class ViewProviderClearance:
+class ViewProviderClearance(Stateless):
     def __init__(self, vobj):
         vobj.Proxy = self  # FreeCAD calls attach() from here
 
@@ -90,7 +93,7 @@ class ViewProviderClearance:
     def updateData(self, fp, prop):
         # An update writes Distance last (ClearancePair.apply), a failure only Status:
         # one redraw (and one tessellation of the witness faces) per update.
-        if prop in ("Distance", "MinimumClearance") or (prop == "Status" and fp.Status == "error"):
+        if prop in ("Distance", "MinimumClearance") or (prop == "Status" and fp.Status == Status.error):
             self.redraw(fp)
 
     def onChanged(self, vobj, prop):
@@ -120,26 +123,16 @@ class ViewProviderClearance:
         FreeCADGui.Control.closeDialog()
         return True
 
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads
-
     def redraw(self, fp):
         if not hasattr(self, "root") or "Status" not in fp.PropertiesList:
             return
-        status = fp.Status or "error"
-        # The object's own verdict (Passes: the at-limit rule with the tolerance it used).
-        kind = "under_minimum" if status == "clear" and not getattr(fp, "Passes", True) else status
-        rgb = settings.color(kind)
+        status = Status(fp.Status or Status.error)
+        # The object's own verdict (Passes: the rule with the tolerance it used).
+        rgb = settings.color(color_class(status, getattr(fp, "Passes", True)))
         self.color.rgb.setValue(*rgb)
         p1, p2 = fp.Point1, fp.Point2
         self.faces.removeAllChildren()
-        if status == "error":
+        if status == Status.error:
             self.coords.point.setNum(0)
             self.line.numVertices.setValue(0)
             self.set_label(["Clearance: error", fp.StopReason[:80]], rgb)

@@ -1,5 +1,5 @@
 // Certified minimum distance between prepared bodies, or from a point to one
-// (paper sec. 3.1, 5.1-5.4; DESIGN.md 3.4-3.5): lower <= true minimum <= upper,
+// (paper sec. 3.1, 5.1-5.4; docs/ARCHITECTURE.md, "A query"): lower <= true minimum <= upper,
 // where upper is the distance between the two returned witness points,
 // evaluated on the exact surfaces and inside their trims.
 #pragma once

@@ -1,7 +1,7 @@
 // Tensor-product NURBS surfaces in double precision: the one surface type the
 // compute layer knows. Evaluation with first and second partial derivatives,
 // and per-knot-span bounds of the second derivatives for the surface deviation
-// bound K (paper eq. 1-4, DESIGN.md 3.2).
+// bound K (paper eq. 1-4, docs/ARCHITECTURE.md, "Deviation bound K").
 #pragma once
 
 #include <string>

@@ -1,6 +1,6 @@
 /* Per-cell surface deviation K (paper eq. 1-4, Filip et al.) from the per-span
  * second-derivative bounds, and the leaf box of a cell (corner box expanded by
- * K, rounded outward). DESIGN.md 3.2-3.3. */
+ * K, rounded outward). docs/ARCHITECTURE.md, "Deviation bound K", "Leaf boxes and trims". */
 #ifndef CLEARANCE_CELL_BOUNDS_H
 #define CLEARANCE_CELL_BOUNDS_H
 #include "prelude.h"

@@ -1,4 +1,4 @@
-/* The refinement's per-pair work (paper sec. 5.1-5.3, DESIGN.md 3.5): a certified lower
+/* The refinement's per-pair work (paper sec. 5.1-5.3, docs/ARCHITECTURE.md, "Refinement"): a certified lower
  * bound of the distance between the surfaces of two patches, from their boxes,
  * separating axes, the hulls of their corners or of their pieces inside the trims
  * (GJK), and their triangles' exact distance, less both surface deviations K. The

@@ -26,7 +26,7 @@ FN double fmin(double a, double b) { return a < b ? a : (b == b ? b : a); }
 
 #define MAX_DEGREE 15
 
-/* Trim classification of a cell (DESIGN.md 3.3). */
+/* Trim classification of a cell (docs/ARCHITECTURE.md, "Leaf boxes and trims"). */
 #define CELL_INSIDE 0
 #define CELL_OUTSIDE 1
 #define CELL_BOUNDARY 2

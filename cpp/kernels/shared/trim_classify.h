@@ -1,4 +1,4 @@
-/* Trim classification of one cell (DESIGN.md 3.3): boundary when a trim
+/* Trim classification of one cell (docs/ARCHITECTURE.md, "Leaf boxes and trims"): boundary when a trim
  * segment meets the cell rectangle grown by the polyline's deviation band (the
  * paper's corner test misses loops that cross between corners); otherwise the
  * whole cell is on one side, and the even-odd test of its centre decides. */

@@ -1,4 +1,4 @@
-// A compute device: every parallel primitive of the pipeline (DESIGN.md 2-4),
+// A compute device: every parallel primitive of the pipeline (docs/ARCHITECTURE.md, "Backends"),
 // with the same inputs and outputs on the OpenCL and the CPU backend.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Per-span bounds of the second partial derivatives (DESIGN.md 3.2).
+// Per-span bounds of the second partial derivatives (docs/ARCHITECTURE.md, "Deviation bound K").
 //
 // Derivatives of the homogeneous surface P(u,v) are B-splines whose control
 // points are differences of the net (Piegl & Tiller eq. 3.8); on one span they

@@ -11,6 +11,10 @@
 
 namespace clearance {
 
+// K is kept in float, rounded to nearest: read back it is grown by this factor, past
+// float's rounding and a placement's, so that it still bounds the surface.
+constexpr double kFloatK = 1 + 1e-7;
+
 struct FaceGrid {
   int face = 0;                          // index into model.faces
   std::vector<std::pair<int, int>> levels;  // hierarchy level dims, leaves first
@@ -28,7 +32,7 @@ class Body {
   std::vector<double> points;            // grid points, body frame, 3 per point
   std::vector<float> normals;            // unit normals, 3 per point (display)
   std::vector<uint8_t> classes;          // CELL_INSIDE / OUTSIDE / BOUNDARY per cell
-  std::vector<float> k;                  // per cell: K_axis x, y, z, K_dist
+  std::vector<float> k;                  // per cell: K_axis x, y, z, K_dist (times kFloatK when read)
   std::vector<CellDisc> discs;           // per cell: the cylinder that holds it (prepare/leaf_disc.h)
   std::vector<compute::Box> nodes;       // hierarchy, body frame (leaves expanded by K_axis)
   std::vector<compute::Box> placed;      // hierarchy after the placement (expanded by K_dist)

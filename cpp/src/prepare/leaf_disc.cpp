@@ -38,7 +38,7 @@ std::vector<CellDisc> cell_discs(const Body& b) {
       }
       // K (float, and the motion's rounding on top, as the patches'), the grid points'
       // own rounding, and a hair for this arithmetic.
-      const double grow = double(b.k[4 * c + 3]) * (1 + 1e-7) + double(f.eval_margin) + 1e-13 * (norm(m) + r);
+      const double grow = double(b.k[4 * c + 3]) * kFloatK + double(f.eval_margin) + 1e-13 * (norm(m) + r);
       const bool finite = std::isfinite(h + r + grow + norm(m));
       d.h = finite ? compute::round_up(h + grow) : INFINITY;
       d.r = finite ? compute::round_up(r + grow) : INFINITY;

@@ -1,4 +1,4 @@
-// prepare(): the stages of DESIGN.md 2, timed: plan the grids, evaluate them,
+// prepare(): the stages of docs/ARCHITECTURE.md, "Preparation", timed: plan the grids, evaluate them,
 // classify cells against the trims, bound K and build the leaf boxes, build
 // the hierarchy, fill the voxels, and keep the static arrays on the device.
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Certified distance (paper sec. 3.1 and 5.1-5.4, DESIGN.md 3.4-3.5):
+// Certified distance (paper sec. 3.1 and 5.1-5.4, docs/ARCHITECTURE.md, "A query"):
 //  1. traversal: breadth-first over both hierarchies at once, one frontier for
 //     all face pairs, one box-pair launch per level; pairs whose box distance
 //     exceeds the best upper bound are dropped (stream compaction), the rest

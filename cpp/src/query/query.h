@@ -102,6 +102,9 @@ struct Query {
 
   // Pairs above this cannot matter.
   double cutoff() const { return std::min(best.d(), ctx.decide_at); }
+  // Face pairs whose continuum floor is below this cannot settle anything: what the
+  // floors are asked to reach (FacePairFloors' `needed`).
+  double floor_needed() const { return cutoff() - ctx.target + ctx.margin; }
   // Whether a stage with this (model) lower bound has decided the question asked.
   bool decided(double low) const { return ctx.decide(low - ctx.allowance, best.d()) != Decision::none; }
 };

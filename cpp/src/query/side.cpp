@@ -51,8 +51,8 @@ Patch BodySide::leaf_patch(int n) const {
   const CellGeometry g = cell_geometry(b_, p.face, li);
   p.s0 = g.s0; p.s1 = g.s1; p.t0 = g.t0; p.t1 = g.t1;
   for (int k = 0; k < 4; ++k) p.corner[k] = place(b_.placement, g.corner[k]);
-  p.k = b_.k[4 * c + 3] * (1 + 1e-7);  // float K, and the motion's rounding on top
-  p.k_axis = (1 + 1e-7) * Vec3{b_.k[4 * c], b_.k[4 * c + 1], b_.k[4 * c + 2]};
+  p.k = b_.k[4 * c + 3] * kFloatK;
+  p.k_axis = kFloatK * Vec3{b_.k[4 * c], b_.k[4 * c + 1], b_.k[4 * c + 2]};
   p.frame = &b_.placement;
   p.inside = b_.classes[c] == CELL_INSIDE;
   // A boundary cell's pieces, clipped at preparation, placed (an empty clip makes every

@@ -100,10 +100,9 @@ int split_patch(const Body& body, const Patch& p, Patch out[4]) {
       const double shrink = ns * nt > 1 ? 0.25 : 1.0;
       float own[4];
       compute::cell_deviation(f, body.tables.lines.data(), body.tables.span_bounds.data(), q.s0, q.s1, q.t0, q.t1, own);
-      constexpr double kRounding = 1 + 1e-7;  // as the leaves': float K, and the motion's rounding
-      q.k = std::min(p.k * shrink, own[3] * kRounding);
-      q.k_axis = {std::min(shrink * p.k_axis.x, own[0] * kRounding), std::min(shrink * p.k_axis.y, own[1] * kRounding),
-                  std::min(shrink * p.k_axis.z, own[2] * kRounding)};
+      q.k = std::min(p.k * shrink, own[3] * kFloatK);
+      q.k_axis = {std::min(shrink * p.k_axis.x, own[0] * kFloatK), std::min(shrink * p.k_axis.y, own[1] * kFloatK),
+                  std::min(shrink * p.k_axis.z, own[2] * kFloatK)};
       q.frame = p.frame;
       q.inside = p.inside;
       if (!q.inside) {

@@ -158,7 +158,7 @@ size_t Refinement::bound_on_backend(const std::vector<int>& pairs, const std::ve
 // unbounded just that.
 void Refinement::bound_pairs(std::vector<Pair>& list, size_t from) {
   const size_t n = list.size() - from;
-  const double needed = q_.cutoff() - q_.ctx.target + q_.ctx.margin;
+  const double needed = q_.floor_needed();
   std::vector<int> pairs(2 * n);
   std::vector<double> floors(n), bound;
   for (size_t i = 0; i < n; ++i) {

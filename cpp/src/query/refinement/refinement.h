@@ -1,4 +1,4 @@
-// The second stage of a query (paper sec. 5.1-5.3, DESIGN.md 3.5): the traversal's
+// The second stage of a query (paper sec. 5.1-5.3, docs/ARCHITECTURE.md, "Refinement"): the traversal's
 // leaf pairs become patch pairs with certified lower bounds (triangle distance minus
 // both K, and the cheaper bounds of query/refinement/patch.h); each round quarters the patches of
 // the pairs still open (K / 4), bounds the children and prunes those above `upper`,

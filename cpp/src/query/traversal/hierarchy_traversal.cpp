@@ -68,7 +68,7 @@ class HierarchyTraversal final : public PairTraversal {
     size_t n = 0;
     for (size_t i = 0; i < kept.size(); i += 2) {
       const int fa = q_.ctx.A.face_of_node(kept[i]), fb = q_.ctx.B.face_of_node(kept[i + 1]);
-      const double f = q_.floors(fa, fb, q_.cutoff() - target + q_.ctx.margin);
+      const double f = q_.floors(fa, fb, q_.floor_needed());
       if (f > 0 && !(f > q_.best.d() - target) && fa >= 0 && fb >= 0 && witness_tries_[pair_key(fa, fb)]++ < kContinuumWitnessTries)
         q_.best.continuum_witness(kept[i], kept[i + 1]);
       if (f > q_.best.d() - target) {
