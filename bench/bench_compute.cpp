@@ -83,7 +83,7 @@ void bench_models(int repeats) {
         PrepareOptions o;
         o.device = d;
         auto body = prepare(model, o);
-        s = body->summary;
+        s = body->summary();
         plan.push_back(s.times.plan); grid.push_back(s.times.grid); cls.push_back(s.times.classify);
         leaves.push_back(s.times.leaves); hier.push_back(s.times.hierarchy); vox.push_back(s.times.voxels);
         total.push_back(s.times.total);
@@ -108,18 +108,18 @@ void bench_tightness() {
   std::map<std::string, std::vector<double>> ratios;
   for (const std::string& path : model_files()) {
     const auto body = prepare(brep::model_from_shape(brep::read_shape_file(path)), PrepareOptions{});
-    const auto& t = body->tables;
+    const auto& t = body->tables();
     for (size_t fi = 0; fi < t.faces.size(); ++fi) {
       const auto& f = t.faces[fi];
-      const Face& face = body->model.faces[fi];
+      const Face& face = body->model().faces[fi];
       const int cells = f.nu * f.nv, step = std::max(1, cells / 200);  // at most about 200 cells a face
       for (int c = 0; c < cells; c += step) {
         const int i = c / f.nv, j = c % f.nv;
-        if (body->classes[f.cell + c] == CELL_OUTSIDE) continue;
+        if (body->grid().classes[f.cell + c] == CELL_OUTSIDE) continue;
         const double u0 = t.lines[f.lines_u + i], u1 = t.lines[f.lines_u + i + 1];
         const double v0 = t.lines[f.lines_v + j], v1 = t.lines[f.lines_v + j + 1];
         auto grid = [&](int a, int b) {
-          const double* q = body->points.data() + 3 * (f.grid + (i + a) * (f.nv + 1) + j + b);
+          const double* q = body->grid().points.data() + 3 * (f.grid + (i + a) * (f.nv + 1) + j + b);
           return Vec3{q[0], q[1], q[2]};
         };
         const Vec3 p00 = grid(0, 0), p10 = grid(1, 0), p01 = grid(0, 1), p11 = grid(1, 1);
@@ -130,8 +130,8 @@ void bench_tightness() {
             const Vec3 l = a >= b ? p00 + a * (p10 - p00) + b * (p11 - p10) : p00 + b * (p01 - p00) + a * (p11 - p01);
             dev = std::max(dev, norm(evaluate(face.surface, u0 + a * (u1 - u0), v0 + b * (v1 - v0)) - l));
           }
-        const double k = body->k[4 * (f.cell + c) + 3];
-        if (dev > 1e-12 * body->model.size) ratios[face.surface_type].push_back(k / dev);
+        const double k = body->grid().k[4 * (f.cell + c) + 3];
+        if (dev > 1e-12 * body->model().size) ratios[face.surface_type].push_back(k / dev);
       }
     }
   }

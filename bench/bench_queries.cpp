@@ -129,8 +129,8 @@ MethodRun run_ours(const Case& c, const std::string& device, double rel_tol) {
   auto A = prepare(brep::model_from_shape(c.a), o);
   auto B = prepare(brep::model_from_shape(c.b), o);
   out.setup = now() - t0;
-  out.device = A->summary.device;
-  out.memory_mb = double(A->summary.memory_bytes + B->summary.memory_bytes) / 1048576.0;
+  out.device = A->summary().device;
+  out.memory_mb = double(A->summary().memory_bytes + B->summary().memory_bytes) / 1048576.0;
   DistanceRequest req;
   req.relative_tolerance = rel_tol;
   if (g_device_levels && device != "cpu") req.device_min_pairs = 0;

@@ -140,11 +140,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     for (int i = 0; i <= 8; ++i)
       for (int j = 0; j <= 8; ++j) {
         Vec3 p;
-        if (!sample(A->model.faces[0], &ma, i, j, p)) continue;
+        if (!sample(A->model().faces[0], &ma, i, j, p)) continue;
         for (int k = 0; k <= 8; ++k)
           for (int l = 0; l <= 8; ++l) {
             Vec3 q;
-            if (sample(B->model.faces[0], &m, k, l, q) && norm(p - q) < r.lower - slack) std::abort();
+            if (sample(B->model().faces[0], &m, k, l, q) && norm(p - q) < r.lower - slack) std::abort();
           }
       }
   } catch (const InputError&) {

@@ -190,17 +190,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     req.time_limit = 2;
     const brep::Measurement m = brep::measure(Vec3{q.X(), q.Y(), q.Z()}, *prepared, req);
     const DistanceResult& r = m.distance;
-    const double size = prepared->body->model.size;
+    const double size = prepared->body->model().size;
     const double slack = 1e-12 * (size + std::fabs(q.X()) + std::fabs(q.Y()) + std::fabs(q.Z())) + 1e-9 * r.upper;
     const double sampled = sampled_distance(shape, q);
     const bool ordered = r.lower >= 0 && r.lower <= r.upper + slack, below = r.lower <= sampled + slack;
     // Witnesses of the model within a few tolerances of the shape (or an approximation's
     // allowance) before they were moved onto it.
-    const bool near = m.check.offset[1] <= std::max(10 * r.tolerance, prepared->body->allowance) + slack;
+    const bool near = m.check.offset[1] <= std::max(10 * r.tolerance, prepared->body->allowance()) + slack;
     if (!(ordered && below && near)) {
       std::fprintf(stderr, "certificate broken: [%.17g, %.17g] tolerance %.3g sampled %.17g witness offset %.3g (%s, %s)\n",
                    r.lower, r.upper, r.tolerance, sampled, m.check.offset[1], r.stop_reason().c_str(),
-                   prepared->body->model.faces[0].surface_type.c_str());
+                   prepared->body->model().faces[0].surface_type.c_str());
       std::abort();
     }
   } catch (const InputError&) {

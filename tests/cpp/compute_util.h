@@ -91,9 +91,9 @@ inline bool contains(const compute::Box& b, const Vec3& p) {
 
 // Cell parameters of face fi, cell (i, j).
 inline void cell_range(const Body& b, int fi, int i, int j, double& u0, double& u1, double& v0, double& v1) {
-  const auto& f = b.tables.faces[fi];
-  u0 = b.tables.lines[f.lines_u + i]; u1 = b.tables.lines[f.lines_u + i + 1];
-  v0 = b.tables.lines[f.lines_v + j]; v1 = b.tables.lines[f.lines_v + j + 1];
+  const auto& f = b.tables().faces[fi];
+  u0 = b.tables().lines[f.lines_u + i]; u1 = b.tables().lines[f.lines_u + i + 1];
+  v0 = b.tables().lines[f.lines_v + j]; v1 = b.tables().lines[f.lines_v + j + 1];
 }
 
 }  // namespace clearance::test

@@ -34,7 +34,7 @@ bool encloses(const compute::Box& outer, const compute::Box& inner) {
 double sampled_gap(const Body& a, int fa, const Body& b, int fb, int n) {
   auto samples = [n](const Body& body, int fi) {
     std::vector<Vec3> out;
-    const Face& f = body.model.faces[fi];
+    const Face& f = body.model().faces[fi];
     for (int i = 0; i <= n; ++i)
       for (int j = 0; j <= n; ++j) {
         const Vec2 st{f.surface.u_min() + (f.surface.u_max() - f.surface.u_min()) * i / n,
@@ -57,17 +57,17 @@ TEST(Broadphase, FaceTreeHoldsEveryFaceOnceInEnclosingBoxes) {
   for (const auto& body : picked_bodies()) {
     for (int k = 0; k < 3; ++k) {
       set_placement(*body, random_motion(rng, 40));
-      const FaceTree& t = body->face_tree;
+      const FaceTree& t = body->hierarchy().face_tree;
       std::vector<int> roots;  // each face's root whose box holds something (a kept leaf)
-      for (const FaceGrid& g : body->grids)
-        if (!compute::box_is_empty(body->placed[g.level_offset.back()])) roots.push_back(g.level_offset.back());
+      for (const FaceGrid& g : body->hierarchy().faces)
+        if (!compute::box_is_empty(body->hierarchy().placed[g.level_offset.back()])) roots.push_back(g.level_offset.back());
       ASSERT_EQ(t.leaves, int(roots.size()));
       deep += t.leaves > 4;
       std::multiset<int> reached;
       std::function<void(int)> walk = [&](int n) {
         if (n < t.leaves) {
           reached.insert(t.root[n]);
-          EXPECT_TRUE(encloses(t.boxes[n], body->placed[t.root[n]]));
+          EXPECT_TRUE(encloses(t.boxes[n], body->hierarchy().placed[t.root[n]]));
           return;
         }
         for (int c = 0; c < 4 && t.children[4 * n + c] >= 0; ++c) {
@@ -104,7 +104,7 @@ TEST(Broadphase, KeepsEveryFacePairNearerThanItsUpperBound) {
         for (int x : A.roots())
           for (int y : B.roots()) {
             ++checked;
-            const compute::MinMax mm = compute::box_box_minmax(a->placed[x], b->placed[y]);
+            const compute::MinMax mm = compute::box_box_minmax(a->hierarchy().placed[x], b->hierarchy().placed[y]);
             if (mm.min <= upper) {
               EXPECT_TRUE(kept.count({x, y})) << "root pair " << x << "/" << y << " within the cutoff";
             }

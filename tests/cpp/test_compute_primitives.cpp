@@ -58,23 +58,23 @@ void check_model(const std::string& name, const Model& model, PrepareOptions opt
   const double size = model.size > 0 ? model.size : 1.0;
 
   // Grid points against the evaluator of the model layer; normals are unit or zero.
-  for (size_t fi = 0; fi < b.model.faces.size(); ++fi) {
-    const auto& f = b.tables.faces[fi];
+  for (size_t fi = 0; fi < b.model().faces.size(); ++fi) {
+    const auto& f = b.tables().faces[fi];
     for (int i = 0; i <= f.nu; ++i)
       for (int j = 0; j <= f.nv; ++j) {
         const int g = f.grid + i * (f.nv + 1) + j;
-        const Vec3 ref = evaluate(b.model.faces[fi].surface, b.tables.lines[f.lines_u + i], b.tables.lines[f.lines_v + j]);
-        const Vec3 got{b.points[3 * g], b.points[3 * g + 1], b.points[3 * g + 2]};
+        const Vec3 ref = evaluate(b.model().faces[fi].surface, b.tables().lines[f.lines_u + i], b.tables().lines[f.lines_v + j]);
+        const Vec3 got{b.grid().points[3 * g], b.grid().points[3 * g + 1], b.grid().points[3 * g + 2]};
         ASSERT_LE(norm(got - ref), 1e-12 * size) << "grid point " << g;
-        const double len = std::hypot(b.normals[3 * g], b.normals[3 * g + 1], b.normals[3 * g + 2]);
+        const double len = std::hypot(b.grid().normals[3 * g], b.grid().normals[3 * g + 1], b.grid().normals[3 * g + 2]);
         ASSERT_TRUE(len == 0 || std::fabs(len - 1) < 1e-5);
       }
   }
   // K against the reference, rounded up; leaf boxes contain the double corner box grown by K_axis.
-  for (size_t fi = 0; fi < b.model.faces.size(); ++fi) {
-    const auto& f = b.tables.faces[fi];
-    auto spans = second_derivative_bounds(b.model.faces[fi].surface);
-    tighten_elementary_bounds(b.model.faces[fi], spans);  // as plan_grid does
+  for (size_t fi = 0; fi < b.model().faces.size(); ++fi) {
+    const auto& f = b.tables().faces[fi];
+    auto spans = second_derivative_bounds(b.model().faces[fi].surface);
+    tighten_elementary_bounds(b.model().faces[fi], spans);  // as plan_grid does
     for (int i = 0; i < f.nu; ++i)
       for (int j = 0; j < f.nv; ++j) {
         const int c = f.cell + i * f.nv + j;
@@ -82,26 +82,26 @@ void check_model(const std::string& name, const Model& model, PrepareOptions opt
         cell_range(b, int(fi), i, j, u0, u1, v0, v1);
         reference_k(spans, u0, u1, v0, v1, K);
         for (int q = 0; q < 4; ++q) {
-          ASSERT_GE(double(b.k[4 * c + q]), K[q]) << "K rounded down, cell " << c;
-          ASSERT_LE(double(b.k[4 * c + q]), K[q] * (1 + 1e-6) + 1e-30) << "K too loose, cell " << c;
+          ASSERT_GE(double(b.grid().k[4 * c + q]), K[q]) << "K rounded down, cell " << c;
+          ASSERT_LE(double(b.grid().k[4 * c + q]), K[q] * (1 + 1e-6) + 1e-30) << "K too loose, cell " << c;
         }
-        if (b.classes[c] == CELL_OUTSIDE) {
-          ASSERT_TRUE(compute::box_is_empty(b.nodes[f.node + i * f.nv + j]));
+        if (b.grid().classes[c] == CELL_OUTSIDE) {
+          ASSERT_TRUE(compute::box_is_empty(b.hierarchy().nodes[f.node + i * f.nv + j]));
           continue;
         }
-        const Box& box = b.nodes[f.node + i * f.nv + j];
+        const Box& box = b.hierarchy().nodes[f.node + i * f.nv + j];
         for (int di = 0; di < 2; ++di)
           for (int dj = 0; dj < 2; ++dj) {
             const int g = f.grid + (i + di) * (f.nv + 1) + j + dj;
             for (int k = 0; k < 3; ++k) {
-              ASSERT_LE(double(box.lo[k]), b.points[3 * g + k] - K[k]);
-              ASSERT_GE(double(box.hi[k]), b.points[3 * g + k] + K[k]);
+              ASSERT_LE(double(box.lo[k]), b.grid().points[3 * g + k] - K[k]);
+              ASSERT_GE(double(box.hi[k]), b.grid().points[3 * g + k] + K[k]);
             }
           }
       }
   }
   // Hierarchy: each parent is exactly the union of its children; children lists skip empty nodes.
-  for (const FaceGrid& g : b.grids)
+  for (const FaceGrid& g : b.hierarchy().faces)
     for (size_t L = 1; L < g.levels.size(); ++L) {
       const auto [cnu, cnv] = g.levels[L - 1];
       const auto [pnu, pnv] = g.levels[L];
@@ -113,30 +113,30 @@ void check_model(const std::string& name, const Model& model, PrepareOptions opt
             for (int c = 0; c < 2; ++c)
               if (2 * i + a < cnu && 2 * j + c < cnv) {
                 const int child = g.level_offset[L - 1] + (2 * i + a) * cnv + 2 * j + c;
-                u = compute::box_union(u, b.nodes[child]);
-                if (!compute::box_is_empty(b.nodes[child])) kept.insert(child);
+                u = compute::box_union(u, b.hierarchy().nodes[child]);
+                if (!compute::box_is_empty(b.hierarchy().nodes[child])) kept.insert(child);
               }
           const int parent = g.level_offset[L] + i * pnv + j;
-          for (int k = 0; k < 3; ++k) ASSERT_TRUE(b.nodes[parent].lo[k] == u.lo[k] && b.nodes[parent].hi[k] == u.hi[k]);
+          for (int k = 0; k < 3; ++k) ASSERT_TRUE(b.hierarchy().nodes[parent].lo[k] == u.lo[k] && b.hierarchy().nodes[parent].hi[k] == u.hi[k]);
           std::set<int> listed;
           for (int k = 0; k < 4; ++k)
-            if (b.tables.children[4 * parent + k] >= 0) listed.insert(b.tables.children[4 * parent + k]);
+            if (b.tables().children[4 * parent + k] >= 0) listed.insert(b.tables().children[4 * parent + k]);
           ASSERT_EQ(listed, kept);
         }
     }
   // Backends agree: classes and voxel lists exactly, floats within ulps, points to rounding.
   for (size_t d = 1; d < bodies.size(); ++d) {
     const Body& o = *bodies[d];
-    SCOPED_TRACE(o.backend->name());
-    EXPECT_EQ(o.classes, b.classes);
-    ASSERT_EQ(o.points.size(), b.points.size());
-    for (size_t i = 0; i < b.points.size(); ++i) ASSERT_NEAR(o.points[i], b.points[i], 1e-13 * size);
-    ASSERT_EQ(o.k.size(), b.k.size());
-    for (size_t i = 0; i < b.k.size(); ++i) ASSERT_TRUE(near_float(o.k[i], b.k[i])) << i;
-    EXPECT_EQ(differing_boxes(o.nodes, b.nodes, size), 0);
-    EXPECT_EQ(differing_boxes(o.placed, b.placed, size), 0);
-    EXPECT_EQ(o.voxel_first, b.voxel_first);
-    EXPECT_EQ(o.voxel_faces, b.voxel_faces);
+    SCOPED_TRACE(o.backend()->name());
+    EXPECT_EQ(o.grid().classes, b.grid().classes);
+    ASSERT_EQ(o.grid().points.size(), b.grid().points.size());
+    for (size_t i = 0; i < b.grid().points.size(); ++i) ASSERT_NEAR(o.grid().points[i], b.grid().points[i], 1e-13 * size);
+    ASSERT_EQ(o.grid().k.size(), b.grid().k.size());
+    for (size_t i = 0; i < b.grid().k.size(); ++i) ASSERT_TRUE(near_float(o.grid().k[i], b.grid().k[i])) << i;
+    EXPECT_EQ(differing_boxes(o.hierarchy().nodes, b.hierarchy().nodes, size), 0);
+    EXPECT_EQ(differing_boxes(o.hierarchy().placed, b.hierarchy().placed, size), 0);
+    EXPECT_EQ(o.voxels().first, b.voxels().first);
+    EXPECT_EQ(o.voxels().faces, b.voxels().faces);
     // Refit after a motion, on the device-resident arrays.
     std::mt19937 rng(99);
     for (int m = 0; m < 3; ++m) {
@@ -144,7 +144,7 @@ void check_model(const std::string& name, const Model& model, PrepareOptions opt
       auto x = bodies[0], y = bodies[d];
       set_placement(*x, motion);
       set_placement(*y, motion);
-      EXPECT_EQ(differing_boxes(x->placed, y->placed, size), 0) << "motion " << m;
+      EXPECT_EQ(differing_boxes(x->hierarchy().placed, y->hierarchy().placed, size), 0) << "motion " << m;
     }
   }
 }
@@ -273,16 +273,16 @@ TEST(ComputePrimitives, BoxPairAndPointBoxDistances) {
 TEST(ComputePrimitives, ExpandReduceCompact) {
   const Model model = random_model(8, 3, 4);
   const auto body = prepare_on(model, "cpu", small_grids());
-  const auto& ch = body->tables.children;
+  const auto& ch = body->tables().children;
   // Pairs of random nodes of the same body, leaves and inner nodes alike.
   std::mt19937 rng(8);
   std::vector<int> pairs;
-  for (int i = 0; i < 5000; ++i) pairs.insert(pairs.end(), {int(rng() % body->tables.nnodes), int(rng() % body->tables.nnodes)});
+  for (int i = 0; i < 5000; ++i) pairs.insert(pairs.end(), {int(rng() % body->tables().nnodes), int(rng() % body->tables().nnodes)});
   std::vector<std::vector<int>> expanded;
   for (const std::string& d : available_devices()) {
     std::vector<int> out;
     const auto be = compute::select_backend(d);
-    be->expand_pairs(*be->hold_pair_tables(body->placed, body->placed, ch, ch), pairs, out);
+    be->expand_pairs(*be->hold_pair_tables(body->hierarchy().placed, body->hierarchy().placed, ch, ch), pairs, out);
     expanded.push_back(out);
   }
   for (size_t i = 0; i < pairs.size() / 2; ++i) {

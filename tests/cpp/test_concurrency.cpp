@@ -66,9 +66,9 @@ void run_batch(const std::string& device) {
   for (size_t k = 0; k < total; ++k)
     EXPECT_TRUE(together[k] == serial[k % pairs.size()]) << device << " pair " << k % pairs.size();
   // The placement a body has, set again: nothing changes, nothing is refitted.
-  const compute::Box* boxes = bodies[3]->placed.data();  // a refit would swap in new storage
+  const compute::Box* boxes = bodies[3]->hierarchy().placed.data();  // a refit would swap in new storage
   set_placement(*bodies[3], {1, 0, 0, 0, 1, 0, 0, 0, 1, 0.5, 0.25, 0});
-  EXPECT_EQ(bodies[3]->placed.data(), boxes);
+  EXPECT_EQ(bodies[3]->hierarchy().placed.data(), boxes);
   EXPECT_TRUE(ask(5) == serial[5]);
 }
 

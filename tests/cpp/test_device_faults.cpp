@@ -24,7 +24,7 @@ TEST(DeviceFaults, DefaultDeviceFallsBackWithTheSameAnswers) {
   testing::internal::CaptureStderr();
   const auto da = prepare_on(a, ""), db = prepare_on(b, "");
   const std::string notice = testing::internal::GetCapturedStderr();
-  EXPECT_EQ(da->summary.device, "CPU backend");
+  EXPECT_EQ(da->summary().device, "CPU backend");
   EXPECT_NE(notice.find("using the CPU backend"), std::string::npos) << notice;
   EXPECT_NE(notice.find(std::string(fault) == "build" ? "clBuildProgram" : "clCreateBuffer"), std::string::npos) << notice;
   const auto ca = prepare_on(a, "cpu"), cb = prepare_on(b, "cpu");
@@ -54,7 +54,7 @@ TEST(DeviceFaults, MidQueryFaultFallsBack) {
   const auto shapes = generated_shapes();
   const Model a = brep::model_from_shape(shapes[0].shape), b = brep::model_from_shape(shapes[7].shape);
   const auto da = prepare_on(a, ""), db = prepare_on(b, "");
-  ASSERT_NE(da->summary.device, "CPU backend");  // the fault is in queries only
+  ASSERT_NE(da->summary().device, "CPU backend");  // the fault is in queries only
   const auto ca = prepare_on(a, "cpu"), cb = prepare_on(b, "cpu");
   compute::Motion m{1, 0, 0, 0, 1, 0, 0, 0, 1, 3, 1, 2};
   set_placement(*db, m);
@@ -66,8 +66,8 @@ TEST(DeviceFaults, MidQueryFaultFallsBack) {
   const std::string notice = testing::internal::GetCapturedStderr();
   EXPECT_NE(notice.find("CL_OUT_OF_RESOURCES"), std::string::npos) << notice;
   EXPECT_NE(notice.find("using the CPU backend"), std::string::npos) << notice;
-  EXPECT_EQ(da->summary.device, "CPU backend");
-  EXPECT_EQ(db->summary.device, "CPU backend");
+  EXPECT_EQ(da->summary().device, "CPU backend");
+  EXPECT_EQ(db->summary().device, "CPU backend");
   const DistanceResult y = distance(*ca, *cb);
   EXPECT_EQ(x.lower, y.lower);
   EXPECT_EQ(x.upper, y.upper);

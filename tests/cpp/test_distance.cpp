@@ -74,7 +74,7 @@ gp_Pnt occt_point(const Placed& p, const Witness& w) {
 bool occt_inside(const Placed& p, const Witness& w) {
   TopTools_IndexedMapOfShape faces;
   TopExp::MapShapes(p.shape, TopAbs_FACE, faces);
-  const Face& f = p.body->model.faces[w.face];
+  const Face& f = p.body->model().faces[w.face];
   double deviation = 0;
   for (const TrimLoop& l : f.loops) deviation = std::max(deviation, l.deviation);
   // (s, t) to (u, v): the map's stretch over the face (1 for planes and B-splines).
@@ -93,7 +93,7 @@ void expect_on_edge(const Placed& p, const Witness& w) {
   TopTools_IndexedMapOfShape edges;
   TopExp::MapShapes(p.shape, TopAbs_EDGE, edges);
   const gp_Pnt q = BRepAdaptor_Curve(TopoDS::Edge(edges(w.edge_id))).Value(w.t);
-  EXPECT_LE(dist(w.point, q), 1e-7 * (1 + p.body->model.size)) << "Edge" << w.edge_id;
+  EXPECT_LE(dist(w.point, q), 1e-7 * (1 + p.body->model().size)) << "Edge" << w.edge_id;
 }
 
 // Every certificate check that does not need a closed form.
@@ -110,7 +110,7 @@ void check_result(const std::string& name, const DistanceResult& r, const Placed
   }
   EXPECT_NEAR(norm(r.w1.point - r.w2.point), r.upper, 1e-12 * (1 + r.upper));
   // The witnesses lie on the original faces at the returned (u, v), inside them.
-  const double scale = 1e-9 * (1 + b.body->model.size);
+  const double scale = 1e-9 * (1 + b.body->model().size);
   EXPECT_LE(dist(r.w2.point, occt_point(b, r.w2)), scale);
   EXPECT_TRUE(occt_inside(b, r.w2)) << "Face" << r.w2.face_id << " at (" << r.w2.uv.x << ", " << r.w2.uv.y << ")";
   expect_on_edge(b, r.w2);
@@ -228,19 +228,19 @@ TEST(Distance, FreeformPairsAgainstDenseSampling) {
       // Dense sampling of both bodies' exact surfaces: an upper bound of the true minimum.
       double sampled = INFINITY;
       std::vector<Vec3> pb;
-      for (size_t fi = 0; fi < b.body->model.faces.size(); ++fi)
+      for (size_t fi = 0; fi < b.body->model().faces.size(); ++fi)
         for (int u = 0; u <= 40; ++u)
           for (int v = 0; v <= 40; ++v) {
-            const auto& s = b.body->model.faces[fi].surface;
+            const auto& s = b.body->model().faces[fi].surface;
             const Vec2 st{s.u_min() + (s.u_max() - s.u_min()) * u / 40, s.v_min() + (s.v_max() - s.v_min()) * v / 40};
-            if (inside_trims(b.body->model.faces[fi], st)) pb.push_back(placed_point(*b.body, int(fi), st.x, st.y));
+            if (inside_trims(b.body->model().faces[fi], st)) pb.push_back(placed_point(*b.body, int(fi), st.x, st.y));
           }
-      for (size_t fi = 0; fi < a.body->model.faces.size(); ++fi)
+      for (size_t fi = 0; fi < a.body->model().faces.size(); ++fi)
         for (int u = 0; u <= 40; ++u)
           for (int v = 0; v <= 40; ++v) {
-            const auto& s = a.body->model.faces[fi].surface;
+            const auto& s = a.body->model().faces[fi].surface;
             const Vec2 st{s.u_min() + (s.u_max() - s.u_min()) * u / 40, s.v_min() + (s.v_max() - s.v_min()) * v / 40};
-            if (!inside_trims(a.body->model.faces[fi], st)) continue;
+            if (!inside_trims(a.body->model().faces[fi], st)) continue;
             const Vec3 p = placed_point(*a.body, int(fi), st.x, st.y);
             for (const Vec3& q : pb) sampled = std::min(sampled, norm(p - q));
           }

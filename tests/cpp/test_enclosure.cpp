@@ -28,22 +28,22 @@ Vec3 interpolant(const Vec3& p00, const Vec3& p10, const Vec3& p01, const Vec3& 
 
 Counts check_body(Body& body, int motions, unsigned seed) {
   Counts n;
-  const auto& t = body.tables;
-  const double slack = 1e-12 * (body.model.size > 0 ? body.model.size : 1.0);
+  const auto& t = body.tables();
+  const double slack = 1e-12 * (body.model().size > 0 ? body.model().size : 1.0);
   std::vector<Vec3> samples;
   std::vector<int> sample_node;
   std::vector<char> sample_on_face;
   auto grid = [&](const compute::FaceTable& f, int i, int j) {
-    const double* q = body.points.data() + 3 * (f.grid + i * (f.nv + 1) + j);
+    const double* q = body.grid().points.data() + 3 * (f.grid + i * (f.nv + 1) + j);
     return Vec3{q[0], q[1], q[2]};
   };
   for (size_t fi = 0; fi < t.faces.size(); ++fi) {
     const auto& f = t.faces[fi];
-    const NurbsSurface& s = body.model.faces[fi].surface;
+    const NurbsSurface& s = body.model().faces[fi].surface;
     for (int i = 0; i < f.nu; ++i)
       for (int j = 0; j < f.nv; ++j) {
         const int c = f.cell + i * f.nv + j, node = f.node + i * f.nv + j;
-        if (body.classes[c] == CELL_OUTSIDE) continue;
+        if (body.grid().classes[c] == CELL_OUTSIDE) continue;
         double u0, u1, v0, v1;
         cell_range(body, int(fi), i, j, u0, u1, v0, v1);
         const Vec3 p00 = grid(f, i, j), p10 = grid(f, i + 1, j), p01 = grid(f, i, j + 1), p11 = grid(f, i + 1, j + 1);
@@ -51,16 +51,16 @@ Counts check_body(Body& body, int motions, unsigned seed) {
           for (double b : kLocal) {
             const Vec3 p = evaluate(s, u0 + a * (u1 - u0), v0 + b * (v1 - v0));
             ++n.samples;
-            if (!contains(body.nodes[node], p)) ++n.box;
-            if (norm(p - interpolant(p00, p10, p01, p11, a, b)) > body.k[4 * c + 3] + slack) ++n.triangle;
+            if (!contains(body.hierarchy().nodes[node], p)) ++n.box;
+            if (norm(p - interpolant(p00, p10, p01, p11, a, b)) > body.grid().k[4 * c + 3] + slack) ++n.triangle;
             {
-              const CellDisc& d = body.discs[c];
+              const CellDisc& d = body.hierarchy().discs[c];
               const Vec3 x = p - Vec3{d.m[0], d.m[1], d.m[2]}, nd = unit_normal(d);
               const double along = dot(nd, x);
               if (!(std::fabs(along) <= d.h && norm(x - along * nd) <= d.r)) ++n.disc;
             }
             // The voxel of the point, with the same slack the occupancy used.
-            const auto& g = body.voxel_grid;
+            const auto& g = body.voxels().grid;
             bool listed = false;
             int v[3];
             const double x[3] = {p.x, p.y, p.z};
@@ -68,25 +68,25 @@ Counts check_body(Body& body, int motions, unsigned seed) {
             for (int k = 0; k < 3; ++k) v[k] = std::min(g.dims[k] - 1, int(std::floor((x[k] - g.origin[k]) / g.size[k])));
             if (v[0] >= 0 && v[1] >= 0 && v[2] >= 0 && v[0] < g.dims[0] && v[1] < g.dims[1] && v[2] < g.dims[2]) {
               const int id = (v[0] * g.dims[1] + v[1]) * g.dims[2] + v[2];
-              for (int q = body.voxel_first[id]; q < body.voxel_first[id + 1]; ++q) listed |= body.voxel_faces[q] == int(fi);
+              for (int q = body.voxels().first[id]; q < body.voxels().first[id + 1]; ++q) listed |= body.voxels().faces[q] == int(fi);
             }
             if (!listed) ++n.voxel;
             samples.push_back(p);
             sample_node.push_back(node);
-            sample_on_face.push_back(body.classes[c] == CELL_INSIDE ||
-                                     inside_trims(body.model.faces[fi], {u0 + a * (u1 - u0), v0 + b * (v1 - v0)}));
+            sample_on_face.push_back(body.grid().classes[c] == CELL_INSIDE ||
+                                     inside_trims(body.model().faces[fi], {u0 + a * (u1 - u0), v0 + b * (v1 - v0)}));
           }
       }
   }
   std::mt19937 rng(seed);
   for (int m = 0; m < motions; ++m) {
-    const compute::Motion motion = random_motion(rng, 2 * body.model.size);
+    const compute::Motion motion = random_motion(rng, 2 * body.model().size);
     set_placement(body, motion);
     const BodySide side(body);
-    std::uniform_real_distribution<double> reach(-2 * body.model.size, 2 * body.model.size);
+    std::uniform_real_distribution<double> reach(-2 * body.model().size, 2 * body.model().size);
     for (size_t i = 0; i < samples.size(); ++i) {
       const Vec3 x = moved(motion, samples[i]);
-      if (!contains(body.placed[sample_node[i]], x)) ++(sample_on_face[i] ? n.moved : n.trimmed_away);
+      if (!contains(body.hierarchy().placed[sample_node[i]], x)) ++(sample_on_face[i] ? n.moved : n.trimmed_away);
       // A point near the body, and one a hair off the sample: the gap bounds both from below
       // (over the first motions: the sample's disc is the same in all of them).
       if (m >= 2) continue;
@@ -133,10 +133,10 @@ TEST(Enclosure, ThousandRandomFaces) {
   o.min_cells = 2;
   for (const std::string& device : available_devices()) {
     auto body = prepare_on(random_model(1000, 2026), device, o);
-    ASSERT_EQ(body->model.faces.size(), 1000u);
+    ASSERT_EQ(body->model().faces.size(), 1000u);
     const Counts n = check_body(*body, 20, 2);
     expect_no_violations("random faces on " + device, n);
-    std::printf("  %s: %ld samples over %d cells, 20 motions\n", device.c_str(), n.samples, body->tables.ncells);
+    std::printf("  %s: %ld samples over %d cells, 20 motions\n", device.c_str(), n.samples, body->tables().ncells);
   }
 }
 
@@ -149,7 +149,7 @@ TEST(Enclosure, SharedModels) {
     const Counts n = check_body(*body, 20, 3);
     expect_no_violations(path, n);
     std::printf("  %-60s %8ld samples, %6d cells\n", path.substr(path.find("models/") + 7).c_str(), n.samples,
-                body->tables.ncells);
+                body->tables().ncells);
   }
 }
 

@@ -33,9 +33,9 @@ TEST(NoOpenCL, CpuBackendWithANotice) {
   // The default preparation runs and agrees with the explicit CPU backend.
   const Model m = brep::model_from_shape(generated_shapes()[7].shape);
   const auto a = prepare_on(m, ""), b = prepare_on(m, "cpu");
-  EXPECT_EQ(a->summary.device, "CPU backend");
-  EXPECT_EQ(a->classes, b->classes);
-  EXPECT_EQ(a->points, b->points);
+  EXPECT_EQ(a->summary().device, "CPU backend");
+  EXPECT_EQ(a->grid().classes, b->grid().classes);
+  EXPECT_EQ(a->grid().points, b->grid().points);
 }
 
 }  // namespace clearance::test

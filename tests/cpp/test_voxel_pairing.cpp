@@ -13,9 +13,9 @@ namespace clearance::test {
 namespace {
 // Samples inside the trims of every face, placed.
 std::vector<std::vector<Vec3>> face_samples(const Body& b, int n) {
-  std::vector<std::vector<Vec3>> out(b.model.faces.size());
-  for (size_t fi = 0; fi < b.model.faces.size(); ++fi) {
-    const Face& f = b.model.faces[fi];
+  std::vector<std::vector<Vec3>> out(b.model().faces.size());
+  for (size_t fi = 0; fi < b.model().faces.size(); ++fi) {
+    const Face& f = b.model().faces[fi];
     for (int i = 0; i <= n; ++i)
       for (int j = 0; j <= n; ++j) {
         const Vec2 st{f.surface.u_min() + (f.surface.u_max() - f.surface.u_min()) * i / n,

@@ -50,6 +50,13 @@ class Body;  // defined in cpp/src/prepare/body.h
 // requested device cannot be used.
 std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options = {});
 BodySummary summarize(const Body& body);
+
+// What the OCCT side (cpp/src/brep/) reads of a prepared body, and all it may: its
+// model, its placement, and a box that holds its faces as placed (the union of the
+// placed hierarchy roots, outward-rounded and grown by K; false when it is empty).
+const Model& model_of(const Body& body);
+const std::array<double, 12>& placement_of(const Body& body);
+bool placed_faces_box(const Body& body, Vec3& lo, Vec3& hi);
 // Places the body: x' = R x + t (R row-major in m[0..8], t in m[9..11]); refits its boxes.
 // The placement it already has changes nothing, so queries on one body may run
 // concurrently as long as nobody moves it meanwhile.

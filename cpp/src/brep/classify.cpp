@@ -19,7 +19,6 @@
 #include <algorithm>
 
 #include "brep/prepared_shape.h"
-#include "prepare/body.h"
 
 namespace clearance::brep {
 
@@ -79,10 +78,8 @@ std::vector<TopoDS_Shape> pieces(const TopoDS_Shape& s) {
 // (outward-rounded, grown by K), so it holds the whole shape.
 Bnd_Box hull_of(const PreparedShape& s) {
   Bnd_Box b;
-  for (const FaceGrid& g : s.body->grids) {
-    const compute::Box& r = s.body->placed[g.level_offset.back()];
-    if (!compute::box_is_empty(r)) b.Update(r.lo[0], r.lo[1], r.lo[2], r.hi[0], r.hi[1], r.hi[2]);
-  }
+  Vec3 lo, hi;
+  if (placed_faces_box(*s.body, lo, hi)) b.Update(lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
   return b;
 }
 

@@ -12,9 +12,8 @@
 #include <cmath>
 
 #include "brep/surface_to_nurbs.h"
-#include "prepare/body.h"
 #include "clearance/errors.h"
-#include "query/motion.h"
+#include "compute/motion.h"
 
 namespace clearance::brep {
 
@@ -96,14 +95,14 @@ Face free_edge_face(const TopoDS_Edge& edge, int edge_id, const TopTools_Indexed
 
 void exact_edge_parameter(const PreparedShape& prepared, Witness& w) {
   if (w.face < 0 || w.vertex_id) return;
-  const Face& f = prepared.body->model.faces[w.face];
+  const Face& f = model_of(*prepared.body).faces[w.face];
   if (!f.free_edge || f.param_map.exact) return;
   TopTools_IndexedMapOfShape edges;
   TopExp::MapShapes(prepared.shape, TopAbs_EDGE, edges);
   double first, last;
   const Handle(Geom_Curve) curve = BRep_Tool::Curve(TopoDS::Edge(edges(f.free_edge)), first, last);
   if (curve.IsNull()) return;
-  const auto& m = prepared.body->placement;  // the witness is placed: back to the shape's frame
+  const auto& m = placement_of(*prepared.body);  // the witness is placed: back to the shape's frame
   const Vec3 q = unplace(m, w.point);
   const gp_Pnt local(q.x, q.y, q.z);
   GeomAPI_ProjectPointOnCurve proj(local, curve, first, last);

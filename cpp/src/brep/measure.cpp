@@ -9,7 +9,6 @@
 #include "brep/classify.h"
 #include "brep/free_elements.h"
 #include "brep/witness_check.h"
-#include "prepare/body.h"
 
 namespace clearance::brep {
 

@@ -8,7 +8,6 @@
 #include <gp_Trsf.hxx>
 
 #include "brep/model_from_shape.h"
-#include "prepare/body.h"
 
 namespace clearance::brep {
 
@@ -42,7 +41,7 @@ std::shared_ptr<PreparedShape> prepare_shape(const TopoDS_Shape& shape, const Pr
 }
 
 TopoDS_Shape placed_shape(const PreparedShape& p) {
-  const auto& m = p.body->placement;
+  const auto& m = placement_of(*p.body);
   gp_Trsf t;
   t.SetValues(m[0], m[1], m[2], m[9], m[3], m[4], m[5], m[10], m[6], m[7], m[8], m[11]);
   return p.shape.Moved(TopLoc_Location(t));  // a location, not a copy: placements are rigid

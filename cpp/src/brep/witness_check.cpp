@@ -12,8 +12,7 @@
 #include <TopoDS.hxx>
 #include <cmath>
 
-#include "prepare/body.h"
-#include "query/motion.h"
+#include "compute/motion.h"
 
 namespace clearance::brep {
 
@@ -61,8 +60,8 @@ bool nearest_on_face(const PreparedShape& s, const TopoDS_Face& face, const gp_P
 // Moves w onto its element of s; returns how far it lay from it.
 double settle(const PreparedShape& s, Witness& w) {
   if (w.face < 0) return 0;  // a query point
-  const Face& f = s.body->model.faces[w.face];
-  const compute::Motion& m = s.body->placement;
+  const Face& f = model_of(*s.body).faces[w.face];
+  const compute::Motion& m = placement_of(*s.body);
   const gp_Pnt p = to_local(m, w.point);
   gp_Pnt q = p;
   if (f.free_vertex) {
@@ -82,7 +81,7 @@ double settle(const PreparedShape& s, Witness& w) {
   } else {
     const TopoDS_Face face = TopoDS::Face(s.faces(f.id));
     const Handle(Geom_Surface) surface = BRep_Tool::Surface(face);  // with the face's location
-    const double tol = 1e-9 * std::max(s.body->model.size, 1e-300);
+    const double tol = 1e-9 * std::max(model_of(*s.body).size, 1e-300);
     BRepClass_FaceClassifier in(face, gp_Pnt2d(w.uv.x, w.uv.y), tol);
     if (in.State() == TopAbs_IN || in.State() == TopAbs_ON) {
       q = surface->Value(w.uv.x, w.uv.y);

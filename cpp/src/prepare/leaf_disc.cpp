@@ -14,13 +14,13 @@ Vec3 unit_normal(const CellDisc& d) {
 }
 
 std::vector<CellDisc> cell_discs(const Body& b) {
-  const compute::BodyTables& t = b.tables;
+  const compute::BodyTables& t = b.tables();
   std::vector<CellDisc> out(t.ncells, CellDisc{});
   for (int fi = 0; fi < int(t.faces.size()); ++fi)
     for (int li = 0; li < t.faces[fi].nu * t.faces[fi].nv; ++li) {
       const compute::FaceTable& f = t.faces[fi];
       const int c = f.cell + li;
-      if (b.classes[c] == CELL_OUTSIDE) continue;
+      if (b.grid().classes[c] == CELL_OUTSIDE) continue;
       const std::array<Vec3, 4> p = cell_geometry(b, fi, li).corner;
       CellDisc& d = out[c];
       const Vec3 m = 0.25 * (p[0] + p[1] + p[2] + p[3]);
@@ -38,7 +38,7 @@ std::vector<CellDisc> cell_discs(const Body& b) {
       }
       // K (float, and the motion's rounding on top, as the patches'), the grid points'
       // own rounding, and a hair for this arithmetic.
-      const double grow = double(b.k[4 * c + 3]) * kFloatK + double(f.eval_margin) + 1e-13 * (norm(m) + r);
+      const double grow = double(b.grid().k[4 * c + 3]) * kFloatK + double(f.eval_margin) + 1e-13 * (norm(m) + r);
       const bool finite = std::isfinite(h + r + grow + norm(m));
       d.h = finite ? compute::round_up(h + grow) : INFINITY;
       d.r = finite ? compute::round_up(r + grow) : INFINITY;

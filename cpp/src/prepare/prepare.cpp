@@ -48,80 +48,83 @@ namespace {
 // The boundary cells' pieces inside their trims, clipped once here in the body frame
 // (as the query clips its patches): a refit boxes their points rather than the whole
 // cell (Body::pieces), and each query's patches place them (Body::piece_ends).
-void clip_boundary_cells(Body& b) {
+void clip_boundary_cells(Body& body) {
+  Body::Parts& b = body.parts();
   const auto& t = b.tables;
   std::vector<int> boundary;
   for (int c = 0; c < t.ncells; ++c)
-    if (b.classes[c] == CELL_BOUNDARY) boundary.push_back(c);
+    if (b.grid.classes[c] == CELL_BOUNDARY) boundary.push_back(c);
   std::vector<TrimClip> clips(boundary.size());
   compute::run_chunks(int(boundary.size()), 16, [&](int begin, int end) {
     for (int n = begin; n < end; ++n) {
       const int c = boundary[n];
       const int fi = int(std::upper_bound(t.cell_first.begin(), t.cell_first.end(), c) - t.cell_first.begin()) - 1;
-      const CellGeometry g = cell_geometry(b, fi, c - t.faces[fi].cell);
-      clips[n] = clip_to_trims(b.trims[fi], g.s0, g.s1, g.t0, g.t1, g.corner);
+      const CellGeometry g = cell_geometry(body, fi, c - t.faces[fi].cell);
+      clips[n] = clip_to_trims(b.trims.index[fi], g.s0, g.s1, g.t0, g.t1, g.corner);
     }
   });
-  compute::CellPieces& out = b.pieces;
+  compute::CellPieces& out = b.grid.pieces;
   out = {};
-  b.piece_ends_first.clear();
-  b.piece_ends.clear();
+  b.grid.piece_ends_first.clear();
+  b.grid.piece_ends.clear();
   if (boundary.empty()) return;
   out.first.assign(t.ncells + 1, 0);
   out.grow.assign(t.ncells, 0.0f);
-  b.piece_ends_first.assign(t.ncells + 1, 0);
+  b.grid.piece_ends_first.assign(t.ncells + 1, 0);
   size_t n = 0;
   for (int c = 0; c < t.ncells; ++c) {
     out.first[c] = int(out.points.size() / 3);
-    b.piece_ends_first[c] = int(b.piece_ends.size());
+    b.grid.piece_ends_first[c] = int(b.grid.piece_ends.size());
     if (n == boundary.size() || boundary[n] != c) continue;
     const TrimClip& clip = clips[n++];
     for (const Vec3& p : clip.points) out.points.insert(out.points.end(), {p.x, p.y, p.z});  // none: an empty clip
-    b.piece_ends.insert(b.piece_ends.end(), clip.ends.begin(), clip.ends.end());
+    b.grid.piece_ends.insert(b.grid.piece_ends.end(), clip.ends.begin(), clip.ends.end());
     out.grow[c] = compute::round_up(clip.radius);
   }
   out.first[t.ncells] = int(out.points.size() / 3);
-  b.piece_ends_first[t.ncells] = int(b.piece_ends.size());
+  b.grid.piece_ends_first[t.ncells] = int(b.grid.piece_ends.size());
 }
 
 // The device stages, from the laid-out tables to the resident arrays: all that a
 // change of backend has to redo.
-void run_device_stages(Body& b, std::shared_ptr<compute::Backend> backend) {
+void run_device_stages(Body& body, std::shared_ptr<compute::Backend> backend) {
+  Body::Parts& b = body.parts();
   b.backend = std::move(backend);
   PrepareTimes& times = b.summary.times;
   auto t0 = std::chrono::steady_clock::now();
-  b.backend->grid_points(b.tables, b.points, b.normals);
+  b.backend->grid_points(b.tables, b.grid.points, b.grid.normals);
   times.grid = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  b.backend->classify_cells(b.tables, b.classes);
+  b.backend->classify_cells(b.tables, b.grid.classes);
   times.classify = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  b.backend->leaf_cells(b.tables, b.points, b.classes, b.k, b.nodes);
-  b.discs = cell_discs(b);
+  b.backend->leaf_cells(b.tables, b.grid.points, b.grid.classes, b.grid.k, b.hierarchy.nodes);
+  b.hierarchy.discs = cell_discs(body);
   times.leaves = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  b.backend->build_parents(b.tables, b.nodes);
-  b.tables.children = node_children(b.tables, b.grids, b.classes);
-  b.node_rep = node_representatives(b.model, b.tables, b.grids, b.classes);
+  b.backend->build_parents(b.tables, b.hierarchy.nodes);
+  b.tables.children = node_children(b.tables, b.hierarchy.faces, b.grid.classes);
+  b.hierarchy.node_rep = node_representatives(b.model, b.tables, b.hierarchy.faces, b.grid.classes);
   times.hierarchy = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  fill_voxels(b);
+  b.voxels = fill_voxels(body);
   times.voxels = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  clip_boundary_cells(b);
-  b.resident = b.backend->make_resident(b.tables, b.points, b.classes, b.k, b.pieces);
-  b.backend->refit(b.tables, *b.resident, b.placement, b.placed);
+  clip_boundary_cells(body);
+  b.resident = b.backend->make_resident(b.tables, b.grid.points, b.grid.classes, b.grid.k, b.grid.pieces);
+  b.backend->refit(b.tables, *b.resident, b.placement, b.hierarchy.placed);
   std::vector<int> roots;
-  for (const FaceGrid& g : b.grids)
-    if (!compute::box_is_empty(b.placed[g.level_offset.back()])) roots.push_back(g.level_offset.back());
-  b.face_tree = build_face_tree(roots, b.placed);
+  for (const FaceGrid& g : b.hierarchy.faces)
+    if (!compute::box_is_empty(b.hierarchy.placed[g.level_offset.back()])) roots.push_back(g.level_offset.back());
+  b.hierarchy.face_tree = build_face_tree(roots, b.hierarchy.placed);
   times.resident = seconds_since(t0);
 }
 
 // A face's elementary surface (Face::analytic) lets the query bound a whole face
 // pair at once: a claim a model from elsewhere may get wrong. Every grid point of
 // the face must lie on it, to rounding; a face whose points do not loses the claim.
-void check_analytic(Body& b) {
+void check_analytic(Body& body) {
+  Body::Parts& b = body.parts();
   const compute::Motion identity{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
   const double scale = b.model.size > 0 ? b.model.size : 1.0;
   for (size_t fi = 0; fi < b.model.faces.size(); ++fi) {
@@ -131,7 +134,7 @@ void check_analytic(Body& b) {
     const bool unit_axis = a.kind == Analytic::Kind::sphere || std::fabs(norm(a.axis) - 1) < 1e-12;
     bool on = unit_axis;
     for (int g = f.grid; on && g < f.grid + (f.nu + 1) * (f.nv + 1); ++g) {
-      const Vec3 p{b.points[3 * g], b.points[3 * g + 1], b.points[3 * g + 2]};
+      const Vec3 p{b.grid.points[3 * g], b.grid.points[3 * g + 1], b.grid.points[3 * g + 2]};
       on = point_floor(a, identity, p) <= 1e-9 * (scale + norm(p));
     }
     if (!on) a = Analytic{};
@@ -139,25 +142,26 @@ void check_analytic(Body& b) {
 }
 
 // The counts and memory of a prepared body.
-void summarize_body(Body& b) {
+void summarize_body(Body& body) {
+  Body::Parts& b = body.parts();
   BodySummary& s = b.summary;
   s.faces = int(b.model.faces.size());
   s.cells = b.tables.ncells;
   s.grid_points = b.tables.npoints;
   s.nodes = b.tables.nnodes;
   for (int c = 0; c < b.tables.ncells; ++c) {
-    s.inside_cells += b.classes[c] == CELL_INSIDE;
-    s.boundary_cells += b.classes[c] == CELL_BOUNDARY;
-    s.outside_cells += b.classes[c] == CELL_OUTSIDE;
-    if (b.classes[c] != CELL_OUTSIDE) s.max_k_dist = std::max(s.max_k_dist, double(b.k[4 * c + 3]));
+    s.inside_cells += b.grid.classes[c] == CELL_INSIDE;
+    s.boundary_cells += b.grid.classes[c] == CELL_BOUNDARY;
+    s.outside_cells += b.grid.classes[c] == CELL_OUTSIDE;
+    if (b.grid.classes[c] != CELL_OUTSIDE) s.max_k_dist = std::max(s.max_k_dist, double(b.grid.k[4 * c + 3]));
   }
-  for (size_t v = 0; v + 1 < b.voxel_first.size(); ++v) s.occupied_voxels += b.voxel_first[v + 1] > b.voxel_first[v];
+  for (size_t v = 0; v + 1 < b.voxels.first.size(); ++v) s.occupied_voxels += b.voxels.first[v + 1] > b.voxels.first[v];
   const auto& t = b.tables;
-  s.memory_bytes = bytes(b.points) + bytes(b.normals) + bytes(b.classes) + bytes(b.k) + bytes(b.discs) + bytes(b.nodes) +
-                   bytes(b.placed) + bytes(t.children) + bytes(t.knots) + bytes(t.poles) + bytes(t.lines) +
-                   bytes(t.segs) + bytes(t.span_bounds) + bytes(t.faces) + bytes(b.voxel_first) + bytes(b.voxel_faces) +
-                   bytes(b.pieces.first) + bytes(b.pieces.points) + bytes(b.pieces.grow) + bytes(b.piece_ends_first) +
-                   bytes(b.piece_ends) + bytes(b.face_tree.children) + bytes(b.face_tree.root) + bytes(b.face_tree.boxes);
+  s.memory_bytes = bytes(b.grid.points) + bytes(b.grid.normals) + bytes(b.grid.classes) + bytes(b.grid.k) + bytes(b.hierarchy.discs) + bytes(b.hierarchy.nodes) +
+                   bytes(b.hierarchy.placed) + bytes(t.children) + bytes(t.knots) + bytes(t.poles) + bytes(t.lines) +
+                   bytes(t.segs) + bytes(t.span_bounds) + bytes(t.faces) + bytes(b.voxels.first) + bytes(b.voxels.faces) +
+                   bytes(b.grid.pieces.first) + bytes(b.grid.pieces.points) + bytes(b.grid.pieces.grow) + bytes(b.grid.piece_ends_first) +
+                   bytes(b.grid.piece_ends) + bytes(b.hierarchy.face_tree.children) + bytes(b.hierarchy.face_tree.root) + bytes(b.hierarchy.face_tree.boxes);
   s.device = b.backend->name();
 }
 
@@ -196,10 +200,11 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
   }
   const auto t_start = std::chrono::steady_clock::now();
   auto body = std::make_shared<Body>();
-  body->options = options;
+  Body::Parts& b = body->parts();
+  b.options = options;
   auto backend = compute::select_backend(options.device);
   const size_t budget = budget_from_env(options.memory_budget);
-  PrepareTimes& times = body->summary.times;
+  PrepareTimes& times = b.summary.times;
   // Plan: relax the target until the body fits the budget.
   auto t0 = std::chrono::steady_clock::now();
   const double scale = model.size > 0 ? model.size : 1.0;
@@ -220,15 +225,15 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
     target *= 4;  // halves the cell size needed per direction
     extent *= 2;
   }
-  body->model = std::move(model);
-  for (const Face& f : body->model.faces) body->allowance = std::max(body->allowance, f.allowance);
-  lay_out_body(body->model, plans, body->tables, body->grids);
-  for (const Face& f : body->model.faces) {
-    body->trims.emplace_back(trim_segments(f));
-    std::array<double, 4>& d = body->domains.emplace_back();
+  b.model = std::move(model);
+  for (const Face& f : b.model.faces) b.allowance = std::max(b.allowance, f.allowance);
+  lay_out_body(b.model, plans, b.tables, b.hierarchy.faces);
+  for (const Face& f : b.model.faces) {
+    b.trims.index.emplace_back(trim_segments(f));
+    std::array<double, 4>& d = b.trims.domains.emplace_back();
     face_domain(f, d[0], d[1], d[2], d[3]);
   }
-  body->summary.deviation_target = target;
+  b.summary.deviation_target = target;
   times.plan = seconds_since(t0);
 
   compute::retry_on_cpu([&] { run_device_stages(*body, backend); }, [&](const std::string& why) {
@@ -242,23 +247,38 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
   return body;
 }
 
-bool fall_back_to_cpu(Body& body, const std::string& why) {
+bool fall_back_to_cpu(Body& body_, const std::string& why) {
+  Body::Parts& body = body_.parts();
   if (!body.options.device.empty()) return false;
   if (body.backend->kind() == BackendKind::cpu) return true;
   auto cpu = compute::fall_back_to_cpu_backend(why);
-  auto resident = cpu->make_resident(body.tables, body.points, body.classes, body.k, body.pieces);  // before anything changes
+  auto resident = cpu->make_resident(body.tables, body.grid.points, body.grid.classes, body.grid.k, body.grid.pieces);  // before anything changes
   body.backend = std::move(cpu);
   body.resident = std::move(resident);
   body.summary.device = body.backend->name();
   return true;
 }
 
-BodySummary summarize(const Body& body) { return body.summary; }
+BodySummary summarize(const Body& body) { return body.summary(); }
 
-void set_placement(Body& body, const std::array<double, 12>& motion) {
+const Model& model_of(const Body& body) { return body.model(); }
+
+const std::array<double, 12>& placement_of(const Body& body) { return body.placement(); }
+
+bool placed_faces_box(const Body& body, Vec3& lo, Vec3& hi) {
+  compute::Box all = compute::empty_box();
+  for (const FaceGrid& g : body.hierarchy().faces) all = compute::box_union(all, body.hierarchy().placed[g.level_offset.back()]);
+  if (compute::box_is_empty(all)) return false;
+  lo = {all.lo[0], all.lo[1], all.lo[2]};
+  hi = {all.hi[0], all.hi[1], all.hi[2]};
+  return true;
+}
+
+void set_placement(Body& placed_body, const std::array<double, 12>& motion) {
+  Body::Parts& body = placed_body.parts();
   // Where it already is, the body is left untouched: no refit, and no write that a
   // query running on it from another thread could see (a batch of pairs shares bodies).
-  if (motion == body.placement && !body.placed.empty()) return;
+  if (motion == body.placement && !body.hierarchy.placed.empty()) return;
   // A placement is a rigid motion: finite, and R orthonormal with det +1 (to rounding).
   for (double x : motion)
     if (!std::isfinite(x)) throw InputError("the placement has a NaN or infinite number");
@@ -284,14 +304,14 @@ void set_placement(Body& body, const std::array<double, 12>& motion) {
   constexpr int kDeviceMinRefitCells = 1 << 20;
   const std::shared_ptr<compute::Backend> host = compute::host_backend();
   if (body.tables.ncells < kDeviceMinRefitCells && body.backend != host) {
-    host->refit(body.tables, *host->make_resident(body.tables, body.points, body.classes, body.k, body.pieces), motion,
+    host->refit(body.tables, *host->make_resident(body.tables, body.grid.points, body.grid.classes, body.grid.k, body.grid.pieces), motion,
                 placed);
   } else {
     compute::retry_on_cpu([&] { body.backend->refit(body.tables, *body.resident, motion, placed); },
-                          [&](const std::string& why) { return fall_back_to_cpu(body, why); });
+                          [&](const std::string& why) { return fall_back_to_cpu(placed_body, why); });
   }
-  body.placed.swap(placed);
-  refit_face_tree(body.face_tree, body.placed);
+  body.hierarchy.placed.swap(placed);
+  refit_face_tree(body.hierarchy.face_tree, body.hierarchy.placed);
   body.placement = motion;
 }
 

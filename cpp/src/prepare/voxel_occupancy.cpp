@@ -4,24 +4,24 @@
 
 namespace clearance {
 
-void fill_voxels(Body& body) {
+VoxelIndex fill_voxels(const Body& body) {
   using compute::Box;
-  const auto& t = body.tables;
+  VoxelIndex out;
+  const auto& t = body.tables();
   // Kept leaves and the face of each.
   std::vector<int> leaves, face_of_leaf;
   Box all = compute::empty_box();
   for (size_t fi = 0; fi < t.faces.size(); ++fi) {
     const auto& f = t.faces[fi];
     for (int c = 0; c < f.nu * f.nv; ++c)
-      if (body.classes[f.cell + c] != CELL_OUTSIDE) {
+      if (body.grid().classes[f.cell + c] != CELL_OUTSIDE) {
         leaves.push_back(f.node + c);
         face_of_leaf.push_back(int(fi));
-        all = compute::box_union(all, body.nodes[f.node + c]);
+        all = compute::box_union(all, body.hierarchy().nodes[f.node + c]);
       }
   }
-  compute::VoxelGrid& g = body.voxel_grid;
-  g = {};
-  const int n = std::max(1, body.options.voxels);
+  compute::VoxelGrid& g = out.grid;
+  const int n = std::max(1, body.options().voxels);
   for (int k = 0; k < 3; ++k) {
     g.dims[k] = n;
     const float lo = compute::box_is_empty(all) ? 0.0f : all.lo[k];
@@ -30,7 +30,7 @@ void fill_voxels(Body& body) {
     g.size[k] = std::max((hi - lo) / n, std::max(1e-30f, std::fabs(lo) * 1e-6f));  // flat bodies keep a positive size
   }
   std::vector<int> ranges;
-  body.backend->voxel_ranges(body.nodes, leaves, g, ranges);
+  body.backend()->voxel_ranges(body.hierarchy().nodes, leaves, g, ranges);
 
   // Each face's voxels as the union of its leaves' ranges: a 3D difference array
   // over the face's own box of voxels (8 corner updates per leaf, then prefix
@@ -72,14 +72,15 @@ void fill_voxels(Body& body) {
           if (v > 0) face_voxels[face].push_back(((x + lo[0]) * n + y + lo[1]) * n + z + lo[2]);
         }
   }
-  body.voxel_first.assign(size_t(n) * n * n + 1, 0);
+  out.first.assign(size_t(n) * n * n + 1, 0);
   for (const auto& fv : face_voxels)
-    for (int v : fv) ++body.voxel_first[v + 1];
-  for (size_t v = 1; v < body.voxel_first.size(); ++v) body.voxel_first[v] += body.voxel_first[v - 1];
-  body.voxel_faces.assign(body.voxel_first.back(), 0);
-  std::vector<int> fill(body.voxel_first.begin(), body.voxel_first.end() - 1);
+    for (int v : fv) ++out.first[v + 1];
+  for (size_t v = 1; v < out.first.size(); ++v) out.first[v] += out.first[v - 1];
+  out.faces.assign(out.first.back(), 0);
+  std::vector<int> fill(out.first.begin(), out.first.end() - 1);
   for (size_t f = 0; f < face_voxels.size(); ++f)  // faces in order: each voxel's list comes sorted
-    for (int v : face_voxels[f]) body.voxel_faces[fill[v]++] = int(f);
+    for (int v : face_voxels[f]) out.faces[fill[v]++] = int(f);
+  return out;
 }
 
 }  // namespace clearance

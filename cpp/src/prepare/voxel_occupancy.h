@@ -7,6 +7,6 @@
 
 namespace clearance {
 
-void fill_voxels(Body& body);
+VoxelIndex fill_voxels(const Body& body);
 
 }  // namespace clearance

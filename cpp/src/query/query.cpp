@@ -60,7 +60,7 @@ QueryContext::QueryContext(const Side& a, const Side& b, const DistanceRequest& 
     : A(a),
       B(b),
       req(request),
-      backend(any_body(a, b).backend),
+      backend(any_body(a, b).backend()),
       host(compute::host_backend()),
       size(scene_size(a, b)),
       magnitude(scene_magnitude(a, b)),

@@ -5,7 +5,7 @@
 
 #include "clearance/errors.h"
 #include "clearance/trims.h"
-#include "query/motion.h"
+#include "compute/motion.h"
 
 namespace clearance {
 
@@ -24,55 +24,55 @@ Box Side::world_box() const {
 // --- a body ---
 
 int BodySide::face_of_node(int n) const {
-  int lo = 0, hi = int(b_.grids.size()) - 1;
+  int lo = 0, hi = int(b_.hierarchy().faces.size()) - 1;
   while (lo < hi) {
     const int mid = (lo + hi + 1) / 2;
-    if (b_.tables.faces[mid].node <= n) lo = mid; else hi = mid - 1;
+    if (b_.tables().faces[mid].node <= n) lo = mid; else hi = mid - 1;
   }
   return lo;
 }
 
 bool BodySide::rep(int n, Vec3& out, int& face, Vec2& st) const {
   if (!rep_point(n, out)) return false;
-  const int g = b_.node_rep[n];
-  const auto& gf = b_.tables.grid_first;
+  const int g = b_.hierarchy().node_rep[n];
+  const auto& gf = b_.tables().grid_first;
   face = int(std::upper_bound(gf.begin(), gf.end(), g) - gf.begin()) - 1;
-  const auto& f = b_.tables.faces[face];
+  const auto& f = b_.tables().faces[face];
   const int li = g - f.grid;
-  st = {b_.tables.lines[f.lines_u + li / (f.nv + 1)], b_.tables.lines[f.lines_v + li % (f.nv + 1)]};
+  st = {b_.tables().lines[f.lines_u + li / (f.nv + 1)], b_.tables().lines[f.lines_v + li % (f.nv + 1)]};
   return true;
 }
 
 Patch BodySide::leaf_patch(int n) const {
   Patch p;
   p.face = face_of_node(n);
-  const auto& f = b_.tables.faces[p.face];
+  const auto& f = b_.tables().faces[p.face];
   const int li = n - f.node, c = f.cell + li;
   const CellGeometry g = cell_geometry(b_, p.face, li);
   p.s0 = g.s0; p.s1 = g.s1; p.t0 = g.t0; p.t1 = g.t1;
-  for (int k = 0; k < 4; ++k) p.corner[k] = place(b_.placement, g.corner[k]);
-  p.k = b_.k[4 * c + 3] * kFloatK;
-  p.k_axis = kFloatK * Vec3{b_.k[4 * c], b_.k[4 * c + 1], b_.k[4 * c + 2]};
-  p.frame = &b_.placement;
-  p.inside = b_.classes[c] == CELL_INSIDE;
+  for (int k = 0; k < 4; ++k) p.corner[k] = place(b_.placement(), g.corner[k]);
+  p.k = b_.grid().k[4 * c + 3] * kFloatK;
+  p.k_axis = kFloatK * Vec3{b_.grid().k[4 * c], b_.grid().k[4 * c + 1], b_.grid().k[4 * c + 2]};
+  p.frame = &b_.placement();
+  p.inside = b_.grid().classes[c] == CELL_INSIDE;
   // A boundary cell's pieces, clipped at preparation, placed (an empty clip makes every
   // bound of the patch infinite).
-  if (b_.classes[c] == CELL_BOUNDARY && !b_.pieces.first.empty()) {
+  if (b_.grid().classes[c] == CELL_BOUNDARY && !b_.grid().pieces.first.empty()) {
     auto clip = std::make_shared<TrimClip>();
-    const double* q = b_.pieces.points.data();
-    for (int k = b_.pieces.first[c]; k < b_.pieces.first[c + 1]; ++k)
-      clip->points.push_back(place(b_.placement, {q[3 * k], q[3 * k + 1], q[3 * k + 2]}));
-    clip->ends.assign(b_.piece_ends.begin() + b_.piece_ends_first[c], b_.piece_ends.begin() + b_.piece_ends_first[c + 1]);
-    clip->radius = b_.pieces.grow[c];
+    const double* q = b_.grid().pieces.points.data();
+    for (int k = b_.grid().pieces.first[c]; k < b_.grid().pieces.first[c + 1]; ++k)
+      clip->points.push_back(place(b_.placement(), {q[3 * k], q[3 * k + 1], q[3 * k + 2]}));
+    clip->ends.assign(b_.grid().piece_ends.begin() + b_.grid().piece_ends_first[c], b_.grid().piece_ends.begin() + b_.grid().piece_ends_first[c + 1]);
+    clip->radius = b_.grid().pieces.grow[c];
     p.clip = std::move(clip);
   }
   return p;
 }
 
 PlacedDisc BodySide::leaf_disc(int n) const {
-  const auto& f = b_.tables.faces[face_of_node(n)];
-  const CellDisc& d = b_.discs[f.cell + n - f.node];
-  return {place(b_.placement, {d.m[0], d.m[1], d.m[2]}), unit_normal(d), d.h, d.r, &b_.placement};
+  const auto& f = b_.tables().faces[face_of_node(n)];
+  const CellDisc& d = b_.hierarchy().discs[f.cell + n - f.node];
+  return {place(b_.placement(), {d.m[0], d.m[1], d.m[2]}), unit_normal(d), d.h, d.r, &b_.placement()};
 }
 
 int BodySide::corners_on_face(Patch& p) const {
@@ -80,18 +80,18 @@ int BodySide::corners_on_face(Patch& p) const {
   int bits = 0;
   for (int k = 0; k < 4; ++k) {
     const Vec2 st{k % 2 ? p.s1 : p.s0, k / 2 ? p.t1 : p.t0};
-    if (p.inside || on_face(b_.model.faces[p.face], b_.trims[p.face], st)) bits |= 1 << k;
+    if (p.inside || on_face(b_.model().faces[p.face], b_.trims().index[p.face], st)) bits |= 1 << k;
   }
   return p.corners_on_face = bits;
 }
 
 std::vector<Box> BodySide::left_out_boxes() const {
   std::vector<Box> out;
-  for (const ElementIssue& e : b_.model.failed) {
+  for (const ElementIssue& e : b_.model().failed) {
     Box b = compute::empty_box();
     for (int c = 0; c < 8; ++c) {
       const Vec3 p{c & 1 ? e.hi.x : e.lo.x, c & 2 ? e.hi.y : e.lo.y, c & 4 ? e.hi.z : e.lo.z};
-      const Vec3 placed = place(b_.placement, p);
+      const Vec3 placed = place(b_.placement(), p);
       const double q[3] = {placed.x, placed.y, placed.z};
       for (int k = 0; k < 3; ++k) {
         // An unknown (infinite) box, or one the motion rounds: grown by a relative hair.
@@ -107,7 +107,7 @@ std::vector<Box> BodySide::left_out_boxes() const {
 }
 
 bool BodySide::has_analytic() const {
-  for (const Face& f : b_.model.faces)
+  for (const Face& f : b_.model().faces)
     if (f.analytic.kind != Analytic::Kind::none) return true;
   return false;
 }
@@ -118,8 +118,8 @@ Witness BodySide::witness(int face, Vec2 st, Vec3 point) const {
   w.point = point;
   w.st = st;
   if (face >= 0) {
-    w.face_id = b_.model.faces[face].id;
-    w.uv = b_.model.faces[face].param_map.to_original(st);
+    w.face_id = b_.model().faces[face].id;
+    w.uv = b_.model().faces[face].param_map.to_original(st);
   }
   return w;
 }
@@ -130,7 +130,7 @@ Witness BodySide::witness(int face, Vec2 st, Vec3 point) const {
 // on a free vertex, the vertex.
 void BodySide::name_element(Witness& w) const {
   if (w.face < 0) return;
-  const Face& f = b_.model.faces[w.face];
+  const Face& f = b_.model().faces[w.face];
   // Per direction: the two parameters' ranges may differ by orders of magnitude.
   const NurbsSurface& ns = f.surface;
   const double eps_s = 1e-12 * (std::fabs(w.st.x) + ns.u_max() - ns.u_min());

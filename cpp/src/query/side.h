@@ -8,7 +8,7 @@
 
 #include "clearance/distance.h"
 #include "prepare/body.h"
-#include "query/motion.h"
+#include "compute/motion.h"
 #include "query/refinement/patch.h"
 
 namespace clearance {
@@ -67,15 +67,15 @@ class BodySide final : public Side {
  public:
   explicit BodySide(const Body& body) : b_(body) {}
   const Body* body() const override { return &b_; }
-  const std::vector<compute::Box>& boxes() const override { return b_.placed; }
-  const std::vector<int>& children() const override { return b_.tables.children; }
-  const FaceTree& face_tree() const override { return b_.face_tree; }
+  const std::vector<compute::Box>& boxes() const override { return b_.hierarchy().placed; }
+  const std::vector<int>& children() const override { return b_.tables().children; }
+  const FaceTree& face_tree() const override { return b_.hierarchy().face_tree; }
   int face_of_node(int n) const override;
   bool rep(int n, Vec3& out, int& face, Vec2& st) const override;
   bool rep_point(int n, Vec3& out) const override {
-    const int g = b_.node_rep[n];
+    const int g = b_.hierarchy().node_rep[n];
     if (g < 0) return false;
-    out = place(b_.placement, {b_.points[3 * g], b_.points[3 * g + 1], b_.points[3 * g + 2]});
+    out = place(b_.placement(), {b_.grid().points[3 * g], b_.grid().points[3 * g + 1], b_.grid().points[3 * g + 2]});
     return true;
   }
   Patch leaf_patch(int n) const override;
@@ -83,7 +83,7 @@ class BodySide final : public Side {
   bool can_split() const override { return true; }
   int split(const Patch& p, Patch out[4]) const override { return split_patch(b_, p, out); }
   int corners_on_face(Patch& p) const override;
-  double allowance() const override { return b_.allowance; }
+  double allowance() const override { return b_.allowance(); }
   std::vector<compute::Box> left_out_boxes() const override;
   bool has_analytic() const override;
   Witness witness(int face, Vec2 st, Vec3 point) const override;

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "clearance/nurbs.h"
-#include "query/motion.h"
+#include "compute/motion.h"
 #include "query/bounds/triangle_distance.h"
 
 namespace clearance {

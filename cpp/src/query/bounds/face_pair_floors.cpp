@@ -17,13 +17,13 @@ double FacePairFloors::operator()(int fa, int fb, double needed) {
     int face;
     Vec2 st;
     point.rep(0, p, face, st);  // the point's one node holds the point
-    return point_floor(s.body()->model.faces[fa < 0 ? fb : fa].analytic, s.body()->placement, p) - margin_;
+    return point_floor(s.body()->model().faces[fa < 0 ? fb : fa].analytic, s.body()->placement(), p) - margin_;
   }
-  const long key = long(fa) * long(B.body()->model.faces.size()) + fb;
+  const long key = long(fa) * long(B.body()->model().faces.size()) + fb;
   auto it = cache_.find(key);
   if (it != cache_.end() && needed >= it->second.skipped_at) return it->second.value;
-  const Face &x = A.body()->model.faces[fa], &y = B.body()->model.faces[fb];
-  const auto &ma = A.body()->placement, &mb = B.body()->placement;
+  const Face &x = A.body()->model().faces[fa], &y = B.body()->model().faces[fb];
+  const auto &ma = A.body()->placement(), &mb = B.body()->placement();
   bool skipped = false;
   const double f = std::max({continuum_floor(x.analytic, ma, y.analytic, mb, size_, magnitude_),
                              region_floor(x, ma, y.analytic, mb, size_, magnitude_, needed, &skipped),

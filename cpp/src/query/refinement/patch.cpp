@@ -5,17 +5,17 @@
 #include <vector>
 
 #include "query/bounds/continuum.h"
-#include "query/motion.h"
+#include "compute/motion.h"
 
 namespace clearance {
 
 Vec3 placed_point(const Body& b, int fi, double s, double t) {
-  return place(b.placement, evaluate(b.model.faces[fi].surface, s, t));
+  return place(b.placement(), evaluate(b.model().faces[fi].surface, s, t));
 }
 
 bool clip_patch(const Body& body, Patch& p) {
   if (p.inside || p.face < 0) return true;
-  p.clip = std::make_shared<const TrimClip>(clip_to_trims(body.trims[p.face], p.s0, p.s1, p.t0, p.t1, p.corner));
+  p.clip = std::make_shared<const TrimClip>(clip_to_trims(body.trims().index[p.face], p.s0, p.s1, p.t0, p.t1, p.corner));
   return !p.clip->empty();
 }
 
@@ -58,7 +58,7 @@ void append_record(const Patch& p, compute::PatchSet& set) {
 std::vector<compute::SurfaceRecord> surface_records(const Body* b) {
   std::vector<compute::SurfaceRecord> out;
   if (b)
-    for (const Face& f : b->model.faces) out.push_back(surface_record(f.analytic, b->placement));
+    for (const Face& f : b->model().faces) out.push_back(surface_record(f.analytic, b->placement()));
   return out;
 }
 
@@ -80,11 +80,11 @@ int split_patch(const Body& body, const Patch& p, Patch out[4]) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       if ((i == 1 || j == 1)) g[i][j] = placed_point(body, p.face, ss[i], ts[j]);
-  const compute::FaceTable& f = body.tables.faces[p.face];
+  const compute::FaceTable& f = body.tables().faces[p.face];
   // A free edge does not change along t, a free vertex not at all (brep/free_elements.h):
   // halving those directions would only copy the patch. K still scales with the
   // square of the halved direction.
-  const Face& face = body.model.faces[p.face];
+  const Face& face = body.model().faces[p.face];
   const int ns = face.free_vertex ? 1 : 2, nt = face.free_vertex || face.free_edge ? 1 : 2;
   const int step_s = 2 / ns, step_t = 2 / nt;
   int n = 0;
@@ -99,14 +99,14 @@ int split_patch(const Body& body, const Patch& p, Patch out[4]) {
       // worst of them, its quarters only their own), whichever is smaller: both hold.
       const double shrink = ns * nt > 1 ? 0.25 : 1.0;
       float own[4];
-      compute::cell_deviation(f, body.tables.lines.data(), body.tables.span_bounds.data(), q.s0, q.s1, q.t0, q.t1, own);
+      compute::cell_deviation(f, body.tables().lines.data(), body.tables().span_bounds.data(), q.s0, q.s1, q.t0, q.t1, own);
       q.k = std::min(p.k * shrink, own[3] * kFloatK);
       q.k_axis = {std::min(shrink * p.k_axis.x, own[0] * kFloatK), std::min(shrink * p.k_axis.y, own[1] * kFloatK),
                   std::min(shrink * p.k_axis.z, own[2] * kFloatK)};
       q.frame = p.frame;
       q.inside = p.inside;
       if (!q.inside) {
-        const int cls = compute::classify_cell(f, body.tables.segs.data(), q.s0, q.s1, q.t0, q.t1);
+        const int cls = compute::classify_cell(f, body.tables().segs.data(), q.s0, q.s1, q.t0, q.t1);
         if (cls == CELL_OUTSIDE) continue;
         q.inside = cls == CELL_INSIDE;
         if (!clip_patch(body, q)) continue;  // in the trims' band, yet no point of the face

@@ -123,8 +123,8 @@ size_t Refinement::bound_on_backend(const std::vector<int>& pairs, const std::ve
   compute::PatchPairArgs args{};
   const Body *a = q_.ctx.A.body(), *b = q_.ctx.B.body();
   for (int k = 0; k < 9; ++k) {
-    args.frame_a[k] = a ? a->placement[k] : 0.0;
-    args.frame_b[k] = b ? b->placement[k] : 0.0;
+    args.frame_a[k] = a ? a->placement()[k] : 0.0;
+    args.frame_b[k] = b ? b->placement()[k] : 0.0;
   }
   args.margin = q_.ctx.margin;
   args.cutoff = q_.cutoff();

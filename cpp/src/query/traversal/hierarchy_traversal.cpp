@@ -98,7 +98,7 @@ class HierarchyTraversal final : public PairTraversal {
   }
 
  private:
-  long pair_key(int fa, int fb) const { return long(fa) * long(q_.ctx.B.body()->model.faces.size()) + fb; }
+  long pair_key(int fa, int fb) const { return long(fa) * long(q_.ctx.B.body()->model().faces.size()) + fb; }
 
   Query& q_;
   TraversalOutcome& out_;
@@ -128,8 +128,8 @@ std::vector<int> root_pairs(Query& q) {
   q.best.offer_reps(pairs, nullptr);
   pairs.clear();
   for (const auto& [fa, fb] : candidate_face_pairs(*a, *b, q.cutoff(), kVoxelPairCap)) {
-    const int x = a->grids[fa].level_offset.back(), y = b->grids[fb].level_offset.back();
-    if (!compute::box_is_empty(a->placed[x]) && !compute::box_is_empty(b->placed[y])) pairs.insert(pairs.end(), {x, y});
+    const int x = a->hierarchy().faces[fa].level_offset.back(), y = b->hierarchy().faces[fb].level_offset.back();
+    if (!compute::box_is_empty(a->hierarchy().placed[x]) && !compute::box_is_empty(b->hierarchy().placed[y])) pairs.insert(pairs.end(), {x, y});
   }
   q.stats.t_voxels = std::chrono::duration<double>(QueryContext::Clock::now() - tv).count();
   return pairs;

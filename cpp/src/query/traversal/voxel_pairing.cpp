@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "query/motion.h"
+#include "compute/motion.h"
 #include "query/traversal/traversal.h"
 
 namespace clearance {
@@ -47,7 +47,7 @@ struct Pyramid {
 };
 
 Box placed_cube(const Body& b, const double lo[3], const double hi[3]) {
-  const auto& m = b.placement;
+  const auto& m = b.placement();
   Box out = compute::empty_box();
   for (int c = 0; c < 8; ++c) {
     const Vec3 q = place(m, {c & 1 ? hi[0] : lo[0], c & 2 ? hi[1] : lo[1], c & 4 ? hi[2] : lo[2]});
@@ -64,11 +64,11 @@ Box placed_cube(const Body& b, const double lo[3], const double hi[3]) {
 
 Pyramid build(const Body& b) {
   Pyramid p;
-  const auto& g = b.voxel_grid;
+  const auto& g = b.voxels().grid;
   std::array<int, 3> d{g.dims[0], g.dims[1], g.dims[2]};
   std::vector<std::vector<char>> occupied;
   occupied.emplace_back(size_t(d[0]) * d[1] * d[2]);
-  for (size_t v = 0; v + 1 < b.voxel_first.size(); ++v) occupied[0][v] = b.voxel_first[v + 1] > b.voxel_first[v];
+  for (size_t v = 0; v + 1 < b.voxels().first.size(); ++v) occupied[0][v] = b.voxels().first[v + 1] > b.voxels().first[v];
   int span = 1, total = 0;
   for (;;) {
     p.dims.push_back(d);
@@ -159,16 +159,16 @@ class VoxelTraversal final : public PairTraversal {
 
 std::vector<std::pair<int, int>> candidate_face_pairs(const Body& a, const Body& b, double upper, long max_pairs) {
   std::vector<std::pair<int, int>> all;
-  for (int i = 0; i < int(a.model.faces.size()); ++i)
-    for (int j = 0; j < int(b.model.faces.size()); ++j) all.push_back({i, j});
+  for (int i = 0; i < int(a.model().faces.size()); ++i)
+    for (int j = 0; j < int(b.model().faces.size()); ++j) all.push_back({i, j});
   const Pyramid pa = build(a), pb = build(b);
   VoxelTraversal t(pa, pb, upper, max_pairs);
   traverse(t, {pa.top(), pb.top()});
   if (t.gave_up || long(t.finest.size()) > max_pairs) return all;
   std::vector<std::pair<int, int>> out;
   for (const auto& [va, vb] : t.finest)
-    for (int p = a.voxel_first[va]; p < a.voxel_first[va + 1]; ++p)
-      for (int q = b.voxel_first[vb]; q < b.voxel_first[vb + 1]; ++q) out.push_back({a.voxel_faces[p], b.voxel_faces[q]});
+    for (int p = a.voxels().first[va]; p < a.voxels().first[va + 1]; ++p)
+      for (int q = b.voxels().first[vb]; q < b.voxels().first[vb + 1]; ++q) out.push_back({a.voxels().faces[p], b.voxels().faces[q]});
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;

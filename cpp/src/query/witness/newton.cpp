@@ -6,7 +6,7 @@
 
 #include "clearance/trims.h"
 #include "prepare/grid_plan.h"
-#include "query/motion.h"
+#include "compute/motion.h"
 #include "query/refinement/patch.h"
 
 namespace clearance {
@@ -19,8 +19,8 @@ struct Eval {
 
 Eval eval(const PolishPoint& q) {
   if (!q.body) return {q.point, {}, {}, {}, {}, {}};
-  const SurfaceDerivatives d = evaluate_derivatives(q.body->model.faces[q.face].surface, q.st.x, q.st.y);
-  const auto& m = q.body->placement;
+  const SurfaceDerivatives d = evaluate_derivatives(q.body->model().faces[q.face].surface, q.st.x, q.st.y);
+  const auto& m = q.body->placement();
   return {place(m, d.p), rotate(m, d.du), rotate(m, d.dv),
           rotate(m, d.duu), rotate(m, d.duv), rotate(m, d.dvv)};
 }
@@ -28,7 +28,7 @@ Eval eval(const PolishPoint& q) {
 // Where Newton may take q: its face's trim box (face_domain, made once per body) within
 // q's own region, as s0, s1, t0, t1.
 std::array<double, 4> box_of(const PolishPoint& q) {
-  const auto& d = q.body->domains[q.face];
+  const auto& d = q.body->trims().domains[q.face];
   const double s0 = std::max(d[0], q.s0), s1 = std::min(d[1], q.s1), t0 = std::max(d[2], q.t0), t1 = std::min(d[3], q.t1);
   return {s0, std::max(s0, s1), t0, std::max(t0, t1)};
 }
@@ -142,7 +142,7 @@ double polish_pair(PolishPoint& a, PolishPoint& b, int iterations) {
 
 namespace {
 
-bool on_its_face(const PolishPoint& q) { return !q.body || on_face(q.body->model.faces[q.face], q.body->trims[q.face], q.st); }
+bool on_its_face(const PolishPoint& q) { return !q.body || on_face(q.body->model().faces[q.face], q.body->trims().index[q.face], q.st); }
 
 // Moves `off` onto its face's boundary, to the point nearest `other`, near where it left
 // the face: from the trim polygon's segment nearest to it in (s, t), along the polygon
@@ -150,7 +150,7 @@ bool on_its_face(const PolishPoint& q) { return !q.body || on_face(q.body->model
 // away). Every candidate is a point of the face's edge: a polyline vertex (a sample of
 // the exact pcurve), or any point of a straight, exact segment.
 bool to_boundary(PolishPoint& off, const Vec3& other) {
-  const TrimIndex& trims = off.body->trims[off.face];
+  const TrimIndex& trims = off.body->trims().index[off.face];
   const std::vector<TrimSegment>& segs = trims.segments();
   if (segs.empty()) return false;
   const size_t k = size_t(trims.nearest(off.st));
@@ -203,7 +203,7 @@ bool to_boundary(PolishPoint& off, const Vec3& other) {
 // midpoint), so the witness is named as the edge's or the vertex's point.
 void snap_to_samples(PolishPoint& q, const PolishPoint& other, double& d) {
   if (!q.body) return;
-  const TrimSegment* g = q.body->trims[q.face].exact_at(q.st, on_trim_eps(q.body->model.faces[q.face]));
+  const TrimSegment* g = q.body->trims().index[q.face].exact_at(q.st, on_trim_eps(q.body->model().faces[q.face]));
   if (!g) return;  // inside the face, or on a curved trim
   for (const Vec2 end : {g->a, g->b}) {
     const Vec3 p = placed_point(*q.body, q.face, end.x, end.y);

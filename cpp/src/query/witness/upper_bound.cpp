@@ -84,12 +84,12 @@ void UpperBound::continuum_witness(int na, int nb) {
   // The point of `to`'s surface straight across from `from`, polished onto its face.
   auto across = [](const Side& to, int face, Vec2 st, Vec3 q, const Vec3& from, PolishPoint& out) {
     const Body& body = *to.body();
-    const Face& f = body.model.faces[face];
+    const Face& f = body.model().faces[face];
     PolishPoint foot{nullptr, -1, {}, {}};
-    if (!nearest_on_surface(f.analytic, body.placement, from, foot.point)) return false;
+    if (!nearest_on_surface(f.analytic, body.placement(), from, foot.point)) return false;
     out = {&body, face, st, q};
     polish_pair(foot, out);
-    return on_face(f, body.trims[face], out.st);
+    return on_face(f, body.trims().index[face], out.st);
   };
   // A's point first, then B's: the foot of a point of the wider face may lie beyond
   // the narrower one (a cone in a longer cone).

@@ -1,5 +1,6 @@
 // A placement x' = R x + t (compute::Motion: R row-major, then t) applied to points
-// and to directions, written once for every query stage that places geometry.
+// and to directions, written once for every stage that places geometry (the
+// preparation, the queries, the witnesses' check on the OCCT shape).
 #pragma once
 
 #include "clearance/vec.h"
