@@ -356,26 +356,20 @@ FN void patch_triangles(GLOBAL const PatchRecord* p, D3 t[2][3]) {
   t[1][0] = patch_corner(p, 0); t[1][1] = patch_corner(p, 3); t[1][2] = patch_corner(p, 2);
 }
 
-/* Certified lower bound of the distance between the surfaces of patches a and b:
- * max(distance of their enlarged corner boxes, separating axes, and then for boundary
- * patches the distance of their pieces inside the trims less K and the trims'
- * allowance, for the others their corners' hulls' and triangles' distance less both
- * K; 0), less the rounding margin. Pairs whose cheaper bounds already exceed the
- * cutoff skip the rest; a bound at `enough` settles a pair for the caller, so the
- * cheaper bounds that reach it, or that fall far short of it, come back without the
- * triangles'. */
-FN double patch_pair_lower(GLOBAL const PatchRecord* a, GLOBAL const int* ends_a, GLOBAL const double* points_a,
-                           GLOBAL const PatchRecord* b, GLOBAL const int* ends_b, GLOBAL const double* points_b,
-                           const PatchPairArgs* args) {
-  const double margin = args->margin, cutoff = args->cutoff, enough = min2(args->settles, cutoff);
+/* The distance of the patches' corner boxes (grown by K). */
+FN double corner_box_gap(GLOBAL const PatchRecord* a, GLOBAL const PatchRecord* b) {
   const D3 gap = d3(max2(max2(0.0, a->lo[0] - b->hi[0]), b->lo[0] - a->hi[0]),
                     max2(max2(0.0, a->lo[1] - b->hi[1]), b->lo[1] - a->hi[1]),
                     max2(max2(0.0, a->lo[2] - b->hi[2]), b->lo[2] - a->hi[2]));
-  double best = d3_norm(gap);
-  /* Above the cutoff already: the pair goes, whatever its triangles say. */
-  if (best - margin > cutoff) return best - margin;
-  /* Separating axes: the centres' direction first (it parts most pairs of tilted cells,
-   * whose boxes overlap), then both bodies' frames (flat faces stay flat there). */
+  return d3_norm(gap);
+}
+
+/* Separating axes: the centres' direction first (it parts most pairs of tilted cells,
+ * whose boxes overlap), then both bodies' frames (flat faces stay flat there). `best`
+ * raised by each axis's gap in turn, until it exceeds the cutoff (by the margin). */
+FN double separating_axes_bound(GLOBAL const PatchRecord* a, GLOBAL const PatchRecord* b, const PatchPairArgs* args,
+                                double best) {
+  const double margin = args->margin, cutoff = args->cutoff;
   D3 ca = d3(0, 0, 0), cb = d3(0, 0, 0);
   for (int i = 0; i < 4; ++i) {
     ca = d3_add(ca, d3_scale(0.25, patch_corner(a, i)));
@@ -391,51 +385,70 @@ FN double patch_pair_lower(GLOBAL const PatchRecord* a, GLOBAL const int* ends_a
     if (b->has_frame) axes[naxes++] = d3(args->frame_b[j], args->frame_b[3 + j], args->frame_b[6 + j]);
   for (int k = 0; k < naxes; ++k) {
     best = max2(best, projected_gap(a, args->frame_a, b, args->frame_b, axes[k]));
-    if (best - margin > cutoff) return best - margin;
+    if (best - margin > cutoff) break;
   }
-  const double hair = 100 * margin;
-  if (a->clipped || b->clipped) {
-    /* Boundary patches: the bound over their pieces inside the trims, straight away.
-     * The whole triangles' bound (at most the clips' radius below it) settled 4% of the
-     * pairs that reach here on wrenchnut, at four triangle pairs each, while the pieces
-     * took 2.6 hull distances a pair. Two pieces' distance from their hulls in linear
-     * time, to a hair of the scene's rounding; where that does not converge, from
-     * their fans' triangles. */
-    if ((a->clipped && a->npieces == 0) || (b->clipped && b->npieces == 0)) return INFINITY;
-    const double ra = a->k + a->radius, rb = b->k + b->radius;
-    /* A piece pair this far apart cannot keep the pair below the cutoff: its gap need
-     * not be known closer (most boundary pairs go, after a step or two). */
-    const double prune_at = cutoff + ra + rb + margin;
-    double clipped = INFINITY;
-    for (int i = 0; i < a->npieces; ++i) {
-      int nx;
-      GLOBAL const double* x = patch_piece(a, ends_a, points_a, i, &nx);
-      for (int j = 0; j < b->npieces; ++j) {
-        int ny;
-        GLOBAL const double* y = patch_piece(b, ends_b, points_b, j, &ny);
-        const HullGap g = convex_gap(x, nx, y, ny, hair, prune_at);
-        if (g.lower >= clipped) continue;
-        if (g.upper - g.lower <= hair || g.lower >= prune_at) {
-          clipped = g.lower;
-          continue;
-        }
-        for (int s = 0; s < fan_count(nx); ++s) {
-          D3 tx[3];
-          fan_triangle(x, nx, s, tx);
-          for (int t = 0; t < fan_count(ny); ++t) {
-            D3 ty[3];
-            fan_triangle(y, ny, t, ty);
-            clipped = min2(clipped, triangle_triangle_distance(tx, ty));
-          }
+  return best;
+}
+
+/* Two boundary patches' pieces' least distance (pieces inside the trims): each piece
+ * pair's from their hulls in linear time, to a hair of the scene's rounding; where
+ * that does not converge, from their fans' triangles. A piece pair at `prune_at` or
+ * beyond needs its gap known no closer. */
+FN double clipped_pieces_distance(GLOBAL const PatchRecord* a, GLOBAL const int* ends_a,
+                                  GLOBAL const double* points_a, GLOBAL const PatchRecord* b,
+                                  GLOBAL const int* ends_b, GLOBAL const double* points_b, double hair,
+                                  double prune_at) {
+  double clipped = INFINITY;
+  for (int i = 0; i < a->npieces; ++i) {
+    int nx;
+    GLOBAL const double* x = patch_piece(a, ends_a, points_a, i, &nx);
+    for (int j = 0; j < b->npieces; ++j) {
+      int ny;
+      GLOBAL const double* y = patch_piece(b, ends_b, points_b, j, &ny);
+      const HullGap g = convex_gap(x, nx, y, ny, hair, prune_at);
+      if (g.lower >= clipped) continue;
+      if (g.upper - g.lower <= hair || g.lower >= prune_at) {
+        clipped = g.lower;
+        continue;
+      }
+      for (int s = 0; s < fan_count(nx); ++s) {
+        D3 tx[3];
+        fan_triangle(x, nx, s, tx);
+        for (int t = 0; t < fan_count(ny); ++t) {
+          D3 ty[3];
+          fan_triangle(y, ny, t, ty);
+          clipped = min2(clipped, triangle_triangle_distance(tx, ty));
         }
       }
     }
-    return max2(0.0, max2(best, clipped - ra - rb) - margin);
   }
-  /* The hull of a patch's corners holds both its triangles: the hulls' gap (GJK, a
-   * fraction of four triangle pairs' cost) bounds them from below. The triangles
-   * themselves only where they could still settle the pair: near `enough`, by the
-   * patches' K and their twist. */
+  return clipped;
+}
+
+/* Boundary patches: the bound over their pieces inside the trims, straight away.
+ * The whole triangles' bound (at most the clips' radius below it) settled 4% of the
+ * pairs that reach here on wrenchnut, at four triangle pairs each, while the pieces
+ * took 2.6 hull distances a pair. */
+FN double boundary_pair_lower(GLOBAL const PatchRecord* a, GLOBAL const int* ends_a, GLOBAL const double* points_a,
+                              GLOBAL const PatchRecord* b, GLOBAL const int* ends_b, GLOBAL const double* points_b,
+                              const PatchPairArgs* args, double best, double hair) {
+  const double margin = args->margin, cutoff = args->cutoff;
+  if ((a->clipped && a->npieces == 0) || (b->clipped && b->npieces == 0)) return INFINITY;
+  const double ra = a->k + a->radius, rb = b->k + b->radius;
+  /* A piece pair this far apart cannot keep the pair below the cutoff: its gap need
+   * not be known closer (most boundary pairs go, after a step or two). */
+  const double prune_at = cutoff + ra + rb + margin;
+  const double clipped = clipped_pieces_distance(a, ends_a, points_a, b, ends_b, points_b, hair, prune_at);
+  return max2(0.0, max2(best, clipped - ra - rb) - margin);
+}
+
+/* Patches inside their trims: the hull of a patch's corners holds both its triangles:
+ * the hulls' gap (GJK, a fraction of four triangle pairs' cost) bounds them from below.
+ * The triangles themselves only where they could still settle the pair: near
+ * `enough`, by the patches' K and their twist. */
+FN double interior_pair_lower(GLOBAL const PatchRecord* a, GLOBAL const PatchRecord* b, const PatchPairArgs* args,
+                              double best, double hair, double enough) {
+  const double margin = args->margin, cutoff = args->cutoff;
   const HullGap hull = convex_gap(a->corner, 4, b->corner, 4, hair, cutoff + a->k + b->k + margin);
   best = max2(best, hull.lower - a->k - b->k);
   if (best - margin >= enough) return best - margin;
@@ -448,6 +461,28 @@ FN double patch_pair_lower(GLOBAL const PatchRecord* a, GLOBAL const int* ends_a
     for (int j = 0; j < 2; ++j) tri = min2(tri, triangle_triangle_distance(ta[i], tb[j]));
   best = max2(best, tri - a->k - b->k);
   return max2(0.0, best - margin);
+}
+
+/* Certified lower bound of the distance between the surfaces of patches a and b:
+ * max(distance of their enlarged corner boxes, separating axes, and then for boundary
+ * patches the distance of their pieces inside the trims less K and the trims'
+ * allowance, for the others their corners' hulls' and triangles' distance less both
+ * K; 0), less the rounding margin. Pairs whose cheaper bounds already exceed the
+ * cutoff skip the rest; a bound at `enough` settles a pair for the caller, so the
+ * cheaper bounds that reach it, or that fall far short of it, come back without the
+ * triangles'. */
+FN double patch_pair_lower(GLOBAL const PatchRecord* a, GLOBAL const int* ends_a, GLOBAL const double* points_a,
+                           GLOBAL const PatchRecord* b, GLOBAL const int* ends_b, GLOBAL const double* points_b,
+                           const PatchPairArgs* args) {
+  const double margin = args->margin, cutoff = args->cutoff, enough = min2(args->settles, cutoff);
+  double best = corner_box_gap(a, b);
+  /* Above the cutoff already: the pair goes, whatever its triangles say. */
+  if (best - margin > cutoff) return best - margin;
+  best = separating_axes_bound(a, b, args, best);
+  if (best - margin > cutoff) return best - margin;
+  const double hair = 100 * margin;
+  if (a->clipped || b->clipped) return boundary_pair_lower(a, ends_a, points_a, b, ends_b, points_b, args, best, hair);
+  return interior_pair_lower(a, b, args, best, hair, enough);
 }
 
 /* ---- Floors against a whole elementary surface (query/bounds/continuum.h) ---- */

@@ -110,6 +110,108 @@ std::vector<TopoDS_Edge> wire_edges(const TopoDS_Wire& wire, const TopoDS_Face& 
   return ordered.size() == stored.size() ? ordered : stored;
 }
 
+// A wire's edges as oriented polylines, in the direction the wire runs, before chaining.
+struct WirePieces {
+  std::vector<std::vector<Vec2>> points;
+  std::vector<std::vector<double>> deviations;  // per segment of each piece
+  std::vector<uint8_t> exact;                   // the piece's polyline is its pcurve (straight in (s, t))
+  std::vector<int> arc;                         // the piece's circle in loop.circles, or -1
+  bool empty() const { return points.empty(); }
+};
+
+// A joint bridging a gap, or the segment closing one: the loop's whole deviation,
+// set once that is known (close_loop).
+constexpr double kLoopDeviation = -1;
+
+// Samples the wire's edges into pieces (appending their EdgeUses to out.edges); the
+// loop takes their circles, whether all are proven, and their deviation.
+WirePieces sample_wire(const TopoDS_Wire& wire, const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge_ids,
+                       const TopTools_IndexedMapOfShape& vertex_ids, double tolerance, Face& out, TrimLoop& loop) {
+  WirePieces pieces;
+  for (const TopoDS_Edge& edge : wire_edges(wire, face)) {
+    bool straight = false, proven = true, on_circle = false;
+    Vec3 circle;
+    EdgeUse e = sample_edge(edge, face, out.param_map, tolerance, edge_ids.FindIndex(edge), straight, proven,
+                            on_circle, circle);
+    pieces.arc.push_back(on_circle ? int(loop.circles.size()) : -1);
+    if (on_circle) loop.circles.push_back(circle);
+    loop.proven = loop.proven && proven;
+    // The edge's FORWARD vertex sits at its first parameter, the REVERSED one at its last.
+    e.vertex_first = vertex_ids.FindIndex(TopExp::FirstVertex(edge, false));
+    e.vertex_last = vertex_ids.FindIndex(TopExp::LastVertex(edge, false));
+    std::vector<Vec2> piece = e.st;
+    std::vector<double> dev = e.deviations;
+    if (edge.Orientation() == TopAbs_REVERSED) {
+      std::reverse(piece.begin(), piece.end());
+      std::reverse(dev.begin(), dev.end());
+    }
+    pieces.deviations.push_back(std::move(dev));
+    loop.deviation = std::max(loop.deviation, e.deviation);
+    pieces.exact.push_back(straight);
+    pieces.points.push_back(std::move(piece));
+    out.edges.push_back(std::move(e));
+  }
+  return pieces;
+}
+
+// Chains the pieces end to end into the loop, nearest start first; the gaps count as deviation.
+void chain_pieces(WirePieces& pieces, TrimLoop& loop) {
+  std::vector<bool> used(pieces.points.size(), false);
+  size_t cur = 0;
+  used[0] = true;
+  loop.points = pieces.points[0];
+  loop.exact.assign(pieces.points[0].size() - 1, pieces.exact[0]);
+  loop.arc.assign(pieces.points[0].size() - 1, pieces.arc[0]);
+  loop.deviations = pieces.deviations[0];
+  for (size_t n = 1; n < pieces.points.size(); ++n) {
+    const Vec2 end = loop.points.back();
+    size_t best = 0;
+    bool flip = false;
+    double best_d = INFINITY;
+    for (size_t k = 0; k < pieces.points.size(); ++k) {
+      if (used[k]) continue;
+      const std::vector<Vec2>& candidate = pieces.points[k];
+      if (dist(end, candidate.front()) < best_d) { best_d = dist(end, candidate.front()); best = k; flip = false; }
+      if (dist(end, candidate.back()) < best_d) { best_d = dist(end, candidate.back()); best = k; flip = true; }
+    }
+    used[best] = true;
+    cur = best;
+    std::vector<Vec2>& piece = pieces.points[cur];
+    const std::vector<double>& dev = pieces.deviations[cur];
+    if (flip) std::reverse(piece.begin(), piece.end());
+    loop.deviation = std::max(loop.deviation, best_d);
+    loop.exact.push_back(best_d == 0 ? pieces.exact[cur] : 0);  // the joint to this piece
+    loop.deviations.push_back(best_d == 0 ? dev[0] : kLoopDeviation);
+    loop.deviations.insert(loop.deviations.end(), dev.begin() + 1, dev.end());
+    loop.arc.push_back(best_d == 0 ? pieces.arc[cur] : -1);
+    loop.points.insert(loop.points.end(), piece.begin() + 1, piece.end());
+    loop.exact.insert(loop.exact.end(), piece.size() - 2, pieces.exact[cur]);
+    loop.arc.insert(loop.arc.end(), piece.size() - 2, pieces.arc[cur]);
+  }
+}
+
+// Closes the chained loop: its last point onto its first where they meet, else a
+// straight closing segment; then the loop's deviation, over every segment, stands in
+// for the joints' (kLoopDeviation).
+void close_loop(TrimLoop& loop) {
+  loop.deviation = std::max(loop.deviation, dist(loop.points.back(), loop.points.front()));
+  // A closed wire's ends meet, up to the rounding of its pcurve's parameter (a full circle).
+  const Vec2 end = loop.points.back();
+  const double rounding = 1e-13 * std::max({1.0, std::fabs(end.x), std::fabs(end.y)});
+  if (loop.points.size() > 1 && dist(end, loop.points.front()) <= rounding) {
+    loop.points.pop_back();  // the closing segment is then the last piece's last one
+    loop.deviations.back() += dist(end, loop.points.front());
+  } else {
+    loop.exact.push_back(0);  // a gap closed by a straight segment: not on the face's edge
+    loop.arc.push_back(-1);
+    loop.deviations.push_back(kLoopDeviation);
+  }
+  for (double d : loop.deviations) loop.deviation = std::max(loop.deviation, d);  // the closing rounding on top
+  for (double& d : loop.deviations)
+    if (d == kLoopDeviation) d = loop.deviation;
+  if (loop.circles.empty()) loop.arc.clear();
+}
+
 }  // namespace
 
 void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge_ids,
@@ -117,87 +219,12 @@ void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge
   const TopoDS_Wire outer = BRepTools::OuterWire(face);
   for (TopExp_Explorer wx(face, TopAbs_WIRE); wx.More(); wx.Next()) {
     const TopoDS_Wire wire = TopoDS::Wire(wx.Current());
-    // Oriented polylines of the wire's edges, in the direction the wire runs.
-    std::vector<std::vector<Vec2>> pieces;
-    std::vector<std::vector<double>> piece_dev;  // per segment of each piece
-    std::vector<uint8_t> piece_exact;  // the piece's polyline is its pcurve (straight in (s, t))
-    std::vector<int> piece_arc;        // the piece's circle in loop.circles, or -1
     TrimLoop loop;
     loop.outer = wire.IsSame(outer);
-    for (const TopoDS_Edge& edge : wire_edges(wire, face)) {
-      bool straight = false, proven = true, on_circle = false;
-      Vec3 circle;
-      EdgeUse e = sample_edge(edge, face, out.param_map, tolerance, edge_ids.FindIndex(edge), straight, proven,
-                              on_circle, circle);
-      piece_arc.push_back(on_circle ? int(loop.circles.size()) : -1);
-      if (on_circle) loop.circles.push_back(circle);
-      loop.proven = loop.proven && proven;
-      // The edge's FORWARD vertex sits at its first parameter, the REVERSED one at its last.
-      e.vertex_first = vertex_ids.FindIndex(TopExp::FirstVertex(edge, false));
-      e.vertex_last = vertex_ids.FindIndex(TopExp::LastVertex(edge, false));
-      std::vector<Vec2> piece = e.st;
-      std::vector<double> dev = e.deviations;
-      if (edge.Orientation() == TopAbs_REVERSED) {
-        std::reverse(piece.begin(), piece.end());
-        std::reverse(dev.begin(), dev.end());
-      }
-      piece_dev.push_back(std::move(dev));
-      loop.deviation = std::max(loop.deviation, e.deviation);
-      piece_exact.push_back(straight);
-      pieces.push_back(std::move(piece));
-      out.edges.push_back(std::move(e));
-    }
+    WirePieces pieces = sample_wire(wire, face, edge_ids, vertex_ids, tolerance, out, loop);
     if (pieces.empty()) continue;
-    // Chain the pieces end to end, nearest start first; the gaps count as deviation.
-    std::vector<bool> used(pieces.size(), false);
-    size_t cur = 0;
-    used[0] = true;
-    loop.points = pieces[0];
-    loop.exact.assign(pieces[0].size() - 1, piece_exact[0]);
-    loop.arc.assign(pieces[0].size() - 1, piece_arc[0]);
-    loop.deviations = piece_dev[0];
-    // A joint bridging a gap, or the segment closing one: the loop's whole deviation,
-    // set once that is known (below).
-    constexpr double kLoopDeviation = -1;
-    for (size_t n = 1; n < pieces.size(); ++n) {
-      const Vec2 end = loop.points.back();
-      size_t best = 0;
-      bool flip = false;
-      double best_d = INFINITY;
-      for (size_t k = 0; k < pieces.size(); ++k) {
-        if (used[k]) continue;
-        if (dist(end, pieces[k].front()) < best_d) { best_d = dist(end, pieces[k].front()); best = k; flip = false; }
-        if (dist(end, pieces[k].back()) < best_d) { best_d = dist(end, pieces[k].back()); best = k; flip = true; }
-      }
-      used[best] = true;
-      cur = best;
-      std::vector<Vec2>& piece = pieces[cur];
-      if (flip) std::reverse(piece.begin(), piece.end());
-      loop.deviation = std::max(loop.deviation, best_d);
-      loop.exact.push_back(best_d == 0 ? piece_exact[cur] : 0);  // the joint to this piece
-      loop.deviations.push_back(best_d == 0 ? piece_dev[cur][0] : kLoopDeviation);
-      loop.deviations.insert(loop.deviations.end(), piece_dev[cur].begin() + 1, piece_dev[cur].end());
-      loop.arc.push_back(best_d == 0 ? piece_arc[cur] : -1);
-      loop.points.insert(loop.points.end(), piece.begin() + 1, piece.end());
-      loop.exact.insert(loop.exact.end(), piece.size() - 2, piece_exact[cur]);
-      loop.arc.insert(loop.arc.end(), piece.size() - 2, piece_arc[cur]);
-    }
-    loop.deviation = std::max(loop.deviation, dist(loop.points.back(), loop.points.front()));
-    // A closed wire's ends meet, up to the rounding of its pcurve's parameter (a full circle).
-    const Vec2 end = loop.points.back();
-    const double rounding = 1e-13 * std::max({1.0, std::fabs(end.x), std::fabs(end.y)});
-    if (loop.points.size() > 1 && dist(end, loop.points.front()) <= rounding) {
-      loop.points.pop_back();  // the closing segment is then the last piece's last one
-      loop.deviations.back() += dist(end, loop.points.front());
-    } else {
-      loop.exact.push_back(0);  // a gap closed by a straight segment: not on the face's edge
-      loop.arc.push_back(-1);
-      loop.deviations.push_back(kLoopDeviation);
-    }
-    for (double d : loop.deviations) loop.deviation = std::max(loop.deviation, d);  // the closing rounding on top
-    for (double& d : loop.deviations)
-      if (d == kLoopDeviation) d = loop.deviation;
-    if (loop.circles.empty()) loop.arc.clear();
+    chain_pieces(pieces, loop);
+    close_loop(loop);
     if (loop.outer) out.loops.insert(out.loops.begin(), std::move(loop));
     else out.loops.push_back(std::move(loop));
   }

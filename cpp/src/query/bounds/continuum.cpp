@@ -158,131 +158,207 @@ int crossings(const std::vector<Vec2>& poly, const Vec2& q) {
   return n;
 }
 
+// The face's polygon loops (with their trim data), or its rectangle where it has none.
+struct RegionLoop {
+  const std::vector<Vec2>* points;
+  const TrimLoop* trim;  // null for the rectangle
+};
+
+// The region_floor of one planar face against one other surface, step by step: the
+// face's affine map, the other surface's centre in the plane, then the range of the
+// distance from that centre over the region's boundary.
+class RegionFloor {
+ public:
+  RegionFloor(const Face& f, const compute::Motion& mf, const Analytic& other0, const compute::Motion& mo,
+              double scale, double magnitude)
+      : f_(f), mf_(mf), plane_(placed(f.analytic, mf)), other_(placed(other0, mo)), scale_(scale),
+        magnitude_(magnitude) {}
+
+  // Whether the face's map (s, t) -> P is affine: P00 + (s - s0) U + (t - t0) V, placed.
+  bool affine_map() {
+    const NurbsSurface& S = f_.surface;
+    s0_ = S.u_min(), s1_ = S.u_max(), t0_ = S.v_min(), t1_ = S.v_max();
+    p00_ = at(s0_, t0_), U_ = (1 / (s1_ - s0_)) * (at(s1_, t0_) - p00_), V_ = (1 / (t1_ - t0_)) * (at(s0_, t1_) - p00_);
+    return norm(at(s1_, t1_) - (p00_ + (s1_ - s0_) * U_ + (t1_ - t0_) * V_)) <= 1e-12 * (scale_ + magnitude_);
+  }
+
+  // The centre of the other surface's distance function, in the plane: a sphere's
+  // centre projected, or where a cylinder's or a cone's axis, normal to the plane, meets it.
+  // False for a slanted axis, whose distance is not radial in the plane.
+  bool centre() {
+    n_ = plane_.axis;
+    slack_ = 1e-12 * (scale_ + magnitude_);
+    c_ = other_.origin - dot(other_.origin - plane_.origin, n_) * n_;
+    z_ = dot(c_ - other_.origin, other_.axis);  // a cone: the plane's height above its apex
+    if (other_.kind == Kind::sphere) {
+      h_ = std::fabs(dot(other_.origin - plane_.origin, n_));
+    } else {
+      const double tilt = norm(cross(other_.axis, n_));
+      if (!(tilt <= 1e-9)) return false;
+      slack_ += tilt * (scale_ + magnitude_ + norm(other_.origin));  // the distance function's drift over the face
+    }
+    return true;
+  }
+
+  // c in (s, t): U, V span the plane. False where they do not.
+  bool centre_in_parameters() {
+    uu_ = dot(U_, U_), uv_ = dot(U_, V_), vv_ = dot(V_, V_);
+    const double det = uu_ * vv_ - uv_ * uv_;
+    if (!(det > 0)) return false;
+    const Vec3 w = c_ - p00_;
+    q_ = {s0_ + (vv_ * dot(w, U_) - uv_ * dot(w, V_)) / det, t0_ + (uu_ * dot(w, V_) - uv_ * dot(w, U_)) / det};
+    return true;
+  }
+
+  // The region: inside the loops (even-odd), or the whole rectangle without loops.
+  void collect_loops() {
+    double deviation = 0;
+    for (const TrimLoop& l : f_.loops) {
+      loops_.push_back({&l.points, &l});
+      deviation = std::max(deviation, l.deviation);
+    }
+    rectangle_ = {{s0_, t0_}, {s1_, t0_}, {s1_, t1_}, {s0_, t1_}};
+    if (loops_.empty()) loops_.push_back({&rectangle_, nullptr});
+    stretch_ = deviation * (std::sqrt(uu_) + std::sqrt(vv_));  // a polyline's deviation, in the plane
+    // Circles in (s, t) stay circles in the plane where the map is conformal.
+    conformal_ = std::fabs(uu_ - vv_) <= 1e-12 * uu_ && std::fabs(uv_) <= 1e-12 * uu_;
+    level_ = other_.kind == Kind::cone ? 0.0 : other_.radius;
+  }
+
+  // The floor is at most the distance function's gap to the level at any point of the
+  // region: at a few of its boundary's vertices first, before the scan over all. True
+  // where those already lie within `needed`.
+  bool probes_within(double needed) const {
+    constexpr size_t kProbes = 16;
+    double cap = INFINITY;
+    for (const RegionLoop& loop : loops_)
+      for (size_t i = 0, m = loop.points->size(); i < m; i += std::max<size_t>(1, m / kProbes))
+        cap = std::min(cap, std::fabs(value(norm(in_plane((*loop.points)[i]) - c_)) - level_));
+    return cap <= needed;
+  }
+
+  // The range of rho over the region's boundary, loop by loop; false as soon as it
+  // holds the level (the bound is 0 then, whatever the other segments do).
+  bool scan_boundary() {
+    for (const RegionLoop& loop : loops_) {
+      const std::vector<Vec2>& points = *loop.points;
+      inside_ += crossings(points, q_);
+      const TrimLoop* l = loop.trim;
+      Vec3 b = in_plane(points[0]);
+      for (size_t i = 0, m = points.size(); i < m; ++i) {
+        const Vec3 a = b;
+        b = in_plane(points[(i + 1) % m]);
+        const int arc = l && i < l->arc.size() ? l->arc[i] : -1;
+        if (arc >= 0 && conformal_) add_arc(l->circles[arc], a, b);
+        else add_segment(l && i < l->exact.size() && l->exact[i], a, b);
+        if (spans_level()) return false;
+      }
+    }
+    return true;
+  }
+
+  // The floor from the range: the gap between the level and the function's values.
+  double floor() {
+    // The polygon's parity is the region's wherever c is farther from the boundary than
+    // the polylines stray.
+    if (inside_ % 2 || rho_min_ <= stretch_) rho_min_ = 0.0;
+    const double lo = value(rho_min_), hi = value(rho_max_);
+    const double d = lo > level_ ? lo - level_ : hi < level_ ? level_ - hi : 0.0;
+    return std::max(0.0, d - slack_) * (1 - 1e-12);
+  }
+
+ private:
+  Vec3 at(double u, double v) const {
+    const Vec3 p = evaluate(f_.surface, u, v);
+    return place(mf_, p);
+  }
+  Vec3 in_plane(Vec2 st) const { return p00_ + (st.x - s0_) * U_ + (st.y - t0_) * V_; }
+
+  // The 1-Lipschitz function over the region, increasing in rho, and its value on the
+  // surface (level_): rho and the radius for a cylinder, hypot(h, rho) and the radius for a
+  // sphere, the offset across the generators rho cos(a) - n z sin(a) and 0 for a cone.
+  double value(double rho) const {
+    if (other_.kind == Kind::sphere) return std::hypot(h_, rho);
+    if (other_.kind == Kind::cone) return compute::cone_offset(other_.angle, other_.nappe, rho, z_);
+    return rho;
+  }
+  bool spans_level() const { return value(std::max(rho_min_, 0.0)) <= level_ && value(rho_max_) >= level_; }
+
+  // The distance from c to segment ab (the foot clamped to it).
+  double to_segment(const Vec3& a, const Vec3& b) const {
+    const Vec3 e = b - a;
+    const double len2 = dot(e, e), f = len2 > 0 ? std::clamp(dot(c_ - a, e) / len2, 0.0, 1.0) : 0.0;
+    return norm(c_ - (a + f * e));
+  }
+
+  // The exact curve is the short arc of a circle from a to b: the distance from c
+  // over it is least (greatest) towards (away from) c when the arc spans that
+  // direction, else at an end.
+  void add_arc(const Vec3& circle, const Vec3& a, const Vec3& b) {
+    const Vec3 centre = in_plane({circle.x, circle.y});
+    const double radius = circle.z * std::sqrt(uu_), d = norm(c_ - centre);
+    const Vec3 ea = a - centre, eb = b - centre;
+    auto spans = [&](const Vec3& x) {
+      const double side = dot(cross(ea, eb), n_);
+      return dot(cross(ea, x), n_) * side >= 0 && dot(cross(x, eb), n_) * side >= 0 && dot(x, ea + eb) > 0;
+    };
+    const double ends_min = std::min(norm(a - c_), norm(b - c_)), ends_max = std::max(norm(a - c_), norm(b - c_));
+    rho_min_ = std::min(rho_min_, d == 0 || spans(c_ - centre) ? std::fabs(d - radius) : ends_min);
+    rho_max_ = std::max(rho_max_, d == 0 || !spans(centre - c_) ? ends_max : d + radius);
+  }
+
+  // A polyline segment, grown by the polylines' deviation unless its pcurve is straight
+  // (exact: the segment itself).
+  void add_segment(bool exact, const Vec3& a, const Vec3& b) {
+    const double grow = exact ? 0.0 : stretch_;
+    rho_min_ = std::min(rho_min_, to_segment(a, b) - grow);
+    rho_max_ = std::max(rho_max_, std::max(norm(a - c_), norm(b - c_)) + grow);
+  }
+
+  const Face& f_;
+  const compute::Motion& mf_;
+  const Analytic plane_, other_;
+  const double scale_, magnitude_;
+  double s0_ = 0, s1_ = 0, t0_ = 0, t1_ = 0;
+  Vec3 p00_, U_, V_;               // the face's affine map
+  Vec3 n_, c_;                     // the plane's normal, the centre in the plane
+  double h_ = 0, z_ = 0, slack_ = 0;  // the sphere centre's height, the cone's apex height, the drift allowed
+  double uu_ = 0, uv_ = 0, vv_ = 0;   // U and V's Gram matrix
+  Vec2 q_;                         // c in (s, t)
+  std::vector<RegionLoop> loops_;
+  std::vector<Vec2> rectangle_;
+  double stretch_ = 0, level_ = 0;
+  bool conformal_ = false;
+  int inside_ = 0;
+  double rho_min_ = INFINITY, rho_max_ = 0;  // distances from c over the region's boundary
+};
+
+// The face and the other surface are of the kinds region_floor handles: a proven-trimmed
+// affine plane, without free edges, against a sphere, cylinder or cone.
+bool region_kinds(const Face& f, const Analytic& other) {
+  const NurbsSurface& S = f.surface;
+  if (f.analytic.kind != Kind::plane || f.free_edge || f.free_vertex) return false;
+  if (other.kind != Kind::cylinder && other.kind != Kind::sphere && other.kind != Kind::cone) return false;
+  if (S.degree_u != 1 || S.degree_v != 1 || S.count_u != 2 || S.count_v != 2 || S.rational) return false;
+  for (const TrimLoop& l : f.loops)
+    if (!l.proven || l.points.size() < 3) return false;
+  return true;
+}
+
 }  // namespace
 
 double region_floor(const Face& f, const compute::Motion& mf, const Analytic& other0, const compute::Motion& mo,
                     double scale, double magnitude, double needed, bool* skipped) {
-  const NurbsSurface& S = f.surface;
-  if (f.analytic.kind != Kind::plane || f.free_edge || f.free_vertex) return 0.0;
-  if (other0.kind != Kind::cylinder && other0.kind != Kind::sphere && other0.kind != Kind::cone) return 0.0;
-  if (S.degree_u != 1 || S.degree_v != 1 || S.count_u != 2 || S.count_v != 2 || S.rational) return 0.0;
-  for (const TrimLoop& l : f.loops)
-    if (!l.proven || l.points.size() < 3) return 0.0;
-  const Analytic plane = placed(f.analytic, mf), other = placed(other0, mo);
-  // The face's map (s, t) -> P is affine: P00 + (s - s0) U + (t - t0) V, placed.
-  auto at = [&](double u, double v) {
-    const Vec3 p = evaluate(S, u, v);
-    return place(mf, p);
-  };
-  const double s0 = S.u_min(), s1 = S.u_max(), t0 = S.v_min(), t1 = S.v_max();
-  const Vec3 p00 = at(s0, t0), U = (1 / (s1 - s0)) * (at(s1, t0) - p00), V = (1 / (t1 - t0)) * (at(s0, t1) - p00);
-  if (!(norm(at(s1, t1) - (p00 + (s1 - s0) * U + (t1 - t0) * V)) <= 1e-12 * (scale + magnitude))) return 0.0;
-  // The centre of the other surface's distance function, in the plane: a sphere's
-  // centre projected, or where a cylinder's or a cone's axis, normal to the plane, meets it.
-  const Vec3 n = plane.axis;
-  double h = 0, slack = 1e-12 * (scale + magnitude);
-  Vec3 c = other.origin - dot(other.origin - plane.origin, n) * n;
-  const double z = dot(c - other.origin, other.axis);  // a cone: the plane's height above its apex
-  if (other.kind == Kind::sphere) {
-    h = std::fabs(dot(other.origin - plane.origin, n));
-  } else {
-    const double tilt = norm(cross(other.axis, n));
-    if (!(tilt <= 1e-9)) return 0.0;  // a slanted axis: its distance is not radial in the plane
-    slack += tilt * (scale + magnitude + norm(other.origin));  // the distance function's drift over the face
+  if (!region_kinds(f, other0)) return 0.0;
+  RegionFloor region(f, mf, other0, mo, scale, magnitude);
+  if (!region.affine_map() || !region.centre() || !region.centre_in_parameters()) return 0.0;
+  region.collect_loops();
+  if (needed > -INFINITY && region.probes_within(needed)) {
+    if (skipped) *skipped = true;
+    return 0.0;
   }
-  // c in (s, t): U, V span the plane.
-  const double uu = dot(U, U), uv = dot(U, V), vv = dot(V, V), det = uu * vv - uv * uv;
-  if (!(det > 0)) return 0.0;
-  const Vec3 w = c - p00;
-  const Vec2 q{s0 + (vv * dot(w, U) - uv * dot(w, V)) / det, t0 + (uu * dot(w, V) - uv * dot(w, U)) / det};
-  // The region: inside the loops (even-odd), or the whole rectangle without loops.
-  struct Loop {
-    const std::vector<Vec2>* points;
-    const TrimLoop* trim;
-  };
-  std::vector<Loop> loops;
-  double deviation = 0;
-  for (const TrimLoop& l : f.loops) {
-    loops.push_back({&l.points, &l});
-    deviation = std::max(deviation, l.deviation);
-  }
-  const std::vector<Vec2> rectangle{{s0, t0}, {s1, t0}, {s1, t1}, {s0, t1}};
-  if (loops.empty()) loops.push_back({&rectangle, nullptr});
-  const double stretch = deviation * (std::sqrt(uu) + std::sqrt(vv));  // a polyline's deviation, in the plane
-  // Circles in (s, t) stay circles in the plane where the map is conformal.
-  const bool conformal = std::fabs(uu - vv) <= 1e-12 * uu && std::fabs(uv) <= 1e-12 * uu;
-  auto in_plane = [&](Vec2 st) { return p00 + (st.x - s0) * U + (st.y - t0) * V; };
-  int inside = 0;
-  double rho_min = INFINITY, rho_max = 0;  // distances from c over the region's boundary
-  // The 1-Lipschitz function over the region, increasing in rho, and its value on the
-  // surface: rho and the radius for a cylinder, hypot(h, rho) and the radius for a
-  // sphere, the offset across the generators rho cos(a) - n z sin(a) and 0 for a cone.
-  auto value = [&](double rho) {
-    if (other.kind == Kind::sphere) return std::hypot(h, rho);
-    if (other.kind == Kind::cone) return compute::cone_offset(other.angle, other.nappe, rho, z);
-    return rho;
-  };
-  const double level = other.kind == Kind::cone ? 0.0 : other.radius;
-  // The floor is at most the distance function's gap to the level at any point of the
-  // region: at a few of its boundary's vertices first, before the scan over all.
-  if (needed > -INFINITY) {
-    constexpr size_t kProbes = 16;
-    double cap = INFINITY;
-    for (const Loop& loop : loops)
-      for (size_t i = 0, m = loop.points->size(); i < m; i += std::max<size_t>(1, m / kProbes))
-        cap = std::min(cap, std::fabs(value(norm(in_plane((*loop.points)[i]) - c)) - level));
-    if (cap <= needed) {
-      if (skipped) *skipped = true;
-      return 0.0;
-    }
-  }
-  // Once the range holds the level, the bound is 0 whatever the other segments do.
-  auto spans_level = [&] { return value(std::max(rho_min, 0.0)) <= level && value(rho_max) >= level; };
-  // The distance from c to segment ab (the foot clamped to it).
-  auto to_segment = [&](const Vec3& a, const Vec3& b) {
-    const Vec3 e = b - a;
-    const double len2 = dot(e, e), f = len2 > 0 ? std::clamp(dot(c - a, e) / len2, 0.0, 1.0) : 0.0;
-    return norm(c - (a + f * e));
-  };
-  for (const Loop& loop : loops) {
-    const std::vector<Vec2>& points = *loop.points;
-    inside += crossings(points, q);
-    const TrimLoop* l = loop.trim;
-    Vec3 b = in_plane(points[0]);
-    for (size_t i = 0, m = points.size(); i < m; ++i) {
-      const Vec3 a = b;
-      b = in_plane(points[(i + 1) % m]);
-      const int arc = l && i < l->arc.size() ? l->arc[i] : -1;
-      if (arc >= 0 && conformal) {
-        // The exact curve is the short arc of a circle from a to b: the distance from c
-        // over it is least (greatest) towards (away from) c when the arc spans that
-        // direction, else at an end.
-        const Vec3 centre = in_plane({l->circles[arc].x, l->circles[arc].y});
-        const double radius = l->circles[arc].z * std::sqrt(uu), d = norm(c - centre);
-        const Vec3 ea = a - centre, eb = b - centre;
-        auto spans = [&](const Vec3& x) {
-          const double side = dot(cross(ea, eb), n);
-          return dot(cross(ea, x), n) * side >= 0 && dot(cross(x, eb), n) * side >= 0 && dot(x, ea + eb) > 0;
-        };
-        const double ends_min = std::min(norm(a - c), norm(b - c)), ends_max = std::max(norm(a - c), norm(b - c));
-        rho_min = std::min(rho_min, d == 0 || spans(c - centre) ? std::fabs(d - radius) : ends_min);
-        rho_max = std::max(rho_max, d == 0 || !spans(centre - c) ? ends_max : d + radius);
-        if (spans_level()) return 0.0;
-        continue;
-      }
-      const bool exact = l && i < l->exact.size() && l->exact[i];  // a straight pcurve: the segment itself
-      const double grow = exact ? 0.0 : stretch;
-      rho_min = std::min(rho_min, to_segment(a, b) - grow);
-      rho_max = std::max(rho_max, std::max(norm(a - c), norm(b - c)) + grow);
-      if (spans_level()) return 0.0;
-    }
-  }
-  // The polygon's parity is the region's wherever c is farther from the boundary than
-  // the polylines stray.
-  if (inside % 2 || rho_min <= stretch) rho_min = 0.0;
-  const double lo = value(rho_min), hi = value(rho_max);
-  const double d = lo > level ? lo - level : hi < level ? level - hi : 0.0;
-  return std::max(0.0, d - slack) * (1 - 1e-12);
+  if (!region.scan_boundary()) return 0.0;
+  return region.floor();
 }
 
 }  // namespace clearance
