@@ -51,6 +51,7 @@ set(KERNEL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/nurbs_eval.h
   ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/box_distance.h
   ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/cell_bounds.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/even_odd.h
   ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/trim_classify.h
   ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/hierarchy.h
   ${CMAKE_CURRENT_SOURCE_DIR}/kernels/shared/voxels.h

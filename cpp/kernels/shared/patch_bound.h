@@ -351,9 +351,16 @@ FN double patch_twist(GLOBAL const PatchRecord* p) {
   return d3_norm(d);
 }
 
+/* A patch's two triangles as its corners: (c0, c1, c3) and (c0, c3, c2), the leaf
+ * kernels' diagonal, which the surface deviation bound K refers to. */
+FN int patch_triangle_corner(int triangle, int k) {
+  const int corner[2][3] = {{0, 1, 3}, {0, 3, 2}};
+  return corner[triangle][k];
+}
+
 FN void patch_triangles(GLOBAL const PatchRecord* p, D3 t[2][3]) {
-  t[0][0] = patch_corner(p, 0); t[0][1] = patch_corner(p, 1); t[0][2] = patch_corner(p, 3);
-  t[1][0] = patch_corner(p, 0); t[1][1] = patch_corner(p, 3); t[1][2] = patch_corner(p, 2);
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < 3; ++k) t[i][k] = patch_corner(p, patch_triangle_corner(i, k));
 }
 
 /* The distance of the patches' corner boxes (grown by K). */

@@ -5,6 +5,7 @@
 #ifndef CLEARANCE_TRIM_CLASSIFY_H
 #define CLEARANCE_TRIM_CLASSIFY_H
 #include "prelude.h"
+#include "even_odd.h"
 
 /* Does segment (x0,y0)-(x1,y1) meet the rectangle [a0,a1] x [b0,b1]? (Liang-Barsky clipping) */
 FN int segment_meets_rect(double x0, double y0, double x1, double y1, double a0, double a1, double b0, double b1) {
@@ -32,10 +33,7 @@ FN int classify_cell(FaceTable f, GLOBAL const double* segs, double u0, double u
     GLOBAL const double* g = segs + 4 * (f.segs + s);
     if (segment_meets_rect(g[0], g[1], g[2], g[3], u0 - band, u1 + band, v0 - band, v1 + band)) return CELL_BOUNDARY;
     /* ray from the centre towards +u; half-open in v so a shared vertex counts once */
-    if ((g[1] > cv) != (g[3] > cv)) {
-      double x = g[0] + (cv - g[1]) * (g[2] - g[0]) / (g[3] - g[1]);
-      if (cu < x) crossings ^= 1;
-    }
+    if (ray_crosses(g[0], g[1], g[2], g[3], cu, cv)) crossings ^= 1;
   }
   return crossings ? CELL_INSIDE : CELL_OUTSIDE;
 }

@@ -12,6 +12,7 @@ namespace clearance::compute {
 #include "shared/nurbs_eval.h"
 #include "shared/box_distance.h"
 #include "shared/cell_bounds.h"
+#include "shared/even_odd.h"
 #include "shared/trim_classify.h"
 #include "shared/hierarchy.h"
 #include "shared/voxels.h"

@@ -2,6 +2,7 @@
 #include <limits>
 
 #include "clearance/trims.h"
+#include "model/even_odd.h"
 
 namespace clearance {
 
@@ -11,11 +12,7 @@ bool inside_trims(const Face& face, Vec2 p) {
   for (const TrimLoop& loop : face.loops) {
     const auto& q = loop.points;
     for (size_t i = 0, j = q.size() - 1; i < q.size(); j = i++) {
-      // Crossing of the ray towards +s; half-open in t so shared vertices count once.
-      if ((q[i].y > p.y) != (q[j].y > p.y)) {
-        const double x = q[j].x + (p.y - q[j].y) * (q[i].x - q[j].x) / (q[i].y - q[j].y);
-        if (p.x < x) inside = !inside;
-      }
+      if (crosses_ray(q[j], q[i], p)) inside = !inside;
     }
   }
   return inside;

@@ -79,7 +79,7 @@ int BodySide::corners_on_face(Patch& p) const {
   if (p.corners_on_face >= 0) return p.corners_on_face;
   int bits = 0;
   for (int k = 0; k < 4; ++k) {
-    const Vec2 st{k % 2 ? p.s1 : p.s0, k / 2 ? p.t1 : p.t0};
+    const Vec2 st = p.corner_st(k);
     if (p.inside || on_face(b_.model.faces[p.face], b_.trims[p.face], st)) bits |= 1 << k;
   }
   return p.corners_on_face = bits;

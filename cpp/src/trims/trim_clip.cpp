@@ -4,6 +4,8 @@
 #include <cmath>
 #include <initializer_list>
 
+#include "compute/kernel_types.h"
+
 namespace clearance {
 
 namespace {
@@ -173,8 +175,9 @@ TrimClip clip_to_trims(const TrimIndex& trims, double s0, double s1, double t0, 
   out.points.reserve(12);  // two pieces of a few vertices each
   out.ends.reserve(2);
   const Vec2 uv[4] = {{s0, t0}, {s1, t0}, {s0, t1}, {s1, t1}};
-  const int tri[2][3] = {{0, 1, 3}, {0, 3, 2}};  // the leaf kernels' diagonal
-  for (const auto& ix : tri) {
+  for (int t = 0; t < 2; ++t) {  // the leaf kernels' diagonal
+    const int ix[3] = {compute::patch_triangle_corner(t, 0), compute::patch_triangle_corner(t, 1),
+                       compute::patch_triangle_corner(t, 2)};
     const Vec2 q[3] = {uv[ix[0]], uv[ix[1]], uv[ix[2]]};
     const Vec3 X[3] = {corner[ix[0]], corner[ix[1]], corner[ix[2]]};
     TriangleClip clip(trims, q, X);

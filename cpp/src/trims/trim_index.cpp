@@ -1,6 +1,7 @@
 #include "trims/trim_index.h"
 
 #include "clearance/trims.h"
+#include "model/even_odd.h"
 
 namespace clearance {
 
@@ -74,10 +75,7 @@ bool TrimIndex::inside(Vec2 p) const {
       const int k = items_[c];
       if (std::max(int(cell_[k].i0), c0) != i) continue;  // met already, further left
       const TrimSegment& g = segs_[k];
-      if ((g.a.y > p.y) != (g.b.y > p.y)) {
-        const double x = g.a.x + (p.y - g.a.y) * (g.b.x - g.a.x) / (g.b.y - g.a.y);
-        if (p.x < x) in = !in;
-      }
+      if (crosses_ray(g.a, g.b, p)) in = !in;
     }
   return in;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "clearance/nurbs.h"
+#include "model/even_odd.h"
 #include "query/motion.h"
 #include "query/bounds/triangle_distance.h"
 
@@ -27,8 +28,8 @@ double tilt(const Vec3& a, const Vec3& b, double& s) {
   return norm(a - s * b);
 }
 
-// Distance from point p to the line through o along unit d.
-double to_line(const Vec3& p, const Vec3& o, const Vec3& d) { return norm(cross(p - o, d)); }
+// Distance from point p to the line through o along unit d: the kernels' to_line.
+double to_line(const Vec3& p, const Vec3& o, const Vec3& d) { return compute::to_line(d3_of(p), d3_of(o), d3_of(d)); }
 
 }  // namespace
 
@@ -153,7 +154,7 @@ int crossings(const std::vector<Vec2>& poly, const Vec2& q) {
   int n = 0;
   for (size_t i = 0, m = poly.size(); i < m; ++i) {
     const Vec2 &a = poly[i], &b = poly[(i + 1) % m];
-    if ((a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y)) ++n;
+    if (crosses_ray(a, b, q)) ++n;
   }
   return n;
 }

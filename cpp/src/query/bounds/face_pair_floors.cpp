@@ -19,7 +19,7 @@ double FacePairFloors::operator()(int fa, int fb, double needed) {
     point.rep(0, p, face, st);  // the point's one node holds the point
     return point_floor(s.body()->model.faces[fa < 0 ? fb : fa].analytic, s.body()->placement, p) - margin_;
   }
-  const long key = long(fa) * long(B.body()->model.faces.size()) + fb;
+  const long key = face_pair_key(B, fa, fb);
   auto it = cache_.find(key);
   if (it != cache_.end() && needed >= it->second.skipped_at) return it->second.value;
   const Face &x = A.body()->model.faces[fa], &y = B.body()->model.faces[fb];

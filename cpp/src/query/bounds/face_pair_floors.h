@@ -10,6 +10,10 @@
 
 namespace clearance {
 
+// Face pair (fa, fb), faces of side a's and of side b's body (both >= 0), as one key:
+// what a query keeps per face pair is keyed by it.
+inline long face_pair_key(const Side& b, int fa, int fb) { return long(fa) * long(b.body()->model.faces.size()) + fb; }
+
 class FacePairFloors {
  public:
   // size, magnitude: the scene's (continuum_floor); margin: the rounding taken off.

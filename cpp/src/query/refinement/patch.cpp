@@ -48,7 +48,8 @@ void append_record(const Patch& p, compute::PatchSet& set) {
     for (int e : p.clip->ends) set.ends.push_back(r.point0 + e);
     r.npieces = int(p.clip->ends.size());
   } else {  // its two triangles, (c0, c1, c3) and (c0, c3, c2)
-    for (int i : {0, 1, 3, 0, 3, 2}) add(p.corner[i]);
+    for (int i = 0; i < 2; ++i)
+      for (int k = 0; k < 3; ++k) add(p.corner[compute::patch_triangle_corner(i, k)]);
     set.ends.insert(set.ends.end(), {r.point0 + 3, r.point0 + 6});
     r.npieces = 2;
   }

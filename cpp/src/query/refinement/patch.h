@@ -25,6 +25,9 @@ struct Patch {
   bool inside = false;           // the whole patch lies inside the face's trims
   int corners_on_face = -1;      // bit k: corner k is on the face (inside or on an exact trim); -1 not yet known
   std::shared_ptr<const TrimClip> clip;  // a boundary patch's triangles clipped to the trims
+
+  // Corner k's (s, t), in the corners' order.
+  Vec2 corner_st(int k) const { return {k % 2 ? s1 : s0, k / 2 ? t1 : t0}; }
 };
 
 // Clips a boundary patch to its face's trims (sets p.clip); false when no point of

@@ -107,8 +107,8 @@ void Refinement::offer_corners(const Pair& p) {
       if (!(cb >> j & 1)) continue;
       const double d = norm(x.corner[i] - y.corner[j]);
       if (d < best.d())
-        best.offer(d, q_.ctx.A.witness(x.face, {i % 2 ? x.s1 : x.s0, i / 2 ? x.t1 : x.t0}, x.corner[i]),
-                   q_.ctx.B.witness(y.face, {j % 2 ? y.s1 : y.s0, j / 2 ? y.t1 : y.t0}, y.corner[j]));
+        best.offer(d, q_.ctx.A.witness(x.face, x.corner_st(i), x.corner[i]),
+                   q_.ctx.B.witness(y.face, y.corner_st(j), y.corner[j]));
     }
   }
 }

@@ -4,6 +4,7 @@
 #include <unordered_map>
 
 #include "clearance/errors.h"
+#include "query/bounds/face_pair_floors.h"
 #include "query/traversal/broadphase.h"
 #include "query/traversal/level_tables.h"
 #include "query/traversal/traversal.h"
@@ -98,7 +99,7 @@ class HierarchyTraversal final : public PairTraversal {
   }
 
  private:
-  long pair_key(int fa, int fb) const { return long(fa) * long(q_.ctx.B.body()->model.faces.size()) + fb; }
+  long pair_key(int fa, int fb) const { return face_pair_key(q_.ctx.B, fa, fb); }
 
   Query& q_;
   TraversalOutcome& out_;
