@@ -101,7 +101,7 @@ void check_clips(const Checked& m, Counts& n) {
         const double* q = body.points.data() + 3 * (f.grid + (i + a) * (f.nv + 1) + j + b);
         return Vec3{q[0], q[1], q[2]};
       };
-      const TrimClip clip = clip_to_trims(body.trims[fi], us[i], us[i + 1], vs[j], vs[j + 1],
+      const TrimClip clip = clip_to_trims(body.trims[fi], {us[i], us[i + 1], vs[j], vs[j + 1]},
                                           {grid(0, 0), grid(1, 0), grid(0, 1), grid(1, 1)});
       const double k = body.k[4 * (f.cell + c) + 3];
       std::uniform_real_distribution<double> rs(us[i], us[i + 1]), rt(vs[j], vs[j + 1]);

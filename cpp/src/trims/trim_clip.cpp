@@ -169,12 +169,11 @@ class TriangleClip {
 
 }  // namespace
 
-TrimClip clip_to_trims(const TrimIndex& trims, double s0, double s1, double t0, double t1,
-                       const std::array<Vec3, 4>& corner) {
+TrimClip clip_to_trims(const TrimIndex& trims, const ParamRect& rect, const std::array<Vec3, 4>& corner) {
   TrimClip out;
   out.points.reserve(12);  // two pieces of a few vertices each
   out.ends.reserve(2);
-  const Vec2 uv[4] = {{s0, t0}, {s1, t0}, {s0, t1}, {s1, t1}};
+  const Vec2 uv[4] = {rect.corner(0), rect.corner(1), rect.corner(2), rect.corner(3)};
   for (int t = 0; t < 2; ++t) {  // the leaf kernels' diagonal
     const int ix[3] = {compute::patch_triangle_corner(t, 0), compute::patch_triangle_corner(t, 1),
                        compute::patch_triangle_corner(t, 2)};

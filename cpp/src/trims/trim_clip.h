@@ -11,6 +11,7 @@
 
 #include "clearance/model.h"
 #include "clearance/vec.h"
+#include "model/param_rect.h"
 #include "trims/trim_index.h"
 
 namespace clearance {
@@ -47,12 +48,11 @@ struct TrimClip {
   }
 };
 
-// trims: the patch's face's trim index (Body::trims); (s0, s1, t0, t1) its rectangle; corner: its four
+// trims: the patch's face's trim index (Body::trims); rect its rectangle; corner: its four
 // placed corner points (s0,t0), (s1,t0), (s0,t1), (s1,t1), whose triangles
 // (c0, c1, c3) and (c0, c3, c2) the surface deviation bound K refers to.
 // The surface over the patch, inside the trims, lies within K + radius of
 // the union of the pieces.
-TrimClip clip_to_trims(const TrimIndex& trims, double s0, double s1, double t0, double t1,
-                       const std::array<Vec3, 4>& corner);
+TrimClip clip_to_trims(const TrimIndex& trims, const ParamRect& rect, const std::array<Vec3, 4>& corner);
 
 }  // namespace clearance

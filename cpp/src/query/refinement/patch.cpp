@@ -15,7 +15,7 @@ Vec3 placed_point(const Body& b, int fi, double s, double t) {
 
 bool clip_patch(const Body& body, Patch& p) {
   if (p.inside || p.face < 0) return true;
-  p.clip = std::make_shared<const TrimClip>(clip_to_trims(body.trims[p.face], p.s0, p.s1, p.t0, p.t1, p.corner));
+  p.clip = std::make_shared<const TrimClip>(clip_to_trims(body.trims[p.face], p.rect(), p.corner));
   return !p.clip->empty();
 }
 

@@ -26,8 +26,9 @@ struct Patch {
   int corners_on_face = -1;      // bit k: corner k is on the face (inside or on an exact trim); -1 not yet known
   std::shared_ptr<const TrimClip> clip;  // a boundary patch's triangles clipped to the trims
 
+  ParamRect rect() const { return {s0, s1, t0, t1}; }
   // Corner k's (s, t), in the corners' order.
-  Vec2 corner_st(int k) const { return {k % 2 ? s1 : s0, k / 2 ? t1 : t0}; }
+  Vec2 corner_st(int k) const { return rect().corner(k); }
 };
 
 // Clips a boundary patch to its face's trims (sets p.clip); false when no point of

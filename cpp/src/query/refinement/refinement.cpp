@@ -30,7 +30,7 @@ double extent(const Patch& p) {
 PolishPoint near_patch(const Side& s, const Patch& x) {
   PolishPoint q{s.body(), x.face, {0.5 * (x.s0 + x.s1), 0.5 * (x.t0 + x.t1)}, x.corner[0]};
   const double hs = 0.5 * (x.s1 - x.s0), ht = 0.5 * (x.t1 - x.t0);
-  q.s0 = x.s0 - hs; q.s1 = x.s1 + hs; q.t0 = x.t0 - ht; q.t1 = x.t1 + ht;
+  q.region = {x.s0 - hs, x.s1 + hs, x.t0 - ht, x.t1 + ht};
   return q;
 }
 

@@ -26,17 +26,18 @@ Eval eval(const PolishPoint& q) {
 }
 
 // Where Newton may take q: its face's trim box (face_domain, made once per body) within
-// q's own region, as s0, s1, t0, t1.
-std::array<double, 4> box_of(const PolishPoint& q) {
+// q's own region.
+ParamRect box_of(const PolishPoint& q) {
   const auto& d = q.body->domains[q.face];
-  const double s0 = std::max(d[0], q.s0), s1 = std::min(d[1], q.s1), t0 = std::max(d[2], q.t0), t1 = std::min(d[3], q.t1);
+  const ParamRect& r = q.region;
+  const double s0 = std::max(d[0], r.s0), s1 = std::min(d[1], r.s1), t0 = std::max(d[2], r.t0), t1 = std::min(d[3], r.t1);
   return {s0, std::max(s0, s1), t0, std::max(t0, t1)};
 }
 
 void clamp_to_face(PolishPoint& q) {
   if (!q.body) return;
   const auto b = box_of(q);
-  q.st = {std::clamp(q.st.x, b[0], b[1]), std::clamp(q.st.y, b[2], b[3])};
+  q.st = {std::clamp(q.st.x, b.s0, b.s1), std::clamp(q.st.y, b.t0, b.t1)};
 }
 
 // Solves the n x n system A x = b (n <= 4) by Gaussian elimination with pivoting.
@@ -110,7 +111,7 @@ double polish_pair(PolishPoint& a, PolishPoint& b, int iterations) {
         const auto box = box_of(*q);
         const double at[2] = {q->st.x, q->st.y};
         for (int d = 0; d < 2; ++d, ++k)
-          if ((at[d] <= box[2 * d] && g[k] < 0) || (at[d] >= box[2 * d + 1] && g[k] > 0)) {
+          if ((at[d] <= box.lo(d) && g[k] < 0) || (at[d] >= box.hi(d) && g[k] > 0)) {
             for (int j = 0; j < n; ++j) A[k][j] = A[j][k] = 0;
             A[k][k] = 1;
             g[k] = 0;

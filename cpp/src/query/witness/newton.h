@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "clearance/vec.h"
+#include "model/param_rect.h"
 #include "prepare/body.h"
 
 namespace clearance {
@@ -20,7 +21,7 @@ struct PolishPoint {
   // Where Newton may go, within the face's trim box: a patch pair's polish stays near its
   // patches (from their centres, the whole face's box lets it run off to a far critical
   // point of the face, a seam or a domain edge, where the local minimum lies elsewhere).
-  double s0 = -INFINITY, s1 = INFINITY, t0 = -INFINITY, t1 = INFINITY;
+  ParamRect region{-INFINITY, INFINITY, -INFINITY, INFINITY};
 };
 
 // Improves a and b in place; returns their distance.

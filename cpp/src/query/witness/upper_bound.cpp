@@ -68,7 +68,7 @@ void UpperBound::polish_best() { polish_from({A.body(), a_.face, a_.st, a_.point
 
 bool UpperBound::explored(const PolishPoint& qa, const PolishPoint& qb) const {
   auto inside = [](const PolishPoint& region, const PolishPoint& q) {
-    return q.face == region.face && q.st.x >= region.s0 && q.st.x <= region.s1 && q.st.y >= region.t0 && q.st.y <= region.t1;
+    return q.face == region.face && region.region.contains(q.st);
   };
   for (const auto* seen : {&starts_, &ends_})
     for (const auto& [ea, eb] : *seen)
