@@ -15,7 +15,7 @@ Vec3 placed_point(const Body& b, int fi, double s, double t) {
 
 bool clip_patch(const Body& body, Patch& p) {
   if (p.inside || p.face < 0) return true;
-  p.clip = std::make_shared<const TrimClip>(clip_to_trims(body.trims().index[p.face], p.s0, p.s1, p.t0, p.t1, p.corner));
+  p.clip = std::make_shared<const TrimClip>(clip_to_trims(body.trims().index[p.face], p.rect(), p.corner));
   return !p.clip->empty();
 }
 
@@ -48,7 +48,8 @@ void append_record(const Patch& p, compute::PatchSet& set) {
     for (int e : p.clip->ends) set.ends.push_back(r.point0 + e);
     r.npieces = int(p.clip->ends.size());
   } else {  // its two triangles, (c0, c1, c3) and (c0, c3, c2)
-    for (int i : {0, 1, 3, 0, 3, 2}) add(p.corner[i]);
+    for (int i = 0; i < 2; ++i)
+      for (int k = 0; k < 3; ++k) add(p.corner[compute::patch_triangle_corner(i, k)]);
     set.ends.insert(set.ends.end(), {r.point0 + 3, r.point0 + 6});
     r.npieces = 2;
   }
