@@ -17,6 +17,8 @@ Works in FreeCAD's GUI console, in freecadcmd scripts, and in /usr/bin/python3
 (after sys.path.append('/usr/lib/freecad/lib') when passing Part shapes).
 """
 
+from .options import Exclusion, Kept  # plain Python: an analysis's pair exclusions, keep_in_document's objects=
+
 try:
     from .api import (Body, DeviceError, InputError, Result, Shape, describe, devices, distance, prepare, prepared,
                       read, read_named_parts, read_parts, version)
@@ -45,7 +47,8 @@ else:
     MISSING = ""
 __all__ = ["Body", "Decision", "DeviceError", "InputError", "Result", "Shape", "Status", "StopReason", "describe",
            "devices", "distance", "prepare", "prepared", "read", "read_named_parts", "read_parts", "version",
-           "make_clearance", "analyze", "keep_in_document", "export_csv", "export_report", "export_json", "__version__"]
+           "make_clearance", "analyze", "keep_in_document", "Exclusion", "Kept", "export_csv", "export_report",
+           "export_json", "__version__"]
 
 
 # The document-level API needs FreeCAD: imported on first use, so that plain
@@ -60,7 +63,7 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), **options)
     return run(objects, against=against, minimum_clearance=minimum_clearance, exclude=exclude, **options)
 
 
-def keep_in_document(results, doc, objects="measured"):
+def keep_in_document(results, doc, objects=Kept.measured):
     from .make.analysis_group import keep_in_document as keep
     return keep(results, doc, objects=objects)
 

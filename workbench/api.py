@@ -3,6 +3,7 @@
 from typing import NamedTuple
 
 from .core import DeviceError, InputError, _core
+from .options import PrepareOptions
 from .result import Result
 from .shapes import as_point, placed_input, placement_motion, resolve, same_local_shape, to_source
 
@@ -59,8 +60,7 @@ def prepare(shape, device=None, deviation_target=None, memory_budget_mb=None):
     $CLEARANCE_MEMORY_BUDGET_MB); the grids coarsen to fit.
     `body.summary` gives faces, cells, boundary cells, memory and stage times.
     """
-    return _prepare(*resolve(shape), {"device": device, "deviation_target": deviation_target,
-                                      "memory_budget_mb": memory_budget_mb})
+    return _prepare(*resolve(shape), PrepareOptions(device, deviation_target, memory_budget_mb))
 
 
 def holding_box(shape):
@@ -77,9 +77,10 @@ def holding_box(shape):
 
 
 def _prepare(kind, value, options):
+    """The body of a resolved shape, prepared with `options` (PrepareOptions)."""
     if kind == "file":
-        return _core.prepare_file(value, options)
-    return _core.prepare_brep(value.exportBrepToString(), options)
+        return _core.prepare_file(value, options.as_core())
+    return _core.prepare_brep(value.exportBrepToString(), options.as_core())
 
 
 def read(source):
@@ -131,7 +132,7 @@ def prepared(obj, device=None, key=None, memory_budget_mb=None):
         if k == key and (source == value if kind == "file" else not isinstance(source, str)
                          and same_local_shape(source, value)):
             return body
-    body = _prepare(kind, value, {"device": device, "memory_budget_mb": memory_budget_mb})
+    body = _prepare(kind, value, PrepareOptions(device=device, memory_budget_mb=memory_budget_mb))
     if len(_CACHE) >= _CACHE_SIZE:
         _CACHE.pop(0)
     if kind == "shape":  # a handle of its own (same OCCT shape): the caller may move its Part.Shape in place

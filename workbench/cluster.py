@@ -16,6 +16,7 @@ import collections
 import hashlib
 import threading
 
+from .options import PrepareOptions, QueryOptions
 from .pairs import Item, Preparation, broadphase, failing, measure_pair
 
 # Preparations on this worker process: shape key -> Preparation, most recently used last.
@@ -31,7 +32,8 @@ def _preparation(key, shape, device):
     with _BODIES_LOCK:
         prep = _BODIES.get(key)
         if prep is None or prep.error:  # a shape that failed once is tried again by the next run
-            prep = Preparation(lambda: shape.prepare({"device": device}), twin=lambda: shape.prepare({"device": device}))
+            options = PrepareOptions(device=device).as_core()
+            prep = Preparation(lambda: shape.prepare(options), twin=lambda: shape.prepare(options))
             prep.shared = True
             _BODIES[key] = prep
             while len(_BODIES) > _BODIES_KEPT:
@@ -71,7 +73,7 @@ def check(client, parts, pairs, shapes, minimum_clearance=0.0, request=None, all
     clearance.Shape (unprepared; None for a part that could not be read, whose
     pairs get its error). [(result, seconds, error)] in the order of pairs."""
     from distributed import as_completed
-    request = {k: v for k, v in dict(request or {}).items() if k != "cancel"}  # a callable stays here
+    request = QueryOptions.of(request).without_cancel()  # a callable stays here
     out, order = broadphase(parts, pairs, minimum_clearance, all_distances)
     near = []
     for k in order:

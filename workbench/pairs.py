@@ -14,6 +14,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 
 from .enums import Decision, Status
+from .options import QueryOptions
 from .verdict import at_limit, color_class, passes
 
 INF = float("inf")
@@ -302,7 +303,7 @@ def measure_pair(a, b, request, minimum_clearance, all_distances):
             return None, 0.0, (pa if ba is None else pb).error
         try:
             # Unshared bodies already have their placements (Item.body): setting them changes nothing.
-            placed = dict(request, placement1=a.motion, placement2=b.motion)
+            placed = dict(QueryOptions.of(request).as_kwargs(), placement1=a.motion, placement2=b.motion)
             r = distance(ba, bb, minimum_clearance=None if all_distances else minimum_clearance, **placed)
             if r.decision == Decision.fails:  # the failing pairs get their whole interval
                 r = distance(ba, bb, **placed)
@@ -327,7 +328,7 @@ def check(parts, pairs, minimum_clearance=0.0, request=None, all_distances=False
     placed once and then only read, a shared one placed per query under its
     lock); the results are the same as with one, in the same order. A shape's
     body is dropped after its last pair."""
-    request = dict(request or {})
+    request = QueryOptions.of(request)
     out, order = broadphase(parts, pairs, minimum_clearance, all_distances)
 
     # Pairs left per shape: its body goes when its last pair is done (1000 parts of

@@ -4,6 +4,7 @@ pairs of them left once exclusions and components are applied."""
 from .core import InputError
 from .document import component_names, named_by
 from .document import parts as document_parts
+from .options import split_exclusions
 
 
 def parts(source, include_hidden=False):
@@ -20,11 +21,10 @@ def parts(source, include_hidden=False):
 
 def pairs_to_check(objects, against=None, exclude=(), components=False):
     """The (a, b) part pairs an analysis measures, exclusions applied. exclude:
-    globs on part names, objects, and 2-tuples of them (a pair left out).
+    globs on part names, objects, and 2-tuples or Exclusions of them (a pair left out).
     components: only pairs between different top-level components (a
     sub-assembly is one component; clearance.document.component_names)."""
-    singles = [e for e in exclude or () if not (isinstance(e, (tuple, list)) and len(e) == 2)]
-    pairs_out = [e for e in exclude or () if isinstance(e, (tuple, list)) and len(e) == 2]
+    singles, pairs_out = split_exclusions(exclude)
 
     def kept(ps):
         return [p for p in ps if not any(named_by(p, e) for e in singles)]

@@ -332,7 +332,11 @@ class AnalysisTest(unittest.TestCase):
         rod = next(o for o in kept.values() if {o.Object1[0].Name, o.Object2[0].Name} == {"Block", "Rod"})
         self.assertEqual(rod.Status, "interference")
         group.Exclusions = exclusions_to_strings(["Cap", ("Block", "Rod")])
-        self.assertEqual(exclusions_from_strings(group.Exclusions), ["Cap", ("Block", "Rod")])
+        self.assertEqual(list(group.Exclusions), ["Cap", "Block|Rod"])  # the stored form saved documents hold
+        self.assertEqual(exclusions_from_strings(group.Exclusions), ["Cap", clearance.Exclusion("Rod", "Block")])
+        # Exclusions, and the objects they name, store as their names.
+        self.assertEqual(exclusions_to_strings([clearance.Exclusion(self.doc.getObject("Block"), "Rod"),
+                                                self.doc.getObject("Cap")]), ["Block|Rod", "Cap"])
         # Analysing again replaces the pairs, in one undo step.
         clearance.keep_in_document(clearance.analyze([self.doc.getObject(n) for n in ("Block", "Rod", "Cap")],
                                                     all_distances=True), self.doc)
@@ -347,8 +351,16 @@ class AnalysisTest(unittest.TestCase):
         self.assertEqual(len(group.Group), 1)  # the block on the plate; the pin's 0.5 passes 0.3
         clearance.keep_in_document(every, self.doc, objects="none")
         self.assertEqual((len(group.Group), len(json.loads(group.Results)["pairs"])), (0, 3))
-        with self.assertRaises(ValueError):
-            clearance.keep_in_document(every, self.doc, objects="some")
+        # The enum, as the words: the same choices.
+        clearance.keep_in_document(every, self.doc, objects=clearance.Kept.failing)
+        self.assertEqual(len(group.Group), 1)
+        clearance.keep_in_document(every, self.doc, objects=clearance.Kept.measured)
+        self.assertEqual(len(group.Group), 3)
+        clearance.keep_in_document(every, self.doc, objects=clearance.Kept.none)
+        self.assertEqual(len(group.Group), 0)
+        for wrong in ("some", None, 1):
+            with self.assertRaisesRegex(ValueError, "objects is 'measured', 'failing' or 'none'"):
+                clearance.keep_in_document(every, self.doc, objects=wrong)
 
     def test_group_restores(self):
         """The group reopens as itself, with its table; a file from before the table

@@ -9,6 +9,7 @@ import FreeCAD
 from ..objects.analysis_group import AnalysisGroup
 from ..objects.base import ANALYSIS_GROUP, is_clearance, type_of
 from ..objects.clearance import ClearancePair
+from ..options import Kept
 
 
 def analysis_group(doc, create=True):
@@ -26,14 +27,14 @@ def analysis_group(doc, create=True):
     return group
 
 
-def keep_in_document(results, doc, objects="measured"):
+def keep_in_document(results, doc, objects=Kept.measured):
     """Replaces the analysis group's Clearance objects with one per measured
     pair (those passed on their boxes alone get none; objects="failing": only
     the pairs that fail; "none": no objects), holding its result (no recompute
     needed), and keeps the table of every pair in the group's `Results` (JSON;
-    box-passed pairs counted, not listed). One undo step. Returns the group."""
-    if objects not in ("measured", "failing", "none"):
-        raise ValueError(f"keep_in_document: objects is 'measured', 'failing' or 'none', not {objects!r}")
+    box-passed pairs counted, not listed). objects: a clearance.Kept or its
+    word. One undo step. Returns the group."""
+    kept = _kept(objects)
     doc.openTransaction("Clearance analysis")
     try:
         group = analysis_group(doc)
@@ -44,7 +45,7 @@ def keep_in_document(results, doc, objects="measured"):
         group.Results = json.dumps({"pairs": rows, "clear_by_boxes": sum(1 for p in results if p.result and not p.measured),
                                     "failed": sum(1 for p in results if not p.passes)})
         for p in results:
-            if p.result is None or not p.measured or objects == "none" or (objects == "failing" and p.passes):
+            if p.result is None or not p.measured or not kept.keeps(p):
                 continue
             fp = doc.addObject("App::FeaturePython", "Clearance")
             ClearancePair(fp)
@@ -64,3 +65,11 @@ def keep_in_document(results, doc, objects="measured"):
         raise
     doc.commitTransaction()
     return group
+
+
+def _kept(objects):
+    """keep_in_document's objects= as a Kept (a Kept, or its word)."""
+    try:
+        return Kept(objects)
+    except ValueError:
+        raise ValueError(f"keep_in_document: objects is 'measured', 'failing' or 'none', not {objects!r}") from None

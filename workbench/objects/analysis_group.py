@@ -5,6 +5,7 @@ by clearance.make.analysis_group."""
 from FreeCAD import Qt
 
 from .. import settings
+from ..options import Exclusion, format_exclusion
 from .base import ANALYSIS_GROUP, Proxy
 
 QT_TRANSLATE_NOOP = Qt.QT_TRANSLATE_NOOP  # marks strings for translation; FreeCAD translates at display
@@ -43,16 +44,12 @@ class AnalysisGroup(Proxy):
 
 
 def exclusions_from_strings(items):
-    """Exclusions as analyze() takes them, from the group's strings."""
-    out = []
-    for s in items:
-        out.append(tuple(s.split("|", 1)) if "|" in s else s)
-    return out
-
-
-def _name(x):
-    return x if isinstance(x, str) else getattr(x, "Name", str(x))
+    """The group's Exclusions strings as analyze() takes them: "A|B" an
+    Exclusion, "A" its name (clearance.options.Exclusion.parse)."""
+    return [Exclusion.parse(s) for s in items]
 
 
 def exclusions_to_strings(exclude):
-    return [f"{_name(e[0])}|{_name(e[1])}" if isinstance(e, (tuple, list)) else _name(e) for e in exclude]
+    """analyze()'s exclude as the group stores it: pairs (Exclusions or 2-tuples)
+    "A|B", objects by their Name."""
+    return [format_exclusion(e) for e in exclude]

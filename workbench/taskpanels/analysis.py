@@ -13,6 +13,7 @@ from .. import exports, progress, resources, settings
 from ..gui import console
 from ..make.analysis_group import analysis_group
 from ..objects.analysis_group import exclusions_from_strings
+from ..options import Exclusion
 from ..enums import Status
 from ..pairs import distance_shown
 from ..verdict import UNDER_MINIMUM
@@ -83,7 +84,7 @@ class AnalysisPanel:
     def exclude_pair(self):
         sel = FreeCADGui.Selection.getSelection()
         if len(sel) == 2:
-            self.form.exclusions.addItem(f"{sel[0].Name}|{sel[1].Name}")
+            self.form.exclusions.addItem(Exclusion(sel[0], sel[1]).format())
 
     def store_settings(self, group):
         group.MinimumClearance = self.form.minimumClearance.value()
@@ -116,7 +117,8 @@ class AnalysisPanel:
             args.append(f"against={doc}.Objects")
         args.append(f"minimum_clearance={f.minimumClearance.value()!r}")
         if self.exclusions():
-            args.append(f"exclude={exclusions_from_strings(self.exclusions())!r}")
+            exclude = [e.as_tuple() if isinstance(e, Exclusion) else e for e in exclusions_from_strings(self.exclusions())]
+            args.append(f"exclude={exclude!r}")  # as a user writes it: names and (a, b) tuples
         if self.fasteners():
             args.append(f"fasteners={self.fasteners()!r}")
         if f.components.isChecked():
