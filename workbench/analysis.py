@@ -11,6 +11,7 @@ What is measured: clearance.selection; each pair's result: clearance.pair_result
 from . import cluster, settings
 from .document import instances, is_fastener
 from .objects.analysis_group import AnalysisGroup  # noqa: F401 - older documents name clearance.analysis.AnalysisGroup
+from .options import QueryOptions
 from .pair_result import PairResult
 from .pairs import check, instance_items
 from .progress import where_the_user_is
@@ -54,21 +55,42 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
     the pairs are then measured on its cluster (clearance.cluster), with the same
     answers, and cancel is not polled."""
     # The compiled library, imported here rather than with this module: documents that
-    # name clearance.analysis.AnalysisGroup (below) open without it.
-    from . import api
-    from .selection import pairs_to_check, parts
-    from .shapes import placement_motion
+    # name clearance.analysis.AnalysisGroup (above) open without it.
+    from . import api  # noqa: F401 - first: without it the analysis stops here, before any walk
     if progress is True:
         progress, shown_cancel = where_the_user_is()
         cancel = cancel or shown_cancel
+    todo = _pairs_to_measure(objects, against, exclude, components, include_hidden)
+    device = device if device is not None else settings.device()
+    # With jobs > 1 the queries run on other threads: cancel (which may touch the GUI) is polled here, between pairs.
+    request = _query_options(tolerance, relative_tolerance, time_limit, cancel if jobs <= 1 else None)
+    items, pairs = _items(todo, device, request.memory_budget_mb)
+    outcome = _measure(items, pairs, minimum_clearance, request, all_distances, _reporter(progress, todo), cancel,
+                       jobs, client, device)
+    return _results(todo, outcome, minimum_clearance, fasteners)
+
+
+def _pairs_to_measure(objects, against, exclude, components, include_hidden):
+    """The (a, b) part pairs of the analysis (clearance.selection), exclusions and components applied."""
+    from .selection import pairs_to_check, parts
     found = parts(objects, include_hidden)
     others = parts(against, include_hidden) if against is not None else None
-    todo = pairs_to_check(found, others, exclude, components)
-    rel = relative_tolerance if relative_tolerance is not None else settings.relative_tolerance()
-    device = device if device is not None else settings.device()
-    time_limit = time_limit if time_limit is not None else settings.time_limit()
-    budget = settings.memory_budget_mb() or None
+    return pairs_to_check(found, others, exclude, components)
 
+
+def _query_options(tolerance, relative_tolerance, time_limit, cancel):
+    """Each pair's QueryOptions: the arguments given, the preferences for those left at None."""
+    rel = relative_tolerance if relative_tolerance is not None else settings.relative_tolerance()
+    time_limit = time_limit if time_limit is not None else settings.time_limit()
+    return QueryOptions(tolerance=tolerance, relative_tolerance=rel, time_limit=time_limit, cancel=cancel,
+                        memory_budget_mb=settings.memory_budget_mb() or None)
+
+
+def _items(todo, device, budget):
+    """(items, pairs): one clearance.pairs.Item per part the pairs use (parts that are
+    one shape share one preparation), and the pairs as indices into them."""
+    from . import api
+    from .shapes import placement_motion
     index, used = {}, []
     for part in [p for pair in todo for p in pair]:
         if part.where not in index:
@@ -81,23 +103,28 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
 
     items = instance_items([(p.name, placement_motion(p.placement)) for p in used], instances(used),
                            lambda f: api.read(used[f].shape), prepare)
+    return items, [(index[a.where], index[b.where]) for a, b in todo]
 
-    pairs = [(index[a.where], index[b.where]) for a, b in todo]
-    # With jobs > 1 the queries run on other threads: cancel (which may touch the GUI) is polled here, between pairs.
-    request = {"tolerance": tolerance, "relative_tolerance": rel, "time_limit": time_limit,
-               "cancel": cancel if jobs <= 1 else None,
-               "memory_budget_mb": budget}
 
+def _reporter(progress, todo):
+    """The progress(done, total, failed, k) clearance.pairs.check calls, as analyze's
+    progress(done, total, label) takes it."""
     def report(done, total, failed, k):
         if progress:
             progress(done, total, f"{todo[k][0].name} - {todo[k][1].name}" if k is not None else "")
+    return report
 
+
+def _measure(items, pairs, minimum_clearance, request, all_distances, report, cancel, jobs, client, device):
+    """[(result, seconds, error)] of the pairs: here (jobs threads), or on a Dask cluster's client."""
     if client is not None:
-        outcome = cluster.check(client, items, pairs, [it.shape for it in items], minimum_clearance, request,
-                                all_distances, progress=report, device=device)
-    else:
-        outcome = check(items, pairs, minimum_clearance, request, all_distances, progress=report, cancel=cancel,
-                        jobs=jobs)
+        return cluster.check(client, items, pairs, [it.shape for it in items], minimum_clearance, request,
+                             all_distances, progress=report, device=device)
+    return check(items, pairs, minimum_clearance, request, all_distances, progress=report, cancel=cancel, jobs=jobs)
+
+
+def _results(todo, outcome, minimum_clearance, fasteners):
+    """The PairResults of the measured pairs, sorted by distance (errors last)."""
     results = [PairResult(a, b, r, minimum_clearance, seconds, error,
                           fastener=is_fastener(a, fasteners) or is_fastener(b, fasteners))
                for (a, b), (r, seconds, error) in zip(todo, outcome)]
