@@ -23,11 +23,13 @@ import sys
 import time
 import xml.etree.ElementTree as ET
 import zipfile
+from dataclasses import dataclass
 
 from . import api, cluster
 from .document import component_names, instances, is_fastener, matches
 from .exports import write_junit
 from .html_report import write_report
+from .options import PrepareOptions, QueryOptions
 from .pairs import check, distance_shown, instance_items, near_pairs, pair_row
 from .selection import parts
 from .shapes import placement_motion
@@ -39,7 +41,8 @@ MODEL_EXTENSIONS = (".step", ".stp", ".iges", ".igs", ".brep", ".brp")
 def _items(entries, first, shapes, device):
     """Items for (name, motion) entries whose shapes are clearance.Shapes, instances
     of one shape (the same first) sharing one preparation."""
-    return instance_items(entries, first, lambda f: shapes[f], lambda f, shape, twin: shape.prepare({"device": device}))
+    options = PrepareOptions(device=device).as_core()
+    return instance_items(entries, first, lambda f: shapes[f], lambda f, shape, twin: shape.prepare(options))
 
 
 def _freecad():
@@ -151,8 +154,44 @@ class Progress:
 
 
 def main(argv=None):
+    args = _parser().parse_args(argv)
+    try:
+        run = _check(args)
+    except (OSError, ValueError, RuntimeError) as exc:
+        print(f"clearance-check: error: {exc}", file=sys.stderr)
+        return EXIT_ERROR
+    table = _table(args, run)
+    try:
+        resolved = _compare(args.baseline, table.rows) if args.baseline else None
+    except (OSError, ValueError) as exc:
+        print(f"clearance-check: error: --baseline: {exc}", file=sys.stderr)
+        return EXIT_ERROR
+    new_failures = [r for r in table.failed if r.get("baseline") != "existing"]
+    if args.json:
+        _print_json(args, run, table, new_failures, resolved)
+    else:
+        _print_table(args, table, new_failures, resolved)
+    try:
+        _write_outputs(args, run.items, table.every_row)
+    except OSError as exc:
+        print(f"clearance-check: error: {exc}", file=sys.stderr)
+        return EXIT_ERROR
+    if table.errors:
+        return EXIT_ERROR
+    return EXIT_VIOLATION if new_failures else EXIT_OK
+
+
+def _parser():
+    """clearance-check's arguments."""
     ap = argparse.ArgumentParser(prog="clearance-check", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
+    _add_check_arguments(ap)
+    _add_output_arguments(ap)
+    return ap
+
+
+def _add_check_arguments(ap):
+    """What is checked, and how: the files, the tolerances, the pairs and parts."""
     ap.add_argument("files", nargs="+", metavar="FILE",
                     help="STEP/IGES/BREP files or folders of them, or one FCStd document")
     ap.add_argument("--tolerance", type=float, default=1e-6, metavar="REL",
@@ -183,6 +222,10 @@ def main(argv=None):
                     help="parts whose name matches are fasteners (pattern as --exclude; repeatable; 'auto': "
                          "the Fasteners workbench's objects and objects with a true Fastener property): their "
                          "pairs pass unless they interfere")
+
+
+def _add_output_arguments(ap):
+    """What is shown and written: the baseline, the table or JSON, JUnit, the report, progress."""
     ap.add_argument("--baseline", metavar="JSON",
                     help="an earlier run's --json output: each failing pair is marked new or existing, each pair "
                          "that failed then and passes now resolved; exit 1 only for new failures")
@@ -196,117 +239,154 @@ def main(argv=None):
     ap.add_argument("--device", default=None, help="compute device: cpu, opencl, opencl:N or part of a name")
     ap.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
                     help="a progress line on stderr (auto: when stderr is a terminal)")
-    args = ap.parse_args(argv)
 
+
+@dataclass
+class Run:
+    """A check done: its parts (Items), the index pairs measured and their
+    (result, seconds, error), the pairs the boxes passed unlisted, and the
+    seconds of each stage."""
+    items: list
+    pairs: list
+    outcome: list
+    boxed_unlisted: int
+    times: dict
+
+
+def _check(args):
+    """Reads the parts, finds the pairs and measures them: a Run. Raises OSError,
+    ValueError or RuntimeError (an error exit)."""
     started = time.perf_counter()
-    try:
-        items = [p for p in _parts(args.files, args.device, args.include_hidden, args.fastener)
-                 if not matches(p.label, args.exclude)]
-        if len(items) < 2:
-            raise api.InputError(f"{' '.join(args.files)}: needs at least two parts to check, found {len(items)}")
-        times = {"read": time.perf_counter() - started}
-        n = len(items)
-        t0 = time.perf_counter()
-        every = args.all_distances or args.list_boxed or args.junit or args.report  # outputs that list every pair
-        if every:
-            pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
-        else:  # the pairs the boxes leave, found without listing the others (10,000 parts: 50 million pairs)
-            pairs = sorted(near_pairs([it.box for it in items], args.min_clearance))
-        if args.components:
-            of = component_names(items)
-            pairs = [(i, j) for i, j in pairs if of[i] != of[j]]
-        boxed_unlisted = (n * (n - 1) // 2 - len(pairs)) if not args.components else 0
-        times["broadphase"] = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        request = {"tolerance": args.absolute_tolerance, "relative_tolerance": args.tolerance,
-                   "time_limit": args.time_limit}
-        show = args.progress == "always" or (args.progress == "auto" and sys.stderr.isatty())
-        if args.jobs < 1:
-            raise ValueError(f"--jobs must be at least 1, not {args.jobs}")
-        if args.scheduler:
-            client = cluster.connect(args.scheduler)
-            try:
-                outcome = cluster.check(client, items, pairs, [it.shape for it in items], args.min_clearance, request,
-                                        args.all_distances, progress=Progress(show), device=args.device)
-            finally:
-                client.close()
-        else:
-            outcome = check(items, pairs, args.min_clearance, request, args.all_distances, progress=Progress(show),
-                            jobs=args.jobs)
-    except (OSError, ValueError, RuntimeError) as exc:
-        print(f"clearance-check: error: {exc}", file=sys.stderr)
-        return EXIT_ERROR
-
+    items = [p for p in _parts(args.files, args.device, args.include_hidden, args.fastener)
+             if not matches(p.label, args.exclude)]
+    if len(items) < 2:
+        raise api.InputError(f"{' '.join(args.files)}: needs at least two parts to check, found {len(items)}")
+    times = {"read": time.perf_counter() - started}
+    t0 = time.perf_counter()
+    pairs, boxed_unlisted = _pairs(args, items)
+    times["broadphase"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    outcome = _measure(args, items, pairs)
     times["pairs"] = time.perf_counter() - t0
     # One preparation per shape (instances share it), made inside the pairs' work when a first pair needs it.
     preparations = list({id(it.preparation): it.preparation for it in items}.values())
-    prepared = [p for p in preparations if p.memory_bytes]
     times["prepare_cpu"] = sum(p.prepare_seconds for p in preparations)  # summed over threads
+    return Run(items, pairs, outcome, boxed_unlisted, times)
+
+
+def _pairs(args, items):
+    """(pairs, boxed_unlisted): the index pairs to measure, and how many pairs the
+    boxes passed without being listed (counted, not measured)."""
+    n = len(items)
+    every = args.all_distances or args.list_boxed or args.junit or args.report  # outputs that list every pair
+    if every:
+        pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
+    else:  # the pairs the boxes leave, found without listing the others (10,000 parts: 50 million pairs)
+        pairs = sorted(near_pairs([it.box for it in items], args.min_clearance))
+    if args.components:
+        of = component_names(items)
+        pairs = [(i, j) for i, j in pairs if of[i] != of[j]]
+    return pairs, (n * (n - 1) // 2 - len(pairs)) if not args.components else 0
+
+
+def _measure(args, items, pairs):
+    """[(result, seconds, error)] of the pairs: here (--jobs threads) or on --scheduler's cluster."""
+    request = QueryOptions(tolerance=args.absolute_tolerance, relative_tolerance=args.tolerance,
+                           time_limit=args.time_limit)
+    show = args.progress == "always" or (args.progress == "auto" and sys.stderr.isatty())
+    if args.jobs < 1:
+        raise ValueError(f"--jobs must be at least 1, not {args.jobs}")
+    if not args.scheduler:
+        return check(items, pairs, args.min_clearance, request, args.all_distances, progress=Progress(show),
+                     jobs=args.jobs)
+    client = cluster.connect(args.scheduler)
+    try:
+        return cluster.check(client, items, pairs, [it.shape for it in items], args.min_clearance, request,
+                             args.all_distances, progress=Progress(show), device=args.device)
+    finally:
+        client.close()
+
+
+@dataclass
+class Table:
+    """A run's rows: every pair's (pair_row), the errors, the rows shown (measured
+    pairs, and box-passed ones with --list-boxed; sorted), the box-passed pairs
+    not shown, and the failing rows."""
+    every_row: list
+    errors: list
+    rows: list
+    boxed: int
+    failed: list
+
+
+def _table(args, run):
+    """The Table of a Run: its rows at --min-clearance."""
+    items = run.items
     every_row = [pair_row(items[i].label, items[j].label, r, args.min_clearance, seconds, error,
                           fastener=items[i].fastener or items[j].fastener)
-                 for (i, j), (r, seconds, error) in zip(pairs, outcome)]
+                 for (i, j), (r, seconds, error) in zip(run.pairs, run.outcome)]
     errors = [{"a": r["label1"], "b": r["label2"], "error": r["error"]} for r in every_row if r["error"]]
     # The JSON's and the table's rows: measured pairs, and box-passed ones with --list-boxed.
     rows = [{"a": r["label1"], "b": r["label2"], "ok": r["passes"],
              **{k: v for k, v in r.items() if k not in ("label1", "label2", "passes", "error")}}
             for r in every_row if not r["error"] and (r["measured"] or args.list_boxed)]
-    boxed = boxed_unlisted + sum(1 for r in every_row if not r["error"] and not r["measured"] and not args.list_boxed)
+    boxed = run.boxed_unlisted + sum(1 for r in every_row
+                                     if not r["error"] and not r["measured"] and not args.list_boxed)
     rows.sort(key=lambda r: (not r["measured"], r["lower"]))
-    failed = [r for r in rows if not r["ok"]]
-    try:
-        resolved = _compare(args.baseline, rows) if args.baseline else None
-    except (OSError, ValueError) as exc:
-        print(f"clearance-check: error: --baseline: {exc}", file=sys.stderr)
-        return EXIT_ERROR
-    new_failures = [r for r in failed if r.get("baseline") != "existing"]
-    if args.json:
-        print(json.dumps({"min_clearance": args.min_clearance, "pairs": rows, "failed": len(failed),
-                          **({"new_failures": len(new_failures), "resolved": resolved} if args.baseline else {}),
-                          "passed_on_boxes": boxed + sum(1 for r in rows if not r["measured"]), "errors": errors,
-                          "stage_seconds": times, "prepared_shapes": len(prepared),
-                          "prepared_mib_per_shape": (sum(p.memory_bytes for p in prepared) / len(prepared) / 2 ** 20
-                                                    if prepared else None)}, indent=2))
-    else:
-        w = max([44] + [len(r["a"]) + len(r["b"]) + 3 for r in rows])  # the pair column fits the longest names
-        print(f"{'pair':<{w}} {'distance':>12} {'certified interval':>29} {'status':<12} {'elements':<18} {'s':>6}  result")
-        for r in rows:
-            mark = f" [{r['baseline']}]" if "baseline" in r else ""
-            if not r["measured"]:
-                print(f"{r['a'] + ' - ' + r['b']:<{w}} {distance_shown(r):>12} "
-                      f"{'[' + format(r['lower'], '.6g') + ', -]':>29} {r['status']:<12} {'boxes apart':<18} "
-                      f"{r['seconds']:6.2f}  ok")
-                continue
-            interval = f"[{r['lower']:.6g}, {r['upper']:.6g}]"
-            elements = f"{r['element1']}/{r['element2']}"
-            note = "" if r["tolerance_reached"] else f" ({r['stop_reason']})"
-            verdict = "ok" if r["ok"] else "FAIL"
-            if r["at_limit"]:
-                verdict += " (at the limit)"
-            if r["fastener"]:
-                verdict += " (fastener)"
-            # A decided pair's upper bound is not its distance: it shows ">= lower".
-            print(f"{r['a'] + ' - ' + r['b']:<{w}} {distance_shown(r):>12} {interval:>29} {r['status']:<12} "
-                  f"{elements:<18} {r['seconds']:6.2f}  {verdict}{note}{mark}")
-        for r in rows:
-            for w in r["warnings"]:
-                print(f"warning: {r['a']} - {r['b']}: {w}")
-        for e in errors:
-            print(f"error: {e['a']} - {e['b']}: {e['error']}")
-        boxes = boxed + sum(1 for r in rows if not r["measured"])
-        print(f"{len(rows) + len(errors) + boxed} pairs ({boxes} passed on their boxes"
-              + (", not listed: --list-boxed lists them" if boxed else "") + f"), {len(failed)} below the minimum "
-              f"clearance {args.min_clearance:g} or interfering" + (f", {len(errors)} not measured" if errors else ""))
-        if args.baseline:
-            print(f"against {args.baseline}: {len(new_failures)} new failures, {len(failed) - len(new_failures)} "
-                  f"existing, {len(resolved)} resolved" + "".join(f"\nresolved: {a} - {b}" for a, b in resolved))
-    try:
-        _write_outputs(args, items, every_row)
-    except OSError as exc:
-        print(f"clearance-check: error: {exc}", file=sys.stderr)
-        return EXIT_ERROR
-    if errors:
-        return EXIT_ERROR
-    return EXIT_VIOLATION if new_failures else EXIT_OK
+    return Table(every_row, errors, rows, boxed, [r for r in rows if not r["ok"]])
+
+
+def _print_json(args, run, table, new_failures, resolved):
+    """--json: the rows, the counts, the stage times and the preparations' memory."""
+    prepared = [p for p in {id(it.preparation): it.preparation for it in run.items}.values() if p.memory_bytes]
+    rows, failed = table.rows, table.failed
+    print(json.dumps({"min_clearance": args.min_clearance, "pairs": rows, "failed": len(failed),
+                      **({"new_failures": len(new_failures), "resolved": resolved} if args.baseline else {}),
+                      "passed_on_boxes": table.boxed + sum(1 for r in rows if not r["measured"]),
+                      "errors": table.errors, "stage_seconds": run.times, "prepared_shapes": len(prepared),
+                      "prepared_mib_per_shape": (sum(p.memory_bytes for p in prepared) / len(prepared) / 2 ** 20
+                                                if prepared else None)}, indent=2))
+
+
+def _print_table(args, table, new_failures, resolved):
+    """The table of the rows, their warnings and errors, the counts, the baseline's."""
+    rows, errors, failed, boxed = table.rows, table.errors, table.failed, table.boxed
+    w = max([44] + [len(r["a"]) + len(r["b"]) + 3 for r in rows])  # the pair column fits the longest names
+    print(f"{'pair':<{w}} {'distance':>12} {'certified interval':>29} {'status':<12} {'elements':<18} {'s':>6}  result")
+    for r in rows:
+        print(_table_line(r, w))
+    for r in rows:
+        for warning in r["warnings"]:
+            print(f"warning: {r['a']} - {r['b']}: {warning}")
+    for e in errors:
+        print(f"error: {e['a']} - {e['b']}: {e['error']}")
+    boxes = boxed + sum(1 for r in rows if not r["measured"])
+    print(f"{len(rows) + len(errors) + boxed} pairs ({boxes} passed on their boxes"
+          + (", not listed: --list-boxed lists them" if boxed else "") + f"), {len(failed)} below the minimum "
+          f"clearance {args.min_clearance:g} or interfering" + (f", {len(errors)} not measured" if errors else ""))
+    if args.baseline:
+        print(f"against {args.baseline}: {len(new_failures)} new failures, {len(failed) - len(new_failures)} "
+              f"existing, {len(resolved)} resolved" + "".join(f"\nresolved: {a} - {b}" for a, b in resolved))
+
+
+def _table_line(r, w):
+    """One row of the table, its pair column w wide."""
+    if not r["measured"]:
+        return (f"{r['a'] + ' - ' + r['b']:<{w}} {distance_shown(r):>12} "
+                f"{'[' + format(r['lower'], '.6g') + ', -]':>29} {r['status']:<12} {'boxes apart':<18} "
+                f"{r['seconds']:6.2f}  ok")
+    mark = f" [{r['baseline']}]" if "baseline" in r else ""
+    interval = f"[{r['lower']:.6g}, {r['upper']:.6g}]"
+    elements = f"{r['element1']}/{r['element2']}"
+    note = "" if r["tolerance_reached"] else f" ({r['stop_reason']})"
+    verdict = "ok" if r["ok"] else "FAIL"
+    if r["at_limit"]:
+        verdict += " (at the limit)"
+    if r["fastener"]:
+        verdict += " (fastener)"
+    # A decided pair's upper bound is not its distance: it shows ">= lower".
+    return (f"{r['a'] + ' - ' + r['b']:<{w}} {distance_shown(r):>12} {interval:>29} {r['status']:<12} "
+            f"{elements:<18} {r['seconds']:6.2f}  {verdict}{note}{mark}")
 
 
 def _compare(path, rows):
