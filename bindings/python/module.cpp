@@ -143,12 +143,10 @@ void word_enum(py::enum_<E>& e) {
 
 }  // namespace
 
-PYBIND11_MODULE(_core, m) {
-  m.doc() = "Clearance core: B-rep to trimmed NURBS, certified distance queries.";
-  m.attr("__version__") = kVersion;
-  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
-  py::register_exception<DeviceError>(m, "DeviceError", PyExc_RuntimeError);
+namespace {
 
+// The words of a result: enums with their words as str(), and the one pass rule.
+void bind_words(py::module_& m) {
   py::enum_<ContactStatus> status(m, "Status", "A pair's class (clearance/verdict.h); str() gives its word.");
   status.value("clear", ContactStatus::clear).value("contact", ContactStatus::contact)
       .value("interference", ContactStatus::interference).value("containment", ContactStatus::containment)
@@ -172,7 +170,10 @@ PYBIND11_MODULE(_core, m) {
         "Whether a pair meets a minimum clearance: the one rule (clearance/verdict.h).");
   m.def("at_limit", &at_limit, py::arg("lower"), py::arg("upper"), py::arg("minimum_clearance"), py::arg("tolerance"),
         "A fit at its specification: the interval met the tolerance and holds the minimum clearance.");
+}
 
+// A query's counters and times.
+void bind_stats(py::module_& m) {
   py::class_<DistanceStats>(m, "Stats", "A query's counters and times per stage; also readable as stats['time_total'].")
       .def_readonly("pairs_per_level", &DistanceStats::pairs_per_level, "hierarchy traversal, root pairs first")
       .def_readonly("leaf_pairs", &DistanceStats::leaf_pairs)
@@ -192,7 +193,10 @@ PYBIND11_MODULE(_core, m) {
         return d[py::str(key)]; })
       .def("__repr__", [](const DistanceStats& s) {
         return "<clearance.Stats " + std::to_string(s.t_total * 1e3) + " ms on " + s.device + ">"; });
+}
 
+// Prepared bodies: their summary and times, and preparing them.
+void bind_bodies(py::module_& m) {
   py::class_<PrepareTimes>(m, "PrepareTimes", "Seconds per stage of a preparation.")
       .def_readonly("plan", &PrepareTimes::plan).def_readonly("grid", &PrepareTimes::grid)
       .def_readonly("classify", &PrepareTimes::classify).def_readonly("leaves", &PrepareTimes::leaves)
@@ -211,7 +215,10 @@ PYBIND11_MODULE(_core, m) {
         return "<clearance.BodySummary " + std::to_string(s.faces) + " faces, " + std::to_string(s.cells) + " cells, " +
                std::to_string(s.memory_bytes >> 10) + " KiB, " + s.device + ">";
       });
+}
 
+// What a query is asked: tolerance, limits, a decision, cancellation.
+void bind_requests(py::module_& m) {
   py::class_<DistanceRequest>(m, "Request", "What a distance query is asked: tolerance, limits, a decision, cancellation.")
       .def(py::init(&make_request), py::arg("tolerance") = py::none(), py::arg("relative_tolerance") = 1e-6,
            py::arg("time_limit") = py::none(), py::arg("minimum_clearance") = py::none(), py::arg("max_pairs") = py::none(),
@@ -223,7 +230,10 @@ PYBIND11_MODULE(_core, m) {
         return r.time_limit > 0 ? std::optional<double>(r.time_limit) : std::nullopt; })
       .def_property_readonly("minimum_clearance", [](const DistanceRequest& r) { return unset_below_zero(r.minimum_clearance); })
       .def_readonly("max_pairs", &DistanceRequest::max_pairs);
+}
 
+// A witness and a measurement, the answer to a query.
+void bind_measurements(py::module_& m) {
   py::class_<Witness>(m, "Witness", "A closest point: where it is, and the element of the input shape that holds it.")
       .def_property_readonly("point", [](const Witness& w) { return vec(w.point); }, "global coordinates")
       .def_readonly("face_id", &Witness::face_id, "FaceN of the input shape; 0 for a query point")
@@ -259,7 +269,10 @@ PYBIND11_MODULE(_core, m) {
                              "the shapes' own (OCCT) tolerance at the witnesses' elements, the larger of the two")
       .def_property_readonly("stats", [](const brep::Measurement& x) { return x.distance.stats; },
                              "time per stage, pairs per hierarchy level, candidate face pairs, device");
+}
 
+// A prepared body and how one is made from a BREP string or a file.
+void bind_prepared(py::module_& m) {
   py::class_<PreparedShape, std::shared_ptr<PreparedShape>>(m, "Body", "A prepared body: grids, bounds, hierarchy and voxels on a compute device.")
       .def_property_readonly("summary", [](const PreparedShape& p) { return summarize(*p.body); })
       .def("set_placement", [](PreparedShape& p, const std::array<double, 12>& motion) { set_placement(*p.body, motion); },
@@ -274,6 +287,10 @@ PYBIND11_MODULE(_core, m) {
         py::arg("brep"), py::arg("options") = py::dict());
   m.def("prepare_file", [](const std::string& path, const py::dict& o) { return prepare_shape(brep::read_shape_file(path), o); },
         py::arg("path"), py::arg("options") = py::dict());
+}
+
+// Shapes read, not yet prepared: reading files, solids and their names.
+void bind_shapes(py::module_& m) {
   py::class_<TopoDS_Shape>(m, "Shape", "An OCCT shape read from a file or a BREP string, not yet prepared.")
       .def_property_readonly("box", [](const TopoDS_Shape& s) -> py::object {
             Vec3 lo, hi;
@@ -317,6 +334,10 @@ PYBIND11_MODULE(_core, m) {
       }, py::arg("path"),
       "(name, Shape in its own frame, placement: 12 numbers, index of the first solid that is the same shape) of "
       "every solid of a file: STEP product paths ('as1/rod-assembly/nut[1]'), else 'SolidN'.");
+}
+
+// The distance queries (the GIL released while they run).
+void bind_queries(py::module_& m) {
   m.def("distance", [](const std::shared_ptr<PreparedShape>& a, const std::shared_ptr<PreparedShape>& b,
                        const DistanceRequest& request, bool volume) {
         py::gil_scoped_release release;
@@ -327,7 +348,10 @@ PYBIND11_MODULE(_core, m) {
         py::gil_scoped_release release;
         return brep::measure(Vec3{p[0], p[1], p[2]}, *b, request);
       }, py::arg("point"), py::arg("b"), py::arg("request") = DistanceRequest{});
+}
 
+// What a shape holds, and the devices there are.
+void bind_descriptions(py::module_& m) {
   m.def("describe_brep", [](const std::string& brep) { return model_summary(brep::model_from_shape(brep::read_brep_string(brep))); },
         py::arg("brep"), "Per-face summary of a shape given as a BREP string.");
   m.def("describe_file", [](const std::string& path) { return model_summary(brep::model_from_shape(brep::read_shape_file(path))); },
@@ -343,4 +367,23 @@ PYBIND11_MODULE(_core, m) {
         return py::make_tuple(devices, r.notice);
       },
       "(devices, notice): OpenCL devices found, then the CPU backend; notice says why no OpenCL device is listed.");
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "Clearance core: B-rep to trimmed NURBS, certified distance queries.";
+  m.attr("__version__") = kVersion;
+  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<DeviceError>(m, "DeviceError", PyExc_RuntimeError);
+
+  bind_words(m);
+  bind_stats(m);
+  bind_bodies(m);
+  bind_requests(m);
+  bind_measurements(m);
+  bind_prepared(m);
+  bind_shapes(m);
+  bind_queries(m);
+  bind_descriptions(m);
 }

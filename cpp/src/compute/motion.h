@@ -3,8 +3,12 @@
 // preparation, the queries, the witnesses' check on the OCCT shape).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "clearance/vec.h"
 #include "compute/body_tables.h"
+#include "compute/kernel_types.h"
 
 namespace clearance {
 
@@ -20,6 +24,25 @@ inline Vec3 place(const compute::Motion& m, const Vec3& p) { return rotate(m, p)
 inline Vec3 unplace(const compute::Motion& m, const Vec3& p) {
   const Vec3 d = p - Vec3{m[9], m[10], m[11]};
   return {m[0] * d.x + m[3] * d.y + m[6] * d.z, m[1] * d.x + m[4] * d.y + m[7] * d.z, m[2] * d.x + m[5] * d.y + m[8] * d.z};
+}
+
+// The float box that holds a body-frame box [lo, hi] once placed: its eight corners
+// placed, each coordinate x widened by grow(x) for the motion's rounding, then rounded
+// outward. A coordinate that is not finite (an unknown box) spans the whole axis.
+template <class Grow>
+compute::Box placed_box(const compute::Motion& m, const Vec3& lo, const Vec3& hi, Grow grow) {
+  compute::Box out = compute::empty_box();
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 q = place(m, {c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z});
+    const double placed[3] = {q.x, q.y, q.z};
+    for (int k = 0; k < 3; ++k) {
+      const double x = placed[k];
+      const bool finite = std::isfinite(x);
+      out.lo[k] = std::min(out.lo[k], finite ? compute::round_down(x - grow(x)) : -INFINITY);
+      out.hi[k] = std::max(out.hi[k], finite ? compute::round_up(x + grow(x)) : INFINITY);
+    }
+  }
+  return out;
 }
 
 }  // namespace clearance

@@ -87,22 +87,10 @@ int BodySide::corners_on_face(Patch& p) const {
 
 std::vector<Box> BodySide::left_out_boxes() const {
   std::vector<Box> out;
-  for (const ElementIssue& e : b_.model().failed) {
-    Box b = compute::empty_box();
-    for (int c = 0; c < 8; ++c) {
-      const Vec3 p{c & 1 ? e.hi.x : e.lo.x, c & 2 ? e.hi.y : e.lo.y, c & 4 ? e.hi.z : e.lo.z};
-      const Vec3 placed = place(b_.placement(), p);
-      const double q[3] = {placed.x, placed.y, placed.z};
-      for (int k = 0; k < 3; ++k) {
-        // An unknown (infinite) box, or one the motion rounds: grown by a relative hair.
-        const float lo = std::isfinite(q[k]) ? compute::round_down(q[k] - 1e-12 * std::fabs(q[k])) : -INFINITY;
-        const float hi = std::isfinite(q[k]) ? compute::round_up(q[k] + 1e-12 * std::fabs(q[k])) : INFINITY;
-        b.lo[k] = std::min(b.lo[k], lo);
-        b.hi[k] = std::max(b.hi[k], hi);
-      }
-    }
-    out.push_back(b);
-  }
+  // An unknown (infinite) box spans its axes; a known one is grown by a relative hair
+  // for the motion's rounding.
+  for (const ElementIssue& e : b_.model().failed)
+    out.push_back(placed_box(b_.placement(), e.lo, e.hi, [](double x) { return 1e-12 * std::fabs(x); }));
   return out;
 }
 

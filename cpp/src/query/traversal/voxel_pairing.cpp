@@ -47,19 +47,8 @@ struct Pyramid {
 };
 
 Box placed_cube(const Body& b, const double lo[3], const double hi[3]) {
-  const auto& m = b.placement();
-  Box out = compute::empty_box();
-  for (int c = 0; c < 8; ++c) {
-    const Vec3 q = place(m, {c & 1 ? hi[0] : lo[0], c & 2 ? hi[1] : lo[1], c & 4 ? hi[2] : lo[2]});
-    const double placed[3] = {q.x, q.y, q.z};
-    for (int k = 0; k < 3; ++k) {
-      const double x = placed[k];
-      const double e = 1e-12 * (std::fabs(x) + 1);  // the motion's rounding
-      out.lo[k] = std::min(out.lo[k], compute::round_down(x - e));
-      out.hi[k] = std::max(out.hi[k], compute::round_up(x + e));
-    }
-  }
-  return out;
+  return placed_box(b.placement(), {lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]},
+                    [](double x) { return 1e-12 * (std::fabs(x) + 1); });  // the motion's rounding
 }
 
 Pyramid build(const Body& b) {
