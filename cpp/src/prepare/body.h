@@ -6,6 +6,7 @@
 
 #include "clearance/body.h"
 #include "compute/backend.h"
+#include "model/param_rect.h"
 #include "prepare/face_tree.h"
 #include "prepare/leaf_disc.h"
 #include "trims/trim_clip.h"
@@ -110,7 +111,7 @@ class Body {
 // and its four grid points in the body frame, in the patches' order (s0,t0), (s1,t0),
 // (s0,t1), (s1,t1).
 struct CellGeometry {
-  double s0, s1, t0, t1;
+  ParamRect rect;
   std::array<Vec3, 4> corner;
 };
 inline CellGeometry cell_geometry(const Body& b, int face, int li) {
@@ -121,7 +122,7 @@ inline CellGeometry cell_geometry(const Body& b, int face, int li) {
     const double* q = b.grid().points.data() + 3 * (f.grid + (i + a) * (f.nv + 1) + j + d);
     return Vec3{q[0], q[1], q[2]};
   };
-  return {L[f.lines_u + i], L[f.lines_u + i + 1], L[f.lines_v + j], L[f.lines_v + j + 1],
+  return {{L[f.lines_u + i], L[f.lines_u + i + 1], L[f.lines_v + j], L[f.lines_v + j + 1]},
           {grid(0, 0), grid(1, 0), grid(0, 1), grid(1, 1)}};
 }
 

@@ -60,7 +60,7 @@ void clip_boundary_cells(Body& body) {
       const int c = boundary[n];
       const int fi = int(std::upper_bound(t.cell_first.begin(), t.cell_first.end(), c) - t.cell_first.begin()) - 1;
       const CellGeometry g = cell_geometry(body, fi, c - t.faces[fi].cell);
-      clips[n] = clip_to_trims(b.trims.index[fi], {g.s0, g.s1, g.t0, g.t1}, g.corner);
+      clips[n] = clip_to_trims(b.trims.index[fi], g.rect, g.corner);
     }
   });
   compute::CellPieces& out = b.grid.pieces;

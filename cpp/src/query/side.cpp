@@ -49,7 +49,7 @@ Patch BodySide::leaf_patch(int n) const {
   const auto& f = b_.tables().faces[p.face];
   const int li = n - f.node, c = f.cell + li;
   const CellGeometry g = cell_geometry(b_, p.face, li);
-  p.s0 = g.s0; p.s1 = g.s1; p.t0 = g.t0; p.t1 = g.t1;
+  p.rect = g.rect;
   for (int k = 0; k < 4; ++k) p.corner[k] = place(b_.placement(), g.corner[k]);
   p.k = b_.grid().k[4 * c + 3] * kFloatK;
   p.k_axis = kFloatK * Vec3{b_.grid().k[4 * c], b_.grid().k[4 * c + 1], b_.grid().k[4 * c + 2]};

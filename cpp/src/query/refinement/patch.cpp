@@ -15,7 +15,7 @@ Vec3 placed_point(const Body& b, int fi, double s, double t) {
 
 bool clip_patch(const Body& body, Patch& p) {
   if (p.inside || p.face < 0) return true;
-  p.clip = std::make_shared<const TrimClip>(clip_to_trims(body.trims().index[p.face], p.rect(), p.corner));
+  p.clip = std::make_shared<const TrimClip>(clip_to_trims(body.trims().index[p.face], p.rect, p.corner));
   return !p.clip->empty();
 }
 
@@ -71,8 +71,9 @@ double patch_surface_floor(const Patch& p, const Analytic& s, const compute::Mot
 }
 
 int split_patch(const Body& body, const Patch& p, Patch out[4]) {
-  const double sm = 0.5 * (p.s0 + p.s1), tm = 0.5 * (p.t0 + p.t1);
-  const double ss[3] = {p.s0, sm, p.s1}, ts[3] = {p.t0, tm, p.t1};
+  const ParamRect& r = p.rect;
+  const double sm = 0.5 * (r.s0 + r.s1), tm = 0.5 * (r.t0 + r.t1);
+  const double ss[3] = {r.s0, sm, r.s1}, ts[3] = {r.t0, tm, r.t1};
   Vec3 g[3][3];
   g[0][0] = p.corner[0];
   g[2][0] = p.corner[1];
@@ -93,21 +94,21 @@ int split_patch(const Body& body, const Patch& p, Patch out[4]) {
     for (int b = 0; b < 2; b += step_t) {
       Patch q;
       q.face = p.face;
-      q.s0 = ss[a]; q.s1 = ss[a + step_s]; q.t0 = ts[b]; q.t1 = ts[b + step_t];
+      q.rect = {ss[a], ss[a + step_s], ts[b], ts[b + step_t]};
       q.corner = {g[a][b], g[a + step_s][b], g[a][b + step_t], g[a + step_s][b + step_t]};
       // K / 4 from the parent, or the quarter's own bound from the span pieces it meets
       // (second_derivative_bounds cuts knot spans: a leaf over several pieces takes the
       // worst of them, its quarters only their own), whichever is smaller: both hold.
       const double shrink = ns * nt > 1 ? 0.25 : 1.0;
       float own[4];
-      compute::cell_deviation(f, body.tables().lines.data(), body.tables().span_bounds.data(), q.s0, q.s1, q.t0, q.t1, own);
+      compute::cell_deviation(f, body.tables().lines.data(), body.tables().span_bounds.data(), q.rect.s0, q.rect.s1, q.rect.t0, q.rect.t1, own);
       q.k = std::min(p.k * shrink, own[3] * kFloatK);
       q.k_axis = {std::min(shrink * p.k_axis.x, own[0] * kFloatK), std::min(shrink * p.k_axis.y, own[1] * kFloatK),
                   std::min(shrink * p.k_axis.z, own[2] * kFloatK)};
       q.frame = p.frame;
       q.inside = p.inside;
       if (!q.inside) {
-        const int cls = compute::classify_cell(f, body.tables().segs.data(), q.s0, q.s1, q.t0, q.t1);
+        const int cls = compute::classify_cell(f, body.tables().segs.data(), q.rect.s0, q.rect.s1, q.rect.t0, q.rect.t1);
         if (cls == CELL_OUTSIDE) continue;
         q.inside = cls == CELL_INSIDE;
         if (!clip_patch(body, q)) continue;  // in the trims' band, yet no point of the face

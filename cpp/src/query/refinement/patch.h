@@ -17,8 +17,8 @@ namespace clearance {
 
 struct Patch {
   int face = -1;                 // index into the body's model.faces, -1 for a query point
-  double s0 = 0, s1 = 0, t0 = 0, t1 = 0;
-  std::array<Vec3, 4> corner;    // (s0,t0), (s1,t0), (s0,t1), (s1,t1), placed
+  ParamRect rect;                // its piece of the face's (s, t)
+  std::array<Vec3, 4> corner;    // at rect's corners, in their order, placed
   double k = 0;                  // |S - L| <= k on the patch (L: its two triangles)
   Vec3 k_axis;                   // the same per axis of the body's frame (eq. 1-3): 0 across a flat face
   const compute::Motion* frame = nullptr;  // the body's placement: its rotation gives those axes in the world
@@ -26,9 +26,8 @@ struct Patch {
   int corners_on_face = -1;      // bit k: corner k is on the face (inside or on an exact trim); -1 not yet known
   std::shared_ptr<const TrimClip> clip;  // a boundary patch's triangles clipped to the trims
 
-  ParamRect rect() const { return {s0, s1, t0, t1}; }
   // Corner k's (s, t), in the corners' order.
-  Vec2 corner_st(int k) const { return rect().corner(k); }
+  Vec2 corner_st(int k) const { return rect.corner(k); }
 };
 
 // Clips a boundary patch to its face's trims (sets p.clip); false when no point of

@@ -28,9 +28,10 @@ double extent(const Patch& p) {
 
 // From the centre of a patch, within the patch grown by half its size each way.
 PolishPoint near_patch(const Side& s, const Patch& x) {
-  PolishPoint q{s.body(), x.face, {0.5 * (x.s0 + x.s1), 0.5 * (x.t0 + x.t1)}, x.corner[0]};
-  const double hs = 0.5 * (x.s1 - x.s0), ht = 0.5 * (x.t1 - x.t0);
-  q.region = {x.s0 - hs, x.s1 + hs, x.t0 - ht, x.t1 + ht};
+  const ParamRect& r = x.rect;
+  PolishPoint q{s.body(), x.face, {0.5 * (r.s0 + r.s1), 0.5 * (r.t0 + r.t1)}, x.corner[0]};
+  const double hs = 0.5 * (r.s1 - r.s0), ht = 0.5 * (r.t1 - r.t0);
+  q.region = {r.s0 - hs, r.s1 + hs, r.t0 - ht, r.t1 + ht};
   return q;
 }
 
