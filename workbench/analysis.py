@@ -125,8 +125,12 @@ def _measure(items, pairs, minimum_clearance, request, all_distances, report, ca
 
 def _results(todo, outcome, minimum_clearance, fasteners):
     """The PairResults of the measured pairs, sorted by distance (errors last)."""
-    results = [PairResult(a, b, r, minimum_clearance, seconds, error,
-                          fastener=is_fastener(a, fasteners) or is_fastener(b, fasteners))
+    # Once per part, not per pair: with "auto" each test walks the part's chain.
+    fastener = {}
+    for part in (p for pair in todo for p in pair):
+        if part.where not in fastener:
+            fastener[part.where] = is_fastener(part, fasteners)
+    results = [PairResult(a, b, r, minimum_clearance, seconds, error, fastener=fastener[a.where] or fastener[b.where])
                for (a, b), (r, seconds, error) in zip(todo, outcome)]
     results.sort(key=PairResult.sort_key)
     return results

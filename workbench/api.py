@@ -7,7 +7,7 @@ from .options import PrepareOptions
 from .result import Result
 from .shapes import as_point, placed_input, placement_motion, resolve, same_local_shape, to_source
 
-__all__ = ["Body", "DeviceError", "InputError", "NamedPart", "Result", "Shape", "describe", "devices", "distance", "holding_box",
+__all__ = ["Body", "DeviceError", "InputError", "NamedPart", "Result", "Shape", "describe", "devices", "distance",
            "prepare", "prepared", "read", "read_named_parts", "read_parts", "version"]
 
 Body = _core.Body    # a prepared body: prepare(), prepared(), Shape.prepare()
@@ -61,19 +61,6 @@ def prepare(shape, device=None, deviation_target=None, memory_budget_mb=None):
     `body.summary` gives faces, cells, boundary cells, memory and stage times.
     """
     return _prepare(*resolve(shape), PrepareOptions(device, deviation_target, memory_budget_mb))
-
-
-def holding_box(shape):
-    """(xmin, ymin, zmin, xmax, ymax, zmax) of a box that holds the whole shape (a
-    Part.Shape, a document object or a file) in its own frame: OCCT's geometric
-    box with the shape's tolerance, never a mesh's; None when OCCT cannot tell."""
-    kind, value = to_source(shape)
-    if kind == "file":
-        boxes = [s.box for s in read_parts(value)]
-        if not boxes or any(b is None for b in boxes):
-            return None
-        return tuple(min(b[k] for b in boxes) for k in range(3)) + tuple(max(b[k] for b in boxes) for k in range(3, 6))
-    return _core.read_brep(value).box
 
 
 def _prepare(kind, value, options):

@@ -419,8 +419,14 @@ def _write_outputs(args, items, rows):
         meshes = {}
 
         def mesh(label):
+            # A part's shape is in its own frame (instances share one): the picture shows
+            # it where its motion puts it, with the global closest points.
             if label not in meshes:
-                meshes[label] = by_label[label].shape.tessellate(1e-3)
+                item = by_label[label]
+                points, triangles = item.shape.tessellate(1e-3)
+                m = placement_motion(item.motion)
+                meshes[label] = ([(m[0] * x + m[1] * y + m[2] * z + m[9], m[3] * x + m[4] * y + m[5] * z + m[10],
+                                   m[6] * x + m[7] * y + m[8] * z + m[11]) for x, y, z in points], triangles)
             return meshes[label]
 
         page = write_report(args.report, rows, args.min_clearance, mesh, box=lambda label: by_label[label].box,

@@ -14,6 +14,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 
 from .enums import Decision, Status
+from .result import distance_text
 from .options import QueryOptions
 from .verdict import at_limit, color_class, passes
 
@@ -237,25 +238,16 @@ def pair_row(label1, label2, result, minimum_clearance, seconds=0.0, error="", f
     ok = result is not None and passes(status, lower, minimum_clearance, upper, tolerance, fastener)
     row.update(label1=label1, label2=label2, minimum_clearance=minimum_clearance, seconds=seconds, passes=ok,
                at_limit=result is not None and status == Status.clear and at_limit(lower, upper, minimum_clearance, tolerance),
-               verdict=color_class(status, ok or fastener) if result is not None else str(Status.error),
+               verdict=color_class(status, ok) if result is not None else str(Status.error),
                fastener=fastener, measured=result is not None and not isinstance(result, BoxResult),
                warnings=list(row["warnings"]), error=error if result is None else "")
     return row
 
 
 def distance_shown(row):
-    """A row's distance as a reader takes it: the measured distance ("0" for surfaces
-    that touch or cross, "inside" for a part inside the other), or ">= lower" for a
-    pair only decided or passed on its boxes."""
-    if row["status"] == Status.containment:
-        return "inside"  # one part inside the other: its surfaces' gap is no clearance
-    if row["distance"] is not None and row["status"] in (Status.contact, Status.interference):
-        return "0"
-    if row["distance"] is not None:
-        return f"{row['distance']:.6g}"
-    if row["lower"] is None:
-        return "-"
-    return f">= {row['lower']:.6g}"
+    """A row's distance as a reader takes it (result.distance_text): a row's
+    distance is None where its interval did not meet the tolerance."""
+    return distance_text(row["status"], row["distance"], row["lower"], row["distance"] is not None)
 
 
 def failing(result, minimum_clearance):

@@ -19,10 +19,18 @@ def _element(w):
     return None
 
 
-def distance_text(status, distance):
-    """The distance as a reader takes it: surfaces that touch or cross are at 0 (their
-    witnesses' certified distance is then a rounding's 1e-15, which the interval shows)."""
-    return "0" if status in (Status.contact, Status.interference) else f"{distance:.6g}"
+def distance_text(status, distance, lower, tolerance_reached, digits=6):
+    """The distance as a reader takes it, the same in the table, the 3D label, the
+    status bar and the console: "inside" for a part inside the other (its surfaces'
+    gap is no clearance); surfaces that touch or cross at 0 (their witnesses'
+    certified distance is then a rounding's 1e-15, which the interval shows); a
+    pair only decided, or passed on its boxes, at ">= lower", never its upper
+    bound; "-" with nothing known."""
+    if status == Status.containment:
+        return "inside"
+    if tolerance_reached and distance is not None:
+        return "0" if status in (Status.contact, Status.interference) else f"{distance:.{digits}g}"
+    return "-" if lower is None else f">= {lower:.{digits}g}"
 
 
 class Result:

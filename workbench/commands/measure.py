@@ -10,6 +10,7 @@ import FreeCADGui
 
 from .. import resources
 from ..gui import console
+from ..result import distance_text
 
 QT_TRANSLATE_NOOP = Qt.QT_TRANSLATE_NOOP  # marks strings for translation; FreeCAD translates at display
 
@@ -63,7 +64,7 @@ def _make(a, b, what):
         FreeCAD.Console.PrintError(f"Clearance: {what}: {exc}\n")
         return None
     FreeCAD.Console.PrintMessage(
-        f"Clearance: {fp.Label}: {'' if fp.ToleranceReached else '>= '}{fp.Distance.Value:.9g} in "
+        f"Clearance: {fp.Label}: {distance_text(fp.Status, fp.Distance.Value, fp.Lower.Value, fp.ToleranceReached, 9)} in "
         f"[{fp.Lower.Value:.9g}, {fp.Upper.Value:.9g}], "
         f"{fp.Status}; {fp.Element1 or 'point'} - {fp.Element2} ({fp.UpdateTime:.1f} ms)\n")
     FreeCADGui.Selection.clearSelection()

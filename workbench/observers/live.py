@@ -11,6 +11,7 @@ import FreeCADGui
 from PySide import QtCore
 
 from ..objects.base import is_clearance
+from ..result import distance_text
 
 _observer = None
 
@@ -78,7 +79,8 @@ class LiveObserver:
             self.busy = False
         if done:
             ms = 1000 * (time.perf_counter() - t0)
-            text = ", ".join(f"{fp.Label}: {'' if fp.ToleranceReached else '>= '}{fp.Distance.Value:.6g} ({fp.Status})"
+            text = ", ".join(f"{fp.Label}: {distance_text(fp.Status, fp.Distance.Value, fp.Lower.Value, fp.ToleranceReached)}"
+                             f" ({fp.Status})"
                              for fp in done[:3])
             FreeCADGui.getMainWindow().statusBar().showMessage(f"Clearance updated in {ms:.1f} ms - {text}", 4000)
 

@@ -141,7 +141,7 @@ class ViewProviderClearance(Stateless):
         self.line.numVertices.setValue(2)
         mid = (p1 + p2) * 0.5
         self.label_at.translation.setValue(mid.x, mid.y, mid.z)
-        shown = distance_text(status, fp.Distance.Value) if fp.ToleranceReached else f">= {fp.Lower.Value:.6g}"
+        shown = distance_text(status, fp.Distance.Value, fp.Lower.Value, fp.ToleranceReached)
         head = f"{shown} mm  {status}" + ("" if fp.Passes else "  (fails)")
         interval = f"[{fp.Lower.Value:.6g}, {fp.Upper.Value:.6g}]"
         self.set_label([head, interval], rgb)
