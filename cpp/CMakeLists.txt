@@ -39,7 +39,9 @@ add_library(clearance_core STATIC
   src/query/refinement/refinement.cpp
   src/query/side.cpp
   src/query/query.cpp
-  src/query/distance.cpp)
+  src/query/distance.cpp
+  src/query/membership/ray_parity.cpp
+  src/query/membership/contact_proof.cpp)
 # The public API is include/clearance/ only; src/ and kernels/ are the layers' own
 # (what reaches past them is the internal target below, for tests and benchmarks).
 target_include_directories(clearance_core PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include PRIVATE src kernels)

@@ -78,6 +78,13 @@ class Result:
         self.t2 = w2.t if w2.edge_id else None
         self.status = Status(str(m.status))
         self.overlap_volume = m.overlap_volume
+        # "core": the status was proven from the certified model (clearance/membership.h);
+        # "occt": by OCCT's classifier and Booleans, where the core had no proof.
+        self.classified_by = m.classified_by
+        # Interference proven by the core: a point inside both parts, at least inner_depth
+        # from both surfaces (certified); None otherwise.
+        self.inner_point = _vector(m.inner_point) if m.inner_point is not None else None
+        self.inner_depth = m.inner_depth
         self.tolerance_reached = m.tolerance_reached
         self.stop_reason = StopReason(m.stop_reason)
         # With a minimum clearance asked for (a decision): "pass" (lower reached it),
@@ -102,7 +109,8 @@ class Result:
                 "element1": self.element1, "element2": self.element2, "face1": self.face1, "face2": self.face2,
                 "t1": self.t1, "t2": self.t2,
                 "uv1": list(self.uv1) if self.uv1 else None, "uv2": list(self.uv2) if self.uv2 else None,
-                "overlap_volume": self.overlap_volume,
+                "overlap_volume": self.overlap_volume, "classified_by": self.classified_by,
+                "inner_point": list(self.inner_point) if self.inner_point else None, "inner_depth": self.inner_depth,
                 "theorem1_bound": self.theorem1_bound, "theorem2_bound": self.theorem2_bound, "stats": self.stats,
                 "witness_offsets": list(self.witness_offsets), "model_tolerance": self.model_tolerance,
                 "warnings": self.warnings}

@@ -259,6 +259,13 @@ void bind_measurements(py::module_& m) {
       .def_property_readonly("status", [](const brep::Measurement& x) { return x.classification.status; })
       .def_property_readonly("overlap_volume", [](const brep::Measurement& x) {
         return unset_below_zero(x.classification.overlap_volume); })
+      .def_property_readonly("classified_by", [](const brep::Measurement& x) { return x.classification.by_core ? "core" : "occt"; },
+                             "who decided the status: the core from the certified model, or OCCT (its Booleans)")
+      .def_property_readonly("inner_point", [](const brep::Measurement& x) -> py::object {
+        if (x.classification.depth < 0) return py::none();
+        return vec(x.classification.inner_point); },
+        "interference proven by the core: a point inside both, farther than inner_depth from both surfaces")
+      .def_property_readonly("inner_depth", [](const brep::Measurement& x) { return unset_below_zero(x.classification.depth); })
       .def_property_readonly("witness_offsets", [](const brep::Measurement& x) {
         return py::make_tuple(x.check.offset[0], x.check.offset[1]); })
       .def_property_readonly("warnings", [](const brep::Measurement& x) {

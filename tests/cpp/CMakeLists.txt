@@ -23,7 +23,8 @@ add_executable(clearance_tests
   test_concurrency.cpp
   test_voxel_pairing.cpp
   test_traversal.cpp
-  test_broadphase.cpp)
+  test_broadphase.cpp
+  test_membership.cpp)
 target_link_libraries(clearance_tests PRIVATE clearance_internal GTest::gtest_main
   TKPrim TKBO TKFillet TKOffset TKBool)
 # Bundled models always; ../shared/models only when it sits beside the checkout.

@@ -25,6 +25,10 @@ struct PreparedShape {
   std::vector<std::string> warnings;  // what the result cannot vouch for: faces left out, approximations, an invalid shape
   // The shape's elements in TopExp::MapShapes order: FaceN is faces(N).
   TopTools_IndexedMapOfShape faces, edges, vertices;
+  // Its solids, and whether every face bounds one of them (no loose face, shell, wire or
+  // vertex beside): then the faces close around the solids' inside, which the core's
+  // membership test (clearance/membership.h) needs.
+  bool has_solid = false, faces_bound_solids = false;
 };
 
 // Converts and prepares a shape (model_from_shape, then prepare()), and says what
@@ -35,6 +39,13 @@ std::shared_ptr<PreparedShape> prepare_shape(const TopoDS_Shape& shape, const Pr
 struct Classification {
   ContactStatus status = ContactStatus::clear;
   double overlap_volume = -1;  // when asked and both are solids; -1 otherwise
+  // Who decided: the core from the certified model (clearance/membership.h), or OCCT
+  // (BRepClass3d and Boolean common) where the core had no proof.
+  bool by_core = false;
+  // Interference proven by the core: a point inside both, at least `depth` from both
+  // boundaries (certified); depth < 0 otherwise.
+  Vec3 inner_point;
+  double depth = -1;
 };
 
 struct WitnessCheck {

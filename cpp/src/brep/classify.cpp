@@ -19,6 +19,7 @@
 #include <algorithm>
 
 #include "brep/prepared_shape.h"
+#include "clearance/membership.h"
 
 namespace clearance::brep {
 
@@ -213,12 +214,45 @@ Classification classify_pair(const PreparedShape* a, const PreparedShape& b, con
   return c;
 }
 
+// The core can judge a side whose faces close around its solids, or one without solids.
+bool core_can_judge(const PreparedShape& s) { return !s.has_solid || s.faces_bound_solids; }
+
+// The core's verdict from the certified model (clearance/membership.h), or false
+// where it has none. OCCT then decides as before (classify_pair).
+bool classify_in_core(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume,
+                      Classification& c) {
+  if (!core_can_judge(b) || (a && !core_can_judge(*a))) return false;
+  if (!a) {  // a point: apart and inside, or apart and outside (touching is contact, below)
+    if (r.lower <= r.tolerance) return false;
+    const Membership m = b.has_solid ? membership(*b.body, r.w1.point) : Membership::outside;
+    if (m == Membership::undetermined) return false;
+    c.status = m == Membership::inside ? ContactStatus::containment : ContactStatus::clear;
+    c.by_core = true;
+    return true;
+  }
+  const ContactProof p = decide_contact(*a->body, a->has_solid, *b.body, b.has_solid, r);
+  if (p.status == ContactStatus::undetermined) return false;
+  c.status = p.status;
+  c.by_core = true;
+  if (p.status == ContactStatus::interference) {
+    c.inner_point = p.point;
+    c.depth = p.depth;
+  }
+  // The common volume, asked for: a measure of the overlap, not part of the verdict.
+  if (want_volume && a->has_solid && b.has_solid &&
+      (c.status == ContactStatus::interference || c.status == ContactStatus::containment)) {
+    BRepAlgoAPI_Common common(placed_shape(*a), placed_shape(b));
+    if (common.IsDone()) c.overlap_volume = std::max(0.0, volume_of(common.Shape()));
+  }
+  return true;
+}
+
 }  // namespace
 
 Classification classify(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume) {
   Classification c;
   try {
-    c = classify_pair(a, b, r, want_volume);
+    if (!classify_in_core(a, b, r, want_volume, c)) c = classify_pair(a, b, r, want_volume);
   } catch (const Standard_Failure& e) {
     // OCCT could not classify: touching may be interference, apart may be containment.
     c.status = r.lower > r.tolerance ? ContactStatus::undetermined : ContactStatus::interference;

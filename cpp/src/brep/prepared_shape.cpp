@@ -2,6 +2,7 @@
 
 #include <BRepCheck_Analyzer.hxx>
 #include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
 #include <TopLoc_Location.hxx>
 #include <algorithm>
 #include <cstdio>
@@ -36,6 +37,13 @@ std::shared_ptr<PreparedShape> prepare_shape(const TopoDS_Shape& shape, const Pr
   TopExp::MapShapes(shape, TopAbs_FACE, p->faces);
   TopExp::MapShapes(shape, TopAbs_EDGE, p->edges);
   TopExp::MapShapes(shape, TopAbs_VERTEX, p->vertices);
+  TopTools_IndexedMapOfShape in_solids, edges_in_faces, vertices_in_edges;
+  for (TopExp_Explorer e(shape, TopAbs_SOLID); e.More(); e.Next()) TopExp::MapShapes(e.Current(), TopAbs_FACE, in_solids);
+  for (TopExp_Explorer e(shape, TopAbs_FACE); e.More(); e.Next()) TopExp::MapShapes(e.Current(), TopAbs_EDGE, edges_in_faces);
+  for (TopExp_Explorer e(shape, TopAbs_EDGE); e.More(); e.Next()) TopExp::MapShapes(e.Current(), TopAbs_VERTEX, vertices_in_edges);
+  p->has_solid = TopExp_Explorer(shape, TopAbs_SOLID).More();
+  p->faces_bound_solids = p->has_solid && in_solids.Extent() == p->faces.Extent() &&
+                          edges_in_faces.Extent() == p->edges.Extent() && vertices_in_edges.Extent() == p->vertices.Extent();
   p->body = prepare(std::move(model), options);
   return p;
 }

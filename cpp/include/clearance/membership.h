@@ -1,0 +1,48 @@
+// Point membership and the pair's class decided from the certified model, without
+// OCCT (docs/ARCHITECTURE.md, "Classification in the core"): is a point inside the
+// solid a body bounds, and do two bodies touch, interfere or contain one another.
+#pragma once
+
+#include "clearance/body.h"
+#include "clearance/distance.h"
+#include "clearance/verdict.h"
+
+namespace clearance {
+
+enum class Membership { outside, inside, undetermined };
+
+// Where `point` (global coordinates) lies against the closed surface the body's faces
+// make at its placement. Ray parity with certified crossings: along a ray the signed
+// count of each trimmed patch's crossings is its projected boundary's winding number
+// about the ray, which holds for the exact surface whenever the ray stays farther
+// than K from that boundary (a degree argument; patches are quartered until it
+// does). Exits count +1 and entries -1, so the sum is 1 inside and 0 outside. Two
+// rays in different directions must agree; a ray that runs within reach of an edge,
+// a left-out element or the point's own surface, or whose sum is neither 0 nor 1,
+// is dropped for the next. `undetermined` after `max_rays` without two agreeing.
+// Meaningful only for a body whose every face bounds a solid (the caller knows).
+Membership membership(const Body& body, const Vec3& point, int max_rays = 6);
+
+// What the core decided of a pair, from its certified distance `r` (lower <= r.tolerance:
+// touching; otherwise apart). `status` is undetermined where the core has no proof.
+struct ContactProof {
+  ContactStatus status = ContactStatus::undetermined;
+  // interference: a point inside both, farther than `depth` from both boundaries
+  // (certified: `depth` is the smaller of its two distances' lower bounds).
+  Vec3 point;
+  double depth = 0;
+  int membership_tests = 0, point_queries = 0;  // the work it took
+};
+
+// `solid_a`, `solid_b`: every face of that body bounds a solid (membership means
+// something). Touching solids: contact where a plane separates them to the tolerance
+// (the witnesses' tangent planes are tried: a part resting on another's face);
+// interference where a point lies inside both (membership) and farther than the
+// tolerance from both boundaries (certified point distances), searched for along the
+// inward normals at the witnesses. Containment, apart: a point of a face of one
+// inside the other (no boundary crosses, so one point per face decides). Apart with
+// no face inside: clear. Touching without either proof (a pin in its hole) comes
+// back undetermined: no contact proof for that yet.
+ContactProof decide_contact(const Body& a, bool solid_a, const Body& b, bool solid_b, const DistanceResult& r);
+
+}  // namespace clearance

@@ -1,0 +1,310 @@
+// The pair's class from the certified model (clearance/membership.h): interference
+// by a certified common inner point, contact by a separating plane, containment by a
+// face's point inside the other.
+#include <algorithm>
+#include <cmath>
+
+#include "clearance/membership.h"
+#include "compute/motion.h"
+#include "prepare/body.h"
+#include "query/refinement/patch.h"
+#include "query/side.h"
+
+namespace clearance {
+
+namespace {
+
+// Depths tried along each inward direction: halving from a quarter of the smaller
+// body's size, down to a few tolerances (below that no point can be proven deeper).
+constexpr int kDepths = 24;
+
+// The face's outward unit normal at st, placed; zero where the surface's is not defined.
+Vec3 outward_normal(const Body& b, const Witness& w) {
+  if (w.face < 0) return {0, 0, 0};
+  const Face& f = b.model().faces[w.face];
+  if (f.free_edge || f.free_vertex) return {0, 0, 0};
+  const SurfaceDerivatives d = evaluate_derivatives(f.surface, w.st.x, w.st.y);
+  Vec3 n = cross(d.du, d.dv);
+  const double len = norm(n);
+  if (!(len > 0)) return {0, 0, 0};
+  n = ((f.reversed ? -1.0 : 1.0) / len) * n;
+  return rotate(b.placement(), n);
+}
+
+bool in_box(const compute::Box& box, const Vec3& p) {
+  return p.x >= box.lo[0] && p.x <= box.hi[0] && p.y >= box.lo[1] && p.y <= box.hi[1] && p.z >= box.lo[2] && p.z <= box.hi[2];
+}
+
+// A certified lower bound of the distance from p to the body's surface above `floor`,
+// or a value <= floor when none is (a decision query: it stops once it knows).
+double distance_above(const Body& b, const Vec3& p, double floor) {
+  DistanceRequest q;
+  q.tolerance = 0.25 * floor;
+  q.minimum_clearance = 2 * floor;
+  const DistanceResult r = distance(p, b, q);
+  return r.decision == Decision::passes ? r.lower : 0.0;
+}
+
+class Search {
+ public:
+  Search(const Body& a, const Body& b, double tol, ContactProof& out)
+      : a_(a), b_(b), box_a_(BodySide(a).world_box()), box_b_(BodySide(b).world_box()), tol_(tol), out_(out) {}
+
+  // Is p inside both and farther than the tolerance from both surfaces? Then it is the proof.
+  bool try_point(const Vec3& p) {
+    if (!in_box(box_a_, p) || !in_box(box_b_, p)) return false;
+    ++out_.membership_tests;
+    if (membership(a_, p) != Membership::inside) return false;
+    ++out_.membership_tests;
+    if (membership(b_, p) != Membership::inside) return false;
+    out_.point_queries += 2;
+    const double da = distance_above(a_, p, tol_);
+    if (!(da > tol_)) return false;
+    const double db = distance_above(b_, p, tol_);
+    if (!(db > tol_)) return false;
+    out_.status = ContactStatus::interference;
+    out_.point = p;
+    out_.depth = std::min(da, db);
+    return true;
+  }
+
+  // Steps from `from` along the unit direction v, at depths halving from `reach`.
+  bool along(const Vec3& from, const Vec3& v, double reach) {
+    if (!(norm(v) > 0.5)) return false;
+    double h = reach;
+    for (int k = 0; k < kDepths && h > 3 * tol_; ++k, h *= 0.5)
+      if (try_point(from + h * v)) return true;
+    return false;
+  }
+
+ private:
+  const Body& a_;
+  const Body& b_;
+  compute::Box box_a_, box_b_;
+  double tol_;
+  ContactProof& out_;
+};
+
+Vec3 unit(const Vec3& v) {
+  const double n = norm(v);
+  return n > 0 ? (1 / n) * v : Vec3{0, 0, 0};
+}
+
+// Touching solids: a common inner point, searched for from the witnesses along the
+// inward normals of both faces there, along their bisector (the way into both where
+// the surfaces cross) tilted either way off the line where they cross (a witness on
+// an edge of the overlap would otherwise step along a face), and towards the centre
+// of the two bodies' common box (a copy on itself, where every normal runs along a face).
+void find_interference(const Body& a, const Body& b, const DistanceResult& r, double tol, ContactProof& out) {
+  Search search(a, b, tol, out);
+  const Vec3 na = outward_normal(a, r.w1), nb = outward_normal(b, r.w2);
+  const Vec3 from = 0.5 * (r.w1.point + r.w2.point);
+  const double reach = 0.25 * std::min(a.model().size, b.model().size);
+  const Vec3 bisector = unit(-1.0 * (na + nb)), across = unit(cross(na, nb));
+  const compute::Box ba = BodySide(a).world_box(), bb = BodySide(b).world_box();
+  auto mid = [&](int k) { return 0.5 * (std::max(ba.lo[k], bb.lo[k]) + std::min(ba.hi[k], bb.hi[k])); };
+  const Vec3 centre{mid(0), mid(1), mid(2)};
+  const Vec3 ways[] = {bisector, unit(bisector + 0.5 * across), unit(bisector - 0.5 * across), -1.0 * na, -1.0 * nb};
+  for (const Vec3& v : ways)
+    if (search.along(from, v, reach)) return;
+  search.along(from, unit(centre - from), norm(centre - from));
+}
+
+// An upper bound of n . x over the body's faces, and so over the solid they bound (it
+// lies in its surface's convex hull): per patch the corners' largest n . x plus K, or
+// for a boundary patch its clipped pieces' plus K and the trims' radius. Patches are
+// quartered while their bound lies more than `slack` above `level` and quartering
+// can still lower it (K and the corners' spread shrink, the trims' radius does not).
+// Infinite as soon as a real point (a corner of a patch inside the trims) lies beyond
+// `give_up`: no plane near `level` holds then.
+class Extent {
+ public:
+  Extent(const Body& b, const Vec3& n, double level, double slack, double give_up)
+      : body_(b), side_(b), n_(n), level_(level), slack_(slack), give_up_(give_up) {}
+
+  double upper() {
+    double u = -INFINITY;
+    for (const compute::Box& box : side_.left_out_boxes()) u = std::max(u, box_upper(box, 0));
+    for (int root : side_.roots()) {
+      const double net = net_upper(side_.face_of_node(root));
+      u = std::max(u, net <= level_ + slack_ ? net : std::min(net, node(root)));
+      if (!(u <= give_up_)) return INFINITY;
+    }
+    return u;
+  }
+
+ private:
+  // The face's whole surface lies in the convex hull of its control points (positive
+  // weights: prepare() checks them), trims or none: their largest n . x, placed, plus
+  // the evaluation's rounding and an approximation's allowance.
+  double net_upper(int fi) const {
+    const Face& f = body_.model().faces[fi];
+    double u = -INFINITY, scale = 0;
+    for (const Vec4& q : f.surface.poles) {
+      const Vec3 p = place(body_.placement(), {q.x / q.w, q.y / q.w, q.z / q.w});
+      u = std::max(u, dot(n_, p));
+      scale = std::max(scale, std::fabs(p.x) + std::fabs(p.y) + std::fabs(p.z));
+    }
+    return u + double(body_.tables().faces[fi].eval_margin) + f.allowance + 1e-12 * scale;
+  }
+
+  double box_upper(const compute::Box& b, double grow) const {
+    const double* n = &n_.x;
+    double u = 0;
+    for (int k = 0; k < 3; ++k) u += std::max(n[k] * b.lo[k], n[k] * b.hi[k]);
+    return u + grow * (std::fabs(n_.x) + std::fabs(n_.y) + std::fabs(n_.z));
+  }
+
+  double node(int n) {
+    const double here = box_upper(side_.boxes()[n], body_.allowance());
+    if (here <= level_ + slack_) return here;
+    const int fi = side_.face_of_node(n);
+    const compute::FaceTable& f = body_.tables().faces[fi];
+    if (n - f.node < f.nu * f.nv) {
+      if (body_.grid().classes[f.cell + n - f.node] == CELL_OUTSIDE) return -INFINITY;
+      return std::min(here, patch(side_.leaf_patch(n), double(f.eval_margin) + body_.model().faces[fi].allowance, 0));
+    }
+    double u = -INFINITY;
+    const auto& kids = body_.tables().children;
+    for (int k = 0; k < 4 && u <= give_up_; ++k)
+      if (kids[4 * n + k] >= 0) u = std::max(u, node(kids[4 * n + k]));
+    return std::min(here, u);
+  }
+
+  double patch(const Patch& p, double grow, int depth) {
+    double top = -INFINITY, scale = 0;
+    for (const Vec3& c : p.corner) {
+      top = std::max(top, dot(n_, c));
+      scale = std::max(scale, std::fabs(c.x) + std::fabs(c.y) + std::fabs(c.z));
+    }
+    if (p.inside && top > give_up_) return INFINITY;
+    double reach = top, radius = 0;
+    if (p.clip) {
+      reach = -INFINITY;
+      for (const Vec3& c : p.clip->points) reach = std::max(reach, dot(n_, c));
+      radius = p.clip->radius;
+    }
+    const double fixed = grow + radius + 1e-12 * scale, bound = reach + p.k + fixed;
+    if (bound <= level_ + slack_ || bound - level_ <= 2 * fixed || depth >= 12 || ++patches_ > 20000) return bound;
+    Patch quarter[4];
+    const int m = split_patch(body_, p, quarter);
+    double u = -INFINITY;
+    for (int i = 0; i < m && u <= give_up_; ++i) u = std::max(u, patch(quarter[i], grow, depth + 1));
+    return std::min(bound, u);
+  }
+
+  const Body& body_;
+  BodySide side_;
+  Vec3 n_;
+  double level_, slack_, give_up_;
+  long patches_ = 0;
+};
+
+// Touching solids on either side of a plane n . x = c: a lies within n . x <= c + ea,
+// b within n . x >= c - eb. A ball of radius r inside both spans 2 r across the
+// plane, within the slab of width ea + eb they both leave it: where ea + eb <= 2 tol,
+// no point lies deeper than tol in both, so they are in contact.
+bool separated_by_plane(const Body& a, const Body& b, const Vec3& n, double c, double tol) {
+  if (!(norm(n) > 0.5)) return false;
+  const double ea = Extent(a, n, c, 0.1 * tol, c + 2 * tol).upper() - c;
+  if (!(ea <= 2 * tol)) return false;
+  const double eb = Extent(b, -1.0 * n, -c, 0.1 * tol, -c + 2 * tol - ea).upper() + c;
+  return ea + eb <= 2 * tol;
+}
+
+// Could the plane hold? Each face's real point (one per face root) within the limit:
+// a cheap look before the whole proof.
+bool reps_within(const Body& b, const Vec3& n, double limit) {
+  BodySide side(b);
+  Vec3 p;
+  for (int root : side.roots())
+    if (side.rep_point(root, p) && dot(n, p) > limit) return false;
+  return true;
+}
+
+// The planes of body x's planar faces whose boxes come within `tol` of `other`'s box,
+// with x's outward normal: where a part rests on another, one of these is the face it
+// rests on (or rests on it).
+void face_planes(const Body& x, const compute::Box& other, double tol, double sign, std::vector<std::pair<Vec3, double>>& out) {
+  BodySide side(x);
+  for (int root : side.roots()) {
+    const int fi = side.face_of_node(root);
+    const Face& f = x.model().faces[fi];
+    const compute::Box& box = side.boxes()[root];
+    bool near = f.analytic.kind == Analytic::Kind::plane;
+    for (int k = 0; near && k < 3; ++k) near = box.lo[k] <= other.hi[k] + tol && box.hi[k] >= other.lo[k] - tol;
+    Vec3 p;
+    Witness w;
+    if (!near || !side.rep(root, p, w.face, w.st)) continue;
+    const Vec3 n = sign * outward_normal(x, w);
+    out.push_back({n, dot(n, p)});
+  }
+}
+
+void find_separating_plane(const Body& a, const Body& b, const DistanceResult& r, double tol, ContactProof& out) {
+  const Vec3 na = outward_normal(a, r.w1), nb = outward_normal(b, r.w2);
+  const Vec3 at = 0.5 * (r.w1.point + r.w2.point);
+  // Planes with n pointing from a to b: a within n . x <= c, b within n . x >= c.
+  std::vector<std::pair<Vec3, double>> planes{{na, dot(na, at)}, {-1.0 * nb, dot(-1.0 * nb, at)}};
+  face_planes(a, BodySide(b).world_box(), tol, 1, planes);
+  face_planes(b, BodySide(a).world_box(), tol, -1, planes);
+  std::vector<std::pair<Vec3, double>> tried;
+  for (const auto& [n, c] : planes) {
+    if (!(norm(n) > 0.5)) continue;
+    const bool seen = std::any_of(tried.begin(), tried.end(), [&](const auto& t) {
+      return norm(t.first - n) < 1e-9 && std::fabs(t.second - c) < 0.5 * tol; });
+    if (seen) continue;
+    tried.push_back({n, c});
+    if (!reps_within(a, n, c + 2 * tol) || !reps_within(b, -1.0 * n, -c + 2 * tol)) continue;
+    if (separated_by_plane(a, b, n, c, tol)) {
+      out.status = ContactStatus::contact;
+      return;
+    }
+  }
+}
+
+// Apart: is a face of `inner` inside the solid `outer`? No surface crosses the other,
+// so each face lies wholly inside or wholly outside: its real point decides. Sets
+// `undetermined` (and stops) where a face's point cannot be placed.
+bool contains_a_face(const Body& outer, const Body& inner, ContactProof& out, bool& undetermined) {
+  const compute::Box box = BodySide(outer).world_box();
+  BodySide side(inner);
+  for (int root : side.roots()) {
+    Vec3 p;
+    if (!side.rep_point(root, p)) {
+      if (compute::box_is_empty(side.boxes()[root])) continue;
+      undetermined = true;  // a face with no point of its own to test
+      return false;
+    }
+    if (!in_box(box, p)) continue;
+    ++out.membership_tests;
+    const Membership m = membership(outer, p);
+    if (m == Membership::inside) return true;
+    if (m == Membership::undetermined) {
+      undetermined = true;
+      return false;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+ContactProof decide_contact(const Body& a, bool solid_a, const Body& b, bool solid_b, const DistanceResult& r) {
+  ContactProof out;
+  const double tol = r.tolerance;
+  if (r.lower <= tol) {
+    if (!(solid_a && solid_b && tol > 0)) return out;
+    find_separating_plane(a, b, r, tol, out);  // cheap, and where it holds nothing interferes
+    if (out.status == ContactStatus::undetermined) find_interference(a, b, r, tol, out);
+    return out;
+  }
+  bool undetermined = false;
+  if ((solid_b && contains_a_face(b, a, out, undetermined)) || (!undetermined && solid_a && contains_a_face(a, b, out, undetermined)))
+    out.status = ContactStatus::containment;
+  else if (!undetermined)
+    out.status = ContactStatus::clear;
+  return out;
+}
+
+}  // namespace clearance

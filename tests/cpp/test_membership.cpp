@@ -1,0 +1,166 @@
+// The classification in the core (clearance/membership.h): ray-parity membership
+// against OCCT's classifier on solids away from their surfaces, and the pair proofs
+// (interference by a common inner point, containment, clear) on pairs whose class is
+// known by construction, none of them ever clear when they touch or overlap.
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepClass3d_SolidClassifier.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepBuilderAPI_Transform.hxx>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+
+#include "clearance/measure.h"
+#include "clearance/membership.h"
+#include "clearance/shape_io.h"
+#include "compute/motion.h"
+#include "models.h"
+#include "prepare/body.h"
+
+namespace clearance::test {
+
+namespace {
+
+std::shared_ptr<brep::PreparedShape> prepared(const TopoDS_Shape& s) { return brep::prepare_shape(s, {}); }
+
+TopoDS_Shape moved(const TopoDS_Shape& s, double x, double y, double z) {
+  gp_Trsf t;
+  t.SetTranslation(gp_Vec(x, y, z));
+  return BRepBuilderAPI_Transform(s, t, true).Shape();
+}
+
+struct Tally {
+  int agree = 0, undetermined = 0, disagree = 0;
+};
+
+// Random points in the shape's box, grown a fifth: those farther than 1e-3 of the size
+// from the surface (certified by the core) compared with BRepClass3d.
+Tally compare_with_occt(const brep::PreparedShape& s, int points, unsigned seed) {
+  Tally t;
+  Vec3 lo, hi;
+  if (!placed_faces_box(*s.body, lo, hi)) return t;
+  const Vec3 grow = 0.1 * (hi - lo);
+  lo = lo - grow;
+  hi = hi + grow;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double margin = 1e-3 * model_of(*s.body).size;
+  for (int k = 0; k < points; ++k) {
+    const Vec3 p{lo.x + u(rng) * (hi.x - lo.x), lo.y + u(rng) * (hi.y - lo.y), lo.z + u(rng) * (hi.z - lo.z)};
+    DistanceRequest q;
+    q.minimum_clearance = 2 * margin;
+    if (distance(p, *s.body, q).decision != Decision::passes) continue;
+    BRepClass3d_SolidClassifier c(s.shape, gp_Pnt(p.x, p.y, p.z), 1e-7);
+    const Membership m = membership(*s.body, p);
+    if (m == Membership::undetermined) ++t.undetermined;
+    else if ((m == Membership::inside) == (c.State() == TopAbs_IN)) ++t.agree;
+    else {
+      ++t.disagree;
+      ADD_FAILURE() << "membership of (" << p.x << ", " << p.y << ", " << p.z << ") differs from OCCT's";
+    }
+  }
+  return t;
+}
+
+}  // namespace
+
+TEST(Membership, AgreesWithOcctOnGeneratedAndBundledSolids) {
+  std::vector<TopoDS_Shape> shapes;
+  for (const NamedShape& s : generated_shapes()) shapes.push_back(s.shape);
+  for (const std::string& f : bundled_model_files()) shapes.push_back(brep::read_shape_file(f));
+  Tally all;
+  int solids = 0;
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    const auto s = prepared(shapes[i]);
+    if (!s->faces_bound_solids) continue;
+    ++solids;
+    const Tally t = compare_with_occt(*s, 60, unsigned(i));
+    all.agree += t.agree;
+    all.undetermined += t.undetermined;
+    all.disagree += t.disagree;
+  }
+  std::printf("membership on %d solids: %d agree with OCCT, %d undetermined, %d differ\n", solids, all.agree,
+              all.undetermined, all.disagree);
+  EXPECT_GE(solids, 8);
+  EXPECT_EQ(all.disagree, 0);
+  EXPECT_GT(all.agree, 300);
+  EXPECT_LE(all.undetermined * 50, all.agree) << "more than 2% undetermined";
+}
+
+TEST(Membership, FollowsThePlacementAndRefusesTheSurface) {
+  const auto s = prepared(BRepPrimAPI_MakeBox(10, 20, 30).Shape());
+  EXPECT_EQ(membership(*s->body, {5, 10, 15}), Membership::inside);
+  EXPECT_EQ(membership(*s->body, {15, 10, 15}), Membership::outside);
+  EXPECT_EQ(membership(*s->body, {5, 10, 30}), Membership::undetermined);  // on its top face
+  EXPECT_EQ(membership(*s->body, {NAN, 0, 0}), Membership::undetermined);
+  set_placement(*s->body, {0, -1, 0, 1, 0, 0, 0, 0, 1, 100, 0, 0});  // a quarter turn about z, then 100 along x
+  EXPECT_EQ(membership(*s->body, {95, 5, 15}), Membership::inside);
+  EXPECT_EQ(membership(*s->body, {5, 10, 15}), Membership::outside);
+}
+
+namespace {
+
+brep::Measurement measured(const TopoDS_Shape& a, const TopoDS_Shape& b) {
+  return brep::measure(*prepared(a), *prepared(b), {}, false);
+}
+
+bool inside_shape(const TopoDS_Shape& s, const Vec3& p) {
+  return BRepClass3d_SolidClassifier(s, gp_Pnt(p.x, p.y, p.z), 1e-7).State() == TopAbs_IN;
+}
+
+}  // namespace
+
+// Interference proven by a point inside both, deeper than the tolerance: boxes pushed
+// 5 into each other, a copy on itself, a stud pressed 5 and 0.001 into a plate.
+TEST(ContactProof, InterferenceHasACommonInnerPoint) {
+  const TopoDS_Shape box = BRepPrimAPI_MakeBox(10, 10, 10).Shape();
+  const TopoDS_Shape plate = BRepPrimAPI_MakeBox(gp_Pnt(-20, -20, -10), 40, 40, 10).Shape();
+  auto stud = [](double pressed) {
+    return BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -pressed), gp_Dir(0, 0, 1)), 0.5, 8).Shape();
+  };
+  const struct {
+    const char* name;
+    TopoDS_Shape a, b;
+  } cases[] = {{"boxes 5 deep", box, moved(box, 5, 3, 2)},
+               {"a copy on itself", box, box},
+               {"stud 5 into a plate", stud(5), plate},
+               {"stud 0.001 into a plate", stud(0.001), plate}};
+  for (const auto& c : cases) {
+    const brep::Measurement m = measured(c.a, c.b);
+    EXPECT_EQ(m.classification.status, ContactStatus::interference) << c.name;
+    EXPECT_TRUE(m.classification.by_core) << c.name;
+    EXPECT_GT(m.classification.depth, m.distance.tolerance) << c.name;
+    const Vec3 p = m.classification.inner_point;
+    EXPECT_TRUE(inside_shape(c.a, p) && inside_shape(c.b, p)) << c.name << " (" << p.x << ", " << p.y << ", " << p.z << ")";
+  }
+}
+
+// Apart: a face inside the other is containment, either way round; otherwise clear.
+// Touching across a plane is contact, proven in the core; a pin fitted in its hole
+// has no such plane, and OCCT decides (contact) as before.
+TEST(ContactProof, ContainmentClearAndContact) {
+  const TopoDS_Shape big = BRepPrimAPI_MakeBox(gp_Pnt(-10, -10, -10), 20, 20, 20).Shape();
+  const TopoDS_Shape small = BRepPrimAPI_MakeBox(gp_Pnt(-1, -1, -1), 2, 2, 2).Shape();
+  const TopoDS_Shape hollow = BRepAlgoAPI_Cut(big, BRepPrimAPI_MakeBox(gp_Pnt(-5, -5, -5), 10, 10, 10).Shape()).Shape();
+  for (const auto& [a, b, status, name] :
+       {std::tuple{small, big, ContactStatus::containment, "small in big"},
+        std::tuple{big, small, ContactStatus::containment, "big around small"},
+        std::tuple{small, hollow, ContactStatus::clear, "small in the hollow's void"},
+        std::tuple{small, moved(small, 5, 0, 0), ContactStatus::clear, "apart"},
+        std::tuple{small, moved(small, 2, 0.5, 0), ContactStatus::contact, "face to face"},
+        std::tuple{moved(small, 0.3, 2, 11), big, ContactStatus::contact, "resting on a big face"}}) {
+    const brep::Measurement m = measured(a, b);
+    EXPECT_EQ(m.classification.status, status) << name;
+    EXPECT_TRUE(m.classification.by_core) << name;
+  }
+  const TopoDS_Shape block = BRepPrimAPI_MakeBox(gp_Pnt(-5, -5, 0), 10, 10, 10).Shape();
+  const gp_Ax2 up(gp_Pnt(0, 0, -2), gp_Dir(0, 0, 1));
+  const TopoDS_Shape holed = BRepAlgoAPI_Cut(block, BRepPrimAPI_MakeCylinder(up, 2.5, 20).Shape()).Shape();
+  const brep::Measurement pin = measured(BRepPrimAPI_MakeCylinder(up, 2.5, 20).Shape(), holed);
+  EXPECT_EQ(pin.classification.status, ContactStatus::contact);
+  EXPECT_FALSE(pin.classification.by_core);
+}
+
+}  // namespace clearance::test
