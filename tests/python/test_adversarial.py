@@ -7,6 +7,7 @@ element it names. The time limit only keeps the suite short: an interval that
 stops early must hold as well as one that meets the tolerance."""
 
 import math
+import random
 import unittest
 
 import numpy
@@ -246,6 +247,12 @@ class TrimsTest(AdversarialTest):
         self.check(torus, Part.makeSphere(0.5, V(5.8, 0, 0)))
 
 
+def scale_matrix(scale):
+    m = FreeCAD.Matrix()
+    m.scale(scale, scale, scale)
+    return m
+
+
 class ScaleTest(AdversarialTest):
     """Shapes far from the origin, and tiny or huge shapes."""
 
@@ -266,11 +273,25 @@ class ScaleTest(AdversarialTest):
                 self.assertTrue(r.tolerance_reached, r)
                 self.check(shapes[2], shapes[3])
 
+    def test_holed_bspline_large_and_far(self):
+        """Issue 30: a B-spline face with a hole, 3000 long or 1e4 from the origin, against
+        spheres over it: the face classifier's tolerance was a length taken as one of (u, v),
+        so a witness inside the hole passed as on the face and the upper bound fell below
+        the true distance. The witnesses must lie on the trimmed face."""
+        rng = random.Random(1)
+        for scale, offset in ((1e3, V(0, 0, 0)), (1.0, V(1e4, 1e4, 0))):
+            face = self.pair()[2].transformGeometry(scale_matrix(scale))
+            face = face.cut(Part.makeCylinder(0.5 * scale, 4 * scale, V(1.5 * scale, 1.5 * scale, -2 * scale))).Faces[0]
+            face.translate(offset)
+            for k in range(4):
+                centre = offset + V(scale * (1.5 + rng.uniform(-0.4, 0.4)), scale * (1.5 + rng.uniform(-0.4, 0.4)),
+                                    scale * rng.uniform(0.3, 2))
+                with self.subTest(scale=scale, offset=offset, k=k):
+                    self.check(face, Part.makeSphere(0.1 * scale, centre))
+
     def test_tiny_and_huge(self):
         for scale in (1e-3, 1e4):
-            m = FreeCAD.Matrix()
-            m.scale(scale, scale, scale)
-            shapes = [s.transformGeometry(m) for s in self.pair()]
+            shapes = [s.transformGeometry(scale_matrix(scale)) for s in self.pair()]
             with self.subTest(scale=scale):
                 r, _, _ = self.check(shapes[0], shapes[1])
                 self.assertTrue(r.tolerance_reached, r)

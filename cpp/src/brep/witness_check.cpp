@@ -3,6 +3,7 @@
 #include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepClass_FaceClassifier.hxx>
 #include <BRepExtrema_DistShapeShape.hxx>
+#include <BRepTools.hxx>
 #include <BRep_Tool.hxx>
 #include <GeomAPI_ProjectPointOnCurve.hxx>
 #include <Geom_Curve.hxx>
@@ -81,7 +82,13 @@ double settle(const PreparedShape& s, Witness& w) {
   } else {
     const TopoDS_Face face = TopoDS::Face(s.faces(f.id));
     const Handle(Geom_Surface) surface = BRep_Tool::Surface(face);  // with the face's location
-    const double tol = 1e-9 * std::max(model_of(*s.body).size, 1e-300);
+    // The classifier's tolerance is one of (u, v), not of length: a hair of the face's
+    // parameter box. (A length there let a witness 7.7e-4 inside the hole of a face
+    // 3000 long per unit of u pass as on the face, and the upper bound fall below the
+    // true distance.)
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(face, u0, u1, v0, v1);
+    const double tol = 1e-12 * std::max(std::hypot(u1 - u0, v1 - v0), 1e-300);
     BRepClass_FaceClassifier in(face, gp_Pnt2d(w.uv.x, w.uv.y), tol);
     if (in.State() == TopAbs_IN || in.State() == TopAbs_ON) {
       q = surface->Value(w.uv.x, w.uv.y);
