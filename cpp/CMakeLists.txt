@@ -41,7 +41,8 @@ add_library(clearance_core STATIC
   src/query/query.cpp
   src/query/distance.cpp
   src/query/membership/ray_parity.cpp
-  src/query/membership/contact_proof.cpp)
+  src/query/membership/contact_proof.cpp
+  src/query/membership/depth.cpp)
 # The public API is include/clearance/ only; src/ and kernels/ are the layers' own
 # (what reaches past them is the internal target below, for tests and benchmarks).
 target_include_directories(clearance_core PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include PRIVATE src kernels)
@@ -90,6 +91,7 @@ add_library(clearance_brep STATIC
   src/brep/free_elements.cpp
   src/brep/model_from_shape.cpp
   src/brep/classify.cpp
+  src/brep/overlap.cpp
   src/brep/verdict.cpp
   src/brep/prepared_shape.cpp
   src/brep/witness_check.cpp

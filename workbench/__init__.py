@@ -47,7 +47,7 @@ else:
     MISSING = ""
 __all__ = ["Body", "Decision", "DeviceError", "InputError", "Result", "Shape", "Status", "StopReason", "describe",
            "devices", "distance", "prepare", "prepared", "read", "read_named_parts", "read_parts", "version",
-           "make_clearance", "analyze", "keep_in_document", "Exclusion", "Kept", "export_csv", "export_report",
+           "make_clearance", "make_overlap", "analyze", "keep_in_document", "Exclusion", "Kept", "export_csv", "export_report",
            "export_json", "__version__"]
 
 
@@ -56,6 +56,11 @@ __all__ = ["Body", "Decision", "DeviceError", "InputError", "Result", "Shape", "
 def make_clearance(a, b, minimum_clearance=0.0, tolerance=None, name="Clearance", group=None):
     from .make.clearance import make_clearance as make
     return make(a, b, minimum_clearance=minimum_clearance, tolerance=tolerance, name=name, group=group)
+
+
+def make_overlap(clearance_object, name="Overlap"):
+    from .make.overlap import make_overlap as make
+    return make(clearance_object, name=name)
 
 
 def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), **options):
@@ -69,6 +74,8 @@ def keep_in_document(results, doc, objects=Kept.measured):
 
 
 make_clearance.__doc__ = "A Clearance object measuring a against b; see clearance.make.clearance.make_clearance."
+make_overlap.__doc__ = ("The overlap of an interfering Clearance object's inputs as a red object; "
+                        "see clearance.make.overlap.make_overlap.")
 analyze.__doc__ = "Certified clearance of every pair; see clearance.analysis.analyze."
 keep_in_document.__doc__ = ("The analysis kept in the document (a group, its table); "
                             "see clearance.make.analysis_group.keep_in_document.")

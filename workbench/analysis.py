@@ -19,7 +19,7 @@ from .progress import where_the_user_is
 
 def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=None, relative_tolerance=None,
             device=None, time_limit=None, progress=None, cancel=None, all_distances=False, jobs=1, client=None,
-            include_hidden=False, components=False, fasteners=()):
+            include_hidden=False, components=False, fasteners=(), depth=False, overlap=False):
     """Certified clearance of every pair among the parts of `objects` (or of each
     of them against each part of `against`), sorted by distance (errors last).
 
@@ -53,7 +53,9 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
     pairs at once (threads; same results, same order); progress and cancel are then
     called from this thread as pairs finish. client: a Dask distributed Client;
     the pairs are then measured on its cluster (clearance.cluster), with the same
-    answers, and cancel is not polled."""
+    answers, and cancel is not polled. depth=True: each interfering pair's result
+    also has its certified depth, overlap=True its common volume (clearance.distance's
+    depth and overlap)."""
     # The compiled library, imported here rather than with this module: documents that
     # name clearance.analysis.AnalysisGroup (above) open without it.
     from . import api  # noqa: F401 - first: without it the analysis stops here, before any walk
@@ -63,7 +65,7 @@ def analyze(objects, against=None, minimum_clearance=0.0, exclude=(), tolerance=
     todo = _pairs_to_measure(objects, against, exclude, components, include_hidden)
     device = device if device is not None else settings.device()
     # With jobs > 1 the queries run on other threads: cancel (which may touch the GUI) is polled here, between pairs.
-    request = _query_options(tolerance, relative_tolerance, time_limit, cancel if jobs <= 1 else None)
+    request = _query_options(tolerance, relative_tolerance, time_limit, cancel if jobs <= 1 else None, depth, overlap)
     items, pairs = _items(todo, device, request.memory_budget_mb)
     outcome = _measure(items, pairs, minimum_clearance, request, all_distances, _reporter(progress, todo), cancel,
                        jobs, client, device)
@@ -78,12 +80,12 @@ def _pairs_to_measure(objects, against, exclude, components, include_hidden):
     return pairs_to_check(found, others, exclude, components)
 
 
-def _query_options(tolerance, relative_tolerance, time_limit, cancel):
+def _query_options(tolerance, relative_tolerance, time_limit, cancel, depth=False, overlap=False):
     """Each pair's QueryOptions: the arguments given, the preferences for those left at None."""
     rel = relative_tolerance if relative_tolerance is not None else settings.relative_tolerance()
     time_limit = time_limit if time_limit is not None else settings.time_limit()
     return QueryOptions(tolerance=tolerance, relative_tolerance=rel, time_limit=time_limit, cancel=cancel,
-                        memory_budget_mb=settings.memory_budget_mb() or None)
+                        memory_budget_mb=settings.memory_budget_mb() or None, depth=depth, overlap=overlap)
 
 
 def _items(todo, device, budget):

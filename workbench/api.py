@@ -147,15 +147,19 @@ def _local(obj, placement):
 
 
 def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, placement2=None, device=None,
-             overlap_volume=False, time_limit=None, cancel=None, memory_budget_mb=None, minimum_clearance=None):
+             overlap_volume=False, time_limit=None, cancel=None, memory_budget_mb=None, minimum_clearance=None,
+             depth=False, depth_direction=None, overlap=False):
     """Certified minimum distance between a and b.
 
     a, b: Part.Shape, document objects with a Shape, STEP/IGES/BREP paths,
     prepared bodies (prepare()), or points (FreeCAD.Vector or 3-tuples; not both).
     tolerance: absolute; default relative_tolerance (1e-6) times the diagonal of
     both bodies' box. placement1/2 (FreeCAD.Placement, or the 12 numbers of
-    x' = R x + t) move a/b on top of their own placement without re-preparing them. overlap_volume: compute the common
-    volume of interfering solids. time_limit (seconds) and cancel (a callable
+    x' = R x + t) move a/b on top of their own placement without re-preparing them. overlap=True (or the older
+    overlap_volume=True): the common volume of interfering or nested solids, r.overlap_volume, from OCCT's
+    Boolean common with the tolerance as its fuzzy value, stopped after time_limit (default 30 s); a Boolean that
+    fails or is stopped leaves r.overlap_volume None and says why in r.overlap_problem. The verdict never
+    depends on it. time_limit (seconds) and cancel (a callable
     returning True to stop, polled between refinement rounds) end the query
     early: the interval is still certified, tolerance_reached is False and
     stop_reason says "time limit" or "cancelled". memory_budget_mb: as prepare(),
@@ -166,7 +170,11 @@ def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, pla
     minimum_clearance: asks for a decision instead of the distance: the query stops
     as soon as its lower bound reaches it (r.decision "pass") or its upper bound falls
     below it ("fail"), with the certified interval as it stands then (stop_reason
-    "decided"); far faster for parts far apart or interfering. Returns a Result.
+    "decided"); far faster for parts far apart or interfering.
+    depth=True: for interfering solids, r.depth = (lower, upper), certified, of how far
+    a must move along depth_direction (a vector; default the axis along which their
+    boxes part soonest, r.depth_direction) to come free of b. It costs a few dozen
+    queries on a private copy of a. Returns a Result.
     """
     request = _core.Request(tolerance=tolerance, relative_tolerance=relative_tolerance, time_limit=time_limit,
                             minimum_clearance=minimum_clearance, memory_budget_mb=memory_budget_mb, cancel=cancel)
@@ -185,4 +193,5 @@ def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, pla
         raise ValueError("clearance.distance: a and b are the same prepared body; prepare the second one separately")
     ba.set_placement(placement_motion(placement1))
     bb.set_placement(placement_motion(placement2))
-    return Result(_core.distance(ba, bb, request, overlap_volume))
+    direction = (0.0, 0.0, 0.0) if depth_direction is None else tuple(float(x) for x in depth_direction)
+    return Result(_core.distance(ba, bb, request, overlap_volume or overlap, depth, direction))

@@ -31,6 +31,7 @@ from .exports import write_junit
 from .html_report import write_report
 from .options import PrepareOptions, QueryOptions
 from .pairs import check, distance_shown, instance_items, near_pairs, pair_row
+from .result import depth_text
 from .selection import parts
 from .shapes import placement_motion
 
@@ -231,6 +232,13 @@ def _add_output_arguments(ap):
                          "that failed then and passes now resolved; exit 1 only for new failures")
     ap.add_argument("--list-boxed", action="store_true",
                     help="list the pairs that passed on their boxes too (else they are counted)")
+    ap.add_argument("--depth", action="store_true",
+                    help="for interfering solids, also their certified depth: how far the first must move to come "
+                         "free of the second, along the axis their boxes part soonest ('depth' in the JSON)")
+    ap.add_argument("--overlap", action="store_true",
+                    help="for interfering or nested solids, also their common volume (OCCT's Boolean common, fuzzy "
+                         "by the tolerance, stopped after --time-limit or 30 s; 'overlap_volume', or "
+                         "'overlap_problem' saying why not, in the JSON)")
     ap.add_argument("--json", action="store_true", help="print JSON instead of a table")
     ap.add_argument("--junit", metavar="FILE", help="also write JUnit XML: one testcase per pair, a failure for each "
                                                     "failing or interfering pair (for CI dashboards)")
@@ -292,7 +300,7 @@ def _pairs(args, items):
 def _measure(args, items, pairs):
     """[(result, seconds, error)] of the pairs: here (--jobs threads) or on --scheduler's cluster."""
     request = QueryOptions(tolerance=args.absolute_tolerance, relative_tolerance=args.tolerance,
-                           time_limit=args.time_limit)
+                           time_limit=args.time_limit, depth=args.depth, overlap=args.overlap)
     show = args.progress == "always" or (args.progress == "auto" and sys.stderr.isatty())
     if args.jobs < 1:
         raise ValueError(f"--jobs must be at least 1, not {args.jobs}")
@@ -379,6 +387,12 @@ def _table_line(r, w):
     interval = f"[{r['lower']:.6g}, {r['upper']:.6g}]"
     elements = f"{r['element1']}/{r['element2']}"
     note = "" if r["tolerance_reached"] else f" ({r['stop_reason']})"
+    if r.get("depth"):
+        note += f" ({depth_text(r['depth'])})"
+    if r.get("overlap_volume") is not None:
+        note += f" (overlap {r['overlap_volume']:.6g} mm3)"
+    elif r.get("overlap_problem"):
+        note += f" ({r['overlap_problem']})"
     verdict = "ok" if r["ok"] else "FAIL"
     if r["at_limit"]:
         verdict += " (at the limit)"

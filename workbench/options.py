@@ -124,6 +124,8 @@ class QueryOptions:
     time_limit: float | None = None
     memory_budget_mb: float | None = None
     cancel: object = None
+    depth: bool = False  # interfering solids: their certified translation depth (clearance.distance)
+    overlap: bool = False  # interfering or nested solids: their common volume (clearance.distance)
 
     @classmethod
     def of(cls, request):

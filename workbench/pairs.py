@@ -219,7 +219,9 @@ class BoxResult:
 _BLANK_ROW = {"distance": None, "lower": None, "upper": None, "tolerance": None, "tolerance_reached": False,
               "stop_reason": "", "status": Status.error, "decision": None, "point1": None, "point2": None,
               "element1": None, "element2": None, "face1": None, "face2": None, "uv1": None, "uv2": None,
-              "t1": None, "t2": None, "overlap_volume": None, "model_tolerance": None, "stats": {}, "warnings": []}
+              "t1": None, "t2": None, "overlap_volume": None, "model_tolerance": None, "stats": {}, "warnings": [],
+              "classified_by": None, "overlap_problem": None, "inner_point": None, "inner_depth": None,
+              "depth": None, "depth_direction": None}
 
 
 def pair_row(label1, label2, result, minimum_clearance, seconds=0.0, error="", fastener=False):
@@ -296,9 +298,12 @@ def measure_pair(a, b, request, minimum_clearance, all_distances):
         try:
             # Unshared bodies already have their placements (Item.body): setting them changes nothing.
             placed = dict(QueryOptions.of(request).as_kwargs(), placement1=a.motion, placement2=b.motion)
-            r = distance(ba, bb, minimum_clearance=None if all_distances else minimum_clearance, **placed)
+            # Asked of the query that measures the pair, not of the decision before it.
+            depth, overlap = placed.pop("depth"), placed.pop("overlap")
+            r = distance(ba, bb, minimum_clearance=None if all_distances else minimum_clearance,
+                         depth=depth and all_distances, overlap=overlap and all_distances, **placed)
             if r.decision == Decision.fails:  # the failing pairs get their whole interval
-                r = distance(ba, bb, **placed)
+                r = distance(ba, bb, depth=depth, overlap=overlap, **placed)
             return r, time.perf_counter() - t0, ""
         except Exception as exc:  # noqa: BLE001 - reported per pair, the check goes on
             return None, time.perf_counter() - t0, str(exc)

@@ -33,6 +33,12 @@ def distance_text(status, distance, lower, tolerance_reached, digits=6):
     return "-" if lower is None else f">= {lower:.{digits}g}"
 
 
+def depth_text(depth, digits=4):
+    """How deep an interference goes ("5 mm deep"), from its certified (lower, upper):
+    the upper bound, which it does not go beyond; "" without one."""
+    return f"{depth[1]:.{digits}g} mm deep" if depth else ""
+
+
 class Result:
     """lower <= true minimum distance <= upper; `distance` is `upper`, the
     distance between the witnesses `point1` and `point2` (global coordinates),
@@ -78,6 +84,7 @@ class Result:
         self.t2 = w2.t if w2.edge_id else None
         self.status = Status(str(m.status))
         self.overlap_volume = m.overlap_volume
+        self.overlap_problem = m.overlap_problem or None  # why an overlap asked for is missing (the Boolean failed or timed out)
         # "core": the status was proven from the certified model (clearance/membership.h);
         # "occt": by OCCT's classifier and Booleans, where the core had no proof.
         self.classified_by = m.classified_by
@@ -85,6 +92,11 @@ class Result:
         # from both surfaces (certified); None otherwise.
         self.inner_point = _vector(m.inner_point) if m.inner_point is not None else None
         self.inner_depth = m.inner_depth
+        # Asked for (distance(depth=True)) and interfering: (lower, upper) of how far the
+        # first part must move along depth_direction to come free (certified); else None.
+        self.depth = tuple(m.depth) if m.depth is not None else None
+        self.depth_direction = _vector(m.depth_direction) if m.depth is not None else None
+        self.depth_reached = m.depth_reached if m.depth is not None else None
         self.tolerance_reached = m.tolerance_reached
         self.stop_reason = StopReason(m.stop_reason)
         # With a minimum clearance asked for (a decision): "pass" (lower reached it),
@@ -109,14 +121,19 @@ class Result:
                 "element1": self.element1, "element2": self.element2, "face1": self.face1, "face2": self.face2,
                 "t1": self.t1, "t2": self.t2,
                 "uv1": list(self.uv1) if self.uv1 else None, "uv2": list(self.uv2) if self.uv2 else None,
-                "overlap_volume": self.overlap_volume, "classified_by": self.classified_by,
+                "overlap_volume": self.overlap_volume, "overlap_problem": self.overlap_problem,
+                "classified_by": self.classified_by,
                 "inner_point": list(self.inner_point) if self.inner_point else None, "inner_depth": self.inner_depth,
+                "depth": list(self.depth) if self.depth else None,
+                "depth_direction": list(self.depth_direction) if self.depth else None,
                 "theorem1_bound": self.theorem1_bound, "theorem2_bound": self.theorem2_bound, "stats": self.stats,
                 "witness_offsets": list(self.witness_offsets), "model_tolerance": self.model_tolerance,
                 "warnings": self.warnings}
 
     def __repr__(self):
         reach = "" if self.tolerance_reached else f", {self.stop_reason}"
+        if self.depth:
+            reach += f", {depth_text(self.depth)}"
         if self.warnings:
             reach += f", {len(self.warnings)} warning{'s' if len(self.warnings) > 1 else ''}"
         return (f"<clearance.Result {self.status}: {self.distance:.9g} in [{self.lower:.9g}, {self.upper:.9g}]"

@@ -259,6 +259,8 @@ void bind_measurements(py::module_& m) {
       .def_property_readonly("status", [](const brep::Measurement& x) { return x.classification.status; })
       .def_property_readonly("overlap_volume", [](const brep::Measurement& x) {
         return unset_below_zero(x.classification.overlap_volume); })
+      .def_property_readonly("overlap_problem", [](const brep::Measurement& x) { return x.classification.overlap_problem; },
+                             "why the overlap volume asked for is missing (the Boolean failed or timed out); empty otherwise")
       .def_property_readonly("classified_by", [](const brep::Measurement& x) { return x.classification.by_core ? "core" : "occt"; },
                              "who decided the status: the core from the certified model, or OCCT (its Booleans)")
       .def_property_readonly("inner_point", [](const brep::Measurement& x) -> py::object {
@@ -266,6 +268,13 @@ void bind_measurements(py::module_& m) {
         return vec(x.classification.inner_point); },
         "interference proven by the core: a point inside both, farther than inner_depth from both surfaces")
       .def_property_readonly("inner_depth", [](const brep::Measurement& x) { return unset_below_zero(x.classification.depth); })
+      .def_property_readonly("depth", [](const brep::Measurement& x) -> py::object {
+        if (!x.depth.interferes) return py::none();
+        return py::make_tuple(x.depth.lower, x.depth.upper); },
+        "(lower, upper): how far a must move along depth_direction to come free of b, certified; None unless asked "
+        "for and interfering")
+      .def_property_readonly("depth_direction", [](const brep::Measurement& x) { return vec(x.depth.direction); })
+      .def_property_readonly("depth_reached", [](const brep::Measurement& x) { return x.depth.tolerance_reached; })
       .def_property_readonly("witness_offsets", [](const brep::Measurement& x) {
         return py::make_tuple(x.check.offset[0], x.check.offset[1]); })
       .def_property_readonly("warnings", [](const brep::Measurement& x) {
@@ -346,10 +355,14 @@ void bind_shapes(py::module_& m) {
 // The distance queries (the GIL released while they run).
 void bind_queries(py::module_& m) {
   m.def("distance", [](const std::shared_ptr<PreparedShape>& a, const std::shared_ptr<PreparedShape>& b,
-                       const DistanceRequest& request, bool volume) {
+                       const DistanceRequest& request, bool volume, bool depth, std::array<double, 3> direction) {
         py::gil_scoped_release release;
-        return brep::measure(*a, *b, request, volume);
-      }, py::arg("a"), py::arg("b"), py::arg("request") = DistanceRequest{}, py::arg("overlap_volume") = false);
+        const Vec3 u{direction[0], direction[1], direction[2]};
+        return brep::measure(*a, *b, request, volume, depth ? &u : nullptr);
+      }, py::arg("a"), py::arg("b"), py::arg("request") = DistanceRequest{}, py::arg("overlap_volume") = false,
+      py::arg("depth") = false, py::arg("depth_direction") = std::array<double, 3>{0, 0, 0},
+      "depth: for interfering solids, the certified translation depth along depth_direction (zero: the axis along "
+      "which their boxes part soonest)");
   m.def("distance_point", [](const std::array<double, 3>& p, const std::shared_ptr<PreparedShape>& b,
                              const DistanceRequest& request) {
         py::gil_scoped_release release;

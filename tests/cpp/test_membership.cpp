@@ -163,4 +163,67 @@ TEST(ContactProof, ContainmentClearAndContact) {
   EXPECT_FALSE(pin.classification.by_core);
 }
 
+// The translation depth, against depths worked out by hand: a stud pressed 5 and
+// 0.001 into a plate comes free 5 and 0.001 up (the direction the boxes part
+// soonest); a cube sunk to its centre in a plate tilted 30 degrees comes free lifted
+// 1 + tan 30 (its lowest corner is (sin 30 + cos 30) below the plane, which a lift of
+// s raises by s cos 30).
+TEST(ContactProof, TranslationDepthByHand) {
+  const TopoDS_Shape plate = BRepPrimAPI_MakeBox(gp_Pnt(-20, -20, -10), 40, 40, 10).Shape();
+  auto stud = [](double pressed) {
+    return BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -pressed), gp_Dir(0, 0, 1)), 0.5, 8).Shape();
+  };
+  gp_Trsf tilt;
+  tilt.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(1, 0, 0)), M_PI / 6);
+  const TopoDS_Shape tilted = BRepBuilderAPI_Transform(plate, tilt, true).Shape();
+  const TopoDS_Shape cube = BRepPrimAPI_MakeBox(gp_Pnt(-1, -1, -1), 2, 2, 2).Shape();
+  const struct {
+    const char* name;
+    TopoDS_Shape a, b;
+    Vec3 direction;
+    double depth;
+  } cases[] = {{"stud 5 into a plate", stud(5), plate, {0, 0, 0}, 5},
+               {"stud 0.001 into a plate", stud(0.001), plate, {0, 0, 0}, 0.001},
+               {"cube in a tilted plate", cube, tilted, {0, 0, 1}, 1 + std::tan(M_PI / 6)}};
+  for (const auto& c : cases) {
+    const auto a = prepared(c.a), b = prepared(c.b);
+    const brep::Measurement m = brep::measure(*a, *b, {}, false, &c.direction);
+    ASSERT_EQ(m.classification.status, ContactStatus::interference) << c.name;
+    const Depth& d = m.depth;
+    ASSERT_TRUE(d.interferes) << c.name;
+    EXPECT_TRUE(d.tolerance_reached) << c.name << ": [" << d.lower << ", " << d.upper << "]";
+    EXPECT_LE(d.lower, c.depth) << c.name;
+    EXPECT_GE(d.upper, c.depth) << c.name;
+    EXPECT_LE(d.upper - d.lower, d.tolerance) << c.name;
+    EXPECT_NEAR(d.direction.z, 1.0, 1e-12) << c.name;
+    std::printf("%s: depth [%.9g, %.9g] along (%g, %g, %g), %d queries\n", c.name, d.lower, d.upper, d.direction.x,
+                d.direction.y, d.direction.z, d.queries);
+  }
+  // Not interfering: no depth.
+  const auto a = prepared(cube), b = prepared(moved(cube, 3, 0, 0));
+  const Vec3 any{0, 0, 0};
+  EXPECT_FALSE(brep::measure(*a, *b, {}, false, &any).depth.interferes);
+}
+
+// The overlap on request: the common volume of interfering and nested solids, within
+// 1e-6 of the exact one (boxes pushed 5, 7 and 8 into each other: 5 x 7 x 8; a box
+// inside another: its own); a Boolean stopped at its time limit says so.
+TEST(Overlap, VolumeOnRequestAndItsTimeLimit) {
+  const TopoDS_Shape box = BRepPrimAPI_MakeBox(10, 10, 10).Shape();
+  const TopoDS_Shape small = BRepPrimAPI_MakeBox(gp_Pnt(2, 3, 4), 2, 3, 4).Shape();
+  for (const auto& [b, volume] : {std::pair{moved(box, 5, 3, 2), 5.0 * 7 * 8}, std::pair{small, 24.0}}) {
+    const brep::Measurement m = brep::measure(*prepared(box), *prepared(b), {}, true);
+    EXPECT_TRUE(m.classification.by_core);
+    EXPECT_NEAR(m.classification.overlap_volume, volume, 1e-6 * volume);
+    EXPECT_EQ(m.classification.overlap_problem, "");
+  }
+  EXPECT_LT(brep::measure(*prepared(box), *prepared(moved(box, 11, 0, 0)), {}, true).classification.overlap_volume, 0);
+  DistanceRequest hurried;
+  hurried.time_limit = 1e-9;
+  const brep::Measurement m = brep::measure(*prepared(box), *prepared(moved(box, 5, 3, 2)), hurried, true);
+  EXPECT_EQ(m.classification.status, ContactStatus::interference);
+  EXPECT_LT(m.classification.overlap_volume, 0);
+  EXPECT_NE(m.classification.overlap_problem.find("stopped"), std::string::npos) << m.classification.overlap_problem;
+}
+
 }  // namespace clearance::test

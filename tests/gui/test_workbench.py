@@ -291,6 +291,34 @@ def run():
                 check("undo takes the edit back", sc.MinimumClearance.Value == 0 and sc.Passes, f"{sc.MinimumClearance}")
             sc.Visibility = False
 
+        # Show overlap: the rod through the block, their common solid in red (one undo step).
+        rod_block = clearance.make_clearance(doc.getObject("Rod"), doc.getObject("Block"))
+        select((rod_block, "", None))
+        active = FreeCADGui.Command.get("Clearance_ShowOverlap").isActive()
+        check("Clearance_ShowOverlap active on an interfering Clearance object", active)
+        before = {o.Name for o in doc.Objects}
+        FreeCADGui.runCommand("Clearance_ShowOverlap")
+        settle()
+        shown = [o for o in doc.Objects if o.Name not in before and o.Name.startswith("Overlap")]
+        check("show overlap adds one red solid with its volume", len(shown) == 1 and shown[0].Shape.Volume > 0
+              and shown[0].ViewObject.ShapeColor[0] > 0.8 and "mm3" in shown[0].Label,
+              str([(o.Label, o.Shape.Volume) for o in shown]))
+        if shown:
+            check("the overlap is selected (drawn on top)",
+                  [o.Name for o in FreeCADGui.Selection.getSelection()] == [shown[0].Name])
+            FreeCADGui.Selection.clearSelection()
+            block = doc.getObject("Block")
+            block.Visibility = False  # the overlap lies inside the block: seen with it hidden
+            view_shot("overlap")
+            block.Visibility = True
+            doc.undo()
+            settle()
+            check("undo takes the overlap back", not [o for o in doc.Objects if o.Name.startswith("Overlap")])
+        doc.removeObject(rod_block.Name)
+        select((doc.getObject("Plate"), "", None))
+        check("Clearance_ShowOverlap inactive without an interfering Clearance object",
+              not FreeCADGui.Command.get("Clearance_ShowOverlap").isActive())
+
         # The analysis panel on everything.
         FreeCADGui.Selection.clearSelection()
         FreeCADGui.runCommand("Clearance_Analysis")

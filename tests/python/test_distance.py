@@ -124,6 +124,31 @@ class DistanceTest(unittest.TestCase):
         self.assertEqual(r.status, "containment")
         self.assertGreater(r.lower, 0)
 
+    def test_classified_in_the_core_and_depth(self):
+        """Issue 30: the core decides (classified_by "core"), with a point inside both for an
+        interference; depth=True gives the certified translation depth: a stud pressed 5 into
+        a plate comes free 5 up, or 20.5 along x; no depth unless asked for and interfering."""
+        plate = Part.makeBox(40, 40, 10, FreeCAD.Vector(-20, -20, -10))
+        stud = Part.makeCylinder(0.5, 8, FreeCAD.Vector(0, 0, -5))
+        r = clearance.distance(stud, plate, depth=True)
+        self.assertEqual((r.status, r.classified_by), ("interference", "core"))
+        self.assertTrue(plate.isInside(r.inner_point, 0, False) and stud.isInside(r.inner_point, 0, False))
+        self.assertGreater(r.inner_depth, r.tolerance)
+        lower, upper = r.depth
+        self.assertLessEqual(lower, 5.0)
+        self.assertGreaterEqual(upper, 5.0)
+        self.assertLessEqual(upper - lower, r.tolerance)
+        self.assertEqual(tuple(r.depth_direction), (0.0, 0.0, 1.0))
+        self.assertIn("5 mm deep", repr(r))
+        self.assertEqual(r.as_dict()["depth"], [lower, upper])
+        along_x = clearance.distance(stud, plate, depth=True, depth_direction=FreeCAD.Vector(2, 0, 0)).depth
+        self.assertLessEqual(along_x[0], 20.5)
+        self.assertGreaterEqual(along_x[1], 20.5)
+        self.assertIsNone(clearance.distance(stud, plate).depth)
+        self.assertIsNone(clearance.distance(stud, Part.makeBox(1, 1, 1, FreeCAD.Vector(5, 0, 0)), depth=True).depth)
+        resting = clearance.distance(Part.makeBox(1, 1, 1), plate)
+        self.assertEqual((resting.status, resting.classified_by), ("contact", "core"))
+
     def test_bad_input_kinds(self):
         box = Part.makeBox(1, 1, 1)
         with self.assertRaises(FileNotFoundError):
@@ -184,6 +209,14 @@ class CheckCommandTest(unittest.TestCase):
             self.assertEqual(code, 1, out)
             row = next(line for line in out.splitlines() if "interference" in line)
             self.assertEqual(row.split()[3], "0", row)
+            # --depth: how far a must move to come free of c, along -x (their boxes part soonest there).
+            code, out, _ = self.run_check(a, c, "--depth")
+            self.assertIn("5 mm deep", out)
+            code, out, _ = self.run_check(a, c, "--depth", "--json")
+            pair = json.loads(out)["pairs"][0]
+            self.assertEqual((pair["depth_direction"], pair["classified_by"]), ([-1.0, 0.0, 0.0], "core"))
+            self.assertLessEqual(pair["depth"][0], 5.0)
+            self.assertGreaterEqual(pair["depth"][1], 5.0)
 
     def test_many_parts_folders_and_exclusions(self):
         """A folder of files and a file with many solids; --exclude; a pin exactly at

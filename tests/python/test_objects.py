@@ -5,6 +5,7 @@ the demo assembly with exclusions, CSV / JSON export, early stops."""
 import csv
 import importlib.util
 import json
+import math
 import os
 import tempfile
 import unittest
@@ -188,6 +189,32 @@ class ObjectsTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "no faces, edges or vertices"):
             clearance.make_clearance(empty, self.box)
         self.assertEqual(len(self.doc.Objects), before + 1)  # the empty compound only
+
+    def test_show_overlap(self):
+        """Issue 30: make_overlap adds the common solid of an interfering pair (the box 10 cubed
+        and a cylinder of radius 2 sunk 3 into it, inside a container that moves both), with its
+        volume, in one undo step; a clear pair has none to show."""
+        self.doc.UndoMode = 1
+        part = self.doc.addObject("App::Part", "Assembly")
+        part.addObject(self.box)
+        part.addObject(self.cyl)
+        part.Placement.Base = V(100, 0, 0)
+        self.cyl.Placement.Base = V(5, 5, 7)
+        self.doc.recompute()
+        fp = clearance.make_clearance(self.box, self.cyl)
+        self.assertEqual(fp.Status, "interference")
+        obj = clearance.make_overlap(fp)
+        expected = math.pi * 2 ** 2 * 3
+        self.assertAlmostEqual(obj.Shape.Volume, expected, delta=1e-6 * expected)
+        self.assertAlmostEqual(obj.Shape.BoundBox.XMin, 103.0, delta=1e-6)  # where the container puts them
+        self.assertIn(f"{expected:.6g} mm3", obj.Label)
+        name = obj.Name
+        self.doc.undo()
+        self.assertIsNone(self.doc.getObject(name))
+        self.cyl.Placement.Base = V(20, 5, 0)
+        self.doc.recompute()
+        with self.assertRaisesRegex(ValueError, "do not overlap"):
+            clearance.make_overlap(fp)
 
     def test_early_stop_keeps_a_certified_interval(self):
         a, b = Part.makeSphere(2), Part.makeSphere(3, V(10, 1, 0))

@@ -82,7 +82,7 @@ class OptionsTest(unittest.TestCase):
         self.assertIs(QueryOptions.of(q), q)
         self.assertEqual(QueryOptions.of(None), QueryOptions())
         self.assertEqual(q.as_kwargs(), {"tolerance": 1e-3, "relative_tolerance": None, "time_limit": 2.0,
-                                         "memory_budget_mb": None, "cancel": stop})
+                                         "memory_budget_mb": None, "cancel": stop, "depth": False, "overlap": False})
         travelling = q.without_cancel()
         self.assertIsNone(travelling.cancel)
         self.assertEqual(pickle.loads(pickle.dumps(travelling)), travelling)  # to a cluster's workers

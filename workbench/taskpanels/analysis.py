@@ -16,6 +16,7 @@ from ..objects.analysis_group import exclusions_from_strings
 from ..options import Exclusion
 from ..enums import Status
 from ..pairs import distance_shown
+from ..result import depth_text
 from ..verdict import UNDER_MINIMUM
 
 # The table's order of colour classes (verdict.color_class): the worst first.
@@ -181,7 +182,8 @@ class AnalysisPanel:
                          distance_shown(p.row) if r else "",
                          f"[{r.lower:.6g}, {r.upper:.6g}]" if r else "",
                          p.verdict.replace("_", " ") + ("" if p.passes else " - fails")
-                         + (translate("Clearance", " (at the limit)") if p.at_limit else ""),
+                         + (translate("Clearance", " (at the limit)") if p.at_limit else "")
+                         + (f", {depth_text(r.depth)}" if r is not None and getattr(r, "depth", None) else ""),
                          f"{r.element1}/{r.element2}" if r else p.error,
                          f"{1000 * p.seconds:.0f}"]
             rgb = settings.color(p.verdict)

@@ -13,6 +13,7 @@
 
 #include "clearance/body.h"
 #include "clearance/distance.h"
+#include "clearance/membership.h"
 #include "clearance/verdict.h"
 
 namespace clearance {
@@ -39,6 +40,7 @@ std::shared_ptr<PreparedShape> prepare_shape(const TopoDS_Shape& shape, const Pr
 struct Classification {
   ContactStatus status = ContactStatus::clear;
   double overlap_volume = -1;  // when asked and both are solids; -1 otherwise
+  std::string overlap_problem;  // asked for, and the Boolean failed or ran past its time (brep/overlap.h)
   // Who decided: the core from the certified model (clearance/membership.h), or OCCT
   // (BRepClass3d and Boolean common) where the core had no proof.
   bool by_core = false;
@@ -68,9 +70,15 @@ struct Measurement {
   // edges may lie from its faces there. The certificate is of the faces as given; a
   // requested tolerance below this is finer than the model itself (a warning says so).
   double model_tolerance = 0;
+  // Interfering solids, when asked for: how far a must move to come free of b
+  // (translation_depth in clearance/membership.h); depth.interferes false otherwise.
+  Depth depth;
 };
 
-Measurement measure(const PreparedShape& a, const PreparedShape& b, const DistanceRequest& request, bool want_volume);
+// `depth_direction`: non-null asks for the translation depth of interfering solids along it
+// (a zero vector: along the axis their boxes part soonest).
+Measurement measure(const PreparedShape& a, const PreparedShape& b, const DistanceRequest& request, bool want_volume,
+                    const Vec3* depth_direction = nullptr);
 Measurement measure(const Vec3& point, const PreparedShape& b, const DistanceRequest& request);
 
 }  // namespace brep

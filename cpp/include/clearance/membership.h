@@ -45,4 +45,27 @@ struct ContactProof {
 // back undetermined: no contact proof for that yet.
 ContactProof decide_contact(const Body& a, bool solid_a, const Body& b, bool solid_b, const DistanceResult& r);
 
+// How deep two interfering solids go into each other, as a designer reads it: the
+// translation depth along a direction u, the least s >= 0 such that a moved by s u
+// (and by any more) no longer interferes with b. Certified: [lower, upper] holds it.
+// `lower` is a distance s at which the core proved interference (decide_contact), so
+// the least s lies beyond it; `upper` is one from which a moved by every further
+// distance stays apart from b: the certified distance d at s keeps them apart over
+// [s, s + d), stepped until their boxes part, and no surface crossing means no part
+// inside the other either. Bisection between the two, to the request's tolerance.
+struct Depth {
+  double lower = 0, upper = 0;
+  Vec3 direction;                 // unit
+  bool interferes = false;        // false: not proven to interfere where it stands (lower = upper = 0)
+  bool tolerance_reached = false;  // upper - lower <= tolerance
+  double tolerance = 0;
+  int queries = 0;                 // distance queries it took
+};
+
+// A zero `direction`: the axis direction (+-x, +-y, +-z) along which the two bodies'
+// boxes part soonest. Moves a private copy of a's model (prepared once), never `a`:
+// bodies shared by other queries stay where they are.
+Depth translation_depth(const Body& a, bool solid_a, const Body& b, bool solid_b, const DistanceRequest& request,
+                        Vec3 direction = {0, 0, 0});
+
 }  // namespace clearance

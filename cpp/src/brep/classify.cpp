@@ -18,6 +18,7 @@
 #include <TopoDS.hxx>
 #include <algorithm>
 
+#include "brep/overlap.h"
 #include "brep/prepared_shape.h"
 #include "clearance/membership.h"
 
@@ -199,8 +200,9 @@ Classification classify_pair(const PreparedShape* a, const PreparedShape& b, con
                            (solid_a && contains_a_piece(sa, hull_of(*a), sb, tol));
     c.status = contained ? ContactStatus::containment : ContactStatus::clear;
     if (contained && want_volume && solid_a && solid_b) {
-      BRepAlgoAPI_Common common(sa, sb);
-      if (common.IsDone()) c.overlap_volume = std::max(0.0, volume_of(common.Shape()));
+      const Overlap o = common_volume(sa, sb, tol, 30);
+      c.overlap_volume = o.volume;
+      c.overlap_problem = o.problem;
     }
     return c;
   }
@@ -220,7 +222,7 @@ bool core_can_judge(const PreparedShape& s) { return !s.has_solid || s.faces_bou
 // The core's verdict from the certified model (clearance/membership.h), or false
 // where it has none. OCCT then decides as before (classify_pair).
 bool classify_in_core(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume,
-                      Classification& c) {
+                      double volume_seconds, Classification& c) {
   if (!core_can_judge(b) || (a && !core_can_judge(*a))) return false;
   if (!a) {  // a point: apart and inside, or apart and outside (touching is contact, below)
     if (r.lower <= r.tolerance) return false;
@@ -241,18 +243,20 @@ bool classify_in_core(const PreparedShape* a, const PreparedShape& b, const Dist
   // The common volume, asked for: a measure of the overlap, not part of the verdict.
   if (want_volume && a->has_solid && b.has_solid &&
       (c.status == ContactStatus::interference || c.status == ContactStatus::containment)) {
-    BRepAlgoAPI_Common common(placed_shape(*a), placed_shape(b));
-    if (common.IsDone()) c.overlap_volume = std::max(0.0, volume_of(common.Shape()));
+    const Overlap o = common_volume(placed_shape(*a), placed_shape(b), std::max(r.tolerance, 1e-7), volume_seconds);
+    c.overlap_volume = o.volume;
+    c.overlap_problem = o.problem;
   }
   return true;
 }
 
 }  // namespace
 
-Classification classify(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume) {
+Classification classify(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume,
+                        double volume_seconds) {
   Classification c;
   try {
-    if (!classify_in_core(a, b, r, want_volume, c)) c = classify_pair(a, b, r, want_volume);
+    if (!classify_in_core(a, b, r, want_volume, volume_seconds, c)) c = classify_pair(a, b, r, want_volume);
   } catch (const Standard_Failure& e) {
     // OCCT could not classify: touching may be interference, apart may be containment.
     c.status = r.lower > r.tolerance ? ContactStatus::undetermined : ContactStatus::interference;

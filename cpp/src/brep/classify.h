@@ -8,6 +8,9 @@
 namespace clearance::brep {
 
 // `a` may be null for a point query, the point being r.w1 (then clear, contact or containment).
-Classification classify(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume);
+// want_volume: the common volume of interfering or nested solids too, its Boolean
+// stopped after volume_seconds (brep/overlap.h).
+Classification classify(const PreparedShape* a, const PreparedShape& b, const DistanceResult& r, bool want_volume,
+                        double volume_seconds = 30);
 
 }  // namespace clearance::brep

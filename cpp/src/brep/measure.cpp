@@ -37,16 +37,19 @@ void note_model_tolerance(const PreparedShape* a, const PreparedShape& b, Measur
 
 }  // namespace
 
-Measurement measure(const PreparedShape& a, const PreparedShape& b, const DistanceRequest& request, bool want_volume) {
+Measurement measure(const PreparedShape& a, const PreparedShape& b, const DistanceRequest& request, bool want_volume,
+                    const Vec3* depth_direction) {
   Measurement m;
   m.distance = distance(*a.body, *b.body, request);
   exact_edge_parameter(a, m.distance.w1);
   exact_edge_parameter(b, m.distance.w2);
   m.check = check_witnesses(&a, b, m.distance);
-  m.classification = classify(&a, b, m.distance, want_volume);
+  m.classification = classify(&a, b, m.distance, want_volume, request.time_limit > 0 ? request.time_limit : 30);
   for (const std::string& x : a.warnings) m.warnings.push_back({Warning::About::first, x});
   for (const std::string& x : b.warnings) m.warnings.push_back({Warning::About::second, x});
   note_model_tolerance(&a, b, m);
+  if (depth_direction && m.classification.status == ContactStatus::interference && a.faces_bound_solids && b.faces_bound_solids)
+    m.depth = translation_depth(*a.body, true, *b.body, true, request, *depth_direction);
   return m;
 }
 

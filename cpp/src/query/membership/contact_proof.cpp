@@ -90,6 +90,20 @@ Vec3 unit(const Vec3& v) {
   return n > 0 ? (1 / n) * v : Vec3{0, 0, 0};
 }
 
+// The real point under a leaf of x (node_rep) farthest beyond the plane through `at`
+// with normal n, against n.
+Vec3 deepest(const Body& x, const Vec3& n, const Vec3& at) {
+  BodySide side(x);
+  Vec3 best = at, p;
+  double depth = 0;
+  for (size_t k = 0; k < x.hierarchy().node_rep.size(); ++k)
+    if (x.tables().children[4 * k] < 0 && side.rep_point(int(k), p) && dot(n, at - p) > depth) {
+      depth = dot(n, at - p);
+      best = p;
+    }
+  return best;
+}
+
 // Touching solids: a common inner point, searched for from the witnesses along the
 // inward normals of both faces there, along their bisector (the way into both where
 // the surfaces cross) tilted either way off the line where they cross (a witness on
@@ -107,7 +121,15 @@ void find_interference(const Body& a, const Body& b, const DistanceResult& r, do
   const Vec3 ways[] = {bisector, unit(bisector + 0.5 * across), unit(bisector - 0.5 * across), -1.0 * na, -1.0 * nb};
   for (const Vec3& v : ways)
     if (search.along(from, v, reach)) return;
-  search.along(from, unit(centre - from), norm(centre - from));
+  if (search.along(from, unit(centre - from), norm(centre - from))) return;
+  // The witnesses on an edge of the overlap (a corner sunk into a face): from the real
+  // point of each body deepest beyond the other's tangent plane, towards its own centre.
+  const Vec3 pa = deepest(a, nb, r.w2.point), pb = deepest(b, na, r.w1.point);
+  const auto centre_of = [](const compute::Box& x) {
+    return Vec3{0.5 * (x.lo[0] + x.hi[0]), 0.5 * (x.lo[1] + x.hi[1]), 0.5 * (x.lo[2] + x.hi[2])};
+  };
+  if (search.along(pa, unit(centre_of(ba) - pa), reach)) return;
+  search.along(pb, unit(centre_of(bb) - pb), reach);
 }
 
 // An upper bound of n . x over the body's faces, and so over the solid they bound (it
