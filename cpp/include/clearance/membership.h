@@ -21,7 +21,8 @@ enum class Membership { outside, inside, undetermined };
 // a left-out element or the point's own surface, or whose sum is neither 0 nor 1,
 // is dropped for the next. `undetermined` after `max_rays` without two agreeing.
 // Meaningful only for a body whose every face bounds a solid (the caller knows).
-Membership membership(const Body& body, const Vec3& point, int max_rays = 6);
+// `agreeing`: how many rays must agree (1: a screening answer, not a proof).
+Membership membership(const Body& body, const Vec3& point, int max_rays = 6, int agreeing = 2);
 
 // What the core decided of a pair, from its certified distance `r` (lower <= r.tolerance:
 // touching; otherwise apart). `status` is undetermined where the core has no proof.

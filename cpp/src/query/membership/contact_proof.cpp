@@ -17,6 +17,9 @@ namespace {
 // Depths tried along each inward direction: halving from a quarter of the smaller
 // body's size, down to a few tolerances (below that no point can be proven deeper).
 constexpr int kDepths = 24;
+// Membership tests one search may spend: a pair that only touches (a pin in its hole)
+// pays this before OCCT decides it.
+constexpr int kMaxTests = 480;
 
 // The face's outward unit normal at st, placed; zero where the surface's is not defined.
 Vec3 outward_normal(const Body& b, const Witness& w) {
@@ -50,13 +53,15 @@ class Search {
   Search(const Body& a, const Body& b, double tol, ContactProof& out)
       : a_(a), b_(b), box_a_(BodySide(a).world_box()), box_b_(BodySide(b).world_box()), tol_(tol), out_(out) {}
 
-  // Is p inside both and farther than the tolerance from both surfaces? Then it is the proof.
+  // Is p inside both and farther than the tolerance from both surfaces? Then it is the
+  // proof. One ray screens each side first (most candidates of a pair that only touches
+  // lie outside one of them); the proof itself takes two agreeing rays a side.
   bool try_point(const Vec3& p) {
-    if (!in_box(box_a_, p) || !in_box(box_b_, p)) return false;
-    ++out_.membership_tests;
-    if (membership(a_, p) != Membership::inside) return false;
-    ++out_.membership_tests;
-    if (membership(b_, p) != Membership::inside) return false;
+    if (!in_box(box_a_, p) || !in_box(box_b_, p) || out_.membership_tests >= kMaxTests) return false;
+    out_.membership_tests += 2;
+    if (membership(a_, p, 3, 1) == Membership::outside || membership(b_, p, 3, 1) == Membership::outside) return false;
+    out_.membership_tests += 2;
+    if (membership(a_, p) != Membership::inside || membership(b_, p) != Membership::inside) return false;
     out_.point_queries += 2;
     const double da = distance_above(a_, p, tol_);
     if (!(da > tol_)) return false;

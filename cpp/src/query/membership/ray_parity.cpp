@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "compute/motion.h"
+#include "trims/trim_index.h"
 #include "query/refinement/patch.h"
 #include "query/side.h"
 
@@ -103,6 +104,8 @@ class Counter {
     if (!ray_meets(ray_, side_.boxes()[n], hair(side_.boxes()[n]) + body_.allowance())) return true;
     const int fi = side_.face_of_node(n);
     const compute::FaceTable& f = body_.tables().faces[fi];
+    if (n == body_.hierarchy().faces[fi].level_offset.back() && flat(body_.model().faces[fi]))
+      return plane_crossing(fi);
     if (n - f.node < f.nu * f.nv) {  // a leaf: its cell
       if (body_.grid().classes[f.cell + n - f.node] == CELL_OUTSIDE) return true;
       Patch p = side_.leaf_patch(n);
@@ -122,6 +125,64 @@ class Counter {
   int sum() const { return sum_; }
 
  private:
+  // A face whose surface is an exact parallelogram (a plane: degree 1 both ways, four
+  // poles of one weight, P00 + P11 = P10 + P01): the ray meets it once or not at all.
+  static bool flat(const Face& face) {
+    const NurbsSurface& s = face.surface;
+    if (face.approximated || face.free_edge || face.free_vertex || s.degree_u != 1 || s.degree_v != 1 ||
+        s.count_u != 2 || s.count_v != 2 || s.rational)
+      return false;
+    const Vec3 p00 = s.pole(0, 0).xyz(), p10 = s.pole(1, 0).xyz(), p01 = s.pole(0, 1).xyz(), p11 = s.pole(1, 1).xyz();
+    const Vec3 gap = (p00 + p11) - (p10 + p01);
+    return norm(gap) <= 1e-14 * (norm(abs(p00)) + norm(abs(p11)) + norm(abs(p10)) + norm(abs(p01)));
+  }
+
+  // The flat face's crossing, found exactly instead of patch by patch (a plate's face with
+  // holes has rings of boundary cells, each quartered down to where the ray passes): the
+  // parameters where the ray meets the plane, and which side of the trims they lie on,
+  // decided where they are farther than the trims' deviation (and a hair) from every
+  // segment. False where that, or the plane's side of the point, is in doubt.
+  bool plane_crossing(int fi) {
+    const Face& face = body_.model().faces[fi];
+    const NurbsSurface& s = face.surface;
+    const compute::Motion& m = body_.placement();
+    const Vec4 &q00 = s.pole(0, 0), &q10 = s.pole(1, 0), &q01 = s.pole(0, 1);
+    const Vec3 p00 = place(m, (1 / q00.w) * q00.xyz());
+    const Vec3 u = rotate(m, (1 / q10.w) * q10.xyz() - (1 / q00.w) * q00.xyz());
+    const Vec3 v = rotate(m, (1 / q01.w) * q01.xyz() - (1 / q00.w) * q00.xyz());
+    // q + l d = p00 + a u + b v: Cramer's rule on [u v -d] (a, b, l) = q - p00.
+    const Vec3 r = ray_.q - p00, nd = -1.0 * ray_.d;
+    const double det = dot(u, cross(v, nd));
+    const double scale = norm(u) * norm(v);
+    if (!(std::fabs(det) > 1e-9 * scale)) return false;  // along the plane: grazing
+    const double a = dot(r, cross(v, nd)) / det, b = dot(u, cross(r, nd)) / det, l = dot(u, cross(v, r)) / det;
+    const double reach = 1e-12 * (ray_.scale + norm(abs(p00)) + norm(u) + norm(v));
+    if (std::fabs(l) <= reach) return false;  // the point lies on the plane
+    if (l < 0) return true;                  // behind the point
+    const double s0 = s.u_min(), s1 = s.u_max(), t0 = s.v_min(), t1 = s.v_max();
+    const Vec2 st{s0 + a * (s1 - s0), t0 + b * (t1 - t0)};
+    const double hair = 1e-9 * (std::fabs(s1 - s0) + std::fabs(t1 - t0)) + 1e-12 * (std::fabs(st.x) + std::fabs(st.y));
+    const bool in_rect = st.x > s0 + hair && st.x < s1 - hair && st.y > t0 + hair && st.y < t1 - hair;
+    const bool out_rect = st.x < s0 - hair || st.x > s1 + hair || st.y < t0 - hair || st.y > t1 + hair;
+    if (!in_rect && !out_rect) return false;  // on the parameter box's edge
+    bool inside = in_rect;
+    const TrimIndex& trims = body_.trims().index[fi];
+    if (inside && !trims.segments().empty()) {
+      double band = hair;
+      for (const TrimSegment& g : trims.segments()) band = std::max(band, g.deviation + hair);
+      bool near = false;
+      trims.each_near(st.x - band, st.x + band, st.y - band, st.y + band,
+                      [&](const TrimSegment& g) { near = near || distance(st, g) <= g.deviation + hair; });
+      if (near) return false;  // by an edge: which face holds the crossing is in doubt
+      inside = trims.inside(st);
+    }
+    if (inside) {
+      const int w = dot(ray_.d, cross(u, v)) > 0 ? 1 : -1;  // S_s x S_t is along u x v
+      sum_ += face.reversed ? -w : w;
+    }
+    return true;
+  }
+
   double hair(const compute::Box& b) const {
     return 1e-12 * (ray_.scale + std::fabs(b.lo[0]) + std::fabs(b.lo[1]) + std::fabs(b.lo[2]) + std::fabs(b.hi[0]) +
                     std::fabs(b.hi[1]) + std::fabs(b.hi[2]));
@@ -195,15 +256,15 @@ bool count_crossings(const Body& b, const Ray& r, int& sum) {
 
 }  // namespace
 
-Membership membership(const Body& body, const Vec3& point, int max_rays) {
+Membership membership(const Body& body, const Vec3& point, int max_rays, int agreeing) {
   if (!(std::isfinite(point.x) && std::isfinite(point.y) && std::isfinite(point.z))) return Membership::undetermined;
-  int agreed = -1;
+  int agreed = -1, votes = 0;
   for (int k = 0; k < max_rays; ++k) {
     int sum = 0;
     if (!count_crossings(body, make_ray(point, ray_direction(k)), sum) || (sum != 0 && sum != 1)) continue;
-    if (agreed == sum) return sum ? Membership::inside : Membership::outside;
-    if (agreed >= 0) return Membership::undetermined;  // two certified counts that differ: not a closed surface
+    if (agreed >= 0 && agreed != sum) return Membership::undetermined;  // certified counts that differ: not closed
     agreed = sum;
+    if (++votes >= agreeing) return sum ? Membership::inside : Membership::outside;
   }
   return Membership::undetermined;
 }
