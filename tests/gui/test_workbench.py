@@ -293,6 +293,12 @@ def run():
 
         # Show overlap: the rod through the block, their common solid in red (one undo step).
         rod_block = clearance.make_clearance(doc.getObject("Rod"), doc.getObject("Block"))
+        rod_block.MeasureDepth = True
+        doc.recompute()
+        settle()
+        label = list(rod_block.ViewObject.Proxy.text.getField("string").getValues())
+        check("the label says how deep an interference goes", label and "mm deep" in label[0]
+              and rod_block.DepthUpper.Value > 0, str(label))
         select((rod_block, "", None))
         active = FreeCADGui.Command.get("Clearance_ShowOverlap").isActive()
         check("Clearance_ShowOverlap active on an interfering Clearance object", active)

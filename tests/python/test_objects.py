@@ -203,6 +203,14 @@ class ObjectsTest(unittest.TestCase):
         self.doc.recompute()
         fp = clearance.make_clearance(self.box, self.cyl)
         self.assertEqual(fp.Status, "interference")
+        self.assertEqual(fp.DepthUpper.Value, 0.0)  # not asked for
+        fp.MeasureDepth = True
+        self.doc.recompute()
+        # The box comes free of the cylinder (sunk 3 into its top) lowered 3, along -z.
+        self.assertLessEqual(fp.DepthLower.Value, 3.0)
+        self.assertGreaterEqual(fp.DepthUpper.Value, 3.0)
+        self.assertLess(fp.DepthUpper.Value - fp.DepthLower.Value, 1e-3)
+        self.assertEqual(tuple(fp.DepthDirection), (0.0, 0.0, -1.0))
         obj = clearance.make_overlap(fp)
         expected = math.pi * 2 ** 2 * 3
         self.assertAlmostEqual(obj.Shape.Volume, expected, delta=1e-6 * expected)

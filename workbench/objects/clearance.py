@@ -48,6 +48,14 @@ RESULTS = [
      QT_TRANSLATE_NOOP("App::Property", "Parameters of Point1: (u, v) on its face, as Face.valueAt takes them")),
     ("UV2", "App::PropertyFloatList",
      QT_TRANSLATE_NOOP("App::Property", "Parameters of Point2: (u, v) on its face, as Face.valueAt takes them")),
+    ("DepthLower", "App::PropertyDistance",
+     QT_TRANSLATE_NOOP("App::Property", "With MeasureDepth, interfering solids: certified lower bound of how far "
+                                        "Object1 must move along DepthDirection to come free; 0 otherwise")),
+    ("DepthUpper", "App::PropertyDistance",
+     QT_TRANSLATE_NOOP("App::Property", "The same, certified upper bound: moved this far, or more, it is free")),
+    ("DepthDirection", "App::PropertyVector",
+     QT_TRANSLATE_NOOP("App::Property", "The direction of the depth: the axis along which the inputs' boxes part "
+                                        "soonest")),
     ("Status", "App::PropertyString",
      QT_TRANSLATE_NOOP("App::Property", "clear, contact, interference, containment, undetermined (stopped early, "
                                                          "neither contact nor a gap shown), or error")),
@@ -142,6 +150,9 @@ class ClearancePair(Proxy):
                QT_TRANSLATE_NOOP("App::Property",
                                  "Seconds an update may refine before reporting its interval as it stands; 0: no limit")):
             fp.TimeLimit = settings.time_limit()
+        add("App::PropertyBool", "MeasureDepth", "Input",
+            QT_TRANSLATE_NOOP("App::Property", "Interfering solids: also how deep they go into each other (DepthLower, "
+                                               "DepthUpper; certified, a few dozen queries per update)"))
         add("App::PropertyBool", "Fastener", "Input",
             QT_TRANSLATE_NOOP("App::Property", "One input is a fastener: the pair passes unless it interferes"))
         if add("App::PropertyBool", "Live", "Input",
@@ -202,7 +213,8 @@ class ClearancePair(Proxy):
             r = api.distance(a, b, tolerance=fp.Tolerance.Value if fp.Tolerance.Value > 0 else None,
                              relative_tolerance=settings.relative_tolerance(), placement1=pa, placement2=pb,
                              device=settings.device(), time_limit=fp.TimeLimit if fp.TimeLimit > 0 else None,
-                             memory_budget_mb=settings.memory_budget_mb() or None)
+                             memory_budget_mb=settings.memory_budget_mb() or None,
+                             depth=getattr(fp, "MeasureDepth", False))
         except Exception as exc:
             self.fail(fp, exc)
             raise RuntimeError(f"{fp.Label}: {exc}") from exc
@@ -224,6 +236,9 @@ class ClearancePair(Proxy):
         fp.StopReason = r.stop_reason
         fp.Theorem1Bound = r.theorem1_bound
         fp.Theorem2Bound = r.theorem2_bound
+        depth = getattr(r, "depth", None)
+        fp.DepthLower, fp.DepthUpper = depth if depth else (0.0, 0.0)
+        fp.DepthDirection = FreeCAD.Vector(*r.depth_direction) if depth else FreeCAD.Vector()
         fp.Device = r.stats.get("device", "")
         fp.Warnings = list(r.warnings)
         for w in r.warnings:

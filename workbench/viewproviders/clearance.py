@@ -13,7 +13,7 @@ from .. import resources, settings
 from ..document import placed
 from ..enums import Status
 from ..objects.base import Stateless
-from ..result import distance_text
+from ..result import depth_text, distance_text
 from ..verdict import color_class
 from ..taskpanels.edit_clearance import EditPanel
 
@@ -142,7 +142,11 @@ class ViewProviderClearance(Stateless):
         mid = (p1 + p2) * 0.5
         self.label_at.translation.setValue(mid.x, mid.y, mid.z)
         shown = distance_text(status, fp.Distance.Value, fp.Lower.Value, fp.ToleranceReached)
-        head = f"{shown} mm  {status}" + ("" if fp.Passes else "  (fails)")
+        deep = getattr(fp, "DepthUpper", None)
+        if status == Status.interference and deep is not None and deep.Value > 0:
+            head = f"{status}, {depth_text((fp.DepthLower.Value, deep.Value))}" + ("" if fp.Passes else "  (fails)")
+        else:
+            head = f"{shown} mm  {status}" + ("" if fp.Passes else "  (fails)")
         interval = f"[{fp.Lower.Value:.6g}, {fp.Upper.Value:.6g}]"
         self.set_label([head, interval], rgb)
         self._highlight(fp, rgb)
