@@ -12,6 +12,7 @@ __all__ = ["Body", "DeviceError", "InputError", "NamedPart", "Result", "Shape", 
 
 Body = _core.Body    # a prepared body: prepare(), prepared(), Shape.prepare()
 Shape = _core.Shape  # an OCCT shape read in, not yet prepared: read(), read_parts()
+common_piece = _core.common_piece  # the common solid of two placed Shapes, meshed: the report's pictures of interferences
 
 # Prepared bodies of recent inputs, oldest first: (shape or path, device, side, body).
 # A shape is found again by identity (the same OCCT shape, location and orientation),

@@ -443,8 +443,16 @@ def _write_outputs(args, items, rows):
                                    m[6] * x + m[7] * y + m[8] * z + m[11]) for x, y, z in points], triangles)
             return meshes[label]
 
+        def overlap(row):  # the interfering parts' common solid, for the picture
+            a, b = by_label[row["label1"]], by_label[row["label2"]]
+            fuzzy = max(row["tolerance"] or 0.0, 1e-7)
+            points, triangles, volume, _ = api.common_piece(a.shape, placement_motion(a.motion), b.shape,
+                                                            placement_motion(b.motion), fuzzy, args.time_limit or 30.0)
+            return (points, triangles, volume) if triangles else None
+
         page = write_report(args.report, rows, args.min_clearance, mesh, box=lambda label: by_label[label].box,
-                            title="clearance-check " + " ".join(os.path.basename(f) for f in args.files))
+                            title="clearance-check " + " ".join(os.path.basename(f) for f in args.files),
+                            overlap=overlap)
         print(f"report: {page}", file=sys.stderr)
 
 

@@ -50,8 +50,18 @@ def export_report(results, folder, title="Clearance analysis"):
         b = shape(label).BoundBox
         return (b.XMin, b.YMin, b.ZMin, b.XMax, b.YMax, b.ZMax)
 
+    def overlap(row):  # the interfering parts' common solid, for the picture
+        try:
+            common = shape(row["label1"]).common(shape(row["label2"]), max(row["tolerance"] or 0.0, 1e-7))
+        except Exception:  # noqa: BLE001 - OCCT's Boolean failed: the picture goes without it
+            return None
+        if common.isNull() or not common.Solids:
+            return None
+        points, triangles = common.tessellate(max(1e-3 * common.BoundBox.DiagonalLength, 1e-9))
+        return [(v.x, v.y, v.z) for v in points], triangles, common.Volume
+
     minimum = results[0].minimum_clearance if results else 0.0
-    return write_report(folder, [p.as_dict() for p in results], minimum, mesh, box, title=title)
+    return write_report(folder, [p.as_dict() for p in results], minimum, mesh, box, title=title, overlap=overlap)
 
 
 # JUnit XML of a clearance check: one testcase per pair, a <failure> for each pair

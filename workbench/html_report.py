@@ -34,9 +34,11 @@ def _verdict(r):
 
 
 def write_report(folder, rows, minimum_clearance, meshes, box=lambda label: None, title="Clearance report",
-                 progress=None):
+                 progress=None, overlap=lambda row: None):
     """Writes folder/index.html and one PNG per failing pair with closest
-    points; returns the page's path."""
+    points; returns the page's path. overlap(row): for an interfering pair, the
+    (points, triangles, volume) of the parts' common solid, drawn in its picture,
+    or None."""
     os.makedirs(folder, exist_ok=True)
     failing = [r for r in rows if not r.get("error") and not r["passes"]]
     pictures = {}
@@ -47,12 +49,15 @@ def write_report(folder, rows, minimum_clearance, meshes, box=lambda label: None
             continue
         name = f"pair-{n + 1}.png"
         verdict = str(r["status"]) if r["status"] != Status.clear else "below the minimum"
+        common = overlap(r) if r["status"] == Status.interference else None
         pair_picture.render(os.path.join(folder, name), meshes(r["label1"]), meshes(r["label2"]),
                             r["point1"], r["point2"],
                             f"{r['label1']} - {r['label2']}: {verdict}, certified [{_fmt(r['lower'])}, "
                             f"{_fmt(r['upper'])}], minimum {minimum_clearance:g}",
                             labels=(r["label1"], r["label2"]), boxes=(box(r["label1"]), box(r["label2"])),
-                            mark=None if r["status"] == Status.clear else str(r["status"]))
+                            mark=None if r["status"] == Status.clear else str(r["status"]),
+                            overlap=common[:2] if common else None,
+                            overlap_label=f"overlap, {common[2]:.6g} mm3" if common else "")
         pictures[id(r)] = name
     e = html.escape
     out = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{e(title)}</title><style>{STYLE}</style></head><body>",

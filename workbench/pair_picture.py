@@ -10,6 +10,7 @@ import math
 
 COLOURS = ((0.27, 0.51, 0.71), (0.85, 0.55, 0.20))  # part 1 blue, part 2 orange
 SEGMENT = (0.80, 0.05, 0.05)
+OVERLAP = (0.93, 0.10, 0.45)  # the common solid of interfering parts
 
 
 def _sub(a, b):
@@ -92,9 +93,11 @@ def _shade(tris, colour, light):
     return shades
 
 
-def render(path, mesh1, mesh2, point1, point2, title, labels=("part 1", "part 2"), boxes=(None, None), mark=None):
+def render(path, mesh1, mesh2, point1, point2, title, labels=("part 1", "part 2"), boxes=(None, None), mark=None,
+           overlap=None, overlap_label="overlap"):
     """Writes a PNG of both meshes around point1-point2 (world frame); mark is
-    the text at the segment (default: its length)."""
+    the text at the segment (default: its length); overlap, a mesh of the parts'
+    common solid, is drawn in red over them."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -105,6 +108,7 @@ def render(path, mesh1, mesh2, point1, point2, title, labels=("part 1", "part 2"
     centre = tuple((a + b) / 2 for a, b in zip(p1, p2))
     radius = view_radius(p1, p2, boxes)
     parts = [crop(m, centre, radius) for m in (mesh1, mesh2)]
+    common = crop(overlap, centre, radius) if overlap and overlap[1] else None
     length = _norm(_sub(p1, p2))
     fig = plt.figure(figsize=(11, 5.6), dpi=100)
     for n, (elev, azim, v) in enumerate(_views(p1, p2, radius)):
@@ -116,6 +120,9 @@ def render(path, mesh1, mesh2, point1, point2, title, labels=("part 1", "part 2"
             if tris:
                 poly = Poly3DCollection(tris, facecolors=_shade(tris, colour, light), edgecolors="none", alpha=0.7, zorder=1)
                 ax.add_collection3d(poly)
+        if common:
+            ax.add_collection3d(Poly3DCollection(common, facecolors=_shade(common, OVERLAP, light), edgecolors="none",
+                                                 alpha=0.95, zorder=3))
         ax.add_collection3d(Line3DCollection([[p1, p2]], colors=[SEGMENT], linewidths=2.5, zorder=5))
         ax.scatter(*zip(p1, p2), color=[SEGMENT], s=18, depthshade=False, zorder=6)
         ax.text(*centre, "  " + (mark or f"{length:.6g}"), color=SEGMENT, fontsize=11, fontweight="bold", zorder=7,
@@ -128,8 +135,9 @@ def render(path, mesh1, mesh2, point1, point2, title, labels=("part 1", "part 2"
         ax.set_zlabel("z")
         ax.tick_params(labelsize=7)
     fig.legend(handles=[Patch(color=c, label=l) for c, l in zip(COLOURS, labels)] +
-               [Patch(color=SEGMENT, label=f"closest points, {length:.6g} apart")],
-               loc="lower center", ncol=3, frameon=False)
+               [Patch(color=SEGMENT, label=f"closest points, {length:.6g} apart")] +
+               ([Patch(color=OVERLAP, label=overlap_label)] if common else []),
+               loc="lower center", ncol=4 if common else 3, frameon=False)
     fig.suptitle(title, fontsize=12)
     fig.subplots_adjust(left=0.0, right=1.0, bottom=0.1, top=0.93, wspace=0.0)
     fig.savefig(path)

@@ -337,6 +337,20 @@ void bind_shapes(py::module_& m) {
             return py::make_tuple(points, triangles);
           }, py::arg("relative_deflection") = 1e-3,
           "(points, triangles): a triangle mesh for pictures (deflection relative to the box diagonal); not certified.");
+  m.def("common_piece", [](const TopoDS_Shape& a, const std::array<double, 12>& ma, const TopoDS_Shape& b,
+                           const std::array<double, 12>& mb, double fuzzy, double seconds) {
+        brep::CommonPiece piece;
+        {
+          py::gil_scoped_release release;
+          piece = brep::common_piece(a, ma, b, mb, fuzzy, seconds);
+        }
+        py::list points, triangles;
+        for (const Vec3& p : piece.mesh.points) points.append(py::make_tuple(p.x, p.y, p.z));
+        for (const auto& t : piece.mesh.triangles) triangles.append(py::make_tuple(t[0], t[1], t[2]));
+        return py::make_tuple(points, triangles, unset_below_zero(piece.volume), piece.problem);
+      }, py::arg("a"), py::arg("motion_a"), py::arg("b"), py::arg("motion_b"), py::arg("fuzzy"), py::arg("seconds") = 30.0,
+      "(points, triangles, volume, problem): the common solid of a and b placed by their motions (OCCT's Boolean "
+      "common, fuzzy, stopped after `seconds`), meshed for pictures; volume None and problem set when it fails.");
   m.def("read_brep", [](const std::string& brep) { return brep::read_brep_string(brep); }, py::arg("brep"));
   m.def("read_file", [](const std::string& path) { return brep::read_shape_file(path); }, py::arg("path"),
         "The whole shape of a STEP, IGES or BREP file.");

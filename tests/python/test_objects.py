@@ -427,6 +427,33 @@ class AnalysisTest(unittest.TestCase):
         for p in failing:
             self.assertIn(p.label, page)
 
+    def test_report_pictures_show_the_overlap(self):
+        """Issue 30: the picture of an interfering pair (the rod through the block) draws their
+        common solid, its volume in the legend (clearance-check --report and the analysis's)."""
+        from clearance import pair_picture
+        drawn = []
+        render = pair_picture.render
+
+        def spy(path, *args, **kw):
+            drawn.append((kw.get("overlap"), kw.get("overlap_label")))
+            return render(path, *args, **kw)
+
+        pair_picture.render = spy
+        try:
+            results = clearance.analyze(self.doc.Objects, minimum_clearance=1.0, time_limit=5)
+            clearance.export_report(results, tempfile.mkdtemp())
+        finally:
+            pair_picture.render = render
+        rod = self.pairs(results)[frozenset(("Rod", "Block"))]
+        self.assertEqual(rod.status, "interference")
+        shown = [(mesh, label) for mesh, label in drawn if mesh]
+        self.assertEqual(len(shown), 1, drawn)
+        points, triangles = shown[0][0]
+        self.assertGreater(len(triangles), 10)
+        volume = float(shown[0][1].split()[1])
+        exact = self.doc.getObject("Rod").Shape.common(self.doc.getObject("Block").Shape).Volume
+        self.assertAlmostEqual(volume, exact, delta=1e-5 * exact)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -60,4 +60,15 @@ struct Mesh {
 // Linear deflection relative to the shape's box diagonal; faces OCCT cannot mesh are skipped.
 Mesh tessellate(const TopoDS_Shape& shape, double relative_deflection = 1e-3);
 
+// The common solid of two shapes placed by ma and mb (x' = R x + t), for pictures of an
+// interference: OCCT's Boolean common with a fuzzy value, stopped after `seconds`
+// (brep/overlap.h), meshed. An empty mesh, and `problem` saying why, when it fails.
+struct CommonPiece {
+  Mesh mesh;
+  double volume = -1;
+  std::string problem;
+};
+CommonPiece common_piece(const TopoDS_Shape& a, const std::array<double, 12>& ma, const TopoDS_Shape& b,
+                         const std::array<double, 12>& mb, double fuzzy, double seconds);
+
 }  // namespace clearance::brep

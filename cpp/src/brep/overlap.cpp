@@ -1,5 +1,10 @@
 #include "brep/overlap.h"
 
+#include <TopLoc_Location.hxx>
+#include <gp_Trsf.hxx>
+
+#include "clearance/shape_io.h"
+
 #include <BRepAlgoAPI_Common.hxx>
 #include <BRepGProp.hxx>
 #include <GProp_GProps.hxx>
@@ -52,7 +57,27 @@ Overlap common_volume(const TopoDS_Shape& a, const TopoDS_Shape& b, double fuzzy
       GProp_GProps props;
       BRepGProp::VolumeProperties(common.Shape(), props);
       out.volume = std::max(0.0, props.Mass());
+      out.common = common.Shape();
     }
+  } catch (const Standard_Failure& e) {
+    out.problem = std::string("the Boolean common failed: ") + e.GetMessageString();
+  }
+  return out;
+}
+
+CommonPiece common_piece(const TopoDS_Shape& a, const std::array<double, 12>& ma, const TopoDS_Shape& b,
+                         const std::array<double, 12>& mb, double fuzzy, double seconds) {
+  auto placed = [](const TopoDS_Shape& s, const std::array<double, 12>& m) {
+    gp_Trsf t;
+    t.SetValues(m[0], m[1], m[2], m[9], m[3], m[4], m[5], m[10], m[6], m[7], m[8], m[11]);
+    return s.Moved(TopLoc_Location(t));
+  };
+  CommonPiece out;
+  try {
+    const Overlap o = common_volume(placed(a, ma), placed(b, mb), fuzzy, seconds);
+    out.volume = o.volume;
+    out.problem = o.problem;
+    if (!o.common.IsNull()) out.mesh = tessellate(o.common);
   } catch (const Standard_Failure& e) {
     out.problem = std::string("the Boolean common failed: ") + e.GetMessageString();
   }

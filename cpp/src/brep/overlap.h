@@ -12,6 +12,7 @@ namespace clearance::brep {
 struct Overlap {
   double volume = -1;   // -1 when the Boolean gave none
   std::string problem;  // why not: "the Boolean failed", "the Boolean ran past its 30 s"; empty when it succeeded
+  TopoDS_Shape common;  // the common solid itself (null without one): for pictures
 };
 
 // `fuzzy`: OCCT's fuzzy value (faces that close count as one), `seconds`: the Boolean is
