@@ -41,24 +41,24 @@ def export_report(results, folder, title="Clearance analysis"):
             shapes[label] = objects[label].global_shape()
         return shapes[label]
 
-    def mesh(label):
-        s = shape(label)
+    def tessellated(s):
         points, triangles = s.tessellate(max(1e-3 * s.BoundBox.DiagonalLength, 1e-9))
         return [(v.x, v.y, v.z) for v in points], triangles
+
+    def mesh(label):
+        return tessellated(shape(label))
 
     def box(label):
         b = shape(label).BoundBox
         return (b.XMin, b.YMin, b.ZMin, b.XMax, b.YMax, b.ZMax)
 
     def overlap(row):  # the interfering parts' common solid, for the picture
+        from .make.overlap import common_solid
         try:
-            common = shape(row["label1"]).common(shape(row["label2"]), max(row["tolerance"] or 0.0, 1e-7))
-        except Exception:  # noqa: BLE001 - OCCT's Boolean failed: the picture goes without it
+            common = common_solid(shape(row["label1"]), shape(row["label2"]), max(row["tolerance"] or 0.0, 1e-7))
+        except RuntimeError:  # OCCT's Boolean failed: the picture goes without it
             return None
-        if common.isNull() or not common.Solids:
-            return None
-        points, triangles = common.tessellate(max(1e-3 * common.BoundBox.DiagonalLength, 1e-9))
-        return [(v.x, v.y, v.z) for v in points], triangles, common.Volume
+        return (*tessellated(common), common.Volume)
 
     minimum = results[0].minimum_clearance if results else 0.0
     return write_report(folder, [p.as_dict() for p in results], minimum, mesh, box, title=title, overlap=overlap)

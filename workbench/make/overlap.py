@@ -23,11 +23,20 @@ def overlap_shape(fp):
     fuzzy = max(fp.Tolerance.Value if fp.Tolerance.Value > 0 else 1e-6 * max(s.BoundBox.DiagonalLength for s in shapes),
                 1e-7)
     try:
-        common = shapes[0].common(shapes[1], fuzzy)
+        return common_solid(shapes[0], shapes[1], fuzzy)
+    except RuntimeError as exc:
+        raise RuntimeError(f"clearance.make_overlap: the Boolean common of '{fp.Label}' {exc}") from exc
+
+
+def common_solid(a, b, fuzzy):
+    """OCCT's Boolean common of two placed shapes with a fuzzy value; RuntimeError
+    ('failed: ...' or 'left no solid') where it gives no solid."""
+    try:
+        common = a.common(b, fuzzy)
     except Exception as exc:  # noqa: BLE001 - OCCT's failure, worded for the user
-        raise RuntimeError(f"clearance.make_overlap: the Boolean common of '{fp.Label}' failed: {exc}") from exc
+        raise RuntimeError(f"failed: {exc}") from exc
     if common.isNull() or not common.Solids:
-        raise RuntimeError(f"clearance.make_overlap: the Boolean common of '{fp.Label}' left no solid")
+        raise RuntimeError("left no solid")
     return common
 
 

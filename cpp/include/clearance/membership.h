@@ -32,7 +32,7 @@ struct ContactProof {
   // (certified: `depth` is the smaller of its two distances' lower bounds).
   Vec3 point;
   double depth = 0;
-  int membership_tests = 0, point_queries = 0;  // the work it took
+  int membership_tests = 0;  // the work it took
 };
 
 // `solid_a`, `solid_b`: every face of that body bounds a solid (membership means

@@ -20,6 +20,11 @@ inline Vec3 operator*(double s, const Vec3& a) { return {s * a.x, s * a.y, s * a
 inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline Vec3 cross(const Vec3& a, const Vec3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+// The unit vector along a; zero for zero.
+inline Vec3 unit(const Vec3& a) {
+  const double n = norm(a);
+  return n > 0 ? (1 / n) * a : Vec3{0, 0, 0};
+}
 inline Vec3 abs(const Vec3& a) { return {std::fabs(a.x), std::fabs(a.y), std::fabs(a.z)}; }
 inline Vec3 max(const Vec3& a, const Vec3& b) {
   return {std::fmax(a.x, b.x), std::fmax(a.y, b.y), std::fmax(a.z, b.z)};

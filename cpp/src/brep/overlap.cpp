@@ -1,7 +1,6 @@
 #include "brep/overlap.h"
 
-#include <TopLoc_Location.hxx>
-#include <gp_Trsf.hxx>
+#include "brep/prepared_shape.h"
 
 #include "clearance/shape_io.h"
 
@@ -67,14 +66,9 @@ Overlap common_volume(const TopoDS_Shape& a, const TopoDS_Shape& b, double fuzzy
 
 CommonPiece common_piece(const TopoDS_Shape& a, const std::array<double, 12>& ma, const TopoDS_Shape& b,
                          const std::array<double, 12>& mb, double fuzzy, double seconds) {
-  auto placed = [](const TopoDS_Shape& s, const std::array<double, 12>& m) {
-    gp_Trsf t;
-    t.SetValues(m[0], m[1], m[2], m[9], m[3], m[4], m[5], m[10], m[6], m[7], m[8], m[11]);
-    return s.Moved(TopLoc_Location(t));
-  };
   CommonPiece out;
   try {
-    const Overlap o = common_volume(placed(a, ma), placed(b, mb), fuzzy, seconds);
+    const Overlap o = common_volume(placed_shape(a, ma), placed_shape(b, mb), fuzzy, seconds);
     out.volume = o.volume;
     out.problem = o.problem;
     if (!o.common.IsNull()) out.mesh = tessellate(o.common);

@@ -48,11 +48,12 @@ std::shared_ptr<PreparedShape> prepare_shape(const TopoDS_Shape& shape, const Pr
   return p;
 }
 
-TopoDS_Shape placed_shape(const PreparedShape& p) {
-  const auto& m = placement_of(*p.body);
+TopoDS_Shape placed_shape(const TopoDS_Shape& shape, const std::array<double, 12>& m) {
   gp_Trsf t;
   t.SetValues(m[0], m[1], m[2], m[9], m[3], m[4], m[5], m[10], m[6], m[7], m[8], m[11]);
-  return p.shape.Moved(TopLoc_Location(t));  // a location, not a copy: placements are rigid
+  return shape.Moved(TopLoc_Location(t));
 }
+
+TopoDS_Shape placed_shape(const PreparedShape& p) { return placed_shape(p.shape, placement_of(*p.body)); }
 
 }  // namespace clearance::brep

@@ -7,6 +7,10 @@
 
 namespace clearance::brep {
 
+// A shape moved by a row-major 3x4 placement (rotation rows, then translation), as
+// a location, not a copy: placements are rigid.
+TopoDS_Shape placed_shape(const TopoDS_Shape& shape, const std::array<double, 12>& m);
+
 // The placed OCCT shape (the body's placement applied).
 TopoDS_Shape placed_shape(const PreparedShape& p);
 

@@ -71,6 +71,12 @@ class BodySide final : public Side {
   const std::vector<int>& children() const override { return b_.tables().children; }
   const FaceTree& face_tree() const override { return b_.hierarchy().face_tree; }
   int face_of_node(int n) const override;
+  // Node n of face fi's tree as a leaf: its cell's index in the grid's classes, or -1
+  // where n is an inner node (a face's leaves come first in its nodes).
+  int leaf_cell(int n, int fi) const {
+    const compute::FaceTable& f = b_.tables().faces[fi];
+    return n - f.node < f.nu * f.nv ? f.cell + n - f.node : -1;
+  }
   bool rep(int n, Vec3& out, int& face, Vec2& st) const override;
   bool rep_point(int n, Vec3& out) const override {
     const int g = b_.hierarchy().node_rep[n];

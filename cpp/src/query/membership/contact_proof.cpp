@@ -62,7 +62,6 @@ class Search {
     if (membership(a_, p, 3, 1) == Membership::outside || membership(b_, p, 3, 1) == Membership::outside) return false;
     out_.membership_tests += 2;
     if (membership(a_, p) != Membership::inside || membership(b_, p) != Membership::inside) return false;
-    out_.point_queries += 2;
     const double da = distance_above(a_, p, tol_);
     if (!(da > tol_)) return false;
     const double db = distance_above(b_, p, tol_);
@@ -90,11 +89,6 @@ class Search {
   ContactProof& out_;
 };
 
-Vec3 unit(const Vec3& v) {
-  const double n = norm(v);
-  return n > 0 ? (1 / n) * v : Vec3{0, 0, 0};
-}
-
 // The real point under a leaf of x (node_rep) farthest beyond the plane through `at`
 // with normal n, against n.
 Vec3 deepest(const Body& x, const Vec3& n, const Vec3& at) {
@@ -121,8 +115,12 @@ void find_interference(const Body& a, const Body& b, const DistanceResult& r, do
   const double reach = 0.25 * std::min(a.model().size, b.model().size);
   const Vec3 bisector = unit(-1.0 * (na + nb)), across = unit(cross(na, nb));
   const compute::Box ba = BodySide(a).world_box(), bb = BodySide(b).world_box();
-  auto mid = [&](int k) { return 0.5 * (std::max(ba.lo[k], bb.lo[k]) + std::min(ba.hi[k], bb.hi[k])); };
-  const Vec3 centre{mid(0), mid(1), mid(2)};
+  const auto centre_of = [](const compute::Box& x) {
+    return Vec3{0.5 * (x.lo[0] + x.hi[0]), 0.5 * (x.lo[1] + x.hi[1]), 0.5 * (x.lo[2] + x.hi[2])};
+  };
+  compute::Box common = ba;
+  for (int k = 0; k < 3; ++k) common.lo[k] = std::max(ba.lo[k], bb.lo[k]), common.hi[k] = std::min(ba.hi[k], bb.hi[k]);
+  const Vec3 centre = centre_of(common);
   const Vec3 ways[] = {bisector, unit(bisector + 0.5 * across), unit(bisector - 0.5 * across), -1.0 * na, -1.0 * nb};
   for (const Vec3& v : ways)
     if (search.along(from, v, reach)) return;
@@ -130,9 +128,6 @@ void find_interference(const Body& a, const Body& b, const DistanceResult& r, do
   // The witnesses on an edge of the overlap (a corner sunk into a face): from the real
   // point of each body deepest beyond the other's tangent plane, towards its own centre.
   const Vec3 pa = deepest(a, nb, r.w2.point), pb = deepest(b, na, r.w1.point);
-  const auto centre_of = [](const compute::Box& x) {
-    return Vec3{0.5 * (x.lo[0] + x.hi[0]), 0.5 * (x.lo[1] + x.hi[1]), 0.5 * (x.lo[2] + x.hi[2])};
-  };
   if (search.along(pa, unit(centre_of(ba) - pa), reach)) return;
   search.along(pb, unit(centre_of(bb) - pb), reach);
 }
@@ -186,10 +181,10 @@ class Extent {
     const double here = box_upper(side_.boxes()[n], body_.allowance());
     if (here <= level_ + slack_) return here;
     const int fi = side_.face_of_node(n);
-    const compute::FaceTable& f = body_.tables().faces[fi];
-    if (n - f.node < f.nu * f.nv) {
-      if (body_.grid().classes[f.cell + n - f.node] == CELL_OUTSIDE) return -INFINITY;
-      return std::min(here, patch(side_.leaf_patch(n), double(f.eval_margin) + body_.model().faces[fi].allowance, 0));
+    if (const int cell = side_.leaf_cell(n, fi); cell >= 0) {
+      if (body_.grid().classes[cell] == CELL_OUTSIDE) return -INFINITY;
+      const double grow = double(body_.tables().faces[fi].eval_margin) + body_.model().faces[fi].allowance;
+      return std::min(here, patch(side_.leaf_patch(n), grow, 0));
     }
     double u = -INFINITY;
     const auto& kids = body_.tables().children;

@@ -103,16 +103,15 @@ class Counter {
   bool node(int n) {
     if (!ray_meets(ray_, side_.boxes()[n], hair(side_.boxes()[n]) + body_.allowance())) return true;
     const int fi = side_.face_of_node(n);
-    const compute::FaceTable& f = body_.tables().faces[fi];
     if (n == body_.hierarchy().faces[fi].level_offset.back() && flat(body_.model().faces[fi]))
       return plane_crossing(fi);
-    if (n - f.node < f.nu * f.nv) {  // a leaf: its cell
-      if (body_.grid().classes[f.cell + n - f.node] == CELL_OUTSIDE) return true;
+    if (const int cell = side_.leaf_cell(n, fi); cell >= 0) {
+      if (body_.grid().classes[cell] == CELL_OUTSIDE) return true;
       Patch p = side_.leaf_patch(n);
       const Face& face = body_.model().faces[fi];
       if (face.free_edge || face.free_vertex) return false;  // no side to it: not part of a closed surface
       int w = 0;
-      if (!patch(p, double(f.eval_margin) + face.allowance, 0, w)) return false;
+      if (!patch(p, double(body_.tables().faces[fi].eval_margin) + face.allowance, 0, w)) return false;
       sum_ += face.reversed ? -w : w;
       return true;
     }
