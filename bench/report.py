@@ -327,11 +327,12 @@ def main(results, compute_txt, out_dir):
            "16-180 ms: 300x there would need queries of 0.05-0.6 ms, 2-4x below today's 1-2 ms.", ""]
     if compute:
         md += ["## Compute layer (clearance_bench)", "", "```", compute.strip(), "```", ""]
-    # Runs of their own (bench/classification_bench.py against a baseline build): kept as they were written.
-    classification = os.path.join(out_dir, "classification.md")
-    if os.path.exists(classification):
-        with open(classification) as f:
-            md += [f.read().rstrip(), ""]
+    # Runs of their own (bench/classification_bench.py against a baseline build, bench/motion_bench.py):
+    # kept as they were written.
+    for name in ("classification.md", "motion.md"):
+        if os.path.exists(os.path.join(out_dir, name)):
+            with open(os.path.join(out_dir, name)) as f:
+                md += [f.read().rstrip(), ""]
     with open(os.path.join(out_dir, "REPORT.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     print(f"wrote {os.path.join(out_dir, 'REPORT.md')}, cases.png" + (", sweep.png" if sweep else ""))

@@ -10,6 +10,7 @@ faces and solids, for FreeCAD.
     named = clearance.read_named_parts("assembly.step")  # per solid: product path, local Shape, placement, instance_of
     clearance.document.parts(doc)  # the parts of a FreeCAD document, placed (containers, links, arrays)
     r = clearance.distance(a, b)   # certified [r.lower, r.upper], witnesses, status
+    s = clearance.sweep(a, b, clearance.Motion.rotation((0, 0, 0), (0, 0, 1), 0, 90))  # the minimum over a motion
     fp = clearance.make_clearance(obj1, (obj2, ['Face3']))  # a Clearance object in the document
     results = clearance.analyze(doc.Objects, minimum_clearance=0.5)   # every pair, sorted
 
@@ -24,6 +25,8 @@ try:
                       read, read_named_parts, read_parts, version)
     from .enums import Decision, Status, StopReason  # a result's words, as enums that are also their words
     from .exports import export_csv, export_json, export_report
+    from .motion import Motion
+    from .sweep import SweepResult, sweep
     __version__ = version()
 except ImportError as _missing:
     # The compiled library is missing: the package still imports, so that a document
@@ -40,13 +43,13 @@ except ImportError as _missing:
         raise ImportError(MISSING)
 
     describe = devices = distance = prepare = prepared = read = read_named_parts = read_parts = version = _unavailable
-    export_csv = export_json = export_report = _unavailable
-    Result = Body = Shape = Decision = Status = StopReason = None
+    export_csv = export_json = export_report = sweep = _unavailable
+    Result = Body = Shape = Decision = Status = StopReason = Motion = SweepResult = None
     __version__ = "unavailable"
 else:
     MISSING = ""
 __all__ = ["Body", "Decision", "DeviceError", "InputError", "Result", "Shape", "Status", "StopReason", "describe",
-           "devices", "distance", "prepare", "prepared", "read", "read_named_parts", "read_parts", "version",
+           "devices", "distance", "Motion", "sweep", "SweepResult", "prepare", "prepared", "read", "read_named_parts", "read_parts", "version",
            "make_clearance", "make_overlap", "analyze", "keep_in_document", "Exclusion", "Kept", "export_csv", "export_report",
            "export_json", "__version__"]
 

@@ -5,6 +5,10 @@
                                    products, e.g. as1/rod-assembly/nut[1])
   clearance-check FOLDER           every STEP/IGES/BREP file in it
   clearance-check ASSEMBLY.FCStd   every pair of parts in a FreeCAD document
+  clearance-check FILE --sweep PART --rotate X,Y,Z:DX,DY,DZ:START:END
+                                   PART turned through a range against every other part,
+                                   each pair's minimum over the whole range certified
+                                   (also --translate, --screw, --path)
 
 Parts whose boxes lie at least --min-clearance apart pass without a query
 (their gap is a certified lower bound: "boxes apart"); the others are decided
@@ -25,7 +29,7 @@ import xml.etree.ElementTree as ET
 import zipfile
 from dataclasses import dataclass
 
-from . import api, cluster
+from . import api, cli_sweep, cluster
 from .document import component_names, instances, is_fastener, matches
 from .exports import write_junit
 from .html_report import write_report
@@ -156,6 +160,10 @@ class Progress:
 
 def main(argv=None):
     args = _parser().parse_args(argv)
+    if args.tolerance is None:  # a sweep's work grows as 1/tolerance where the distance holds steady
+        args.tolerance = 1e-4 if args.sweep else 1e-6
+    if args.sweep:
+        return _sweep(args)
     try:
         run = _check(args)
     except (OSError, ValueError, RuntimeError) as exc:
@@ -182,12 +190,26 @@ def main(argv=None):
     return EXIT_VIOLATION if new_failures else EXIT_OK
 
 
+def _sweep(args):
+    """clearance-check --sweep (cli_sweep): its exit code."""
+    try:
+        items = [p for p in _parts(args.files, args.device, args.include_hidden, args.fastener)
+                 if not matches(p.label, args.exclude)]
+        if len(items) < 2:
+            raise api.InputError(f"{' '.join(args.files)}: needs at least two parts to sweep, found {len(items)}")
+        return cli_sweep.run(args, items)
+    except (OSError, ValueError, RuntimeError) as exc:
+        print(f"clearance-check: error: {exc}", file=sys.stderr)
+        return EXIT_ERROR
+
+
 def _parser():
     """clearance-check's arguments."""
     ap = argparse.ArgumentParser(prog="clearance-check", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     _add_check_arguments(ap)
     _add_output_arguments(ap)
+    cli_sweep.add_arguments(ap)
     return ap
 
 
@@ -195,8 +217,8 @@ def _add_check_arguments(ap):
     """What is checked, and how: the files, the tolerances, the pairs and parts."""
     ap.add_argument("files", nargs="+", metavar="FILE",
                     help="STEP/IGES/BREP files or folders of them, or one FCStd document")
-    ap.add_argument("--tolerance", type=float, default=1e-6, metavar="REL",
-                    help="certified tolerance relative to the pair's size (default 1e-6)")
+    ap.add_argument("--tolerance", type=float, default=None, metavar="REL",
+                    help="certified tolerance relative to the pair's size (default 1e-6; 1e-4 for --sweep)")
     ap.add_argument("--absolute-tolerance", type=float, default=None, metavar="ABS",
                     help="certified tolerance in model units (overrides --tolerance)")
     ap.add_argument("--min-clearance", type=float, default=0.0, metavar="X",

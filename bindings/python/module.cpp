@@ -293,6 +293,11 @@ void bind_prepared(py::module_& m) {
       .def_property_readonly("summary", [](const PreparedShape& p) { return summarize(*p.body); })
       .def("set_placement", [](PreparedShape& p, const std::array<double, 12>& motion) { set_placement(*p.body, motion); },
            py::arg("motion"), "Refits the boxes for x' = R x + t: R row-major (9 numbers), then t (3).")
+      .def_property_readonly("local_box", [](const PreparedShape& p) -> py::object {
+            Vec3 lo, hi;
+            if (!brep::holding_box(p.shape, lo, hi)) return py::none();
+            return py::make_tuple(lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
+          }, "(xmin, ymin, zmin, xmax, ymax, zmax): a box holding the shape in its own frame, before set_placement")
       .def("__repr__", [](const PreparedShape& p) {
         const BodySummary s = summarize(*p.body);
         return "<clearance.Body " + std::to_string(s.faces) + " faces, " + std::to_string(s.cells) + " cells (" +
