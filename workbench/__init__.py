@@ -50,7 +50,7 @@ else:
     MISSING = ""
 __all__ = ["Body", "Decision", "DeviceError", "InputError", "Result", "Shape", "Status", "StopReason", "describe",
            "devices", "distance", "Motion", "sweep", "SweepResult", "prepare", "prepared", "read", "read_named_parts", "read_parts", "version",
-           "make_clearance", "make_overlap", "analyze", "keep_in_document", "Exclusion", "Kept", "export_csv", "export_report",
+           "make_clearance", "make_overlap", "make_sweep", "analyze", "keep_in_document", "Exclusion", "Kept", "export_csv", "export_report",
            "export_json", "__version__"]
 
 
@@ -59,6 +59,12 @@ __all__ = ["Body", "Decision", "DeviceError", "InputError", "Result", "Shape", "
 def make_clearance(a, b, minimum_clearance=0.0, tolerance=None, name="Clearance", group=None):
     from .make.clearance import make_clearance as make
     return make(a, b, minimum_clearance=minimum_clearance, tolerance=tolerance, name=name, group=group)
+
+
+def make_sweep(moving, fixed, motion, minimum_clearance=0.0, tolerance=None, name="Sweep", group=None):
+    from .make.sweep import make_sweep as make
+    return make(moving, fixed, motion, minimum_clearance=minimum_clearance, tolerance=tolerance, name=name,
+                group=group)
 
 
 def make_overlap(clearance_object, name="Overlap"):
@@ -77,6 +83,8 @@ def keep_in_document(results, doc, objects=Kept.measured):
 
 
 make_clearance.__doc__ = "A Clearance object measuring a against b; see clearance.make.clearance.make_clearance."
+make_sweep.__doc__ = ("A Clearance sweep in the document: moving past fixed through a motion, the minimum over the "
+                      "range certified; see clearance.make.sweep.make_sweep.")
 make_overlap.__doc__ = ("The overlap of an interfering Clearance object's inputs as a red object; "
                         "see clearance.make.overlap.make_overlap.")
 analyze.__doc__ = "Certified clearance of every pair; see clearance.analysis.analyze."

@@ -28,7 +28,7 @@ so that a check prepares that shape once and places it per instance.
 
 import fnmatch
 
-from .objects.base import ANALYSIS_GROUP, is_clearance, type_of
+from .objects.base import ANALYSIS_GROUP, SWEEP, is_clearance, type_of
 
 # Types whose objects hold other objects and are walked, never measured.
 CONTAINER_TYPES = ("App::Part", "App::LinkGroup", "App::DocumentObjectGroup", "App::Origin")
@@ -141,8 +141,8 @@ def _holds(parent, obj):
     its own): groups, App::Parts and bodies their Group (and Origin), link groups
     and arrays their elements, a shape feature the inputs it consumes (a Cut its
     base and tool). A link only shows its target; a sketch attached to a face,
-    an expression, a Clearance object or a spreadsheet only refers to it."""
-    if is_clearance(parent) or type_of(parent) == ANALYSIS_GROUP:
+    an expression, a Clearance object or sweep or a spreadsheet only refers to it."""
+    if is_clearance(parent) or type_of(parent) in (ANALYSIS_GROUP, SWEEP):
         return False
     if is_link(parent) or parent.isDerivedFrom("App::LinkGroup"):
         return obj in (getattr(parent, "ElementList", None) or [])

@@ -144,9 +144,11 @@ class Motion:
     .screw, .path or .from_axis; matrix(t) gives its 12 numbers at t, speed(box, t0, t1)
     the bound on its points' speed per unit of t over [t0, t1]."""
 
-    def __init__(self, kind, start, end, unit, matrix, speed):
+    def __init__(self, kind, start, end, unit, matrix, speed, center=(0.0, 0.0, 0.0), axis=None, pitch=0.0):
         self.kind, self.start, self.end, self.unit = kind, float(start), float(end), unit
         self._matrix, self._speed = matrix, speed
+        # What it was made from (a path has neither axis nor pitch): a document keeps these.
+        self.center, self.axis, self.pitch = center, axis, pitch
         if not (math.isfinite(self.start) and math.isfinite(self.end)) or self.start == self.end:
             raise InputError(f"clearance.Motion: the range [{start}, {end}] is empty or not finite")
 
@@ -172,7 +174,7 @@ class Motion:
         def speed(box, t0, t1):
             return math.radians(1.0) * max(_distance_from_line(p, center, axis) for p in corners(box))
         return Motion("rotation", start, end, "degrees",
-                      lambda t: _about(center, _rotation(axis, math.radians(t))), speed)
+                      lambda t: _about(center, _rotation(axis, math.radians(t))), speed, center, axis)
 
     @staticmethod
     def translation(direction, start, end):
@@ -180,7 +182,7 @@ class Motion:
         direction = _unit(_vec(direction, "direction"), "direction")
         return Motion("translation", start, end, "mm",
                       lambda t: (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0) + tuple(t * x for x in direction),
-                      lambda box, t0, t1: 1.0)
+                      lambda box, t0, t1: 1.0, axis=direction)
 
     @staticmethod
     def screw(center, axis, start, end, pitch):
@@ -196,7 +198,7 @@ class Motion:
             return math.hypot(math.radians(1.0) * r, pitch / 360.0)  # the turn's speed is across the axis
         return Motion("screw", start, end, "degrees",
                       lambda t: _about(center, _rotation(axis, math.radians(t)), tuple(pitch * t / 360.0 * a for a in axis)),
-                      speed)
+                      speed, center, axis, pitch)
 
     @staticmethod
     def path(placements, center=None):
@@ -233,8 +235,8 @@ class Motion:
             return max(_angle_between(quats[k], quats[k + 1]) * r + math.dist(apply(frames[k], c), apply(frames[k + 1], c))
                        for k in range(segment(t0)[0], segment(t1)[0] + 1))
 
-        motion = Motion("path", 0, len(frames) - 1, "keyframes", matrix, speed)
-        motion.placements, motion.center = frames, center
+        motion = Motion("path", 0, len(frames) - 1, "keyframes", matrix, speed, center)
+        motion.placements = frames
         return motion
 
     def for_box(self, box):

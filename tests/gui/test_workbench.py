@@ -177,7 +177,7 @@ def run():
         bars = [t for t in mw.findChildren(QtGui.QToolBar) if t.windowTitle() == "Clearance"]
         check("toolbar shown", bars and bars[0].isVisible(), str([t.windowTitle() for t in bars]))
         actions = [a.text() for t in bars for a in t.actions()]
-        for text in ("Point to face", "Face clearance", "Solid clearance", "Clearance analysis..."):
+        for text in ("Point to face", "Face clearance", "Solid clearance", "Clearance analysis...", "Clearance sweep"):
             check(f"'{text}' on the toolbar", text in actions, str(actions))
         menus = [m.title() for m in mw.menuBar().findChildren(QtGui.QMenu)]
         check("menu present", "Clearance" in menus, str(menus))
@@ -325,6 +325,8 @@ def run():
         check("Clearance_ShowOverlap inactive without an interfering Clearance object",
               not FreeCADGui.Command.get("Clearance_ShowOverlap").isActive())
 
+        check_sweep(doc, holder)
+
         # The analysis panel on everything.
         FreeCADGui.Selection.clearSelection()
         FreeCADGui.runCommand("Clearance_Analysis")
@@ -447,6 +449,59 @@ def run():
 
 
 AS1 = os.path.join(ROOT, "..", "shared", "models", "gmsh", "as1-tu-203.stp")
+
+
+def check_sweep(doc, holder):
+    """Clearance sweep: the cap (in the App::Part) turned about the pin's axis past the
+    rod; its closest approach is over the rod's end, 5.5 apart (the cap's 3 and the
+    rod's 1.5 off a height difference of 10)."""
+    import math
+    pin, rod, cap = doc.getObject("Pin"), doc.getObject("Rod"), doc.getObject("Cap")
+    select((holder, "Cap.", None), (rod, "", None), (pin, "Face1", None))
+    check("Clearance_Sweep active on moving part, fixed part and axis",
+          FreeCADGui.Command.get("Clearance_Sweep").isActive())
+    before = {o.Name for o in doc.Objects}
+    FreeCADGui.runCommand("Clearance_Sweep")
+    settle()
+    made = [o for o in doc.Objects if o.Name not in before and o.Name.startswith("Sweep")]
+    check("Clearance_Sweep made one sweep object", len(made) == 1, str([o.Name for o in made]))
+    if not made:
+        return
+    fp = made[0]
+    turn = 2 * math.degrees(math.atan2(10, 35))  # from the cap over to the rod's end, clockwise seen from +z
+    check("the sweep's minimum is 5.5 over the rod's end, between sampling steps",
+          fp.Status == "clear" and fp.Lower.Value <= 5.5 + 1e-9 <= fp.Upper.Value + 2e-9
+          and abs(fp.At - (360 - turn if fp.Axis.z > 0 else turn)) < 0.5,
+          f"{fp.Status} [{fp.Lower}, {fp.Upper}] at {fp.At}, axis {fp.Axis}")
+    from clearance.taskpanels.sweep import SweepPanel
+    panel = SweepPanel.current
+    check("the sweep's panel opens with its profile plotted", panel is not None and panel.picture is not None
+          and not panel.plot.pixmap().isNull())
+    if panel is None:
+        return
+    panel.minimum.setValue(6.0)
+    panel.sweep()
+    settle()
+    check("a minimum clearance of 6 is first crossed before the closest approach",
+          len(fp.FirstBelow) == 2 and fp.FirstBelow[1] < fp.At and not fp.Passes, str(list(fp.FirstBelow)))
+    home = FreeCAD.Placement(cap.Placement)
+
+    def same(p, q, tol):
+        return max(abs(a - b) for a, b in zip(p.toMatrix().A, q.toMatrix().A)) < tol
+    t = panel.show_at(0.5 * (panel.picture._left + panel.picture._right))
+    settle()
+    moved = cap.getGlobalPlacement().Base
+    radius = math.hypot(moved.x - 15, moved.y - 20)
+    check("clicking the plot turns the cap about the pin's axis to that parameter",
+          t is not None and not same(cap.Placement, home, 1e-9) and abs(radius - math.hypot(35, 10)) < 1e-6
+          and abs(moved.z - 20) < 1e-9, f"t={t} {moved} r={radius}")
+    window_shot("sweep-panel")
+    panel.move_to(fp.At)  # the cap at its closest approach, the sweep's witnesses drawn
+    view_shot("sweep")
+    FreeCADGui.Control.activeDialog() and panel.accept()
+    settle()
+    check("OK puts the cap back", same(cap.Placement, home, 1e-12), str(cap.Placement))
+    fp.ViewObject.Visibility = False
 
 
 def check_old_module_paths(doc):

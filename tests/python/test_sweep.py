@@ -217,6 +217,77 @@ class SweepTest(unittest.TestCase):
         finally:
             FreeCAD.closeDocument(doc.Name)
 
+    def test_a_sweep_kept_in_the_document(self):
+        """make_sweep: about a hinge pin's face, the result in the document, recomputed
+        when the fixed part moves, saved and reopened, and undone in one step."""
+        doc = FreeCAD.newDocument("SweepKept")
+        doc.UndoMode = 1
+        try:
+            pin = doc.addObject("Part::Cylinder", "Pin")
+            pin.Radius, pin.Height = 1, 10
+            pin.Placement.Base = V(0, 0, -5)
+            arm = doc.addObject("Part::Sphere", "Arm")  # a ball on an arm 3 from the pin's axis
+            arm.Radius = 1
+            arm.Placement.Base = V(3, 0, 0)
+            stop = doc.addObject("Part::Sphere", "Stop")
+            stop.Radius = 1
+            stop.Placement.Base = V(-6, 0.5, 0)
+            doc.recompute()
+            face = next(f for f in pin.Shape.Faces if "Cylinder" in type(f.Surface).__name__)
+            fp = clearance.make_sweep(arm, stop, Motion.from_axis(face, 0, 360), minimum_clearance=0.5)
+            truth = math.hypot(6, 0.5) - 3 - 2
+            self.assertEqual(fp.Status, "clear", fp.StopReason)
+            self.assertLessEqual(fp.Lower.Value, truth + 1e-9)
+            self.assertGreaterEqual(fp.Upper.Value, truth - 1e-9)
+            self.assertTrue(fp.Passes)
+            self.assertEqual(list(fp.FirstBelow), [])
+            self.assertEqual(len(fp.ProfileT), fp.Queries)
+            stop.Placement.Base = V(-4.5, 0.5, 0)  # now it is hit: 4.53 from the axis, the ball's path at 3 +- 2
+            doc.recompute()
+            self.assertEqual(fp.Status, "interference")
+            self.assertFalse(fp.Passes)
+            self.assertEqual(len(fp.FirstBelow), 2)
+            path = os.path.join(tempfile.mkdtemp(), "sweep.FCStd")
+            doc.saveAs(path)
+            name = fp.Name
+            FreeCAD.closeDocument(doc.Name)
+            doc = FreeCAD.openDocument(path)
+            fp = doc.getObject(name)
+            self.assertEqual(fp.Status, "interference")
+            self.assertEqual(fp.Proxy.Type, "Clearance::Sweep")
+            doc.getObject("Stop").Placement.Base = V(-6, 0.5, 0)
+            doc.recompute()
+            self.assertEqual(fp.Status, "clear")
+        finally:
+            FreeCAD.closeDocument(doc.Name)
+
+    def test_the_profile_plot_maps_a_click_to_its_parameter(self):
+        from clearance.profile_plot import render
+        t = [0.0, 10.0, 20.0, 40.0]
+        p = render(t, [3.0, 1.0, 0.5, 2.0], [3.1, 1.1, 0.6, 2.1], minimum_clearance=0.8, first_below=(12.0, 13.0), at=20.0)
+        self.assertTrue(p.png.startswith(b"\x89PNG"))
+        self.assertEqual((p.width, p.height), (560, 300))
+        self.assertAlmostEqual(p.parameter_at(p._left), 0.0)
+        self.assertAlmostEqual(p.parameter_at(p._right), 40.0)
+        self.assertAlmostEqual(p.parameter_at(0.5 * (p._left + p._right)), 20.0)
+        self.assertIsNone(p.parameter_at(p._right + 5))
+
+    def test_make_sweep_refuses_what_it_cannot_keep(self):
+        doc = FreeCAD.newDocument("SweepRefused")
+        try:
+            a = doc.addObject("Part::Box", "A")
+            b = doc.addObject("Part::Box", "B")
+            b.Placement.Base = V(5, 0, 0)
+            doc.recompute()
+            path = Motion.path([FreeCAD.Placement(), FreeCAD.Placement(V(1, 0, 0), FreeCAD.Rotation())])
+            with self.assertRaisesRegex(ValueError, "path"):
+                clearance.make_sweep(a, b, path)
+            with self.assertRaisesRegex(ValueError, "against itself"):
+                clearance.make_sweep(a, a, Motion.translation((1, 0, 0), 0, 1))
+            self.assertEqual([o.Name for o in doc.Objects], ["A", "B"])
+        finally:
+            FreeCAD.closeDocument(doc.Name)
+
 
 class SweepCommandTest(unittest.TestCase):
     """clearance-check --sweep, as a CI pipeline runs it."""

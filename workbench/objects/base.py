@@ -9,10 +9,11 @@ when the object is made and when its document is restored."""
 
 CLEARANCE = "Clearance::Pair"  # a Clearance object: objects.clearance.ClearancePair
 ANALYSIS_GROUP = "Clearance::Analysis"  # the analysis group: objects.analysis_group.AnalysisGroup
+SWEEP = "Clearance::Sweep"  # a Clearance sweep: objects.sweep.ClearanceSweep
 
 
 def type_of(obj):
-    """The Type of obj's proxy (CLEARANCE, ANALYSIS_GROUP), None for any other object."""
+    """The Type of obj's proxy (CLEARANCE, ANALYSIS_GROUP, SWEEP), None for any other object."""
     return getattr(getattr(obj, "Proxy", None), "Type", None)
 
 

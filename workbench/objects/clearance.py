@@ -126,6 +126,27 @@ def element_name(obj, subs, element):
     return element
 
 
+def follow_chain(fp, links):
+    """fp.Chain: the objects whose placement moves the inputs (links: PropertyLinkSub
+    values), so that moving a container, a link or an array recomputes fp
+    (doc.recompute())."""
+    holders = {o.Name for o in fp.InListRecursive}  # a container holding this object: no cycle
+    chain = {}
+    for link in links:
+        obj, subs = _link(link)
+        if obj is None:
+            continue
+        try:
+            found = chain_of(obj, subs)
+        except Exception:  # noqa: BLE001 - an input being rebuilt: the chain follows at execute
+            continue
+        for o in found:
+            if o.Document.Name == fp.Document.Name and o.Name not in holders and o.Name != obj.Name:
+                chain[o.Name] = o
+    if sorted(chain) != sorted(o.Name for o in fp.Chain):
+        fp.Chain = list(chain.values())
+
+
 class ClearancePair(Proxy):
     """Proxy of a Clearance object (App::FeaturePython)."""
 
@@ -184,23 +205,7 @@ class ClearancePair(Proxy):
             self.follow_chain(fp)
 
     def follow_chain(self, fp):
-        """Chain: the objects whose placement moves the inputs, so that moving a
-        container, a link or an array recomputes this object (doc.recompute())."""
-        holders = {o.Name for o in fp.InListRecursive}  # a container holding this object: no cycle
-        chain = {}
-        for link in (fp.Object1, fp.Object2):
-            obj, subs = _link(link)
-            if obj is None:
-                continue
-            try:
-                found = chain_of(obj, subs)
-            except Exception:  # noqa: BLE001 - an input being rebuilt: the chain follows at execute
-                continue
-            for o in found:
-                if o.Document.Name == fp.Document.Name and o.Name not in holders and o.Name != obj.Name:
-                    chain[o.Name] = o
-        if sorted(chain) != sorted(o.Name for o in fp.Chain):
-            fp.Chain = list(chain.values())
+        follow_chain(fp, (fp.Object1, fp.Object2))
 
     def execute(self, fp):
         t0 = time.perf_counter()

@@ -30,6 +30,15 @@ def _element(link, element):
         return None
 
 
+def set_label(text, lines, rgb):
+    """A SoFrameLabel's lines on the status colour, in black or white, whichever reads."""
+    luminance = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]
+    text.getField("string").setValues(0, len(lines), lines)
+    text.getField("string").setNum(len(lines))
+    text.getField("backgroundColor").setValue(*rgb)
+    text.getField("textColor").setValue(*((0.0, 0.0, 0.0) if luminance > 0.45 else (1.0, 1.0, 1.0)))
+
+
 class ViewProviderClearance(Stateless):
     def __init__(self, vobj):
         vobj.Proxy = self  # FreeCAD calls attach() from here
@@ -152,12 +161,7 @@ class ViewProviderClearance(Stateless):
         self._highlight(fp, rgb)
 
     def set_label(self, lines, rgb):
-        """The label's lines on the status colour, in black or white, whichever reads."""
-        luminance = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]
-        self.text.getField("string").setValues(0, len(lines), lines)
-        self.text.getField("string").setNum(len(lines))
-        self.text.getField("backgroundColor").setValue(*rgb)
-        self.text.getField("textColor").setValue(*((0.0, 0.0, 0.0) if luminance > 0.45 else (1.0, 1.0, 1.0)))
+        set_label(self.text, lines, rgb)
 
     def _highlight(self, fp, rgb):
         found = [e for e in (_element(fp.Object1, fp.Element1), _element(fp.Object2, fp.Element2)) if e is not None]
