@@ -149,7 +149,7 @@ def _local(obj, placement):
 
 def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, placement2=None, device=None,
              overlap_volume=False, time_limit=None, cancel=None, memory_budget_mb=None, minimum_clearance=None,
-             depth=False, depth_direction=None, overlap=False):
+             depth=False, depth_direction=None, overlap=False, start=None):
     """Certified minimum distance between a and b.
 
     a, b: Part.Shape, document objects with a Shape, STEP/IGES/BREP paths,
@@ -175,10 +175,14 @@ def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, pla
     depth=True: for interfering solids, r.depth = (lower, upper), certified, of how far
     a must move along depth_direction (a vector; default the axis along which their
     boxes part soonest, r.depth_direction) to come free of b. It costs a few dozen
-    queries on a private copy of a. Returns a Result.
+    queries on a private copy of a. start: an earlier Result of the same two bodies (a part
+    that moved a little): the search starts from its witnesses, which finds a near upper
+    bound sooner; the answer is certified whatever it is. Returns a Result.
     """
+    seed = getattr(start, "seed", None) if start is not None else None
     request = _core.Request(tolerance=tolerance, relative_tolerance=relative_tolerance, time_limit=time_limit,
-                            minimum_clearance=minimum_clearance, memory_budget_mb=memory_budget_mb, cancel=cancel)
+                            minimum_clearance=minimum_clearance, memory_budget_mb=memory_budget_mb, cancel=cancel,
+                            seed=seed)
     pa, pb = as_point(a), as_point(b)
     if pa is not None and pb is not None:
         raise TypeError("clearance.distance: at least one of a, b must be a shape")

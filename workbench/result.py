@@ -111,6 +111,9 @@ class Result:
         # moved onto it: an approximated face's allowance, a trim polyline's deviation.
         offsets = tuple(m.witness_offsets)
         self.witness_offsets = offsets[::-1] if swap else offsets
+        # Where a later query of the same bodies may start (distance(start=this result)):
+        # each witness's model face and parameters, in the query's order.
+        self.seed = tuple(m.witness1.seed) + tuple(m.witness2.seed)
 
     def as_dict(self):
         """Plain data (for JSON)."""

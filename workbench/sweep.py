@@ -105,10 +105,12 @@ def sweep(moving, fixed, motion, minimum_clearance=None, tolerance=None, relativ
         raise ValueError("clearance.sweep: parameter_tolerance must be positive")
     deadline = None if time_limit is None else began + float(time_limit)
 
-    def query(t, tq, threshold=None):
+    def query(t, tq, threshold=None, near=None):
+        """The distance at t; near: a sample whose witnesses start the search (a neighbour's)."""
         r = distance(body_a, body_b, tolerance=tq, placement1=compose(motion.matrix(t), base_a),
                      placement2=base_b, minimum_clearance=threshold, device=device,
-                     time_limit=None if deadline is None else max(1e-3, deadline - time.perf_counter()))
+                     time_limit=None if deadline is None else max(1e-3, deadline - time.perf_counter()),
+                     start=None if near is None else near.result)
         return _Sample(t, r)
 
     # The sweep's tolerance is the one a query at the start gets (the default: relative to
@@ -159,7 +161,7 @@ def sweep(moving, fixed, motion, minimum_clearance=None, tolerance=None, relativ
                 elif width <= ptol and (y.upper <= m or width <= ptol / 16 and y.upper <= m + tb):
                     first_below = tuple(sorted((x.t, y.t)))
                 elif vague is not None:  # an end that the bracket's finer queries may decide
-                    replace(vague, query(samples[vague].t, tb))
+                    replace(vague, query(samples[vague].t, tb, near=samples[vague]))
                     upper = min(upper, samples[vague].upper)
                     interfering = interfering or samples[vague].result.status == Status.interference
                     continue
@@ -190,26 +192,27 @@ def sweep(moving, fixed, motion, minimum_clearance=None, tolerance=None, relativ
             # An end known only as a decision (at another threshold): to the tolerance
             # first, rather than splitting the interval for want of it.
             bracket = threshold is m and m is not None and first_below is None
-            replace(rough, query(samples[rough].t, tb if bracket else tq))
+            replace(rough, query(samples[rough].t, tb if bracket else tq, near=samples[rough]))
             upper = min(upper, samples[rough].upper)
             interfering = interfering or samples[rough].result.status == Status.interference
             continue
         x, y = samples[pick], samples[pick + 1]
         half = 0.5 * abs(y.t - x.t)
+        near = x if x.upper <= y.upper else y  # its witnesses start the middle's search
         # Both halves are settled once the middle's lower bound reaches this (see bound()).
         need = None if threshold is None else 2 * threshold + speeds[pick] * half - min(x.lower, y.lower)
         if threshold is m and m is not None and first_below is None and half <= ptol:
-            s = query(0.5 * (x.t + y.t), tb)  # near the first contact: to show it, not only decide
+            s = query(0.5 * (x.t + y.t), tb, near=near)  # near the first contact: to show it, not only decide
         elif need is not None and need > 0.5 * (x.upper + y.upper):
             # The decision would likely fail (the middle is not expected above the ends'
             # mean), and a failed one is queried again: to the tolerance at once.
-            s = query(0.5 * (x.t + y.t), tq)
+            s = query(0.5 * (x.t + y.t), tq, near=near)
         else:
-            s = query(0.5 * (x.t + y.t), tq, None if need is None else max(need, 0.0) + tq)
+            s = query(0.5 * (x.t + y.t), tq, None if need is None else max(need, 0.0) + tq, near=near)
             if need is not None and s.result.decision != Decision.passes:
                 # Below the threshold: a point worth knowing to the tolerance (a failed
                 # decision's lower bound is too loose for its neighbours to settle on).
-                s = query(s.t, tq)
+                s = query(s.t, tq, near=s)
         samples.insert(pick + 1, s)
         speeds[pick:pick + 1] = [speed(x, s), speed(s, y)]
         bounds[pick:pick + 1] = [bound(x, s, speeds[pick]), bound(s, y, speeds[pick + 1])]

@@ -88,8 +88,14 @@ std::optional<double> unset_below_zero(double x) { return x < 0 ? std::nullopt :
 // The request as Python passes it: keyword arguments, None for "the default".
 DistanceRequest make_request(std::optional<double> tolerance, double relative_tolerance, std::optional<double> time_limit,
                              std::optional<double> minimum_clearance, std::optional<long> max_pairs,
-                             std::optional<double> memory_budget_mb, const py::object& cancel) {
+                             std::optional<double> memory_budget_mb, const py::object& cancel,
+                             std::optional<std::array<double, 6>> seed) {
   DistanceRequest r;
+  if (seed) {  // (face_a, s_a, t_a, face_b, s_b, t_b): model faces and our parameters
+    const auto& x = *seed;
+    r.seed_face_a = int(x[0]), r.seed_st_a = {x[1], x[2]};
+    r.seed_face_b = int(x[3]), r.seed_st_b = {x[4], x[5]};
+  }
   if (tolerance) r.tolerance = *tolerance;
   r.relative_tolerance = relative_tolerance;
   if (time_limit) r.time_limit = *time_limit;
@@ -222,7 +228,7 @@ void bind_requests(py::module_& m) {
   py::class_<DistanceRequest>(m, "Request", "What a distance query is asked: tolerance, limits, a decision, cancellation.")
       .def(py::init(&make_request), py::arg("tolerance") = py::none(), py::arg("relative_tolerance") = 1e-6,
            py::arg("time_limit") = py::none(), py::arg("minimum_clearance") = py::none(), py::arg("max_pairs") = py::none(),
-           py::arg("memory_budget_mb") = py::none(), py::arg("cancel") = py::none())
+           py::arg("memory_budget_mb") = py::none(), py::arg("cancel") = py::none(), py::arg("seed") = py::none())
       .def_property_readonly("tolerance", [](const DistanceRequest& r) { return unset_below_zero(r.tolerance); },
                              "absolute; None: relative_tolerance times the size of both bodies' box")
       .def_readonly("relative_tolerance", &DistanceRequest::relative_tolerance)
@@ -241,7 +247,9 @@ void bind_measurements(py::module_& m) {
                              "the face's parameters, as Face.valueAt(u, v) takes them")
       .def_readonly("edge_id", &Witness::edge_id, "EdgeN when the point is on that edge, else 0")
       .def_readonly("t", &Witness::t, "its edge parameter, as Edge.valueAt(t) takes it")
-      .def_readonly("vertex_id", &Witness::vertex_id, "VertexN when the point is that vertex, else 0");
+      .def_readonly("vertex_id", &Witness::vertex_id, "VertexN when the point is that vertex, else 0")
+      .def_property_readonly("seed", [](const Witness& w) { return py::make_tuple(w.face, w.st.x, w.st.y); },
+                             "(model face, s, t): where a later query may start (Request's seed)");
 
   py::class_<brep::Measurement>(m, "Measurement",
                                 "A certified distance query's answer: lower <= distance <= upper, the witnesses, the class.")

@@ -146,6 +146,34 @@ TEST(Distance, TwoSpheres) {
   }
 }
 
+TEST(Distance, ASeedStartsTheSearchAndChangesNoAnswer) {
+  // Two spheres: the answer from the last witnesses as a seed (after a small move), from a
+  // seed on the far sides, and from a seed naming no face, all certified and alike.
+  const TopoDS_Shape s1 = BRepPrimAPI_MakeSphere(gp_Pnt(0, 0, 0), 5).Shape();
+  const TopoDS_Shape s2 = BRepPrimAPI_MakeSphere(gp_Pnt(0, 0, 0), 3).Shape();
+  const Placed a = place(s1, kIdentity, "cpu"), b = place(s2, translation(7, 6, -2), "cpu");
+  const DistanceResult first = distance(*a.body, *b.body);
+  set_placement(*b.body, translation(7.1, 6, -2));
+  const double exact = std::sqrt(7.1 * 7.1 + 36 + 4) - 8;
+  DistanceRequest seeded;
+  seeded.seed_face_a = first.w1.face, seeded.seed_st_a = first.w1.st;
+  seeded.seed_face_b = first.w2.face, seeded.seed_st_b = first.w2.st;
+  DistanceRequest far = seeded;
+  far.seed_st_a = {1 - first.w1.st.x, 1 - first.w1.st.y};
+  DistanceRequest none = seeded;
+  none.seed_face_a = 99;  // no such face: no seed
+  const DistanceResult plain = distance(*a.body, *b.body);
+  for (const DistanceRequest* req : {&seeded, &far, &none}) {
+    const DistanceResult r = distance(*a.body, *b.body, *req);
+    EXPECT_LE(r.lower, exact + 1e-12);
+    EXPECT_GE(r.upper, exact - 1e-12);
+    EXPECT_TRUE(r.tolerance_reached);
+    EXPECT_NEAR(r.upper, plain.upper, plain.tolerance);
+  }
+  // The seeded query's first search is the seed's: it starts from the witnesses' faces.
+  EXPECT_GE(distance(*a.body, *b.body, seeded).stats.polishes, 1);
+}
+
 TEST(Distance, LeftOutFacesBoundTheLowerBound) {
   // A box whose model lost a face (as when a face cannot be converted): the face's
   // box, 0.3 from the other body where the rest is 5 away, holds the lower bound

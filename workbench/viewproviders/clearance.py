@@ -16,6 +16,7 @@ from ..objects.base import Stateless
 from ..result import depth_text, distance_text
 from ..verdict import color_class
 from ..taskpanels.edit_clearance import EditPanel
+from .annotation import Witnesses
 
 
 def _element(link, element):
@@ -28,15 +29,6 @@ def _element(link, element):
         return placed(obj, [element])
     except Exception:  # noqa: BLE001 - a stale element name after a change: nothing to highlight
         return None
-
-
-def set_label(text, lines, rgb):
-    """A SoFrameLabel's lines on the status colour, in black or white, whichever reads."""
-    luminance = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]
-    text.getField("string").setValues(0, len(lines), lines)
-    text.getField("string").setNum(len(lines))
-    text.getField("backgroundColor").setValue(*rgb)
-    text.getField("textColor").setValue(*((0.0, 0.0, 0.0) if luminance > 0.45 else (1.0, 1.0, 1.0)))
 
 
 class ViewProviderClearance(Stateless):
@@ -54,36 +46,8 @@ class ViewProviderClearance(Stateless):
         # Faces first, pulled towards the viewer so that they show over the part's own faces.
         self.faces = coin.SoSeparator()
         self.root.addChild(self.faces)
-        # Segment, markers and label drawn over the parts (an annotation): closest points
-        # often sit in a hole or behind a part, and the label must stay readable.
-        over = coin.SoAnnotation()
-        self.root.addChild(over)
-        light = coin.SoLightModel()  # flat colour
-        light.model = coin.SoLightModel.BASE_COLOR
-        over.addChild(light)
-        style = coin.SoDrawStyle()
-        style.lineWidth = 3
-        style.pointSize = 9
-        over.addChild(style)
-        self.coords = coin.SoCoordinate3()
-        over.addChild(self.coords)
-        self.line = coin.SoLineSet()
-        over.addChild(self.line)
-        self.markers = coin.SoMarkerSet()
-        self.markers.markerIndex = coin.SoMarkerSet.CIRCLE_FILLED_9_9
-        over.addChild(self.markers)
-        # The label: text on a filled, framed background in the status colour (FreeCAD's
-        # SoFrameLabel), readable over any part's colour; left out of the view's bounding
-        # box (a screen-space label would otherwise shrink Fit all).
-        label = coin.SoType.fromName("SoSkipBoundingGroup").createInstance()
-        label.getField("mode").setValue(1)  # EXCLUDE_BBOX
-        self.label_at = coin.SoTranslation()
-        self.text = coin.SoType.fromName("SoFrameLabel").createInstance()
-        self.text.getField("size").setValue(14)
-        self.text.getField("frame").setValue(True)
-        label.addChild(self.label_at)
-        label.addChild(self.text)
-        over.addChild(label)
+        self.witnesses = Witnesses(self.root)
+        self.text = self.witnesses.text  # the label, for scripts and tests
         vobj.addDisplayMode(self.root, "Clearance")
         self.redraw(vobj.Object)
 
@@ -142,14 +106,8 @@ class ViewProviderClearance(Stateless):
         p1, p2 = fp.Point1, fp.Point2
         self.faces.removeAllChildren()
         if status == Status.error:
-            self.coords.point.setNum(0)
-            self.line.numVertices.setValue(0)
-            self.set_label(["Clearance: error", fp.StopReason[:80]], rgb)
+            self.witnesses.hide_segment(["Clearance: error", fp.StopReason[:80]], rgb)
             return
-        self.coords.point.setValues(0, 2, [[p1.x, p1.y, p1.z], [p2.x, p2.y, p2.z]])
-        self.line.numVertices.setValue(2)
-        mid = (p1 + p2) * 0.5
-        self.label_at.translation.setValue(mid.x, mid.y, mid.z)
         shown = distance_text(status, fp.Distance.Value, fp.Lower.Value, fp.ToleranceReached)
         deep = getattr(fp, "DepthUpper", None)
         if status == Status.interference and deep is not None and deep.Value > 0:
@@ -157,11 +115,8 @@ class ViewProviderClearance(Stateless):
         else:
             head = f"{shown} mm  {status}" + ("" if fp.Passes else "  (fails)")
         interval = f"[{fp.Lower.Value:.6g}, {fp.Upper.Value:.6g}]"
-        self.set_label([head, interval], rgb)
+        self.witnesses.show(p1, p2, [head, interval], rgb)
         self._highlight(fp, rgb)
-
-    def set_label(self, lines, rgb):
-        set_label(self.text, lines, rgb)
 
     def _highlight(self, fp, rgb):
         found = [e for e in (_element(fp.Object1, fp.Element1), _element(fp.Object2, fp.Element2)) if e is not None]

@@ -3,14 +3,13 @@ points at the minimum (where the moving part is at that parameter, not where it
 stands) joined by a segment, with a label of the minimum and where it is, in the
 colour of the sweep's status. Double-click opens its panel (the profile plotted)."""
 
-import FreeCAD
 import FreeCADGui
 from pivy import coin
 
 from .. import resources, settings
 from ..objects.base import Stateless
 from ..verdict import color_class
-from .clearance import set_label
+from .annotation import Witnesses
 
 
 def label_of(fp):
@@ -34,30 +33,7 @@ class ViewProviderSweep(Stateless):
         self.root = coin.SoSeparator()
         self.color = coin.SoBaseColor()
         self.root.addChild(self.color)
-        over = coin.SoAnnotation()
-        self.root.addChild(over)
-        light = coin.SoLightModel()
-        light.model = coin.SoLightModel.BASE_COLOR
-        over.addChild(light)
-        style = coin.SoDrawStyle()
-        style.lineWidth, style.pointSize = 3, 9
-        over.addChild(style)
-        self.coords = coin.SoCoordinate3()
-        over.addChild(self.coords)
-        self.line = coin.SoLineSet()
-        over.addChild(self.line)
-        markers = coin.SoMarkerSet()
-        markers.markerIndex = coin.SoMarkerSet.CIRCLE_FILLED_9_9
-        over.addChild(markers)
-        label = coin.SoType.fromName("SoSkipBoundingGroup").createInstance()
-        label.getField("mode").setValue(1)  # EXCLUDE_BBOX
-        self.label_at = coin.SoTranslation()
-        self.text = coin.SoType.fromName("SoFrameLabel").createInstance()
-        self.text.getField("size").setValue(14)
-        self.text.getField("frame").setValue(True)
-        label.addChild(self.label_at)
-        label.addChild(self.text)
-        over.addChild(label)
+        self.witnesses = Witnesses(self.root)
         vobj.addDisplayMode(self.root, "Sweep")
         self.redraw(vobj.Object)
 
@@ -95,20 +71,12 @@ class ViewProviderSweep(Stateless):
         return True
 
     def redraw(self, fp):
-        if not hasattr(self, "coords"):
+        if not hasattr(self, "witnesses"):
             return
         status = fp.Status if fp.Status in ("clear", "contact", "interference", "undetermined") else "undetermined"
         rgb = settings.color(color_class(status, fp.Passes))
         self.color.rgb.setValue(*rgb)
         if fp.Status in ("", "error"):
-            self.coords.point.setNum(0)
-            self.line.numVertices.setValue(0)
+            self.witnesses.hide_segment(label_of(fp), rgb)
         else:
-            p, q = fp.Point1, fp.Point2
-            self.coords.point.setValues(0, 2, [[p.x, p.y, p.z], [q.x, q.y, q.z]])
-            self.line.numVertices.setValue(2)
-            m = (p + q) * 0.5
-            self.label_at.translation.setValue(m.x, m.y, m.z)
-        lines = label_of(fp)
-        set_label(self.text, lines, rgb)
-        FreeCAD.Console.PrintLog(f"Clearance: {fp.Label}: {' / '.join(lines)}\n")
+            self.witnesses.show(fp.Point1, fp.Point2, label_of(fp), rgb)

@@ -40,6 +40,13 @@ struct DistanceRequest {
   // backend bounds about 1e8 box pairs a second). The answers are the same (the same
   // element functions). 0: every level on the bodies' device.
   long device_min_pairs = 1 << 16;
+  // Where to start looking: a face of each body (model face indices) and our parameters
+  // on it, such as the last answer's witnesses for a part that moved a little (a drag,
+  // clearance.sweep's neighbouring parameter). Newton runs from there before the
+  // traversal, so that a near upper bound prunes from the first level. Only a start:
+  // the answer is certified whatever it is. A face < 0: none.
+  int seed_face_a = -1, seed_face_b = -1;
+  Vec2 seed_st_a, seed_st_b;
 };
 
 struct Witness {

@@ -116,9 +116,20 @@ DistanceResult finalize(const Query& q, const TraversalOutcome& traversal, const
   return res;
 }
 
+// The request's seed (a face and parameters on each body) as the first incumbent:
+// Newton from there, kept where it ends on both faces (UpperBound::polish_from).
+void start_from_seed(Query& q, const DistanceRequest& req) {
+  const Body* a = q.ctx.A.body();
+  const Body* b = q.ctx.B.body();
+  auto valid = [](const Body* x, int face) { return x && face >= 0 && face < int(x->model().faces.size()); };
+  if (!valid(a, req.seed_face_a) || !valid(b, req.seed_face_b)) return;
+  q.best.polish_from({a, req.seed_face_a, req.seed_st_a, {}}, {b, req.seed_face_b, req.seed_st_b, {}});
+}
+
 // The stages in turn, then finalize.
 DistanceResult run(const Side& A, const Side& B, const DistanceRequest& req) {
   Query q(A, B, req);
+  start_from_seed(q, req);
   const TraversalOutcome traversal = traverse_hierarchies(q);
   const StageTimer timer(q.stats);
   Refinement refinement(q, traversal.leaf_pairs);
