@@ -141,7 +141,7 @@ def _pair(args, motion, moving, body, other):
         s = sweep(body, fixed, motion, minimum_clearance=args.min_clearance, tolerance=args.absolute_tolerance,
                   relative_tolerance=args.tolerance,
                   parameter_tolerance=args.parameter_tolerance, time_limit=args.time_limit,
-                  placement1=moving.motion, placement2=other.motion)
+                  placement1=moving.motion, placement2=other.motion, decide=not args.all_distances)
     except (ValueError, RuntimeError, api.InputError) as exc:
         row["error"] = str(exc)
         return row
@@ -155,11 +155,15 @@ def _print(moving, motion, rows, minimum):
     print(f"{moving.label} moved by {motion}: minimum over the range against each part (min clearance {minimum:g})")
     w = max([len(r["fixed"]) for r in rows] + [4])
     print(f"{'part':<{w}}  {'status':<12} {'lower':>12} {'upper':>12} {'at':>10}  {'first below':<24} queries")
+    # A pair decided above the minimum clearance all along shows its lower bound only
+    # (">= lower", as the check's table does); --all-distances measures each to the tolerance.
     for r in sorted(rows, key=lambda r: (r["error"] is None, r.get("lower", 0))):
         if r["error"]:
             print(f"{r['fixed']:<{w}}  error: {r['error']}")
             continue
         first = f"[{r['first_below'][0]:.6g}, {r['first_below'][1]:.6g}]" if r["first_below"] else "never"
         mark = "" if r["passes"] else "  FAILS"
-        print(f"{r['fixed']:<{w}}  {r['status']:<12} {r['lower']:>12.6g} {r['upper']:>12.6g} {r['at']:>10.5g}  "
-              f"{first:<24} {r['queries']}{mark}")
+        decided = r["stop_reason"] == "decided"
+        lower = f">= {r['lower']:.6g}" if decided else f"{r['lower']:.6g}"
+        upper, at = ("-", "-") if decided else (f"{r['upper']:.6g}", f"{r['at']:.5g}")
+        print(f"{r['fixed']:<{w}}  {r['status']:<12} {lower:>12} {upper:>12} {at:>10}  {first:<24} {r['queries']}{mark}")

@@ -70,7 +70,7 @@ class _Sample:
 
 def sweep(moving, fixed, motion, minimum_clearance=None, tolerance=None, relative_tolerance=1e-4,
           parameter_tolerance=None, time_limit=None, cancel=None, device=None, memory_budget_mb=None,
-          placement1=None, placement2=None, progress=None):
+          placement1=None, placement2=None, progress=None, decide=False):
     """Certified minimum distance between `moving`, moved by `motion` (a clearance.Motion)
     on top of its own placement, and `fixed`, over the motion's whole range.
 
@@ -82,7 +82,10 @@ def sweep(moving, fixed, motion, minimum_clearance=None, tolerance=None, relativ
     of the range). time_limit (s) and cancel (a callable returning True to stop) end
     the sweep early with its bounds certified as they stand (tolerance_reached False).
     progress: a callable (fraction done 0..1, text), called now and then.
-    Returns a SweepResult."""
+    decide=True (with a minimum clearance): only pass or fail is wanted, so a range
+    certified above the minimum clearance all along stops there (stop_reason
+    "decided", the minimum known only to be above it); a failing one is still
+    measured to the tolerance. Returns a SweepResult."""
     from .api import _local, as_point, distance, prepared
     from .shapes import placement_motion
     if not isinstance(motion, Motion):
@@ -167,6 +170,9 @@ def sweep(moving, fixed, motion, minimum_clearance=None, tolerance=None, relativ
                     continue
                 else:
                     pick, threshold = i, m
+        if pick is None and decide and m is not None and first_below is None and min(bounds) > m:
+            stop = StopReason.decided  # certified above the minimum clearance all along: it passes
+            break
         if pick is None:
             worst = bounds.index(min(bounds))
             if max(0.0, bounds[worst]) < upper - tol:
@@ -233,7 +239,7 @@ def sweep(moving, fixed, motion, minimum_clearance=None, tolerance=None, relativ
         status = Status.clear
     else:
         status = Status.undetermined
-    reached = stop is StopReason.tolerance_met
+    reached = stop is StopReason.tolerance_met and best.upper - lower <= tol * (1 + 1e-9)
     return SweepResult(lower=lower, upper=best.upper, tolerance=tol, at=best.t, point1=best.result.point1,
                        point2=best.result.point2, element1=best.result.element1, element2=best.result.element2,
                        first_below=first_below, minimum_clearance=m, status=status,

@@ -302,7 +302,8 @@ class SweepCommandTest(unittest.TestCase):
             bar, pins = os.path.join(tmp, "bar.brep"), os.path.join(tmp, "pins.step")
             Part.makeBox(40, 2, 2, V(10, -1, -1)).exportBrep(bar)
             Part.Compound([Part.makeCylinder(3, 10, V(50, 20, -5)), Part.makeCylinder(3, 10, V(30, 20, -5))]).exportStep(pins)
-            code, out, err = self.run_check(bar, pins, "--sweep", "bar.brep", "--rotate", "0,0,0:0,0,1:0:90", "--json")
+            code, out, err = self.run_check(bar, pins, "--sweep", "bar.brep", "--rotate", "0,0,0:0,0,1:0:90", "--json",
+                                            "--all-distances")
             self.assertEqual(code, 1, err)  # the second pin is hit
             rows = {r["fixed"].rsplit("/", 1)[-1]: r for r in json.loads(out)["pairs"]}
             near = rows["Solid1"]
@@ -317,6 +318,17 @@ class SweepCommandTest(unittest.TestCase):
             lo, hi = hit["first_below"]
             self.assertLess(lo, hi)
             self.assertFalse(hit["passes"])
+            # Without --all-distances a pair certified above the minimum clearance all along
+            # is decided there, not measured further.
+            code, out, err = self.run_check(bar, pins, "--sweep", "bar.brep", "--rotate", "0,0,0:0,0,1:0:90", "--json",
+                                            "--min-clearance", "0.5")
+            self.assertEqual(code, 1, err)
+            rows = {r["fixed"].rsplit("/", 1)[-1]: r for r in json.loads(out)["pairs"]}
+            self.assertEqual(rows["Solid1"]["stop_reason"], "decided")
+            self.assertTrue(rows["Solid1"]["passes"])
+            self.assertGreaterEqual(rows["Solid1"]["lower"], 0.5 - rows["Solid1"]["tolerance"])
+            self.assertLessEqual(rows["Solid1"]["lower"], truth + 1e-9)
+            self.assertFalse(rows["Solid2"]["passes"])
             # the table, and the same sweep through keyframes: half way round, in two steps
             frames = os.path.join(tmp, "frames.json")
             with open(frames, "w") as f:
