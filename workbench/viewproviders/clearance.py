@@ -6,17 +6,16 @@ under the minimum orange, undetermined violet, clear green)."""
 
 import FreeCAD
 from FreeCAD import Qt
-import FreeCADGui
 from pivy import coin
 
-from .. import resources, settings
+from .. import settings
 from ..document import placed
 from ..enums import Status
-from ..objects.base import Stateless
 from ..result import depth_text, distance_text
 from ..verdict import color_class
 from ..taskpanels.edit_clearance import EditPanel
 from .annotation import Witnesses
+from .base import PanelViewProvider
 
 
 def _element(link, element):
@@ -31,9 +30,14 @@ def _element(link, element):
         return None
 
 
-class ViewProviderClearance(Stateless):
+class ViewProviderClearance(PanelViewProvider):
+    mode, icon_name = "Clearance", "Clearance_Object"
+
     def __init__(self, vobj):
         vobj.Proxy = self  # FreeCAD calls attach() from here
+
+    def panel(self, fp):
+        return EditPanel(fp)
 
     def attach(self, vobj):
         self.Object = vobj.Object
@@ -51,18 +55,6 @@ class ViewProviderClearance(Stateless):
         vobj.addDisplayMode(self.root, "Clearance")
         self.redraw(vobj.Object)
 
-    def getDisplayModes(self, vobj):
-        return ["Clearance"]
-
-    def getDefaultDisplayMode(self):
-        return "Clearance"
-
-    def setDisplayMode(self, mode):
-        return mode
-
-    def getIcon(self):
-        return resources.icon("Clearance_Object")
-
     def updateData(self, fp, prop):
         # An update writes Distance last (ClearancePair.apply), a failure only Status:
         # one redraw (and one tessellation of the witness faces) per update.
@@ -75,26 +67,9 @@ class ViewProviderClearance(Stateless):
     def claimChildren(self):
         return []
 
-    # Double-click (or Edit) opens the edit panel; other edit modes (Transform) are FreeCAD's.
-    def doubleClicked(self, vobj):
-        FreeCADGui.ActiveDocument.setEdit(vobj.Object, 0)
-        return True
-
     def setupContextMenu(self, vobj, menu):
         action = menu.addAction(Qt.translate("Clearance", "Edit clearance"))
         action.triggered.connect(lambda: self.doubleClicked(vobj))
-
-    def setEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None
-        FreeCADGui.Control.showDialog(EditPanel(vobj.Object))
-        return True
-
-    def unsetEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None
-        FreeCADGui.Control.closeDialog()
-        return True
 
     def redraw(self, fp):
         if not hasattr(self, "root") or "Status" not in fp.PropertiesList:

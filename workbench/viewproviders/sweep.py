@@ -3,13 +3,12 @@ points at the minimum (where the moving part is at that parameter, not where it
 stands) joined by a segment, with a label of the minimum and where it is, in the
 colour of the sweep's status. Double-click opens its panel (the profile plotted)."""
 
-import FreeCADGui
 from pivy import coin
 
-from .. import resources, settings
-from ..objects.base import Stateless
+from .. import settings
 from ..verdict import color_class
 from .annotation import Witnesses
+from .base import PanelViewProvider
 
 
 def label_of(fp):
@@ -24,9 +23,15 @@ def label_of(fp):
     return lines
 
 
-class ViewProviderSweep(Stateless):
+class ViewProviderSweep(PanelViewProvider):
+    mode, icon_name = "Sweep", "Clearance_Sweep"
+
     def __init__(self, vobj):
         vobj.Proxy = self
+
+    def panel(self, fp):
+        from ..taskpanels.sweep import SweepPanel
+        return SweepPanel(fp)
 
     def attach(self, vobj):
         self.Object = vobj.Object
@@ -37,38 +42,9 @@ class ViewProviderSweep(Stateless):
         vobj.addDisplayMode(self.root, "Sweep")
         self.redraw(vobj.Object)
 
-    def getDisplayModes(self, vobj):
-        return ["Sweep"]
-
-    def getDefaultDisplayMode(self):
-        return "Sweep"
-
-    def setDisplayMode(self, mode):
-        return mode
-
-    def getIcon(self):
-        return resources.icon("Clearance_Sweep")
-
     def updateData(self, fp, prop):
         if prop in ("Status", "Passes", "FirstBelow", "Upper"):  # FreeCAD signals changed values only
             self.redraw(fp)
-
-    def doubleClicked(self, vobj):
-        FreeCADGui.ActiveDocument.setEdit(vobj.Object, 0)
-        return True
-
-    def setEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None
-        from ..taskpanels.sweep import SweepPanel
-        FreeCADGui.Control.showDialog(SweepPanel(vobj.Object))
-        return True
-
-    def unsetEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None
-        FreeCADGui.Control.closeDialog()
-        return True
 
     def redraw(self, fp):
         if not hasattr(self, "witnesses"):
