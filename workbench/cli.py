@@ -164,6 +164,10 @@ def main(argv=None):
         args.tolerance = 1e-4 if args.sweep else 1e-6
     if args.sweep:
         return _sweep(args)
+    motion = next((f for f in ("rotate", "translate", "screw", "path") if getattr(args, f)), None)
+    if motion:
+        print(f"clearance-check: error: --{motion} moves the part that --sweep names; name one", file=sys.stderr)
+        return EXIT_ERROR
     try:
         run = _check(args)
     except (OSError, ValueError, RuntimeError) as exc:

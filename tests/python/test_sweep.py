@@ -343,6 +343,9 @@ class SweepCommandTest(unittest.TestCase):
             code, _, err = self.run_check(bar, pins, "--sweep", "nothing", "--rotate", "0,0,0:0,0,1:0:90")
             self.assertEqual(code, 2)
             self.assertIn("names 0 parts", err)
+            code, _, err = self.run_check(bar, pins, "--rotate", "0,0,0:0,0,1:0:90")  # a motion, but no part to move
+            self.assertEqual(code, 2)
+            self.assertIn("--sweep", err)
 
 
 if __name__ == "__main__":
