@@ -5,7 +5,7 @@ from typing import NamedTuple
 from .core import DeviceError, InputError, _core
 from .options import PrepareOptions
 from .result import Result
-from .shapes import as_point, placed_input, placement_motion, resolve, same_local_shape, to_source
+from .shapes import as_point, motion_placement, placed_input, placement_motion, resolve, same_local_shape, to_source
 
 __all__ = ["Body", "DeviceError", "InputError", "NamedPart", "Result", "Shape", "describe", "devices", "distance",
            "prepare", "prepared", "read", "read_named_parts", "read_parts", "version"]
@@ -141,9 +141,7 @@ def _local(obj, placement):
     if placement is None:
         return found.shape, found.placement
     if isinstance(placement, (list, tuple)):
-        import FreeCAD
-        m = FreeCAD.Matrix(*placement[0:3], placement[9], *placement[3:6], placement[10], *placement[6:9], placement[11])
-        placement = FreeCAD.Placement(m)
+        placement = motion_placement(placement)
     return found.shape, placement.multiply(found.placement)
 
 

@@ -93,6 +93,12 @@ def placement_motion(placement):
     return out
 
 
+def motion_placement(m):
+    """The 12 numbers of x' = R x + t as a FreeCAD.Placement (placement_motion's inverse)."""
+    import FreeCAD
+    return FreeCAD.Placement(FreeCAD.Matrix(*m[0:3], m[9], *m[3:6], m[10], *m[6:9], m[11], 0, 0, 0, 1))
+
+
 def same_local_shape(a, b):
     """Whether two Part.Shapes are one OCCT shape at one placement. FreeCAD makes a
     new location each time a placement is set, so OCCT's isEqual fails for shapes

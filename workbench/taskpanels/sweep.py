@@ -17,6 +17,7 @@ from ..gui import console
 from ..objects.clearance import _link
 from ..objects.sweep import KINDS, motion_of
 from ..profile_plot import render
+from ..shapes import motion_placement
 
 translate = Qt.translate
 
@@ -161,8 +162,7 @@ class SweepPanel:
     def move_to(self, t):
         """The moving part at parameter t: its own placement, moved globally by the
         motion (through its containers: local = own . G^-1 . M . G)."""
-        m = motion_of(self.fp).matrix(t)
-        motion = FreeCAD.Placement(FreeCAD.Matrix(*m[0:3], m[9], *m[3:6], m[10], *m[6:9], m[11], 0, 0, 0, 1))
+        motion = motion_placement(motion_of(self.fp).matrix(t))
         glob = self.moving.getGlobalPlacement() if hasattr(self.moving, "getGlobalPlacement") else self.home
         own_global = glob.multiply(self.moving.Placement.inverse()).multiply(self.home)  # the part at home
         self.moving.Placement = self.home.multiply(own_global.inverse()).multiply(motion).multiply(own_global)
