@@ -25,6 +25,12 @@ if(CLEARANCE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The interpreter the module is built for (FreeCAD's: 3.11 on Debian 12, 3.13 on Debian 13);
+# found here because the package's Depends name it too.
+if(CLEARANCE_BUILD_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+endif()
+
 # Two ways to install the same files (cmake/Install.cmake):
 #   component addon: `cmake --install build --component addon --prefix ~/.local/share/FreeCAD/Mod/Clearance`
 #   component deb:   `cpack --config build/CPackConfig.cmake`, the freecad-clearance .deb

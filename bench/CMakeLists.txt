@@ -8,6 +8,9 @@ set_source_files_properties(peak_flops.cpp PROPERTIES COMPILE_OPTIONS "-march=na
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl)
+# Debian 13's fcl.pc asks for -std=c++11, which would override our C++17: its headers
+# and library only.
+set_target_properties(PkgConfig::FCL PROPERTIES INTERFACE_COMPILE_OPTIONS "")
 # The continuum tests' fits are measured too (tests/cpp/fits.h).
 add_executable(clearance_query_bench bench_queries.cpp paper_surfaces.cpp peak_flops.cpp
   ${PROJECT_SOURCE_DIR}/tests/cpp/fits.cpp)

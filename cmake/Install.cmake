@@ -53,10 +53,18 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://example.org/clearance")
 # dpkg-shlibdeps adds the libraries the module links (OCCT, TBB, the OpenCL loader).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "freecad-python3 (>= 0.20), python3 (>= 3.11), python3 (<< 3.12)")
+# The module is built for one Python (3.11 on Debian 12, 3.13 on Debian 13): the package
+# says which, from the interpreter found at configure time.
+if(Python3_FOUND)
+  math(EXPR CLEARANCE_PYTHON_NEXT "${Python3_VERSION_MINOR} + 1")
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "freecad-python3 (>= 0.20), python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${CLEARANCE_PYTHON_NEXT})")
+endif()
 # PoCL runs the OpenCL kernels on the CPU (without it: the C++ thread backend);
 # matplotlib draws the report's pictures.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "pocl-opencl-icd, python3-matplotlib")
+# Removal takes the bytecode Python left beside the modules with it (cmake/deb/prerm).
+set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${PROJECT_SOURCE_DIR}/cmake/deb/prerm)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 set(CPACK_PACKAGE_DIRECTORY ${CMAKE_BINARY_DIR}/package)  # its scratch files too, wherever cpack runs
 set(CPACK_OUTPUT_FILE_PREFIX ${CMAKE_BINARY_DIR}/package)
 include(CPack)

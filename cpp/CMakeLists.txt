@@ -98,10 +98,17 @@ add_library(clearance_brep STATIC
   src/brep/measure.cpp
   src/brep/tessellate.cpp)
 target_include_directories(clearance_brep PUBLIC include ${OpenCASCADE_INCLUDE_DIR} PRIVATE src kernels)
+# OCCT 7.8 gathered each data exchange format into one toolkit (TKDESTEP holds what
+# TKSTEP and TKXDESTEP held, TKDEIGES what TKIGES held); 7.6 has the older names.
+if(OpenCASCADE_VERSION VERSION_GREATER_EQUAL 7.8)
+  set(CLEARANCE_OCCT_EXCHANGE TKDESTEP TKDEIGES)
+else()
+  set(CLEARANCE_OCCT_EXCHANGE TKSTEP TKIGES TKXDESTEP)
+endif()
 target_link_libraries(clearance_brep PUBLIC clearance_core
   TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKShHealing
-  TKXSBase TKSTEP TKIGES TKBO TKBool TKMesh
-  TKLCAF TKCAF TKXCAF TKXDESTEP)  # XCAF: the product names of a STEP assembly (brep/named_solids.h)
+  TKXSBase TKBO TKBool TKMesh
+  TKLCAF TKCAF TKXCAF ${CLEARANCE_OCCT_EXCHANGE})  # XCAF: the product names of a STEP assembly (brep/named_solids.h)
 
 # The layers' own headers, for the C++ tests, the benchmarks and the fuzzers, which
 # look inside them; the bindings link clearance_brep alone and see the public API.

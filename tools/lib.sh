@@ -8,16 +8,17 @@ PYTHON=/usr/bin/python3   # FreeCAD's interpreter; the PATH's python3 may be ano
 
 # Every Debian package the build, the tests and the job use.
 PACKAGES=(
-  freecad freecad-python3                       # FreeCAD 0.20 (GUI, freecadcmd, Python 3.11 modules)
+  freecad freecad-python3                       # FreeCAD 0.20 on Debian 12, 1.0 on Debian 13 (GUI, freecadcmd)
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
-  libocct-data-exchange-dev libocct-ocaf-dev libtbb-dev   # OCCT 7.6; its CMake targets name libtbb
+  libocct-data-exchange-dev libocct-ocaf-dev libtbb-dev   # OCCT 7.6 (7.8 on Debian 13); its CMake targets name libtbb
   pocl-opencl-icd ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers clinfo
   pybind11-dev python3-dev libgtest-dev
   cmake ninja-build g++ pkg-config
   xvfb xauth                                    # GUI tests and screenshots
   libfcl-dev python3-matplotlib                 # the benchmark's FCL peer; plots (benchmark, --report)
   libxml2-utils                                 # xmllint: the JUnit schema test
-  dpkg-dev                                      # dpkg-shlibdeps: the .deb's library dependencies
+  dpkg-dev file                                 # dpkg-shlibdeps and file: the .deb's library dependencies (cpack)
+  libfontconfig-dev                             # OCCT 7.8's CMake targets link -lfontconfig (Debian 13)
   python3-distributed                           # Dask: clearance-check --scheduler and its test cluster
 )
 

@@ -1,8 +1,16 @@
 #!/usr/bin/env bash
 # Every test suite: C++ (CTest), Python under freecadcmd and /usr/bin/python3,
 # the GUI under Xvfb, and the .deb package. Installs what is missing and builds first.
+# Then the same suites on the second target, Debian 13 with FreeCAD 1.0, in a cached
+# chroot tree (tools/trixie.sh runs this script inside it with CLEARANCE_TARGET=trixie).
 # Ends with one line "total: N passed, M failed"; exits non-zero on any failure.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+
+# debian12: this machine's Debian, every suite, then the trixie target. trixie: inside the
+# tree, every suite but the sanitizer builds (the same code, and an hour more on 2 cores).
+TARGET=${CLEARANCE_TARGET:-debian12}
+# Which of the two targets the host run covers; both unless told (a developer's shortcut).
+TARGETS=${CLEARANCE_TARGETS:-debian12,trixie}
 
 ensure_packages
 build
@@ -50,6 +58,7 @@ count_ctest "$ARTIFACTS/ctest.log" "c++"
 # process-lifetime caches would drown it. The ../shared model sweeps and the
 # 51-placement oracle suite run the same code as the other tests on more data and
 # take tens of minutes under the sanitizers: left out here.
+if [ "$TARGET" = debian12 ]; then
 step "C++ tests under ASan + UBSan ($BUILD-sanitize)"
 SAN=$BUILD-sanitize
 [ -f "$SAN/CMakeCache.txt" ] || cmake -S "$ROOT" -B "$SAN" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -76,6 +85,7 @@ CLEARANCE_TSAN=1 TSAN_OPTIONS=halt_on_error=1 ctest --test-dir "$TSAN" --output-
   | tee "$ARTIFACTS/ctest-tsan.log"
 set -e
 count_ctest "$ARTIFACTS/ctest-tsan.log" "c++ (thread sanitizer)"
+fi
 
 # Python suites run from a scratch folder so that nothing in the checkout shadows the installed package.
 step "Python tests under freecadcmd"
@@ -103,6 +113,20 @@ set +e
 bash "$ROOT/tests/package/check_deb.sh" "$BUILD" 2>&1 | tee "$ARTIFACTS/package.log"
 set -e
 count "$(grep -E '^package: ' "$ARTIFACTS/package.log" | tail -1)" "package"
+
+# The second target: the tree is made (or taken from its cache), then this script runs in it.
+# Where the tree cannot be made, that is a failure with its reason, never a silent pass.
+if [ "$TARGET" = debian12 ]; then
+  if [[ ",$TARGETS," == *,trixie,* ]]; then
+    step "Debian 13 with FreeCAD 1.0 (tools/trixie.sh test)"
+    set +e
+    bash "$ROOT/tools/trixie.sh" test 2>&1 | tee "$ARTIFACTS/trixie.log"
+    set -e
+    count "$(grep -E '^total: ' "$ARTIFACTS/trixie.log" | tail -1)" "debian 13 (freecad 1.0)"
+  else
+    echo "!! CLEARANCE_TARGETS=$TARGETS: the Debian 13 target was not run"
+  fi
+fi
 
 echo
 if [ ${#suite_failed[@]} -gt 0 ]; then echo "failing suites: ${suite_failed[*]}"; fi

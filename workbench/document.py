@@ -28,6 +28,7 @@ so that a check prepares that shape once and places it per instance.
 
 import fnmatch
 
+from .freecad_versions import ATTACHMENT_SUPPORT
 from .objects.base import ANALYSIS_GROUP, SWEEP, is_clearance, type_of
 
 # Types whose objects hold other objects and are walked, never measured.
@@ -105,7 +106,7 @@ def is_link(obj):
 
 # Link properties through which a feature refers to an object without consuming it: an
 # attachment (a sketch on a face, a binder) leaves the object in the tree where it was.
-_NOT_CONSUMING = {"Support", "AttachmentSupport", "ExpressionEngine"}
+_NOT_CONSUMING = {*ATTACHMENT_SUPPORT, "ExpressionEngine"}
 
 
 def _linked(value):
@@ -424,7 +425,7 @@ def placed(obj, subs=()):
     if not subs:
         return _global(top, subname)
     shapes = [_global(top, subname + s) for s in subs]
-    return shapes[0] if len(shapes) == 1 else Part.makeCompound(shapes)
+    return shapes[0] if len(shapes) == 1 else Part.Compound(shapes)
 
 
 def chain_of(obj, subs=()):

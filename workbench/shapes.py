@@ -133,4 +133,4 @@ def placed_input(obj, subs=()):
         placement = shape.Placement
         shape.Placement = FreeCAD.Placement()
         return PlacedInput(shape, placement)
-    return PlacedInput(Part.makeCompound(parts), FreeCAD.Placement())
+    return PlacedInput(Part.Compound(parts), FreeCAD.Placement())

@@ -60,7 +60,8 @@ def fit_to_parts(view, aspect, fill=0.85):
     for obj in FreeCAD.ActiveDocument.Objects:  # top-level objects; an App::Part's shape holds its children, placed
         if obj.Visibility and not any(p.isDerivedFrom("App::Part") for p in obj.InList):
             shape = Part.getShape(obj)
-            if not shape.isNull() and shape.Faces:
+            # FreeCAD 1.0 gives an origin's axes and planes a shape, far larger than the parts.
+            if not shape.isNull() and shape.Faces and shape.BoundBox.DiagonalLength < 1e9:
                 box.add(shape.BoundBox)
     camera = view.getCameraNode()
     if not box.isValid() or not hasattr(camera, "height"):
@@ -90,9 +91,26 @@ def view_shot(name):
 
 
 def window_shot(name):
+    """The main window as it shows. FreeCAD 1.0's 3D view is an OpenGL widget that a
+    window grab leaves blank: the view is rendered offscreen at its size and painted
+    where it sits (on 0.20 the same picture over itself)."""
     settle()
     path = os.path.join(OUT, f"gui-{name}.png")
-    FreeCADGui.getMainWindow().grab().save(path)
+    mw = FreeCADGui.getMainWindow()
+    shot = mw.grab()
+    area = mw.findChild(QtGui.QMdiArea)
+    sub = area.activeSubWindow() if area is not None else None
+    doc = FreeCADGui.ActiveDocument
+    if sub is not None and sub.widget() is not None and doc is not None and hasattr(doc.ActiveView, "saveImage"):
+        widget = sub.widget()
+        at, size = widget.mapTo(mw, QtCore.QPoint(0, 0)), widget.size()
+        rendered = os.path.join(OUT, f".view-{name}.png")
+        doc.ActiveView.saveImage(rendered, size.width(), size.height(), "Current")
+        painter = QtGui.QPainter(shot)
+        painter.drawImage(at, QtGui.QImage(rendered))
+        painter.end()
+        os.remove(rendered)
+    shot.save(path)
     check(f"screenshot {name} not blank", not_blank(path), path)
     return path
 

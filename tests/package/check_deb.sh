@@ -39,7 +39,11 @@ depends() {
   local d
   d=$(dpkg-deb -f "$DEB" Depends)
   echo "$d"
-  for want in "freecad-python3" "python3 (<< 3.12)" "libocct-modeling-algorithms-7.6" "libocct-data-exchange-7.6"; do
+  # This system's Python and OCCT (3.11 and 7.6 on Debian 12, 3.13 and 7.8 on Debian 13).
+  local py occt
+  py=$(/usr/bin/python3 -c 'import sys; print(f"{sys.version_info[0]}.{sys.version_info[1] + 1}")')
+  occt=$(dpkg-query -W -f='${Version}' libocct-foundation-dev | cut -d. -f1,2)
+  for want in "freecad-python3" "python3 (<< $py)" "libocct-modeling-algorithms-$occt" "libocct-data-exchange-$occt"; do
     grep -qF "$want" <<<"$d" || { echo "Depends lacks $want"; return 1; }
   done
 }

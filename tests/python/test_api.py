@@ -133,7 +133,7 @@ class TypedCoreTest(unittest.TestCase):
     def test_public_reading_and_cache(self):
         with tempfile.TemporaryDirectory() as tmp:
             path = os.path.join(tmp, "three.step")
-            Part.makeCompound([Part.makeBox(1, 1, 1, FreeCAD.Vector(3 * k, 0, 0)) for k in range(3)]).exportStep(path)
+            Part.Compound([Part.makeBox(1, 1, 1, FreeCAD.Vector(3 * k, 0, 0)) for k in range(3)]).exportStep(path)
             parts = clearance.read_parts(path)
             self.assertEqual(len(parts), 3)
             self.assertTrue(all(isinstance(p, clearance.Shape) for p in parts))

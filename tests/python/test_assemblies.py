@@ -18,6 +18,7 @@ import FreeCAD
 import Part
 
 import clearance
+from clearance.freecad_versions import attach
 from clearance import cli, document, pairs
 from documents import link_array
 
@@ -269,7 +270,7 @@ class AssemblyDocuments(unittest.TestCase):
         body.addObject(pad)
         body.Placement.Base = V(0, 0, 20)
         merged = d.addObject("Part::Feature", "Import")  # a merged STEP import: one compound of solids
-        merged.Shape = Part.makeCompound([Part.makeBox(10, 10, 10), Part.makeBox(10, 10, 10, V(5, 0, 0))])
+        merged.Shape = Part.Compound([Part.makeBox(10, 10, 10), Part.makeBox(10, 10, 10, V(5, 0, 0))])
         d.recompute()
         found = {p.name: p for p in clearance.document.parts(d)}
         self.assertEqual(sorted(found), ["Body", "Import/Solid1", "Import/Solid2"])  # features in a body: never parts
@@ -317,8 +318,7 @@ class AssemblyDocuments(unittest.TestCase):
         d = self.doc
         plate = self.box("Plate", V(0, 0, 0))
         sketch = d.addObject("Sketcher::SketchObject", "Sketch")
-        sketch.Support = [(plate, "Face6")]
-        sketch.MapMode = "FlatFace"
+        attach(sketch, [(plate, "Face6")], "FlatFace")
         block = self.box("Block", V(5, 5, 5))  # interferes with the plate
         block.setExpression("Length", "Plate.Length")
         base, tool = self.box("CutBase", V(0, 0, 40)), self.box("CutTool", V(5, 0, 40))
@@ -358,7 +358,7 @@ class AssemblyDocuments(unittest.TestCase):
         """A Clearance object kept for a solid of a merged compound measures that solid
         (containment stays containment when it is recomputed)."""
         merged = self.doc.addObject("Part::Feature", "Merged")
-        merged.Shape = Part.makeCompound([Part.makeBox(10, 10, 10), Part.makeBox(2, 2, 2, V(4, 4, 4))])
+        merged.Shape = Part.Compound([Part.makeBox(10, 10, 10), Part.makeBox(2, 2, 2, V(4, 4, 4))])
         self.doc.recompute()
         results = clearance.analyze(self.doc, all_distances=True)
         self.assertEqual([p.status for p in results], ["containment"])

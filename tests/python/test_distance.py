@@ -225,7 +225,7 @@ class CheckCommandTest(unittest.TestCase):
             plate = Part.makeBox(20, 20, 5).cut(Part.makeCylinder(2.5, 5, FreeCAD.Vector(10, 10, 0)))
             plate.exportStep(os.path.join(tmp, "plate.step"))
             Part.makeCylinder(2, 10, FreeCAD.Vector(10, 10, -2)).exportBrep(os.path.join(tmp, "pin.brep"))
-            Part.makeCompound([Part.makeBox(2, 2, 2, FreeCAD.Vector(40 + 5 * k, 0, 0)) for k in range(3)]).exportStep(
+            Part.Compound([Part.makeBox(2, 2, 2, FreeCAD.Vector(40 + 5 * k, 0, 0)) for k in range(3)]).exportStep(
                 os.path.join(tmp, "blocks.step"))
             code, out, err = self.run_check(tmp, "--min-clearance", "0.5", "--progress", "always", "--list-boxed")
             self.assertEqual(code, 0, out + err)

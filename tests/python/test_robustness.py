@@ -87,7 +87,7 @@ class BadInputTest(unittest.TestCase):
         self.certified(r, self.box_distance(pole.Vertexes[0].Point))
         self.assertEqual(r.element1, "Vertex1")
         # Loose vertices in a compound: each measured as its point.
-        r = clearance.distance(Part.makeCompound([Part.Vertex(V(1, 2, 13)), Part.Vertex(V(4, 4, 12))]), self.box)
+        r = clearance.distance(Part.Compound([Part.Vertex(V(1, 2, 13)), Part.Vertex(V(4, 4, 12))]), self.box)
         self.certified(r, 2.0)
         self.assertEqual(r.element1, "Vertex2")
 
@@ -103,7 +103,7 @@ class BadInputTest(unittest.TestCase):
             (Part.makePlane(4, 4, V(3, 3, 10)), "contact", 0.0),
             (V(5, 5, 5), "containment", 5.0),
             # Loose vertices, one on the boundary and one inside: interference.
-            (Part.makeCompound([Part.Vertex(V(5, 5, 10)), Part.Vertex(V(5, 5, 5))]), "interference", 0.0),
+            (Part.Compound([Part.Vertex(V(5, 5, 10)), Part.Vertex(V(5, 5, 5))]), "interference", 0.0),
             (V(5, 5, 10), "contact", 0.0),
         ]
         for shape, status, exact in cases:
