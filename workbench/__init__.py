@@ -11,6 +11,7 @@ faces and solids, for FreeCAD.
     clearance.document.parts(doc)  # the parts of a FreeCAD document, placed (containers, links, arrays)
     r = clearance.distance(a, b)   # certified [r.lower, r.upper], witnesses, status
     s = clearance.sweep(a, b, clearance.Motion.rotation((0, 0, 0), (0, 0, 1), 0, 90))  # the minimum over a motion
+    j = clearance.joint_motion(joint)   # FreeCAD 1.0: an Assembly joint's part, and its motion through its range
     fp = clearance.make_clearance(obj1, (obj2, ['Face3']))  # a Clearance object in the document
     results = clearance.analyze(doc.Objects, minimum_clearance=0.5)   # every pair, sorted
 
@@ -27,6 +28,8 @@ try:
     from .exports import export_csv, export_json, export_report
     from .motion import Motion
     from .sweep import SweepResult, sweep
+    from . import assembly
+    from .assembly import JointMotion, joint_motion
     __version__ = version()
 except ImportError as _missing:
     # The compiled library is missing: the package still imports, so that a document
@@ -43,13 +46,13 @@ except ImportError as _missing:
         raise ImportError(MISSING)
 
     describe = devices = distance = prepare = prepared = read = read_named_parts = read_parts = version = _unavailable
-    export_csv = export_json = export_report = sweep = _unavailable
-    Result = Body = Shape = Decision = Status = StopReason = Motion = SweepResult = None
+    export_csv = export_json = export_report = sweep = joint_motion = _unavailable
+    Result = Body = Shape = Decision = Status = StopReason = Motion = SweepResult = JointMotion = assembly = None
     __version__ = "unavailable"
 else:
     MISSING = ""
 __all__ = ["Body", "Decision", "DeviceError", "InputError", "Result", "Shape", "Status", "StopReason", "describe",
-           "devices", "distance", "Motion", "sweep", "SweepResult", "prepare", "prepared", "read", "read_named_parts", "read_parts", "version",
+           "devices", "distance", "Motion", "sweep", "SweepResult", "joint_motion", "JointMotion", "prepare", "prepared", "read", "read_named_parts", "read_parts", "version",
            "make_clearance", "make_overlap", "make_sweep", "analyze", "keep_in_document", "Exclusion", "Kept", "export_csv", "export_report",
            "export_json", "__version__"]
 

@@ -21,6 +21,7 @@ Exit status: 0 when every pair meets --min-clearance (and none interferes),
 """
 
 import argparse
+import contextlib
 import json
 import os
 import sys
@@ -31,6 +32,7 @@ from dataclasses import dataclass
 
 from . import api, cli_sweep, cluster
 from .document import component_names, instances, is_fastener, matches
+from .freecad_versions import freecad_on_path, preload_scripted_modules
 from .exports import write_junit
 from .html_report import write_report
 from .options import PrepareOptions, QueryOptions
@@ -51,14 +53,9 @@ def _items(entries, first, shapes, device):
 
 
 def _freecad():
-    """FreeCAD's modules for /usr/bin/python3 too: its library, and its Mod folder,
-    where FreeCAD finds the module of each object type a document names (PartDesign
-    bodies, sketches, spreadsheets) as it restores them."""
-    for folder in ("/usr/lib/freecad/lib", "/usr/share/freecad/Mod"):
-        if folder not in sys.path:
-            sys.path.append(folder)
-    import FreeCAD  # noqa: F401  (before Part)
-    return FreeCAD
+    """FreeCAD's modules for /usr/bin/python3 too (freecad_versions.FREECAD_FOLDERS):
+    what a document names (PartDesign bodies, sketches, joints) restores."""
+    return freecad_on_path()
 
 
 def _stored_objects(path):
@@ -78,16 +75,7 @@ def _parts_from_fcstd(path, device, include_hidden=False, fasteners=()):
     shape sharing one preparation. Raises OSError naming every object that did
     not restore (its workbench missing), and InputError naming what the walk
     could not evaluate (a broken link): a part never goes missing without a word."""
-    FreeCAD = _freecad()
-    stored = _stored_objects(path)  # also: a file that is no FreeCAD document fails here, clearly
-    # A document already open (clearance-check run from FreeCAD's console) is read as it is and left open.
-    already = [d for d in FreeCAD.listDocuments().values() if os.path.realpath(d.FileName) == os.path.realpath(path)]
-    doc = already[0] if already else FreeCAD.openDocument(path)
-    try:
-        missing = [] if already else [f"{name} ({kind})" for name, kind in stored if doc.getObject(name) is None]
-        if missing:
-            raise OSError(f"{path}: {len(missing)} objects could not be restored (is their workbench installed?): "
-                          + ", ".join(missing))
+    with open_document(path) as doc:
         found = parts(doc, include_hidden)
         first = instances(found)
         shapes = {f: api.read(found[f].shape) for f in set(first)}
@@ -95,6 +83,24 @@ def _parts_from_fcstd(path, device, include_hidden=False, fasteners=()):
         for item, part in zip(out, found):
             item.fastener = is_fastener(part, fasteners)
         return out
+
+
+@contextlib.contextmanager
+def open_document(path):
+    """The saved document at path, open for the block. Raises OSError naming every
+    object that did not restore (its workbench missing). A document already open
+    (clearance-check run from FreeCAD's console) is read as it is and left open."""
+    FreeCAD = _freecad()
+    preload_scripted_modules()
+    stored = _stored_objects(path)  # also: a file that is no FreeCAD document fails here, clearly
+    already = [d for d in FreeCAD.listDocuments().values() if os.path.realpath(d.FileName) == os.path.realpath(path)]
+    doc = already[0] if already else FreeCAD.openDocument(path)
+    try:
+        missing = [] if already else [f"{name} ({kind})" for name, kind in stored if doc.getObject(name) is None]
+        if missing:
+            raise OSError(f"{path}: {len(missing)} objects could not be restored (is their workbench installed?): "
+                          + ", ".join(missing))
+        yield doc
     finally:
         if not already:
             FreeCAD.closeDocument(doc.Name)
@@ -161,8 +167,11 @@ class Progress:
 def main(argv=None):
     args = _parser().parse_args(argv)
     if args.tolerance is None:  # a sweep's work grows as 1/tolerance where the distance holds steady
-        args.tolerance = 1e-4 if args.sweep else 1e-6
-    if args.sweep:
+        args.tolerance = 1e-4 if args.sweep or args.joint else 1e-6
+    if args.sweep and args.joint:
+        print("clearance-check: error: --joint names the part it moves; leave out --sweep", file=sys.stderr)
+        return EXIT_ERROR
+    if args.sweep or args.joint:
         return _sweep(args)
     motion = next((f for f in ("rotate", "translate", "screw", "path") if getattr(args, f)), None)
     if motion:
@@ -197,6 +206,8 @@ def main(argv=None):
 def _sweep(args):
     """clearance-check --sweep (cli_sweep): its exit code."""
     try:
+        if args.joint:  # the joint names the part and its motion
+            args.sweep, args.joint_motion = cli_sweep.joint_of(args.files, args.joint, args.along, args.include_hidden)
         items = [p for p in _parts(args.files, args.device, args.include_hidden, args.fastener)
                  if not matches(p.label, args.exclude)]
         if len(items) < 2:

@@ -5,12 +5,15 @@ part, each pair's minimum over the whole range certified (clearance.sweep).
     clearance-check FILE --sweep PART --translate DX,DY,DZ:START:END       (mm)
     clearance-check FILE --sweep PART --screw X,Y,Z:DX,DY,DZ:START:END:PITCH
     clearance-check FILE --sweep PART --path KEYFRAMES.json
+    clearance-check ASSEMBLY.FCStd --joint JOINT [--along rotation|translation]   (FreeCAD 1.0)
 
 The motion is applied on top of the part's own placement. KEYFRAMES.json is a list
 of placements, each {"base": [x, y, z], "axis": [x, y, z], "angle": degrees} or the
 12 numbers of x' = R x + t (R row-major, then t). A pair fails when its minimum over
 the range falls below --min-clearance (or the parts touch or interfere); for each,
-the first parameter where it does is bracketed to --parameter-tolerance.
+the first parameter where it does is bracketed to --parameter-tolerance. --joint
+takes an Assembly joint's moving part through the joint's range (its limits, or a
+full turn), the parameter being the joint's own angle or length (clearance.joint_motion).
 """
 
 import json
@@ -36,6 +39,11 @@ def add_arguments(ap):
     kind.add_argument("--screw", metavar="X,Y,Z:DX,DY,DZ:START:END:PITCH",
                       help="a rotation advancing PITCH mm along its axis a turn")
     kind.add_argument("--path", metavar="FILE.json", help="keyframe placements (a JSON list), t from 0 to n-1")
+    kind.add_argument("--joint", metavar="JOINT",
+                      help="an Assembly joint of the FCStd (FreeCAD 1.0; revolute, slider, cylindrical): its moving "
+                           "part through the joint's range, in the joint's angle (degrees) or length (mm)")
+    g.add_argument("--along", choices=("rotation", "translation"), default=None,
+                   help="--joint on a cylindrical joint: turn (default) or slide")
     g.add_argument("--parameter-tolerance", type=float, default=None, metavar="DT",
                    help="how closely the first parameter below the minimum clearance is bracketed "
                         "(default 1e-4 of the range)")
@@ -51,8 +59,31 @@ def _numbers(text, n, what):
     return out
 
 
+def joint_of(files, label, along=None, include_hidden=False):
+    """(the moving part's name, as the table names parts; the joint's Motion) of the
+    joint labelled `label` in the one FCStd of `files`; ValueError where there is none."""
+    from .assembly import is_joint, joint_motion
+    from .cli import open_document
+    from .document import parts
+    if len(files) != 1 or not files[0].lower().endswith(".fcstd"):
+        raise ValueError("--joint names a joint of an Assembly: give one FCStd document")
+    with open_document(files[0]) as doc:
+        joints = [o for o in doc.Objects if is_joint(o) and getattr(o, "JointType", None)]
+        found = [j for j in joints if matches(j.Label, [label]) or j.Name == label]
+        if len(found) != 1:
+            names = ", ".join(j.Label for j in joints) or "none"
+            raise ValueError(f"--joint '{label}' names {len(found)} joints, not one; the joints are: {names}")
+        jm = joint_motion(found[0], along)
+        moving = [p.name for p in parts(doc, include_hidden) if any(o is jm.moving for o in p.chain)]
+        if len(moving) != 1:
+            raise ValueError(f"--joint '{label}': its moving part {jm.moving.Label} is {len(moving)} parts, not one")
+        return moving[0], jm.motion
+
+
 def motion_of(args):
     """The clearance.Motion the arguments name; ValueError for a malformed one."""
+    if getattr(args, "joint_motion", None) is not None:
+        return args.joint_motion
     if args.rotate or args.screw:
         text = args.rotate or args.screw
         fields = text.split(":")
@@ -76,7 +107,7 @@ def motion_of(args):
         if not isinstance(frames, list):
             raise ValueError(f"{args.path}: expected a JSON list of placements")
         return Motion.path([_placement(p, k, args.path) for k, p in enumerate(frames)])
-    raise ValueError("--sweep needs a motion: --rotate, --translate, --screw or --path")
+    raise ValueError("--sweep needs a motion: --rotate, --translate, --screw, --path or --joint")
 
 
 def _placement(p, k, path):

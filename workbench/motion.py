@@ -239,6 +239,16 @@ class Motion:
         motion.placements = frames
         return motion
 
+    def read_from(self, zero):
+        """This motion with its parameter read from another zero: at t it moves by
+        t - zero (a joint's motion reads t as the joint's angle or length, zero being
+        where the joint stands now). Ranges, speeds and kinds are unchanged."""
+        inner = self._matrix
+        motion = Motion(self.kind, self.start, self.end, self.unit, lambda t: inner(t - zero), self._speed,
+                        self.center, self.axis, self.pitch)
+        motion.zero = float(zero)
+        return motion
+
     def for_box(self, box):
         """This motion for a part held by box: a path without a centre turns about the
         middle of the box; every other motion is itself."""

@@ -436,6 +436,7 @@ def run():
                                                                         for line in out.splitlines()), out[-1500:])
 
         check_as1_imports()
+        check_assembly()
         check_old_module_paths(doc)
 
         # Preferences page.
@@ -467,6 +468,56 @@ def run():
 
 
 AS1 = os.path.join(ROOT, "..", "shared", "models", "gmsh", "as1-tu-203.stp")
+
+
+def check_assembly():
+    """FreeCAD 1.0's Assembly workbench: the analysis panel on an Assembly with a grounded
+    base, a post and a lever on a revolute joint (tests/python/documents.py) measures the
+    three parts and never the joints; its screenshots. FreeCAD 0.20 has no Assembly
+    workbench: nothing to check there (the Python suite skips its joint tests, saying so)."""
+    from clearance.freecad_versions import assembly_utilities
+    if assembly_utilities() is None:
+        return
+    sys.path.insert(0, os.path.join(ROOT, "tests", "python"))
+    from documents import HingeAssembly
+    from clearance.taskpanels import analysis as analysis_panel
+    before = FreeCAD.ActiveDocument
+    doc = FreeCAD.newDocument("HingeAssembly")
+    FreeCAD.setActiveDocument(doc.Name)
+    h = HingeAssembly(doc)
+    settle()
+    FreeCADGui.Selection.clearSelection()
+    FreeCADGui.runCommand("Clearance_Analysis")
+    settle()
+    panel = analysis_panel.AnalysisPanel.current
+    check("assembly: analysis panel open", panel is not None)
+    if panel:
+        panel.form.minimumClearance.setValue(2.5)  # the lever's 2 mm fail it: measured, drawn
+        panel.run()
+        settle()
+        pairs = {frozenset((p.object1.name, p.object2.name)): p for p in panel.results}
+        check("assembly: three parts, three pairs, no joint among them",
+              set(pairs) == {frozenset(("Assembly/Base", "Assembly/Lever")), frozenset(("Assembly/Base", "Assembly/Post")),
+                             frozenset(("Assembly/Lever", "Assembly/Post"))}, str(list(pairs)))
+        lever = pairs.get(frozenset(("Assembly/Base", "Assembly/Lever")))
+        exact = h.lever.Shape.distToShape(h.base.Shape)[0]
+        check("assembly: the lever 2 mm above the base, as OCCT says",
+              lever is not None and lever.result.lower <= exact + 1e-7 <= lever.result.upper + 1e-4 and abs(exact - 2) < 1e-6,
+              f"{lever and (lever.result.lower, lever.result.upper)} {exact}")
+        check("assembly: the lever's two pairs fail 2.5, the base and the post pass",
+              sorted(p.passes for p in panel.results) == [False, False, True], str([p.passes for p in panel.results]))
+        panel.form.results.selectRow(0)
+        settle()
+        view = FreeCADGui.ActiveDocument.ActiveView
+        view.viewIsometric()
+        fit_to_parts(view, 860 / 900)
+        window_shot("assembly-analysis")
+        FreeCADGui.Control.closeDialog()
+        settle()
+    FreeCAD.closeDocument(doc.Name)
+    if before is not None:
+        FreeCAD.setActiveDocument(before.Name)
+    settle()
 
 
 def check_sweep(doc, holder):

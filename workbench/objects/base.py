@@ -35,6 +35,12 @@ class Stateless:
     __setstate__ = loads
 
 
+def follow_placements():
+    """Clearance objects and sweeps follow placements the Assembly solver sets (observers/follow.py)."""
+    from ..observers import follow
+    follow.start()
+
+
 class Proxy(Stateless):
     """Base of the proxies: Type, no state of its own in the file, property upkeep."""
 
@@ -43,6 +49,7 @@ class Proxy(Stateless):
     def __init__(self, fp):
         fp.Proxy = self
         self.ensure_properties(fp)
+        follow_placements()
 
     def ensure_properties(self, fp):
         """Adds any property this version knows and the object lacks (older files)."""
@@ -58,3 +65,4 @@ class Proxy(Stateless):
 
     def onDocumentRestored(self, fp):
         self.ensure_properties(fp)
+        follow_placements()

@@ -1,1 +1,2 @@
-"""Document observers: live updates of Clearance objects while parts move (GUI only)."""
+"""Document observers: Clearance objects and sweeps follow placements set outside a
+recompute (follow.py, headless too), and live updates while parts move (live.py, GUI only)."""

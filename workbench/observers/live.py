@@ -12,27 +12,9 @@ from PySide import QtCore
 
 from ..objects.base import is_clearance
 from ..result import distance_text
+from .follow import inputs
 
 _observer = None
-
-
-def _inputs(fp):
-    """The objects a Clearance object depends on, containers included (a moved
-    App::Part moves what it holds), and every object of its Chain (links,
-    arrays, link groups along its inputs' paths)."""
-    out = {o.Name for o in getattr(fp, "Chain", None) or [] if o is not None}
-    for link in (fp.Object1, fp.Object2):
-        if link and link[0] is not None:
-            obj = link[0]
-            out.add(obj.Name)
-            for sub in (link[1] if len(link) > 1 else ()) or ():
-                doc = obj.Document
-                for name in sub.split(".")[:-1]:
-                    if doc.getObject(name) is not None:
-                        out.add(name)
-            for parent in obj.InListRecursive:
-                out.add(parent.Name)
-    return out
 
 
 class LiveObserver:
@@ -50,7 +32,7 @@ class LiveObserver:
         names = self.pending.setdefault(doc.Name, set())
         before = len(names)
         for fp in doc.Objects:
-            if is_clearance(fp) and getattr(fp, "Live", True) and obj.Name in _inputs(fp):
+            if is_clearance(fp) and getattr(fp, "Live", True) and obj.Name in inputs(fp):
                 names.add(fp.Name)
         if len(names) > before:
             QtCore.QTimer.singleShot(0, self.flush)
