@@ -37,7 +37,7 @@ make_tree() {
     echo "error: the Debian 13 tree cannot be made: $MIRROR/dists/trixie/Release is not reachable" >&2
     exit 3
   fi
-  step "Making the Debian 13 tree in $TREE (${#TREE_PACKAGES[@]} packages; about 20 minutes the first time)"
+  step "Making the Debian 13 tree in $TREE (${#TREE_PACKAGES[@]} packages and what they need; 2 to 5 minutes)"
   mkdir -p "$CACHE"
   rm -rf "$TREE.partial"
   local list

@@ -514,6 +514,21 @@ def check_assembly():
         window_shot("assembly-analysis")
         FreeCADGui.Control.closeDialog()
         settle()
+    # Clearance sweep on the hinge and the post: the lever through the joint's range.
+    FreeCADGui.Selection.clearSelection()
+    FreeCADGui.Selection.addSelection(h.hinge)
+    FreeCADGui.Selection.addSelection(h.post)
+    check("assembly: Clearance_Sweep active on a joint and a part", FreeCADGui.Command.get("Clearance_Sweep").isActive())
+    FreeCADGui.runCommand("Clearance_Sweep")
+    settle()
+    sweeps = [o for o in doc.Objects if getattr(o, "Joint", None) is h.hinge]
+    check("assembly: the sweep keeps the joint, the lever past the post, minimum as OCCT's",
+          len(sweeps) == 1 and sweeps[0].Status == "clear" and 1.78 < sweeps[0].Lower.Value <= 1.8011,
+          str([(o.Label, o.Status, o.Lower) for o in sweeps]))
+    if FreeCADGui.Control.activeDialog():
+        window_shot("assembly-sweep")
+        FreeCADGui.Control.closeDialog()
+        settle()
     FreeCAD.closeDocument(doc.Name)
     if before is not None:
         FreeCAD.setActiveDocument(before.Name)

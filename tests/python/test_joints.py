@@ -135,6 +135,28 @@ class JointsTest(unittest.TestCase):
         self.assertLess(s.lower, 2.0)  # the lever's tip passes the post, 42 - 40.2 from it
         self.assertTrue(self.lever.Placement.isSame(here, 1e-12))  # the document is left as it was
 
+    def test_a_sweep_object_on_the_joint(self):
+        """make_sweep keeps the joint: its range is the joint's angle, so turning the
+        lever by hand leaves the answer where it was (in the joint's terms), and the
+        sweep recomputes when the lever moves."""
+        self.hinge.EnableAngleMin, self.hinge.AngleMin = True, -30.0
+        self.hinge.EnableAngleMax, self.hinge.AngleMax = True, 90.0
+        jm = clearance.joint_motion(self.hinge)
+        fp = clearance.make_sweep(jm.moving, self.post, jm)
+        self.assertIs(fp.Joint, self.hinge)
+        self.assertEqual((fp.Start, fp.End, fp.MotionKind), (-30.0, 90.0, "Rotation"))
+        self.assertEqual(fp.Status, "clear")
+        self.assertLessEqual(fp.Lower.Value, 1.8011)  # OCCT's minimum at 2-degree steps: 1.80101 at -6
+        self.assertGreater(fp.Lower.Value, 1.78)  # within the default tolerance, 1e-4 of the size
+        before = (fp.Lower.Value, fp.At)
+        here = FreeCAD.Placement(self.lever.Placement)
+        self.lever.Placement = self.in_assembly(jm.motion.matrix(40.0)).multiply(here)  # the joint at 40 degrees
+        self.assertIn("Touched", fp.State)  # followed
+        self.doc.recompute()
+        self.assertAlmostEqual(fp.Lower.Value, before[0], delta=0.01)
+        self.assertAlmostEqual(fp.At, before[1], delta=2.0)
+        self.lever.Placement = here
+
     def test_slider_and_cylindrical_joints(self):
         slide = self.h.box("Slide", (6, 6, 6), V(0, 40, 0))
         self.doc.recompute()

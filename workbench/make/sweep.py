@@ -3,6 +3,7 @@ moved through a motion past another, in one undo step."""
 
 import FreeCAD
 
+from ..objects.clearance import part_label
 from ..objects.sweep import ClearanceSweep
 
 
@@ -18,9 +19,13 @@ def _as_link(x, what):
 def make_sweep(moving, fixed, motion, minimum_clearance=0.0, tolerance=None, name="Sweep", group=None):
     """A new Clearance sweep of `moving` (moved by `motion`, a clearance.Motion of kind
     rotation, translation or screw, on top of its own placement) past `fixed`,
-    recomputed; returns it. The result (Lower, Upper, At, FirstBelow, Status, the
-    profile) stays in the document and follows the inputs. One undo step; nothing
-    is added on an error."""
+    recomputed; returns it. `motion` may also be a joint's (clearance.joint_motion):
+    the sweep then keeps the joint and reads its motion from it at each recompute.
+    The result (Lower, Upper, At, FirstBelow, Status, the profile) stays in the
+    document and follows the inputs. One undo step; nothing is added on an error."""
+    joint = getattr(motion, "joint", None)  # a JointMotion
+    if joint is not None:
+        motion = motion.motion
     if motion.kind not in ("rotation", "translation", "screw"):
         raise ValueError(f"clearance.make_sweep: a {motion.kind} motion is not kept in a document; "
                          "use clearance.sweep for it")
@@ -36,6 +41,7 @@ def make_sweep(moving, fixed, motion, minimum_clearance=0.0, tolerance=None, nam
         ClearanceSweep(fp)
         fp.Moving, fp.Fixed = lm, lf
         fp.MotionKind = motion.kind.capitalize()
+        fp.Joint = joint
         fp.Center = FreeCAD.Vector(*motion.center)
         fp.Axis = FreeCAD.Vector(*motion.axis)
         fp.Start, fp.End = motion.start, motion.end
@@ -43,7 +49,7 @@ def make_sweep(moving, fixed, motion, minimum_clearance=0.0, tolerance=None, nam
         fp.MinimumClearance = float(minimum_clearance)
         if tolerance:
             fp.Tolerance = float(tolerance)
-        fp.Label = f"Sweep {lm[0].Label} - {lf[0].Label}"
+        fp.Label = f"Sweep {part_label(lm)} - {part_label(lf)}"
         if group is not None:
             group.addObject(fp)
         if FreeCAD.GuiUp:

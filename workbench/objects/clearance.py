@@ -88,6 +88,20 @@ def _link(value):
     return obj, [s for s in subs if s]
 
 
+def part_label(value):
+    """The label of what a PropertyLinkSub value names: the object its path ends at
+    ('Post' for (Assembly, ['Post.'])), the linked object itself without a path."""
+    obj, subs = _link(value)
+    if obj is None:
+        return "-"
+    prefix = _split(subs[0])[0] if subs else ""
+    if prefix:
+        leaf = obj.getSubObject(prefix, retType=1)
+        if leaf is not None:
+            return leaf.Label
+    return obj.Label
+
+
 def _split(sub):
     """('Part.Box.', 'Face3') of a sub-element path."""
     cut = sub.rfind(".") + 1

@@ -57,8 +57,13 @@ RESULTS = [
 
 
 def motion_of(fp):
-    """The clearance.Motion fp's inputs describe."""
+    """The clearance.Motion fp's inputs describe: its joint's through Start..End (the
+    joint's angle or length) where it has one, else its kind about or along its axis."""
     from ..motion import Motion
+    if getattr(fp, "Joint", None) is not None:
+        from ..assembly import joint_motion
+        along = "translation" if fp.MotionKind == "Translation" else "rotation"
+        return joint_motion(fp.Joint, along, fp.Start, fp.End).motion
     center, axis = fp.Center, fp.Axis
     if fp.MotionKind == "Rotation":
         return Motion.rotation(center, axis, fp.Start, fp.End)
@@ -82,6 +87,9 @@ class ClearanceSweep(Proxy):
                QT_TRANSLATE_NOOP("App::Property", "Rotation about the axis (degrees), translation along it (mm), or "
                                                   "a screw (degrees, advancing Pitch a turn)")):
             fp.MotionKind = KINDS
+        add("App::PropertyLinkGlobal", "Joint", "Motion",
+            QT_TRANSLATE_NOOP("App::Property", "An Assembly joint (FreeCAD 1.0): the motion is the joint's, "
+                              "Start..End its angle (degrees) or length (mm); Center and Axis then unused"))
         add("App::PropertyVectorDistance", "Center", "Motion",
             QT_TRANSLATE_NOOP("App::Property", "A point on the axis (global coordinates)"))
         if add("App::PropertyVector", "Axis", "Motion",

@@ -8,12 +8,10 @@ placing them, changed placement, so the next recompute updates it: headless
 also updates the Live ones at once. Installed by the first Clearance object or
 sweep made or restored in a session."""
 
-import FreeCAD
-
 from ..objects.base import SWEEP, is_clearance, type_of
+from . import install_once
 
 PLACEMENTS = ("Placement", "PlacementList")
-_observer = None
 
 
 def measures(fp):
@@ -54,8 +52,4 @@ class FollowObserver:
 
 def start():
     """Installs the observer once per session."""
-    global _observer
-    if _observer is None:
-        _observer = FollowObserver()
-        FreeCAD.addDocumentObserver(_observer)
-    return _observer
+    return install_once(FollowObserver)

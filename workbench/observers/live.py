@@ -12,9 +12,9 @@ from PySide import QtCore
 
 from ..objects.base import is_clearance
 from ..result import distance_text
+from . import install_once
 from .follow import inputs
 
-_observer = None
 
 
 class LiveObserver:
@@ -69,8 +69,4 @@ class LiveObserver:
 
 def start():
     """Installs the observer once per session."""
-    global _observer
-    if _observer is None:
-        _observer = LiveObserver()
-        FreeCAD.addDocumentObserver(_observer)
-    return _observer
+    return install_once(LiveObserver)

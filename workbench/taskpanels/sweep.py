@@ -14,7 +14,7 @@ from PySide import QtCore, QtGui
 
 from .. import resources
 from ..gui import console
-from ..objects.clearance import _link
+from ..objects.clearance import _link, part_label
 from ..objects.sweep import KINDS, motion_of
 from ..profile_plot import render
 from ..shapes import motion_placement
@@ -64,9 +64,8 @@ class SweepPanel:
         self.form.setWindowTitle(translate("Clearance", "Clearance sweep"))
         self.form.setWindowIcon(QtGui.QIcon(resources.icon("Clearance_Sweep")))
         layout = QtGui.QFormLayout(self.form)
-        layout.addRow(translate("Clearance", "Moving"), QtGui.QLabel(self.moving.Label if self.moving else "-"))
-        fixed = _link(fp.Fixed)[0]
-        layout.addRow(translate("Clearance", "Past"), QtGui.QLabel(fixed.Label if fixed else "-"))
+        layout.addRow(translate("Clearance", "Moving"), QtGui.QLabel(part_label(fp.Moving)))
+        layout.addRow(translate("Clearance", "Past"), QtGui.QLabel(part_label(fp.Fixed)))
         self.kind = QtGui.QComboBox()
         self.kind.addItems(KINDS)
         self.kind.setCurrentIndex(KINDS.index(fp.MotionKind))
@@ -75,6 +74,11 @@ class SweepPanel:
         layout.addRow(translate("Clearance", "Through"), row)
         row, self.axis = _vector_row(fp.Axis)
         layout.addRow(translate("Clearance", "Axis"), row)
+        joint = getattr(fp, "Joint", None)
+        if joint is not None:  # the joint's axis, From and To its angle or length
+            layout.addRow(translate("Clearance", "Joint"), QtGui.QLabel(f"{joint.Label} ({joint.JointType})"))
+            for box in self.center + self.axis:
+                box.setEnabled(False)
         self.start, self.end, self.pitch, self.minimum = (QtGui.QDoubleSpinBox() for _ in range(4))
         for box, value, suffix in ((self.start, fp.Start, ""), (self.end, fp.End, ""),
                                    (self.pitch, fp.Pitch.Value, " mm"), (self.minimum, fp.MinimumClearance.Value, " mm")):
