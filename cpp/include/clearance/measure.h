@@ -7,6 +7,7 @@
 
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS_Shape.hxx>
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,10 @@ struct PreparedShape {
   std::vector<std::string> warnings;  // what the result cannot vouch for: faces left out, approximations, an invalid shape
   // The shape's elements in TopExp::MapShapes order: FaceN is faces(N).
   TopTools_IndexedMapOfShape faces, edges, vertices;
+  // Each face's parameter box (BRepTools::UVBounds; faces(N) at N - 1), once: the witness
+  // check's classifier tolerance is a hair of it, and computing it per query was a sixth
+  // of a CrankArm call.
+  std::vector<std::array<double, 4>> uv_bounds;
   // Its solids, and whether every face bounds one of them (no loose face, shell, wire or
   // vertex beside): then the faces close around the solids' inside, which the core's
   // membership test (clearance/membership.h) needs.

@@ -1,9 +1,11 @@
 #include "brep/prepared_shape.h"
 
 #include <BRepCheck_Analyzer.hxx>
+#include <BRepTools.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopLoc_Location.hxx>
+#include <TopoDS.hxx>
 #include <algorithm>
 #include <cstdio>
 #include <gp_Trsf.hxx>
@@ -37,6 +39,11 @@ std::shared_ptr<PreparedShape> prepare_shape(const TopoDS_Shape& shape, const Pr
   TopExp::MapShapes(shape, TopAbs_FACE, p->faces);
   TopExp::MapShapes(shape, TopAbs_EDGE, p->edges);
   TopExp::MapShapes(shape, TopAbs_VERTEX, p->vertices);
+  p->uv_bounds.resize(p->faces.Extent());
+  for (int i = 1; i <= p->faces.Extent(); ++i) {
+    std::array<double, 4>& b = p->uv_bounds[i - 1];
+    BRepTools::UVBounds(TopoDS::Face(p->faces(i)), b[0], b[1], b[2], b[3]);
+  }
   TopTools_IndexedMapOfShape in_solids, edges_in_faces, vertices_in_edges;
   for (TopExp_Explorer e(shape, TopAbs_SOLID); e.More(); e.Next()) TopExp::MapShapes(e.Current(), TopAbs_FACE, in_solids);
   for (TopExp_Explorer e(shape, TopAbs_FACE); e.More(); e.Next()) TopExp::MapShapes(e.Current(), TopAbs_EDGE, edges_in_faces);

@@ -87,7 +87,12 @@ double settle(const PreparedShape& s, Witness& w) {
     // 3000 long per unit of u pass as on the face, and the upper bound fall below the
     // true distance.)
     double u0, u1, v0, v1;
-    BRepTools::UVBounds(face, u0, u1, v0, v1);
+    if (f.id >= 1 && f.id <= static_cast<int>(s.uv_bounds.size())) {
+      const std::array<double, 4>& b = s.uv_bounds[f.id - 1];
+      u0 = b[0], u1 = b[1], v0 = b[2], v1 = b[3];
+    } else {
+      BRepTools::UVBounds(face, u0, u1, v0, v1);
+    }
     const double tol = 1e-12 * std::max(std::hypot(u1 - u0, v1 - v0), 1e-300);
     BRepClass_FaceClassifier in(face, gp_Pnt2d(w.uv.x, w.uv.y), tol);
     if (in.State() == TopAbs_IN || in.State() == TopAbs_ON) {
