@@ -52,12 +52,6 @@ def _items(entries, first, shapes, device):
     return instance_items(entries, first, lambda f: shapes[f], lambda f, shape, twin: shape.prepare(options))
 
 
-def _freecad():
-    """FreeCAD's modules for /usr/bin/python3 too (freecad_versions.FREECAD_FOLDERS):
-    what a document names (PartDesign bodies, sketches, joints) restores."""
-    return freecad_on_path()
-
-
 def _stored_objects(path):
     """(name, type) of every object a saved document holds (its Document.xml)."""
     try:
@@ -70,13 +64,16 @@ def _stored_objects(path):
             if o.tag == "Object" and o.get("name")]
 
 
-def _parts_from_fcstd(path, device, include_hidden=False, fasteners=()):
+def _parts_from_fcstd(path, device, include_hidden=False, fasteners=(), on_open=None):
     """The document's parts (clearance.document.parts) as Items, instances of one
     shape sharing one preparation. Raises OSError naming every object that did
     not restore (its workbench missing), and InputError naming what the walk
-    could not evaluate (a broken link): a part never goes missing without a word."""
+    could not evaluate (a broken link): a part never goes missing without a word.
+    on_open(doc, parts): what else is read from the document while it is open."""
     with open_document(path) as doc:
         found = parts(doc, include_hidden)
+        if on_open is not None:
+            on_open(doc, found)
         first = instances(found)
         shapes = {f: api.read(found[f].shape) for f in set(first)}
         out = _items([(p.name, placement_motion(p.placement)) for p in found], first, shapes, device)
@@ -90,7 +87,7 @@ def open_document(path):
     """The saved document at path, open for the block. Raises OSError naming every
     object that did not restore (its workbench missing). A document already open
     (clearance-check run from FreeCAD's console) is read as it is and left open."""
-    FreeCAD = _freecad()
+    FreeCAD = freecad_on_path()  # /usr/bin/python3 too: what a document names restores
     preload_scripted_modules()
     stored = _stored_objects(path)  # also: a file that is no FreeCAD document fails here, clearly
     already = [d for d in FreeCAD.listDocuments().values() if os.path.realpath(d.FileName) == os.path.realpath(path)]
@@ -119,11 +116,11 @@ def _model_files(paths):
     return out
 
 
-def _parts(paths, device, include_hidden=False, fasteners=()):
+def _parts(paths, device, include_hidden=False, fasteners=(), on_open=None):
     if len(paths) == 1 and paths[0].lower().endswith(".fcstd"):
         if not os.path.isfile(paths[0]):
             raise FileNotFoundError(f"no such file: {paths[0]}")
-        return _parts_from_fcstd(paths[0], device, include_hidden, fasteners)
+        return _parts_from_fcstd(paths[0], device, include_hidden, fasteners, on_open)
     files = _model_files(paths)
     entries, first, shapes = [], [], {}
     for f in files:
@@ -206,9 +203,14 @@ def main(argv=None):
 def _sweep(args):
     """clearance-check --sweep (cli_sweep): its exit code."""
     try:
-        if args.joint:  # the joint names the part and its motion
-            args.sweep, args.joint_motion = cli_sweep.joint_of(args.files, args.joint, args.along, args.include_hidden)
-        items = [p for p in _parts(args.files, args.device, args.include_hidden, args.fastener)
+        on_open = None
+        if args.joint:  # the joint names the part and its motion, read as the document's parts are
+            if len(args.files) != 1 or not args.files[0].lower().endswith(".fcstd"):
+                raise ValueError("--joint names a joint of an Assembly: give one FCStd document")
+
+            def on_open(doc, found):
+                args.sweep, args.joint_motion = cli_sweep.joint_of(doc, found, args.joint, args.along)
+        items = [p for p in _parts(args.files, args.device, args.include_hidden, args.fastener, on_open)
                  if not matches(p.label, args.exclude)]
         if len(items) < 2:
             raise api.InputError(f"{' '.join(args.files)}: needs at least two parts to sweep, found {len(items)}")

@@ -59,25 +59,21 @@ def _numbers(text, n, what):
     return out
 
 
-def joint_of(files, label, along=None, include_hidden=False):
+def joint_of(doc, found, label, along=None):
     """(the moving part's name, as the table names parts; the joint's Motion) of the
-    joint labelled `label` in the one FCStd of `files`; ValueError where there is none."""
+    joint labelled `label` in the open document doc, whose parts are `found`;
+    ValueError where there is none."""
     from .assembly import is_joint, joint_motion
-    from .cli import open_document
-    from .document import parts
-    if len(files) != 1 or not files[0].lower().endswith(".fcstd"):
-        raise ValueError("--joint names a joint of an Assembly: give one FCStd document")
-    with open_document(files[0]) as doc:
-        joints = [o for o in doc.Objects if is_joint(o) and getattr(o, "JointType", None)]
-        found = [j for j in joints if matches(j.Label, [label]) or j.Name == label]
-        if len(found) != 1:
-            names = ", ".join(j.Label for j in joints) or "none"
-            raise ValueError(f"--joint '{label}' names {len(found)} joints, not one; the joints are: {names}")
-        jm = joint_motion(found[0], along)
-        moving = [p.name for p in parts(doc, include_hidden) if any(o is jm.moving for o in p.chain)]
-        if len(moving) != 1:
-            raise ValueError(f"--joint '{label}': its moving part {jm.moving.Label} is {len(moving)} parts, not one")
-        return moving[0], jm.motion
+    joints = [o for o in doc.Objects if is_joint(o) and getattr(o, "JointType", None)]
+    chosen = [j for j in joints if matches(j.Label, [label]) or j.Name == label]
+    if len(chosen) != 1:
+        names = ", ".join(j.Label for j in joints) or "none"
+        raise ValueError(f"--joint '{label}' names {len(chosen)} joints, not one; the joints are: {names}")
+    jm = joint_motion(chosen[0], along)
+    moving = [p.name for p in found if any(o is jm.moving for o in p.chain)]
+    if len(moving) != 1:
+        raise ValueError(f"--joint '{label}': its moving part {jm.moving.Label} is {len(moving)} parts, not one")
+    return moving[0], jm.motion
 
 
 def motion_of(args):
