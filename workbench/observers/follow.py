@@ -5,11 +5,12 @@ solves) would leave the Clearance objects and sweeps on those parts as they were
 This observer touches each Clearance object and sweep whose inputs, or anything
 placing them, changed placement, so the next recompute updates it: headless
 (freecadcmd, /usr/bin/python3) and in the GUI, where the live observer (live.py)
-also updates the Live ones at once. Installed by the first Clearance object or
-sweep made or restored in a session."""
+also updates the Live ones at once (a listener here). Installed by the first
+Clearance object or sweep made or restored in a session, or by the workbench."""
+
+import FreeCAD
 
 from ..objects.base import SWEEP, is_clearance, type_of
-from . import install_once
 
 PLACEMENTS = ("Placement", "PlacementList")
 
@@ -38,6 +39,17 @@ def inputs(fp):
     return out
 
 
+# Told of every move after the touch: callables (document, [Clearance objects and
+# sweeps it moves]); the GUI's live updates are one (live.py), so one observer scans.
+_listeners = []
+_observer = None
+
+
+def moved_by(obj):
+    """The Clearance objects and sweeps whose inputs obj's placement moves."""
+    return [fp for fp in obj.Document.Objects if measures(fp) and obj.Name in inputs(fp)]
+
+
 class FollowObserver:
     def slotChangedObject(self, obj, prop):
         if prop not in PLACEMENTS or measures(obj):
@@ -45,11 +57,19 @@ class FollowObserver:
         doc = obj.Document
         if getattr(doc, "Restoring", False):  # a document opening sets every placement: nothing moved
             return
-        for fp in doc.Objects:
-            if measures(fp) and "Touched" not in fp.State and obj.Name in inputs(fp):
+        affected = moved_by(obj)
+        for fp in affected:
+            if "Touched" not in fp.State:
                 fp.touch()
+        for listener in _listeners:
+            listener(doc, affected)
 
 
-def start():
-    """Installs the observer once per session."""
-    return install_once(FollowObserver)
+def start(listener=None):
+    """Installs the observer once per session, and listener (once) beside it."""
+    global _observer
+    if _observer is None:
+        _observer = FollowObserver()
+        FreeCAD.addDocumentObserver(_observer)
+    if listener is not None and listener not in _listeners:
+        _listeners.append(listener)

@@ -12,9 +12,7 @@ from PySide import QtCore
 
 from ..objects.base import is_clearance
 from ..result import distance_text
-from . import install_once
-from .follow import inputs
-
+from . import follow
 
 
 class LiveObserver:
@@ -22,18 +20,14 @@ class LiveObserver:
         self.pending = {}  # document name -> clearance object names
         self.busy = False
 
-    def slotChangedObject(self, obj, prop):
-        # Placements (an array's elements: PlacementList); shape changes come with a recompute, which updates us.
-        if self.busy or prop not in ("Placement", "PlacementList"):
+    def moved(self, doc, affected):
+        """follow.py's listener: affected (the Clearance objects and sweeps a placement
+        change moves) updated on the next event-loop turn, the Live Clearance objects."""
+        if self.busy:
             return
-        if is_clearance(obj):
-            return
-        doc = obj.Document
         names = self.pending.setdefault(doc.Name, set())
         before = len(names)
-        for fp in doc.Objects:
-            if is_clearance(fp) and getattr(fp, "Live", True) and obj.Name in inputs(fp):
-                names.add(fp.Name)
+        names.update(fp.Name for fp in affected if is_clearance(fp) and getattr(fp, "Live", True))
         if len(names) > before:
             QtCore.QTimer.singleShot(0, self.flush)
 
@@ -67,6 +61,13 @@ class LiveObserver:
             FreeCADGui.getMainWindow().statusBar().showMessage(f"Clearance updated in {ms:.1f} ms - {text}", 4000)
 
 
+_observer = None
+
+
 def start():
-    """Installs the observer once per session."""
-    return install_once(LiveObserver)
+    """Installs the live updates once per session, as a listener of follow.py's observer."""
+    global _observer
+    if _observer is None:
+        _observer = LiveObserver()
+        follow.start(_observer.moved)
+    return _observer
