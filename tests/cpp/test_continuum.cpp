@@ -6,6 +6,7 @@
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <gtest/gtest.h>
 
@@ -75,7 +76,8 @@ TEST(Continuum, FloorsHoldOnSamplesAndAreRefusedOffAxis) {
     const Model ma = brep::model_from_shape(f.outer), mb = brep::model_from_shape(f.inner);
     for (const Face& x : ma.faces)
       for (const Face& y : mb.faces) {
-        const double floor = continuum_floor(x.analytic, kIdentity, y.analytic, kIdentity, 30, 10);
+        const double floor = std::max(continuum_floor(x.analytic, kIdentity, y.analytic, kIdentity, 30, 10),
+                                      axial_floor(x, kIdentity, y, kIdentity, 30, 10));
         if (floor <= 0) continue;
         ++floors;
         double sampled = INFINITY;
@@ -88,21 +90,91 @@ TEST(Continuum, FloorsHoldOnSamplesAndAreRefusedOffAxis) {
       }
   }
   EXPECT_GE(floors, 5);
-  // Moved off the relation by 1e-3 (an axis shifted, tilted), nothing is constant: no floor.
+  // An axis shifted by 1e-3 (still parallel): the pin off centre, 1e-3 nearer on one
+  // side. Tilted by 1e-3, the distance to one axis spans more than the gap: no floor.
   const Model pin = brep::model_from_shape(fits()[0].inner), hole = brep::model_from_shape(fits()[0].outer);
-  const Analytic* p = nullptr;
-  const Analytic* h = nullptr;
-  for (const Face& f : pin.faces) if (f.analytic.kind == Analytic::Kind::cylinder) p = &f.analytic;
-  for (const Face& f : hole.faces) if (f.analytic.kind == Analytic::Kind::cylinder) h = &f.analytic;
+  const Face* p = nullptr;
+  const Face* h = nullptr;
+  for (const Face& f : pin.faces) if (f.analytic.kind == Analytic::Kind::cylinder) p = &f;
+  for (const Face& f : hole.faces) if (f.analytic.kind == Analytic::Kind::cylinder) h = &f;
   ASSERT_TRUE(p && h);
-  EXPECT_NEAR(continuum_floor(*h, kIdentity, *p, kIdentity, 30, 10), 0.5, 1e-9);
+  EXPECT_NEAR(axial_floor(*h, kIdentity, *p, kIdentity, 30, 10), 0.5, 1e-9);
   const compute::Motion shifted{1, 0, 0, 0, 1, 0, 0, 0, 1, 1e-3, 0, 0};
-  EXPECT_EQ(continuum_floor(*h, kIdentity, *p, shifted, 30, 10), 0.0);
+  EXPECT_NEAR(axial_floor(*h, kIdentity, *p, shifted, 30, 10), 0.5 - 1e-3, 1e-9);
   const double c = std::cos(1e-3), s = std::sin(1e-3);
   const compute::Motion tilted{c, 0, s, 0, 1, 0, -s, 0, c, 0, 0, 0};
-  EXPECT_EQ(continuum_floor(*h, kIdentity, *p, tilted, 30, 10), 0.0);
+  EXPECT_EQ(axial_floor(*h, kIdentity, *p, tilted, 30, 10), 0.0);
   // A point on a cylinder's axis, at a sphere's centre: its distance to the whole surface.
-  EXPECT_NEAR(point_floor(*p, kIdentity, Vec3{0, 0, 3}), 2.0, 1e-11);
+  EXPECT_NEAR(point_floor(p->analytic, kIdentity, Vec3{0, 0, 3}), 2.0, 1e-11);
+}
+
+namespace {
+
+// A bore of radius 2.5 through a block 10 high with a 45-degree chamfer at its top (a
+// cone face from radius 2.5 to 3.5), and a pin of radius 2 standing in it.
+TopoDS_Shape chamfered_bore() {
+  const TopoDS_Shape block = BRepPrimAPI_MakeBox(gp_Pnt(-10, -10, 0), 20, 20, 10).Shape();
+  const TopoDS_Shape bore = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -5), gp_Dir(0, 0, 1)), 2.5, 20).Shape();
+  const TopoDS_Shape chamfer = BRepPrimAPI_MakeCone(gp_Ax2(gp_Pnt(0, 0, 9), gp_Dir(0, 0, 1)), 2.5, 3.5, 1).Shape();
+  return BRepAlgoAPI_Cut(BRepAlgoAPI_Cut(block, bore).Shape(), chamfer).Shape();
+}
+
+TopoDS_Shape pin() { return BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -5), gp_Dir(0, 0, 1)), 2, 20).Shape(); }
+
+}  // namespace
+
+TEST(Continuum, AxialFloorsHoldOffCentre) {
+  // The bore's and chamfer's faces against the pin's and the cone-in-a-cone fit's, moved
+  // along and about a parallel axis by random amounts (off centre, and out of the bore
+  // altogether): every floor is at or below the faces' sampled distance, and the pin's
+  // against the bore is the gap R - r - e while the pin stays inside.
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> off(-6, 6), turn(-M_PI, M_PI), lift(-3, 3);
+  const Model bore = brep::model_from_shape(chamfered_bore());
+  const std::vector<Model> movers = {brep::model_from_shape(pin()), brep::model_from_shape(fits()[3].inner)};
+  int floors = 0, cones = 0, tight = 0;
+  for (int n = 0; n < 60; ++n) {
+    const double th = turn(rng), c = std::cos(th), sn = std::sin(th);
+    const Vec3 t{n < 20 ? 0.02 * off(rng) : off(rng), off(rng) * (n < 20 ? 0.02 : 1), lift(rng)};
+    const compute::Motion m{c, -sn, 0, sn, c, 0, 0, 0, 1, t.x, t.y, t.z};
+    const double e = std::hypot(t.x, t.y);
+    for (const Model& mover : movers)
+      for (const Face& x : bore.faces)
+        for (const Face& y : mover.faces) {
+          const double floor = axial_floor(x, kIdentity, y, m, 30, 10);
+          if (floor <= 0) continue;
+          ++floors;
+          cones += x.analytic.kind == Analytic::Kind::cone || y.analytic.kind == Analytic::Kind::cone;
+          double sampled = INFINITY;
+          std::uniform_real_distribution<double> su(x.surface.u_min(), x.surface.u_max()), sv(x.surface.v_min(), x.surface.v_max());
+          std::uniform_real_distribution<double> tu(y.surface.u_min(), y.surface.u_max()), tv(y.surface.v_min(), y.surface.v_max());
+          for (int k = 0; k < 3000; ++k)
+            sampled = std::min(sampled, norm(evaluate(x.surface, su(rng), sv(rng)) - moved(m, evaluate(y.surface, tu(rng), tv(rng)))));
+          ASSERT_LE(floor, sampled + 1e-12) << element_name(x) << "/" << element_name(y) << " e " << e;
+          if (&mover == &movers[0] && x.analytic.kind == Analytic::Kind::cylinder && y.analytic.kind == Analytic::Kind::cylinder &&
+              e < 0.5) {
+            EXPECT_NEAR(floor, 0.5 - e, 1e-9);
+            ++tight;
+          }
+        }
+  }
+  EXPECT_GE(floors, 60);
+  EXPECT_GE(cones, 20);
+  EXPECT_GE(tight, 15);
+}
+
+TEST(Continuum, PinOffCentreInAChamferedBoreMeetsTheTolerance) {
+  // Off centre by 0.3, the pin's closest points run the bore's whole height along one
+  // line: cell by cell the gap closes only with K. The axial floors settle the bore and
+  // its chamfer at once, within three rounds.
+  const auto hole = body(chamfered_bore()), p = body(pin());
+  set_placement(*p, {1, 0, 0, 0, 1, 0, 0, 0, 1, 0.3, 0, 0});
+  DistanceRequest q;
+  q.max_refinements = 3;
+  const DistanceResult r = distance(*hole, *p, q);
+  EXPECT_TRUE(r.tolerance_reached) << r.stop_reason() << " [" << r.lower << ", " << r.upper << "]";
+  EXPECT_LE(r.lower, 0.2 + 1e-12);
+  EXPECT_NEAR(r.upper, 0.2, r.tolerance + 1e-9);
 }
 
 TEST(Continuum, TriangleFloorsHoldOnSamples) {

@@ -48,11 +48,7 @@ double continuum_floor(const Analytic& a0, const compute::Motion& ma, const Anal
       floor = std::fabs(dot(a.axis, b.origin - a.origin));
       break;
     }
-    case Kind::cylinder: {  // distance to the axis
-      slack = tilt(a.axis, b.axis, s) * reach + to_line(b.origin, a.origin, a.axis);
-      floor = std::fabs(a.radius - b.radius);
-      break;
-    }
+    case Kind::cylinder: return 0.0;  // axial_floor: coaxial or not
     case Kind::sphere:  // distance to the centre: exact for any two spheres
       return std::max(0.0, std::fabs(a.radius - b.radius) - norm(a.origin - b.origin)) * (1 - 1e-12);
     case Kind::torus: {  // distance to the core circle
@@ -71,6 +67,49 @@ double continuum_floor(const Analytic& a0, const compute::Motion& ma, const Anal
   }
   if (!(slack <= hair)) return 0.0;  // not the relation, only near it: nothing is constant
   return std::max(0.0, floor - slack) * (1 - 1e-12);
+}
+
+namespace {
+
+// The range of a cylinder's or cone's face's distance to its own axis: a cylinder's
+// radius; on a cone tan(angle) times the height above the apex, which is linear, so its
+// range over the face's control points (the surface lies in their hull) holds it.
+bool radius_range(const Face& f, double& lo, double& hi) {
+  const Analytic& a = f.analytic;
+  if (a.kind == Kind::cylinder) {
+    lo = hi = a.radius;
+    return true;
+  }
+  if (a.kind != Kind::cone || f.surface.poles.empty()) return false;
+  double h0 = INFINITY, h1 = -INFINITY;
+  for (const Vec4& q : f.surface.poles) {
+    if (!(q.w > 0)) return false;
+    const double h = a.nappe * dot(a.axis, Vec3{q.x / q.w, q.y / q.w, q.z / q.w} - a.origin);
+    h0 = std::min(h0, h);
+    h1 = std::max(h1, h);
+  }
+  lo = std::tan(a.angle) * std::max(0.0, h0);
+  hi = std::tan(a.angle) * std::max(0.0, h1);
+  return std::isfinite(lo) && std::isfinite(hi);
+}
+
+}  // namespace
+
+double axial_floor(const Face& x, const compute::Motion& mx, const Face& y, const compute::Motion& my, double scale,
+                   double magnitude) {
+  double xlo, xhi, ylo, yhi;
+  if (!radius_range(x, xlo, xhi) || !radius_range(y, ylo, yhi)) return 0.0;
+  const Analytic a = placed(x.analytic, mx), b = placed(y.analytic, my);
+  double s;
+  const double reach = scale + magnitude + norm(a.origin) + norm(b.origin);
+  if (!(tilt(a.axis, b.axis, s) * reach <= 1e-9 * scale)) return 0.0;  // not parallel: e varies along them
+  // A point of x lies rho_x from x's axis, which lies e from y's: rho_y over x spans
+  // [the least |e - rho_x|, xhi + e].
+  const double e = to_line(a.origin, b.origin, b.axis);
+  const double lo = e > xhi ? e - xhi : e < xlo ? xlo - e : 0.0, hi = xhi + e;
+  const double gap = std::max(ylo - hi, lo - yhi);
+  const double slack = tilt(a.axis, b.axis, s) * reach + 1e-12 * reach + x.allowance + y.allowance;
+  return std::max(0.0, gap - slack) * (1 - 1e-12);
 }
 
 compute::SurfaceRecord surface_record(const Analytic& a0, const compute::Motion& m) {

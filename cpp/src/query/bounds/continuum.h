@@ -1,12 +1,12 @@
 // Continua of minima certified as a whole: a pin in its hole has a circle (or a
 // band) of closest points, and subdividing the pair cell by cell closes the gap
 // only linearly. For two faces on elementary surfaces related so that a
-// 1-Lipschitz function is constant on each (the distance to the common axis on
-// coaxial cylinders, to the common centre on concentric spheres, to the common
-// core circle on coaxial tori, the height along the common normal on parallel
-// planes, the offset across parallel coaxial cones), any point of one is at
-// least the difference of those constants from any point of the other: a lower
-// bound for every patch pair of the two faces at once.
+// 1-Lipschitz function is constant on each (the distance to the common centre on
+// concentric spheres, to the common core circle on coaxial tori, the height along
+// the common normal on parallel planes, the offset across parallel coaxial cones),
+// any point of one is at least the difference of those constants from any point of
+// the other: a lower bound for every patch pair of the two faces at once. Cylinders
+// and cones on parallel axes: axial_floor, below.
 #pragma once
 
 #include "clearance/model.h"
@@ -21,6 +21,14 @@ namespace clearance {
 // scale), and its effect over the scene is taken off the bound.
 double continuum_floor(const Analytic& a, const compute::Motion& ma, const Analytic& b, const compute::Motion& mb,
                        double scale, double magnitude);
+
+// For faces x and y on cylinders or cones whose axes are parallel, coaxial or e apart
+// (a pin off centre in its bore, and the bore's chamfer): the distance to y's axis is
+// 1-Lipschitz; over y it spans y's radii, over x at most e more or less than x's (a
+// cone's from its face's heights above the apex). The gap between those ranges bounds
+// the pair from below. 0 for other kinds, or axes not parallel.
+double axial_floor(const Face& x, const compute::Motion& mx, const Face& y, const compute::Motion& my, double scale,
+                   double magnitude);
 
 // Surface a placed by m, for the kernels (kernels/shared/patch_bound.h), which compute
 // the point and triangle floors below.

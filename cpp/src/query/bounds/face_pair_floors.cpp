@@ -26,6 +26,7 @@ double FacePairFloors::operator()(int fa, int fb, double needed) {
   const auto &ma = A.body()->placement(), &mb = B.body()->placement();
   bool skipped = false;
   const double f = std::max({continuum_floor(x.analytic, ma, y.analytic, mb, size_, magnitude_),
+                             axial_floor(x, ma, y, mb, size_, magnitude_),
                              region_floor(x, ma, y.analytic, mb, size_, magnitude_, needed, &skipped),
                              region_floor(y, mb, x.analytic, ma, size_, magnitude_, needed, &skipped)}) - margin_;
   cache_[key] = {f, skipped ? needed : -INFINITY};
