@@ -70,6 +70,28 @@ double patch_surface_floor(const Patch& p, const Analytic& s, const compute::Mot
   return compute::patch_surface_floor(one.records.data(), one.ends.data(), one.points.data(), &surface, needed);
 }
 
+namespace {
+
+// The kernels' classify_cell for a quarter, from the trim segments filed near it: that
+// reads every segment of the face, thousands on a face with many holes or a long
+// intersection curve, for each quarter of each split. A segment that meets the
+// rectangle grown by the band lies in the index's cells there; with none, the centre
+// lies farther than the band from every segment, and the even-odd rule decides alike.
+int classify_quarter(const Body& body, int fi, const ParamRect& r) {
+  const compute::FaceTable& f = body.tables().faces[fi];
+  if (!f.has_trims) return CELL_INSIDE;
+  const TrimIndex& trims = body.trims().index[fi];
+  const double band = double(f.trim_band), s0 = r.s0 - band, s1 = r.s1 + band, t0 = r.t0 - band, t1 = r.t1 + band;
+  bool meets = false;
+  trims.each_near(s0, s1, t0, t1, [&](const TrimSegment& g) {
+    meets = meets || compute::segment_meets_rect(g.a.x, g.a.y, g.b.x, g.b.y, s0, s1, t0, t1);
+  });
+  if (meets) return CELL_BOUNDARY;
+  return trims.inside({0.5 * (r.s0 + r.s1), 0.5 * (r.t0 + r.t1)}) ? CELL_INSIDE : CELL_OUTSIDE;
+}
+
+}  // namespace
+
 int split_patch(const Body& body, const Patch& p, Patch out[4]) {
   const ParamRect& r = p.rect;
   const double sm = 0.5 * (r.s0 + r.s1), tm = 0.5 * (r.t0 + r.t1);
@@ -108,7 +130,7 @@ int split_patch(const Body& body, const Patch& p, Patch out[4]) {
       q.frame = p.frame;
       q.inside = p.inside;
       if (!q.inside) {
-        const int cls = compute::classify_cell(f, body.tables().segs.data(), q.rect.s0, q.rect.s1, q.rect.t0, q.rect.t1);
+        const int cls = classify_quarter(body, p.face, q.rect);
         if (cls == CELL_OUTSIDE) continue;
         q.inside = cls == CELL_INSIDE;
         if (!clip_patch(body, q)) continue;  // in the trims' band, yet no point of the face
