@@ -4,7 +4,7 @@
 // paper's surfaces (Table 1, Table 3, the Fig. 16 sweep), real solid pairs in
 // random placements (Table 5) and a moving-part sequence. Writes JSON for
 // bench/report.py, which draws the plots and writes the report.
-// Usage: clearance_query_bench --json OUT.json [--quick] [--only TEXT] [--ours] [--repeats N] [--device-levels]
+// Usage: clearance_query_bench --json OUT.json [--quick] [--only TEXT] [--ours] [--unseen] [--repeats N] [--device-levels]
 //   --only TEXT  the cases whose name contains TEXT; --ours  our methods only (profiling);
 //   --repeats N  warm queries per placement, for every case (profiling: the queries then
 //                outweigh the preparation in perf's samples);
@@ -120,9 +120,9 @@ struct Case {
 // --- ours ---------------------------------------------------------------------
 bool g_device_levels = false;  // --device-levels
 
-MethodRun run_ours(const Case& c, const std::string& device, double rel_tol) {
+MethodRun run_ours(const Case& c, const std::string& device, double rel_tol, const std::string& suffix = "") {
   MethodRun out;
-  out.method = device == "cpu" ? "ours-cpu" : "ours-opencl";
+  out.method = (device == "cpu" ? "ours-cpu" : "ours-opencl") + suffix;
   const double t0 = now();
   PrepareOptions o;
   o.device = device;
@@ -134,10 +134,16 @@ MethodRun run_ours(const Case& c, const std::string& device, double rel_tol) {
   DistanceRequest req;
   req.relative_tolerance = rel_tol;
   if (g_device_levels && device != "cpu") req.device_min_pairs = 0;
+  DistanceResult r;
   for (size_t i = 0; i < c.placements.size(); ++i) {
     Sample s;
     std::vector<double> t;
-    DistanceResult r;
+    // A moving part starts each update from the last one's witnesses, as the live
+    // Clearance object does: Newton there finds a near upper bound before the traversal.
+    if (c.kind == "moving" && i > 0) {
+      req.seed_face_a = r.w1.face, req.seed_st_a = r.w1.st;
+      req.seed_face_b = r.w2.face, req.seed_st_b = r.w2.st;
+    }
     for (int k = 0; k < (i == 0 ? c.repeats + 1 : c.repeats); ++k) {
       const double q0 = now();
       set_placement(*B, motion_of(c.placements[i]));
@@ -302,6 +308,21 @@ std::vector<gp_Trsf> random_placements(const TopoDS_Shape& s, int n, unsigned se
   return out;
 }
 
+// A part moving past its copy: turning 0.6 rad about z while it slides in, from 0.9 to
+// 0.6 of its size away, weaving across.
+std::vector<gp_Trsf> moving_path(const TopoDS_Shape& shape, int n) {
+  const double size = shape_size(shape);
+  std::vector<gp_Trsf> path;
+  for (int i = 0; i < n; ++i) {
+    const double f = i / 199.0;
+    gp_Trsf r, t;
+    r.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 0.6 * f);
+    t.SetTranslation(gp_Vec(size * (0.9 - 0.3 * f), 0.2 * size * std::sin(4 * f), 0.05 * size));
+    path.push_back(t * r);
+  }
+  return path;
+}
+
 std::string json_str(const std::string& s) {
   std::string o = "\"";
   for (char ch : s) o += (ch == '"' || ch == '\\') ? std::string("\\") + ch : std::string(1, ch);
@@ -325,7 +346,7 @@ std::string json_object(const std::map<std::string, double>& m) {
 
 int main(int argc, char** argv) {
   std::string json = "build/bench/results.json";
-  bool quick = false, ours_only = false;
+  bool quick = false, ours_only = false, unseen = false;
   int repeats = 0;  // 0: each case's own
   std::string only;
   for (int i = 1; i < argc; ++i) {
@@ -333,10 +354,11 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--quick")) quick = true;
     else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
     else if (!std::strcmp(argv[i], "--ours")) ours_only = true;
+    else if (!std::strcmp(argv[i], "--unseen")) unseen = true;
     else if (!std::strcmp(argv[i], "--device-levels")) g_device_levels = true;
     else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc && std::atoi(argv[i + 1]) > 0) repeats = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: clearance_query_bench [--json OUT.json] [--quick] [--only TEXT] [--ours] [--repeats N] [--device-levels]\n");
+      std::fprintf(stderr, "usage: clearance_query_bench [--json OUT.json] [--quick] [--only TEXT] [--ours] [--unseen] [--repeats N] [--device-levels]\n");
       return 2;
     }
   }
@@ -380,18 +402,30 @@ int main(int argc, char** argv) {
     fs::path p = shared / "OCCT/CrankArm.brep";
     if (!fs::exists(p)) p = fs::path(CLEARANCE_TEST_DATA) / "bracket.iges";
     const TopoDS_Shape shape = brep::read_shape_file(p.string());
-    const double size = shape_size(shape);
-    std::vector<gp_Trsf> path;
-    for (int i = 0; i < (quick ? 20 : 200); ++i) {
-      const double f = i / 199.0;
-      gp_Trsf r, t;
-      r.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 0.6 * f);
-      t.SetTranslation(gp_Vec(size * (0.9 - 0.3 * f), 0.2 * size * std::sin(4 * f), 0.05 * size));
-      path.push_back(t * r);
-    }
-    cases.push_back({"moving part: " + p.filename().string() + ", 200 placements", "moving", shape, shape, path, 1000, 1});
+    cases.push_back({"moving part: " + p.filename().string() + ", 200 placements", "moving", shape, shape,
+                     moving_path(shape, quick ? 20 : 200), 1000, 1});
   }
 
+  if (unseen) {
+    // Issue 29's set: solids none of the cases above tune for, each against a copy at
+    // three placements of their own, at FCL's accuracy (5e-5) and at 1e-6, against FCL
+    // on the fine tessellation and one-thread BRepExtrema; and two moving parts.
+    cases.clear();
+    const char* files[] = {"gmsh/U_Joint_2.stp", "gmsh/as1-tu-203.stp", "OCCT/Motor-c.brep", "OCCT/hammer.iges",
+                           "ansys-example-data/bracket.iges", "OCCT/bearing.iges", "brlcad-nist/NIST_MBE_PMI_2.stp"};
+    for (const char* file : files) {
+      const fs::path p = shared / file;
+      if (!fs::exists(p)) continue;
+      const TopoDS_Shape shape = brep::read_shape_file(p.string());
+      cases.push_back({std::string(file) + " vs moved copy", "unseen", shape, shape, random_placements(shape, 3, 29), 1, 3});
+    }
+    for (const char* file : {"OCCT/CrankArm.brep", "gmsh/U_Joint_2.stp"}) {
+      const fs::path p = shared / file;
+      if (!fs::exists(p)) continue;
+      const TopoDS_Shape shape = brep::read_shape_file(p.string());
+      cases.push_back({"moving part: " + p.filename().string(), "moving", shape, shape, moving_path(shape, quick ? 20 : 200), 1000, 1});
+    }
+  }
   if (!only.empty())
     cases.erase(std::remove_if(cases.begin(), cases.end(), [&](const Case& c) { return c.name.find(only) == std::string::npos; }),
                 cases.end());
@@ -409,20 +443,27 @@ int main(int argc, char** argv) {
     std::printf("\n== %s: %d vs %d faces, size %.4g, %zu placements\n", c.name.c_str(), fa, fb, size, c.placements.size());
     std::fflush(stdout);
     std::vector<MethodRun> runs;
-    for (const char* d : {"cpu", "opencl"}) {
-      try {
-        runs.push_back(run_ours(c, d, rel_tol));
-      } catch (const std::exception& e) {
-        std::printf("  ours on %s: %s\n", d, e.what());
+    if (unseen) {  // the CPU backend at both tolerances; one-thread BRepExtrema; FCL fine
+      runs.push_back(run_ours(c, "cpu", 5e-5, "-5e-05"));
+      runs.push_back(run_ours(c, "cpu", rel_tol));
+      if (c.kind != "moving" && !ours_only) runs.push_back(run_brep(c, false));
+      if (!ours_only) runs.push_back(run_fcl(c, 1e-4, "fcl-fine"));
+    } else {
+      for (const char* d : {"cpu", "opencl"}) {
+        try {
+          runs.push_back(run_ours(c, d, rel_tol));
+        } catch (const std::exception& e) {
+          std::printf("  ours on %s: %s\n", d, e.what());
+        }
       }
-    }
-    if (c.kind != "moving" && !ours_only) {
-      runs.push_back(run_brep(c, false));
-      runs.push_back(run_brep(c, true));
-    }
-    if (!ours_only) {
-      runs.push_back(run_fcl(c, 1e-3, "fcl-coarse"));
-      runs.push_back(run_fcl(c, 1e-4, "fcl-fine"));
+      if (c.kind != "moving" && !ours_only) {
+        runs.push_back(run_brep(c, false));
+        runs.push_back(run_brep(c, true));
+      }
+      if (!ours_only) {
+        runs.push_back(run_fcl(c, 1e-3, "fcl-coarse"));
+        runs.push_back(run_fcl(c, 1e-4, "fcl-fine"));
+      }
     }
     // Dense sampling at the first placement of each non-moving case: another verified upper bound.
     double dense = NAN;

@@ -327,10 +327,10 @@ def main(results, compute_txt, out_dir):
            "16-180 ms: 300x there would need queries of 0.05-0.6 ms, 2-4x below today's 1-2 ms.", ""]
     if compute:
         md += ["## Compute layer (clearance_bench)", "", "```", compute.strip(), "```", ""]
-    # Runs of their own (bench/classification_bench.py against a baseline build, bench/motion_bench.py,
-    # tools/trixie.sh bench on both targets):
-    # kept as they were written.
-    for name in ("classification.md", "motion.md", "targets.md"):
+    # Runs of their own (clearance_query_bench --unseen with bench/unseen_report.py,
+    # bench/classification_bench.py against a baseline build, bench/motion_bench.py,
+    # tools/trixie.sh bench on both targets): kept as they were written.
+    for name in ("unseen.md", "classification.md", "motion.md", "targets.md"):
         if os.path.exists(os.path.join(out_dir, name)):
             with open(os.path.join(out_dir, name)) as f:
                 md += [f.read().rstrip(), ""]
