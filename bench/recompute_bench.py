@@ -1,9 +1,10 @@
 """A Clearance object in a document, recomputed after each placement change:
 the median milliseconds of doc.recompute() for a CrankArm pair (needs
 ../shared/models), side by side in one run with the prepared-body cache
-finding the moved input again (clearance.shapes.same_local_shape) and with
-OCCT's isEqual (what it used before: FreeCAD makes a new location each time a
-placement is set, so isEqual never matched and every recompute prepared again).
+finding the moved input again (clearance.api._cached) and with the cache
+missing it (as with OCCT's isEqual, which it used before: FreeCAD makes a new
+location each time a placement is set, so isEqual never matched and every
+recompute prepared again).
 
     freecadcmd bench/recompute_bench.py
 """
@@ -40,15 +41,15 @@ def main():
     doc.recompute()
     fp = clearance.make_clearance(a, b)
     found = recomputes(doc, b, fp)
-    original = api.same_local_shape
-    api.same_local_shape = lambda x, y: x.isEqual(y)
+    original = api._cached
+    api._cached = lambda kind, value, key: None
     try:
         missed = recomputes(doc, b, fp)
     finally:
-        api.same_local_shape = original
+        api._cached = original
     again = recomputes(doc, b, fp)
     print(f"doc.recompute() median over 30, CrankArm pair: cache found {found[0]:.1f} ms, "
-          f"cache missed (isEqual) {missed[0]:.1f} ms, found again {again[0]:.1f} ms; "
+          f"cache missed {missed[0]:.1f} ms, found again {again[0]:.1f} ms; "
           f"distances {found[1]:.9g} {missed[1]:.9g} {again[1]:.9g}", flush=True)
 
 

@@ -5,7 +5,7 @@ from typing import NamedTuple
 from .core import DeviceError, InputError, _core
 from .options import PrepareOptions
 from .result import Result
-from .shapes import as_point, motion_placement, placed_input, placement_motion, resolve, same_local_shape, to_source
+from .shapes import as_point, motion_placement, placed_input, placement_motion, resolve, to_source
 
 __all__ = ["Body", "DeviceError", "InputError", "NamedPart", "Result", "Shape", "describe", "devices", "distance",
            "prepare", "prepared", "read", "read_named_parts", "read_parts", "version"]
@@ -14,9 +14,10 @@ Body = _core.Body    # a prepared body: prepare(), prepared(), Shape.prepare()
 Shape = _core.Shape  # an OCCT shape read in, not yet prepared: read(), read_parts()
 common_piece = _core.common_piece  # the common solid of two placed Shapes, meshed: the report's pictures of interferences
 
-# Prepared bodies of recent inputs, oldest first: (shape or path, device, side, body).
-# A shape is found again by identity (the same OCCT shape, location and orientation),
-# so a moved part costs a refit only, not even a serialisation.
+# Prepared bodies of recent inputs, oldest first: (shape or path, the shape's placement
+# matrix, (device, side, budget), body). A shape is found again by identity (the same
+# OCCT shape, orientation and placement: _cached), so a moved part costs a refit only,
+# not even a serialisation.
 _CACHE = []
 _CACHE_SIZE = 32
 
@@ -116,18 +117,40 @@ def prepared(obj, device=None, key=None, memory_budget_mb=None):
         return obj
     kind, value = resolve(obj)
     key = (device, key, memory_budget_mb)
-    for source, k, body in _CACHE:
-        if k == key and (source == value if kind == "file" else not isinstance(source, str)
-                         and same_local_shape(source, value)):
-            return body
+    body = _cached(kind, value, key)
+    if body is not None:
+        return body
     body = _prepare(kind, value, PrepareOptions(device=device, memory_budget_mb=memory_budget_mb))
     if len(_CACHE) >= _CACHE_SIZE:
         _CACHE.pop(0)
     if kind == "shape":  # a handle of its own (same OCCT shape): the caller may move its Part.Shape in place
         import Part
         value = Part.Shape(value)
-    _CACHE.append((value, key, body))
+    _CACHE.append((value, None if kind == "file" else value.Placement.toMatrix(), key, body))
     return body
+
+
+def _cached(kind, value, key):
+    """The cached body of a path, or of a shape: the same OCCT shape (isPartner) in the same
+    orientation and placement. FreeCAD makes a new location each time a placement is set, so
+    OCCT's isEqual fails for shapes placed alike and the placements' numbers tell. They are
+    read once, and only where a cached shape could match: the getter keeps about 80 bytes
+    each time (FreeCAD 0.20 and 1.0), and a part dragged asks on every move."""
+    matrix = None
+    for source, placed_at, k, body in _CACHE:
+        if k != key or (kind == "file") != isinstance(source, str):
+            continue
+        if kind == "file":
+            if source == value:
+                return body
+        elif source.isPartner(value) and source.Orientation == value.Orientation:
+            if source.isSame(value):
+                return body
+            if matrix is None:
+                matrix = value.Placement.toMatrix()
+            if matrix == placed_at:
+                return body
+    return None
 
 
 def _local(obj, placement):

@@ -195,7 +195,7 @@ def _merged_compound(target):
     return target.TypeId == "Part::Feature" and len(target.Shape.Solids) > 1
 
 
-def _split(shape):
+def split_placement(shape):
     """(local shape, placement) of a global shape: the placement taken off."""
     import FreeCAD
     placement = shape.Placement
@@ -252,11 +252,11 @@ class _Walk:
             return
         if _merged_compound(target):
             for i, solid in enumerate(whole.Solids):
-                local, placement = _split(solid)
+                local, placement = split_placement(solid)
                 self.parts.append(DocumentPart("/".join(path + [f"Solid{i + 1}"]), top, subname, target, i, local,
                                                placement, chain))
             return
-        local, placement = _split(whole)
+        local, placement = split_placement(whole)
         self.parts.append(DocumentPart("/".join(path), top, subname, target, None, local, placement, chain))
 
 

@@ -10,7 +10,7 @@ import os
 from typing import NamedTuple, Optional
 
 from .core import InputError
-from .document import placed
+from .document import placed, split_placement
 
 
 class PlacedInput(NamedTuple):
@@ -99,14 +99,6 @@ def motion_placement(m):
     return FreeCAD.Placement(FreeCAD.Matrix(*m[0:3], m[9], *m[3:6], m[10], *m[6:9], m[11], 0, 0, 0, 1))
 
 
-def same_local_shape(a, b):
-    """Whether two Part.Shapes are one OCCT shape at one placement. FreeCAD makes a
-    new location each time a placement is set, so OCCT's isEqual fails for shapes
-    placed alike; their underlying shape (isPartner), orientation and placement's
-    numbers tell."""
-    return a.isPartner(b) and a.Orientation == b.Orientation and a.Placement.toMatrix() == b.Placement.toMatrix()
-
-
 def placed_input(obj, subs=()):
     """What a document object (or its sub-elements, e.g. ['Face3']) measures, as a
     PlacedInput: a local shape and its global placement, or the point of a single
@@ -129,8 +121,5 @@ def placed_input(obj, subs=()):
         if s.isNull():
             raise InputError(f"clearance: '{label}' has no shape{' ' + name if name else ''}")
     if len(parts) == 1:
-        shape = parts[0]
-        placement = shape.Placement
-        shape.Placement = FreeCAD.Placement()
-        return PlacedInput(shape, placement)
+        return PlacedInput(*split_placement(parts[0]))
     return PlacedInput(Part.Compound(parts), FreeCAD.Placement())

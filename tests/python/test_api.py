@@ -146,6 +146,15 @@ class TypedCoreTest(unittest.TestCase):
         self.assertIs(clearance.prepared(box, device="cpu"), first)           # the same shape: prepared once
         self.assertIsNot(clearance.prepared(box, device="cpu", key="other"), first)
         self.assertIs(clearance.prepared(first), first)
+        self.assertIs(clearance.prepared(Part.Shape(box), device="cpu"), first)  # another handle, one location
+        moved = Part.Shape(box)
+        moved.Placement = FreeCAD.Placement(FreeCAD.Vector(5, 0, 0), FreeCAD.Rotation())
+        elsewhere = clearance.prepared(moved, device="cpu")
+        self.assertIsNot(elsewhere, first)                                      # another placement: its own
+        alike = Part.Shape(box)
+        alike.Placement = FreeCAD.Placement(FreeCAD.Vector(5, 0, 0), FreeCAD.Rotation())  # a new location, alike
+        self.assertIs(clearance.prepared(alike, device="cpu"), elsewhere)
+        self.assertIsNot(clearance.prepared(box.reversed(), device="cpu"), first)  # the other orientation
 
 
 class PrepareTest(unittest.TestCase):
