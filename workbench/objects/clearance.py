@@ -229,11 +229,18 @@ class ClearancePair(Proxy):
             from .. import api  # the compiled library: only when a pair is measured
             a, pa = self._side(fp.Object1, fp.QueryPoint)
             b, pb = self._side(fp.Object2)
+            # A part dragged or driven by a joint moves a little between recomputes: the
+            # query starts from the last one's witnesses when the inputs are the same.
+            inputs = tuple((o.Document.Name, o.Name, tuple(subs)) if o else None
+                           for o, subs in (_link(fp.Object1), _link(fp.Object2)))
+            last = getattr(self, "_last", None)
             r = api.distance(a, b, tolerance=fp.Tolerance.Value if fp.Tolerance.Value > 0 else None,
                              relative_tolerance=settings.relative_tolerance(), placement1=pa, placement2=pb,
                              device=settings.device(), time_limit=fp.TimeLimit if fp.TimeLimit > 0 else None,
                              memory_budget_mb=settings.memory_budget_mb() or None,
-                             depth=getattr(fp, "MeasureDepth", False))
+                             depth=getattr(fp, "MeasureDepth", False),
+                             start=last[1] if last and last[0] == inputs else None)
+            self._last = (inputs, r)
         except Exception as exc:
             self.fail(fp, exc)
             raise RuntimeError(f"{fp.Label}: {exc}") from exc
