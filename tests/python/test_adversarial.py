@@ -274,12 +274,12 @@ class ScaleTest(AdversarialTest):
                 self.check(shapes[2], shapes[3])
 
     def test_holed_bspline_large_and_far(self):
-        """Issue 30: a B-spline face with a hole, 3000 long or 1e4 from the origin, against
+        """Issue 30: a B-spline face with a hole, 3000 long or 1e4 or 1e6 from the origin, against
         spheres over it: the face classifier's tolerance was a length taken as one of (u, v),
         so a witness inside the hole passed as on the face and the upper bound fell below
         the true distance. The witnesses must lie on the trimmed face."""
         rng = random.Random(1)
-        for scale, offset in ((1e3, V(0, 0, 0)), (1.0, V(1e4, 1e4, 0))):
+        for scale, offset in ((1e3, V(0, 0, 0)), (1.0, V(1e4, 1e4, 0)), (1.0, V(1e6, -1e6, 3e5))):
             face = self.pair()[2].transformGeometry(scale_matrix(scale))
             face = face.cut(Part.makeCylinder(0.5 * scale, 4 * scale, V(1.5 * scale, 1.5 * scale, -2 * scale))).Faces[0]
             face.translate(offset)
@@ -287,7 +287,21 @@ class ScaleTest(AdversarialTest):
                 centre = offset + V(scale * (1.5 + rng.uniform(-0.4, 0.4)), scale * (1.5 + rng.uniform(-0.4, 0.4)),
                                     scale * rng.uniform(0.3, 2))
                 with self.subTest(scale=scale, offset=offset, k=k):
-                    self.check(face, Part.makeSphere(0.1 * scale, centre))
+                    r, _, _ = self.check(face, Part.makeSphere(0.1 * scale, centre))
+                    # Within the tolerance, or a hair over where a witness moved onto its face.
+                    self.assertLessEqual(r.upper - r.lower, 2 * r.tolerance, r)
+
+    def test_exact_conversion_far_from_the_origin(self):
+        """A small sphere 1e6 from the origin converts as exactly as at it (a rational
+        biquadratic): its evaluation rounds by about 1e-10 there, which once made the
+        exact conversion count as inexact and the sphere an approximation of degree 9
+        with a thousand poles, K of 1e5 and a useless interval."""
+        near = clearance.describe(Part.makeSphere(0.1, V(1, 1, 1)))["faces"][0]
+        for offset in (V(3e5, -3e5, 1e5), V(1e6, -1e6, 3e5)):
+            far = clearance.describe(Part.makeSphere(0.1, offset))["faces"][0]
+            with self.subTest(offset=offset):
+                self.assertEqual((far["degree"], far["poles"], far["rational"]), (near["degree"], near["poles"], True))
+                self.assertLess(far["conversion_deviation"], 1e-14 * offset.Length * 10)
 
     def test_tiny_and_huge(self):
         for scale in (1e-3, 1e4):

@@ -16,6 +16,7 @@
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -86,7 +87,7 @@ Analytic analytic_of(const TopoDS_Face& f) {
 }
 
 Face convert_face(const TopoDS_Face& f, int id, const TopTools_IndexedMapOfShape& edges,
-                  const TopTools_IndexedMapOfShape& vertices, double size) {
+                  const TopTools_IndexedMapOfShape& vertices, double size, double map_tolerance) {
   const Handle(Geom_Surface) surface = BRep_Tool::Surface(f);
   if (surface.IsNull()) throw InputError("face has no surface");
   Face face;
@@ -95,7 +96,7 @@ Face convert_face(const TopoDS_Face& f, int id, const TopTools_IndexedMapOfShape
   face.reversed = f.Orientation() == TopAbs_REVERSED;
   double u0, u1, v0, v1;
   BRepTools::UVBounds(f, u0, u1, v0, v1);
-  ConvertedSurface c = surface_to_nurbs(surface, u0, u1, v0, v1, kMapTolerance * size);
+  ConvertedSurface c = surface_to_nurbs(surface, u0, u1, v0, v1, map_tolerance);
   face.surface = std::move(c.nurbs);
   face.param_map = std::move(c.map);
   face.conversion_deviation = c.deviation;
@@ -141,6 +142,13 @@ Model convert_shape(const TopoDS_Shape& shape) {
   model.size = box.IsVoid() ? 0.0 : std::sqrt(box.SquareExtent());
   if (!std::isfinite(model.size)) throw InputError("the shape's bounding box is not finite (NaN or infinite coordinates)");
   const double scale = model.size > 0 ? model.size : 1.0;
+  double magnitude = 0;
+  if (!box.IsVoid()) {
+    double x0, y0, z0, x1, y1, z1;
+    box.Get(x0, y0, z0, x1, y1, z1);
+    magnitude = std::max({std::fabs(x0), std::fabs(y0), std::fabs(z0), std::fabs(x1), std::fabs(y1), std::fabs(z1)});
+  }
+  const double map_tolerance = kMapTolerance * scale + kMapRounding * magnitude;
 
   // Converts one element; one that fails is reported with its box and left out.
   auto add = [&](const std::string& name, const TopoDS_Shape& element, auto&& convert) {
@@ -157,10 +165,11 @@ Model convert_shape(const TopoDS_Shape& shape) {
     model.failed.push_back(issue);
   };
   for (int i = 1; i <= faces.Extent(); ++i)
-    add("Face" + std::to_string(i), faces(i), [&] { return convert_face(TopoDS::Face(faces(i)), i, edges, vertices, scale); });
+    add("Face" + std::to_string(i), faces(i),
+        [&] { return convert_face(TopoDS::Face(faces(i)), i, edges, vertices, scale, map_tolerance); });
   for (int i : free_edges)
     add("Edge" + std::to_string(i), edges(i), [&] {
-      Face f = free_edge_face(TopoDS::Edge(edges(i)), i, vertices, kMapTolerance * scale);
+      Face f = free_edge_face(TopoDS::Edge(edges(i)), i, vertices, map_tolerance);
       refuse_loose(f, scale);
       return f;
     });

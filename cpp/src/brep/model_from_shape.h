@@ -10,6 +10,10 @@ namespace clearance::brep {
 // kMapTolerance; trim polylines follow the pcurves to kTrimTolerance of the
 // face's (s, t) domain diagonal.
 constexpr double kMapTolerance = 1e-10;
+// Plus this, times the model's largest coordinate: evaluating a surface 1e6 from the
+// origin rounds by about 1e-10, which no map can beat (a small sphere there would
+// otherwise count as inexact and be approximated, degree 9, a thousand poles).
+constexpr double kMapRounding = 1e-14;
 constexpr double kTrimTolerance = 1e-6;
 // An approximated face (no exact NURBS form) whose allowance exceeds this, times
 // the model size, is refused and left out (its box bounds it): such a face is
