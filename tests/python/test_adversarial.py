@@ -4,9 +4,11 @@ are badly scaled and coordinates are large. Each case is checked against two
 oracles, OCCT's distToShape and dense samples of both shapes (points of the
 faces and edges, so their closest pair is at or above the true minimum): the lower bound is at or below both, and each witness lies on the
 element it names. The time limit only keeps the suite short: an interval that
-stops early must hold as well as one that meets the tolerance."""
+stops early must hold as well as one that meets the tolerance. One case reads
+AS1 from ../shared/models and skips without it."""
 
 import math
+import os
 import random
 import unittest
 
@@ -19,6 +21,8 @@ import clearance
 
 V = FreeCAD.Vector
 TIME_LIMIT = 20.0
+AS1 = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared", "models", "gmsh",
+                   "as1-tu-203.stp")
 
 
 def samples(shape, n=32):
@@ -237,6 +241,21 @@ class TrimsTest(AdversarialTest):
         shape = plate.fuse(sliver)
         r, _, _ = self.check(V(20.3, 0, 0.1), shape)
         self.assertLess(r.lower, math.hypot(0.3, 0.1) + 1e-9)
+
+    @unittest.skipUnless(os.path.isfile(AS1), "needs ../shared/models (AS1)")
+    def test_holed_plates_apart(self):
+        """Issue 30: AS1's l-bracket lifted 7 above its plate. Both have holes (walls as
+        B-splines: no elementary surface to bound them whole) whose rims face each other
+        7 apart all round, and cell by cell the gap closed only linearly: it stopped at
+        the pair cap with [6.99963, 7]. The faces' control nets' boxes bound every such
+        face pair at once."""
+        solids = Part.read(AS1).Solids
+        plate, bracket = solids[10], solids[9].copy()
+        bracket.translate(V(0, 0, 7))
+        r, oracle, _ = self.check(bracket, plate)
+        self.assertEqual(r.stop_reason, "tolerance met", r)
+        self.assertAlmostEqual(r.upper, 7.0, delta=r.tolerance)
+        self.assertLessEqual(r.lower, oracle)
 
     def test_periodic_seams(self):
         cyl = Part.makeCylinder(2, 5)  # the seam lies at u = 0, along +x

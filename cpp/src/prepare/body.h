@@ -3,6 +3,8 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <vector>
 
 #include "clearance/body.h"
 #include "compute/backend.h"
@@ -65,6 +67,15 @@ struct BodyTrims {
   std::vector<std::array<double, 4>> domains;
 };
 
+// A face's control points' box in the body frame, in double: its surface lies in
+// their hull (positive weights: prepare() checks them), trims or none. Empty for a
+// face with a coordinate that is not finite (query/bounds/continuum.h, net_floor).
+struct NetBox {
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  bool empty() const { return !(lo[0] <= hi[0]); }
+};
+NetBox net_box(const Face& f);
+
 // A prepared body: its model, the backend holding it, the layout tables, and the parts
 // above, at a placement. The queries and the OCCT side read it (const Body&); the
 // preparation in prepare/ alone writes it, through parts().
@@ -79,6 +90,7 @@ class Body {
     BodyHierarchy hierarchy;
     VoxelIndex voxels;
     BodyTrims trims;
+    std::vector<NetBox> nets;  // per face
     compute::Motion placement{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
     // The largest Face::allowance (approximated surfaces): a query's bounds are those of
     // the model, and the shape lies within this of it.
@@ -95,6 +107,7 @@ class Body {
   const BodyHierarchy& hierarchy() const { return p_.hierarchy; }
   const VoxelIndex& voxels() const { return p_.voxels; }
   const BodyTrims& trims() const { return p_.trims; }
+  const std::vector<NetBox>& nets() const { return p_.nets; }
   const compute::Motion& placement() const { return p_.placement; }
   double allowance() const { return p_.allowance; }
   const compute::Resident& resident() const { return *p_.resident; }

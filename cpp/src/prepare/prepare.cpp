@@ -17,6 +17,19 @@
 
 namespace clearance {
 
+NetBox net_box(const Face& f) {
+  NetBox box;
+  for (const Vec4& q : f.surface.poles) {
+    const double x[3] = {q.x / q.w, q.y / q.w, q.z / q.w};
+    for (int k = 0; k < 3; ++k) {
+      if (!std::isfinite(x[k])) return {};
+      box.lo[k] = std::min(box.lo[k], x[k]);
+      box.hi[k] = std::max(box.hi[k], x[k]);
+    }
+  }
+  return box;
+}
+
 namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -232,6 +245,7 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
     b.trims.index.emplace_back(trim_segments(f));
     std::array<double, 4>& d = b.trims.domains.emplace_back();
     face_domain(f, d[0], d[1], d[2], d[3]);
+    b.nets.push_back(net_box(f));
   }
   b.summary.deviation_target = target;
   times.plan = seconds_since(t0);

@@ -112,6 +112,35 @@ double axial_floor(const Face& x, const compute::Motion& mx, const Face& y, cons
   return std::max(0.0, gap - slack) * (1 - 1e-12);
 }
 
+NetBox placed_net(const NetBox& local, const compute::Motion& m) {
+  if (local.empty()) return {};
+  NetBox box;
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 p = place(m, {c & 1 ? local.hi[0] : local.lo[0], c & 2 ? local.hi[1] : local.lo[1],
+                             c & 4 ? local.hi[2] : local.lo[2]});
+    const double x[3] = {p.x, p.y, p.z};
+    for (int k = 0; k < 3; ++k) {
+      box.lo[k] = std::min(box.lo[k], x[k]);
+      box.hi[k] = std::max(box.hi[k], x[k]);
+    }
+  }
+  return box;
+}
+
+double net_floor(const Face& x, const NetBox& net_x, const Face& y, const NetBox& net_y) {
+  if (net_x.empty() || net_y.empty()) return 0.0;
+  double g2 = 0, reach = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double g = std::max({0.0, net_x.lo[k] - net_y.hi[k], net_y.lo[k] - net_x.hi[k]});
+    g2 += g * g;
+    reach = std::max({reach, std::fabs(net_x.lo[k]), std::fabs(net_x.hi[k]), std::fabs(net_y.lo[k]), std::fabs(net_y.hi[k])});
+  }
+  // Less the approximations' allowances and what an exact conversion measured off;
+  // the poles' placing rounds by a hair of the coordinates.
+  const double off = x.allowance + y.allowance + x.conversion_deviation + y.conversion_deviation;
+  return std::max(0.0, std::sqrt(g2) - off - 1e-12 * reach) * (1 - 1e-12);
+}
+
 compute::SurfaceRecord surface_record(const Analytic& a0, const compute::Motion& m) {
   static_assert(int(Kind::none) == SURFACE_NONE && int(Kind::plane) == SURFACE_PLANE &&
                     int(Kind::cylinder) == SURFACE_CYLINDER && int(Kind::sphere) == SURFACE_SPHERE &&

@@ -9,7 +9,10 @@
 // and cones on parallel axes: axial_floor, below.
 #pragma once
 
+#include <cmath>
+
 #include "clearance/model.h"
+#include "prepare/body.h"
 #include "compute/body_tables.h"
 #include "compute/kernel_types.h"
 
@@ -29,6 +32,16 @@ double continuum_floor(const Analytic& a, const compute::Motion& ma, const Analy
 // the pair from below. 0 for other kinds, or axes not parallel.
 double axial_floor(const Face& x, const compute::Motion& mx, const Face& y, const compute::Motion& my, double scale,
                    double magnitude);
+
+// A face's net box (prepare/body.h) placed by m: the box of its eight corners moved
+// (under a rotation a box of the box, looser, still holding the surface).
+NetBox placed_net(const NetBox& local, const compute::Motion& m);
+
+// Any two faces by their placed nets' boxes (placed_net), less their approximations'
+// allowances and conversions' deviations: the gap a hole's wall keeps from a plate
+// beneath it (AS1's l-bracket lifted 7 above its plate), which cell by cell closes
+// only linearly along the rims of both.
+double net_floor(const Face& x, const NetBox& net_x, const Face& y, const NetBox& net_y);
 
 // Surface a placed by m, for the kernels (kernels/shared/patch_bound.h), which compute
 // the point and triangle floors below.

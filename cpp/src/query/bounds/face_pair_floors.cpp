@@ -7,7 +7,32 @@
 namespace clearance {
 
 FacePairFloors::FacePairFloors(const Side& a, const Side& b, double size, double magnitude, double margin)
-    : A(a), B(b), size_(size), magnitude_(magnitude), margin_(margin), any_(a.has_analytic() && b.has_analytic()) {}
+    : A(a),
+      B(b),
+      size_(size),
+      magnitude_(magnitude),
+      margin_(margin),
+      surfaces_(a.has_analytic() && b.has_analytic()),
+      any_(surfaces_ || (a.body() && b.body())) {}
+
+bool FacePairFloors::elementary(int fa, int fb) const {
+  if (fa < 0 || fb < 0) return true;  // a point's floor: its distance to the face's surface
+  const auto it = cache_.find(face_pair_key(B, fa, fb));
+  return it != cache_.end() && it->second.elementary;
+}
+
+const NetBox& FacePairFloors::net(const Side& s, std::vector<NetBox>& boxes, std::vector<char>& made, int f) {
+  if (made.empty()) {
+    boxes.resize(s.body()->model().faces.size());
+    made.assign(boxes.size(), 0);
+  }
+  if (!made[f]) {
+    const std::vector<NetBox>& local = s.body()->nets();
+    boxes[f] = size_t(f) < local.size() ? placed_net(local[f], s.body()->placement()) : NetBox{};
+    made[f] = 1;
+  }
+  return boxes[f];
+}
 
 double FacePairFloors::operator()(int fa, int fb, double needed) {
   if (fa < 0 && fb < 0) return 0.0;
@@ -19,17 +44,25 @@ double FacePairFloors::operator()(int fa, int fb, double needed) {
     point.rep(0, p, face, st);  // the point's one node holds the point
     return point_floor(s.body()->model().faces[fa < 0 ? fb : fa].analytic, s.body()->placement(), p) - margin_;
   }
+  if (fa == last_a_ && fb == last_b_ && needed >= last_.skipped_at) return last_.value;
   const long key = face_pair_key(B, fa, fb);
   auto it = cache_.find(key);
-  if (it != cache_.end() && needed >= it->second.skipped_at) return it->second.value;
+  if (it != cache_.end() && needed >= it->second.skipped_at) {
+    last_a_ = fa, last_b_ = fb, last_ = it->second;
+    return it->second.value;
+  }
   const Face &x = A.body()->model().faces[fa], &y = B.body()->model().faces[fb];
   const auto &ma = A.body()->placement(), &mb = B.body()->placement();
   bool skipped = false;
-  const double f = std::max({continuum_floor(x.analytic, ma, y.analytic, mb, size_, magnitude_),
-                             axial_floor(x, ma, y, mb, size_, magnitude_),
-                             region_floor(x, ma, y.analytic, mb, size_, magnitude_, needed, &skipped),
-                             region_floor(y, mb, x.analytic, ma, size_, magnitude_, needed, &skipped)}) - margin_;
-  cache_[key] = {f, skipped ? needed : -INFINITY};
+  const double elementary = surfaces_ ? std::max({continuum_floor(x.analytic, ma, y.analytic, mb, size_, magnitude_),
+                                                   axial_floor(x, ma, y, mb, size_, magnitude_),
+                                                   region_floor(x, ma, y.analytic, mb, size_, magnitude_, needed, &skipped),
+                                                   region_floor(y, mb, x.analytic, ma, size_, magnitude_, needed, &skipped)})
+                                       : 0.0;
+  const double nets = net_floor(x, net(A, nets_a_, made_a_, fa), y, net(B, nets_b_, made_b_, fb));
+  const double f = std::max(elementary, nets) - margin_;
+  last_a_ = fa, last_b_ = fb, last_ = cache_[key] = {f, skipped ? needed : -INFINITY, elementary > nets};
+  top_ = std::max(top_, f);
   return f;
 }
 

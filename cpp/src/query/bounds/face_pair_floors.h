@@ -5,7 +5,9 @@
 #pragma once
 
 #include <unordered_map>
+#include <vector>
 
+#include "query/bounds/continuum.h"
 #include "query/side.h"
 
 namespace clearance {
@@ -18,21 +20,39 @@ class FacePairFloors {
  public:
   // size, magnitude: the scene's (continuum_floor); margin: the rounding taken off.
   FacePairFloors(const Side& a, const Side& b, double size, double magnitude, double margin);
-  // Both sides have elementary faces: without them every floor is 0.
+  // Some floor can be positive: both sides have elementary faces (continua, region
+  // floors), or both are bodies (their faces' control nets' boxes, net_floor).
   bool any() const { return any_; }
+  // Both sides have elementary faces: the kernels' patch floors against them count.
+  bool surfaces() const { return surfaces_; }
   // The floor of face pair (fa, fb). A floor is only worth its scan over the trims
   // where it could settle or prune a pair, above `needed`; one skipped below that
   // (region_floor) is made again once `needed` drops beneath the level it was skipped at.
   double operator()(int fa, int fb, double needed);
+  // Whether that floor (asked for before) came from the faces' elementary surfaces:
+  // a continuum, whose witnesses lie across from each other (continuum_witness).
+  bool elementary(int fa, int fb) const;
+  // The largest floor made so far.
+  double top() const { return top_; }
 
  private:
   struct Floor {
     double value, skipped_at;  // skipped_at: -infinity once the floor is the whole one
+    bool elementary;           // the surfaces' relation gave it, not the control nets' boxes
   };
+  // The box of face f's control points on side s, placed (net_box), made once.
+  const NetBox& net(const Side& s, std::vector<NetBox>& boxes, std::vector<char>& made, int f);
+
   const Side &A, &B;
   double size_, magnitude_, margin_;
-  bool any_;
+  bool surfaces_, any_;
   std::unordered_map<long, Floor> cache_;
+  // The last pair asked for: a traversal level asks for one face pair many times running.
+  int last_a_ = -1, last_b_ = -1;
+  Floor last_{0, INFINITY, false};
+  double top_ = 0;
+  std::vector<NetBox> nets_a_, nets_b_;
+  std::vector<char> made_a_, made_b_;
 };
 
 }  // namespace clearance

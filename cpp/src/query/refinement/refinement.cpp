@@ -76,7 +76,7 @@ Refinement::Refinement(Query& q, const std::vector<int>& leaf_pairs) : q_(q) {
     if (patch_b[ib[i]] < 0) { patch_b[ib[i]] = int(used_b.size()); used_b.push_back(nb[ib[i]]); }
     pairs_.push_back({patch_a[ia[i]], patch_b[ib[i]], 0});
   }
-  if (q.floors.any()) {  // the bound reads them only then
+  if (q.floors.surfaces()) {  // the bound reads them only then
     sa_.surfaces = surface_records(q.ctx.A.body());
     sb_.surfaces = surface_records(q.ctx.B.body());
   }
@@ -130,7 +130,7 @@ size_t Refinement::bound_on_backend(const std::vector<int>& pairs, const std::ve
   args.margin = q_.ctx.margin;
   args.cutoff = q_.cutoff();
   args.settles = args.cutoff - q_.ctx.target;
-  args.surfaces = q_.floors.any();
+  args.surfaces = q_.floors.surfaces();
   // A device takes the batch whole: a launch costs more than a look at the clock saves.
   if (!host || n <= kSlicePairs) {
     if (q_.ctx.out_of_time()) return 0;

@@ -64,13 +64,23 @@ class HierarchyTraversal final : public PairTraversal {
   void prune(const std::vector<int>& pairs, const std::vector<MinMax>& mm, std::vector<int>& kept) override {
     tables_.below_cutoff(pairs, mm, kept);
     if (!q_.floors.any()) return;
-    // Pairs whose faces' continuum settles them (within the target of `upper`) leave.
+    // Without elementary faces a face pair's floor is its nets' gap, which settles a pair
+    // once `upper` comes within the target of it. A level's face pairs are among the
+    // first level's, whose floors the first pass made: none settles while the largest
+    // lies below that, and a level whose `upper` is the last one's settles none the last
+    // one kept.
     const double target = q_.ctx.target;
+    if (!q_.floors.surfaces() && !std::isnan(nets_checked_at_) &&
+        (q_.best.d() == nets_checked_at_ || !(q_.floors.top() > q_.best.d() - target)))
+      return;
+    nets_checked_at_ = q_.best.d();
+    // Pairs whose faces' continuum settles them (within the target of `upper`) leave.
     size_t n = 0;
     for (size_t i = 0; i < kept.size(); i += 2) {
       const int fa = q_.ctx.A.face_of_node(kept[i]), fb = q_.ctx.B.face_of_node(kept[i + 1]);
       const double f = q_.floors(fa, fb, q_.floor_needed());
-      if (f > 0 && !(f > q_.best.d() - target) && fa >= 0 && fb >= 0 && witness_tries_[pair_key(fa, fb)]++ < kContinuumWitnessTries)
+      if (f > 0 && !(f > q_.best.d() - target) && fa >= 0 && fb >= 0 && q_.floors.elementary(fa, fb) &&
+          witness_tries_[pair_key(fa, fb)]++ < kContinuumWitnessTries)
         q_.best.continuum_witness(kept[i], kept[i + 1]);
       if (f > q_.best.d() - target) {
         out_.settled = std::min(out_.settled, f);
@@ -108,6 +118,7 @@ class HierarchyTraversal final : public PairTraversal {
   LevelTables tables_;
   double polished_best_ = INFINITY;  // best.d() after the last witness search
   std::unordered_map<long, int> witness_tries_;
+  double nets_checked_at_ = NAN;  // `upper` when the floors last looked at every pair kept
 };
 
 // The root pairs (DistanceRequest::broadphase_face_pairs, voxel_face_pairs): every face
