@@ -163,6 +163,36 @@ TEST(Continuum, AxialFloorsHoldOffCentre) {
   EXPECT_GE(tight, 15);
 }
 
+TEST(Continuum, NetFloorsHoldOnSamples) {
+  // Every face pair of the fits and of the chamfered bore against the pin, one side moved
+  // by random motions (rotations too, where the placed box of the box is looser): the
+  // gap of their control nets' boxes is at or below the faces' sampled distance, and
+  // positive for pairs well apart.
+  std::mt19937 rng(5);
+  std::vector<std::pair<Model, Model>> pairs;
+  for (const Fit& f : fits()) pairs.push_back({brep::model_from_shape(f.outer), brep::model_from_shape(f.inner)});
+  pairs.push_back({brep::model_from_shape(chamfered_bore()), brep::model_from_shape(pin())});
+  int positive = 0, checked = 0;
+  for (const auto& [ma, mb] : pairs)
+    for (int n = 0; n < 6; ++n) {
+      const compute::Motion m = random_motion(rng, 12);
+      for (const Face& x : ma.faces)
+        for (const Face& y : mb.faces) {
+          const double floor = net_floor(x, placed_net(net_box(x), kIdentity), y, placed_net(net_box(y), m));
+          double sampled = INFINITY;
+          std::uniform_real_distribution<double> su(x.surface.u_min(), x.surface.u_max()), sv(x.surface.v_min(), x.surface.v_max());
+          std::uniform_real_distribution<double> tu(y.surface.u_min(), y.surface.u_max()), tv(y.surface.v_min(), y.surface.v_max());
+          for (int k = 0; k < 400; ++k)
+            sampled = std::min(sampled, norm(evaluate(x.surface, su(rng), sv(rng)) - moved(m, evaluate(y.surface, tu(rng), tv(rng)))));
+          ASSERT_LE(floor, sampled + 1e-12) << element_name(x) << "/" << element_name(y);
+          positive += floor > 0;
+          ++checked;
+        }
+    }
+  EXPECT_GT(checked, 200);
+  EXPECT_GT(positive, checked / 10);
+}
+
 TEST(Continuum, PinOffCentreInAChamferedBoreMeetsTheTolerance) {
   // Off centre by 0.3, the pin's closest points run the bore's whole height along one
   // line: cell by cell the gap closes only with K. The axial floors settle the bore and
