@@ -97,7 +97,12 @@ class ViewProviderClearance(PanelViewProvider):
         found = [e for e in (_element(fp.Object1, fp.Element1), _element(fp.Object2, fp.Element2)) if e is not None]
         faces = [e for e in found if e.ShapeType == "Face"]
         for edge in (e for e in found if e.ShapeType == "Edge"):  # an edge witness: the edge, drawn thick
-            points = edge.discretize(64)
+            try:
+                points = edge.discretize(64)
+            except Exception:  # noqa: BLE001 - a degenerated edge (a sphere's pole) OCCT cannot sample: not drawn
+                continue
+            if len(points) < 2:
+                continue
             sep = coin.SoSeparator()
             style = coin.SoDrawStyle()
             style.lineWidth = 6
