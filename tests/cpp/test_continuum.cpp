@@ -331,7 +331,9 @@ TEST(Continuum, RegionFloorsHoldOnTheTrimmedRegion) {
       sampled = std::min(sampled, d);
     }
     EXPECT_LE(floor, sampled + 1e-12) << "case " << n;
-    if (c.expect >= 0) EXPECT_NEAR(floor, c.expect, 1e-9) << "case " << n;
+    if (c.expect >= 0) {
+      EXPECT_NEAR(floor, c.expect, 1e-9) << "case " << n;
+    }
     // Needed below the floor: the whole floor. Needed at the sampled distance or above:
     // no floor can exceed it, and the scan is skipped.
     bool skipped = false;

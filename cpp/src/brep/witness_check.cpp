@@ -3,7 +3,6 @@
 #include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepClass_FaceClassifier.hxx>
 #include <BRepExtrema_DistShapeShape.hxx>
-#include <BRepTools.hxx>
 #include <BRep_Tool.hxx>
 #include <GeomAPI_ProjectPointOnCurve.hxx>
 #include <Geom_Curve.hxx>
@@ -86,14 +85,8 @@ double settle(const PreparedShape& s, Witness& w) {
     // parameter box. (A length there let a witness 7.7e-4 inside the hole of a face
     // 3000 long per unit of u pass as on the face, and the upper bound fall below the
     // true distance.)
-    double u0, u1, v0, v1;
-    if (f.id >= 1 && f.id <= static_cast<int>(s.uv_bounds.size())) {
-      const std::array<double, 4>& b = s.uv_bounds[f.id - 1];
-      u0 = b[0], u1 = b[1], v0 = b[2], v1 = b[3];
-    } else {
-      BRepTools::UVBounds(face, u0, u1, v0, v1);
-    }
-    const double tol = 1e-12 * std::max(std::hypot(u1 - u0, v1 - v0), 1e-300);
+    const std::array<double, 4>& b = s.uv_bounds[f.id - 1];  // faces(f.id)'s, made with s
+    const double tol = 1e-12 * std::max(std::hypot(b[1] - b[0], b[3] - b[2]), 1e-300);
     BRepClass_FaceClassifier in(face, gp_Pnt2d(w.uv.x, w.uv.y), tol);
     if (in.State() == TopAbs_IN || in.State() == TopAbs_ON) {
       q = surface->Value(w.uv.x, w.uv.y);

@@ -9,12 +9,10 @@
 // and cones on parallel axes: axial_floor, below.
 #pragma once
 
-#include <cmath>
-
 #include "clearance/model.h"
-#include "prepare/body.h"
 #include "compute/body_tables.h"
 #include "compute/kernel_types.h"
+#include "prepare/body.h"
 
 namespace clearance {
 

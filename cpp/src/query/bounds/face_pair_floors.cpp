@@ -17,21 +17,16 @@ FacePairFloors::FacePairFloors(const Side& a, const Side& b, double size, double
 
 bool FacePairFloors::elementary(int fa, int fb) const {
   if (fa < 0 || fb < 0) return true;  // a point's floor: its distance to the face's surface
+  if (!surfaces_) return false;
+  if (fa == last_a_ && fb == last_b_) return last_.elementary;
   const auto it = cache_.find(face_pair_key(B, fa, fb));
   return it != cache_.end() && it->second.elementary;
 }
 
-const NetBox& FacePairFloors::net(const Side& s, std::vector<NetBox>& boxes, std::vector<char>& made, int f) {
-  if (made.empty()) {
-    boxes.resize(s.body()->model().faces.size());
-    made.assign(boxes.size(), 0);
-  }
-  if (!made[f]) {
-    const std::vector<NetBox>& local = s.body()->nets();
-    boxes[f] = size_t(f) < local.size() ? placed_net(local[f], s.body()->placement()) : NetBox{};
-    made[f] = 1;
-  }
-  return boxes[f];
+const NetBox& FacePairFloors::net(const Side& s, std::vector<std::optional<NetBox>>& placed, int f) {
+  if (placed.empty()) placed.resize(s.body()->nets().size());
+  if (!placed[f]) placed[f] = placed_net(s.body()->nets()[f], s.body()->placement());
+  return *placed[f];
 }
 
 double FacePairFloors::operator()(int fa, int fb, double needed) {
@@ -59,7 +54,7 @@ double FacePairFloors::operator()(int fa, int fb, double needed) {
                                                    region_floor(x, ma, y.analytic, mb, size_, magnitude_, needed, &skipped),
                                                    region_floor(y, mb, x.analytic, ma, size_, magnitude_, needed, &skipped)})
                                        : 0.0;
-  const double nets = net_floor(x, net(A, nets_a_, made_a_, fa), y, net(B, nets_b_, made_b_, fb));
+  const double nets = net_floor(x, net(A, nets_a_, fa), y, net(B, nets_b_, fb));
   const double f = std::max(elementary, nets) - margin_;
   last_a_ = fa, last_b_ = fb, last_ = cache_[key] = {f, skipped ? needed : -INFINITY, elementary > nets};
   top_ = std::max(top_, f);

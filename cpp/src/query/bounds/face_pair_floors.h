@@ -4,6 +4,7 @@
 // a continuum is not subdivided.
 #pragma once
 
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -40,8 +41,8 @@ class FacePairFloors {
     double value, skipped_at;  // skipped_at: -infinity once the floor is the whole one
     bool elementary;           // the surfaces' relation gave it, not the control nets' boxes
   };
-  // The box of face f's control points on side s, placed (net_box), made once.
-  const NetBox& net(const Side& s, std::vector<NetBox>& boxes, std::vector<char>& made, int f);
+  // Face f's net box on side s (Body::nets), placed once per query.
+  const NetBox& net(const Side& s, std::vector<std::optional<NetBox>>& placed, int f);
 
   const Side &A, &B;
   double size_, magnitude_, margin_;
@@ -51,8 +52,7 @@ class FacePairFloors {
   int last_a_ = -1, last_b_ = -1;
   Floor last_{0, INFINITY, false};
   double top_ = 0;
-  std::vector<NetBox> nets_a_, nets_b_;
-  std::vector<char> made_a_, made_b_;
+  std::vector<std::optional<NetBox>> nets_a_, nets_b_;
 };
 
 }  // namespace clearance
