@@ -342,27 +342,9 @@ std::string json_object(const std::map<std::string, double>& m) {
   return out + "}";
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::string json = "build/bench/results.json";
-  bool quick = false, ours_only = false, unseen = false;
-  int repeats = 0;  // 0: each case's own
-  std::string only;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json = argv[++i];
-    else if (!std::strcmp(argv[i], "--quick")) quick = true;
-    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
-    else if (!std::strcmp(argv[i], "--ours")) ours_only = true;
-    else if (!std::strcmp(argv[i], "--unseen")) unseen = true;
-    else if (!std::strcmp(argv[i], "--device-levels")) g_device_levels = true;
-    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc && std::atoi(argv[i + 1]) > 0) repeats = std::atoi(argv[++i]);
-    else {
-      std::fprintf(stderr, "usage: clearance_query_bench [--json OUT.json] [--quick] [--only TEXT] [--ours] [--unseen] [--repeats N] [--device-levels]\n");
-      return 2;
-    }
-  }
-  const double rel_tol = 1e-6;
+// The report's cases: the paper's surfaces, solid pairs, the continuum fits, contact and
+// interference, and a moving part.
+std::vector<Case> report_cases(bool quick) {
   std::vector<Case> cases;
   using namespace clearance::bench;
   const TopoDS_Shape up = upper_surface(), low = lower_surface(false), low_trim = lower_surface(true);
@@ -405,33 +387,60 @@ int main(int argc, char** argv) {
     cases.push_back({"moving part: " + p.filename().string() + ", 200 placements", "moving", shape, shape,
                      moving_path(shape, quick ? 20 : 200), 1000, 1});
   }
+  return cases;
+}
 
-  if (unseen) {
-    // Issue 29's set: solids none of the cases above tune for, each against a copy at
-    // three placements of their own, at FCL's accuracy (5e-5) and at 1e-6, against FCL
-    // on the fine tessellation and one-thread BRepExtrema; and two moving parts.
-    cases.clear();
-    const char* files[] = {"gmsh/U_Joint_2.stp", "gmsh/as1-tu-203.stp", "OCCT/Motor-c.brep", "OCCT/hammer.iges",
-                           "ansys-example-data/bracket.iges", "OCCT/bearing.iges", "brlcad-nist/NIST_MBE_PMI_2.stp"};
-    for (const char* file : files) {
-      const fs::path p = shared / file;
-      if (!fs::exists(p)) continue;
-      const TopoDS_Shape shape = brep::read_shape_file(p.string());
-      cases.push_back({std::string(file) + " vs moved copy", "unseen", shape, shape, random_placements(shape, 3, 29), 1, 3});
-    }
-    for (const char* file : {"OCCT/CrankArm.brep", "gmsh/U_Joint_2.stp"}) {
-      const fs::path p = shared / file;
-      if (!fs::exists(p)) continue;
-      const TopoDS_Shape shape = brep::read_shape_file(p.string());
-      cases.push_back({"moving part: " + p.filename().string(), "moving", shape, shape, moving_path(shape, quick ? 20 : 200), 1000, 1});
+// Issue 29's set (--unseen): solids none of the report's cases tune for, each against a
+// copy at three placements of their own, at FCL's accuracy (5e-5) and at 1e-6, against
+// FCL on the fine tessellation and one-thread BRepExtrema; and two moving parts.
+std::vector<Case> unseen_cases(bool quick) {
+  std::vector<Case> cases;
+  const fs::path shared = fs::path(CLEARANCE_SHARED_MODELS);
+  const char* files[] = {"gmsh/U_Joint_2.stp", "gmsh/as1-tu-203.stp", "OCCT/Motor-c.brep", "OCCT/hammer.iges",
+                         "ansys-example-data/bracket.iges", "OCCT/bearing.iges", "brlcad-nist/NIST_MBE_PMI_2.stp"};
+  for (const char* file : files) {
+    const fs::path p = shared / file;
+    if (!fs::exists(p)) continue;
+    const TopoDS_Shape shape = brep::read_shape_file(p.string());
+    cases.push_back({std::string(file) + " vs moved copy", "unseen", shape, shape, random_placements(shape, 3, 29), 1, 3});
+  }
+  for (const char* file : {"OCCT/CrankArm.brep", "gmsh/U_Joint_2.stp"}) {
+    const fs::path p = shared / file;
+    if (!fs::exists(p)) continue;
+    const TopoDS_Shape shape = brep::read_shape_file(p.string());
+    cases.push_back({"moving part: " + p.filename().string(), "moving", shape, shape, moving_path(shape, quick ? 20 : 200), 1000, 1});
+  }
+  return cases;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string json = "build/bench/results.json";
+  bool quick = false, ours_only = false, unseen = false;
+  int repeats = 0;  // 0: each case's own
+  std::string only;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json = argv[++i];
+    else if (!std::strcmp(argv[i], "--quick")) quick = true;
+    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
+    else if (!std::strcmp(argv[i], "--ours")) ours_only = true;
+    else if (!std::strcmp(argv[i], "--unseen")) unseen = true;
+    else if (!std::strcmp(argv[i], "--device-levels")) g_device_levels = true;
+    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc && std::atoi(argv[i + 1]) > 0) repeats = std::atoi(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: clearance_query_bench [--json OUT.json] [--quick] [--only TEXT] [--ours] [--unseen] [--repeats N] [--device-levels]\n");
+      return 2;
     }
   }
+  const double rel_tol = 1e-6;
+  std::vector<Case> cases = unseen ? unseen_cases(quick) : report_cases(quick);
   if (!only.empty())
     cases.erase(std::remove_if(cases.begin(), cases.end(), [&](const Case& c) { return c.name.find(only) == std::string::npos; }),
                 cases.end());
   if (repeats > 0)
     for (Case& c : cases) c.repeats = repeats;
-  const double peak = measure_peak_flops();
+  const double peak = clearance::bench::measure_peak_flops();
   std::ostringstream js;
   js << "{\"peak_gflops\": " << num(peak / 1e9) << ", \"relative_tolerance\": " << num(rel_tol) << ", \"cases\": [";
   for (size_t ci = 0; ci < cases.size(); ++ci) {
