@@ -1,6 +1,13 @@
-"""Documents built as a FreeCAD user builds them, shared by the suites."""
+"""Documents built as a FreeCAD user builds them, shared by the suites, and the
+model of ../shared they read (tests that need it skip without it)."""
+
+import os
 
 import FreeCAD
+
+# AS1, an assembly of 18 solids as gmsh's STEP writes them (../shared/models).
+AS1 = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared", "models", "gmsh",
+                   "as1-tu-203.stp")
 
 
 def link_array(doc, name, source, offsets):

@@ -18,11 +18,10 @@ import FreeCAD
 import Part
 
 import clearance
+from documents import AS1
 
 V = FreeCAD.Vector
 TIME_LIMIT = 20.0
-AS1 = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared", "models", "gmsh",
-                   "as1-tu-203.stp")
 
 
 def samples(shape, n=32):

@@ -20,11 +20,10 @@ import Part
 import clearance
 from clearance.freecad_versions import attach
 from clearance import cli, document, pairs
-from documents import link_array
+from documents import AS1, link_array
 
 V = FreeCAD.Vector
 HERE = os.path.dirname(os.path.abspath(__file__))
-AS1 = os.path.join(HERE, "..", "..", "..", "shared", "models", "gmsh", "as1-tu-203.stp")
 
 
 def occt(a, b):
