@@ -8,9 +8,11 @@ add_library(clearance_core STATIC
   src/nurbs/surface_eval.cpp
   src/nurbs/derivative_bounds.cpp
   src/nurbs/knot_insertion.cpp
+  src/nurbs/radial_deviation.cpp
   src/model/param_map.cpp
   src/model/trim_loops.cpp
   src/model/elementary_bounds.cpp
+  src/model/surface_fit.cpp
   # compute/: the backends that run the element functions in bulk
   src/compute/devices.cpp
   src/compute/select.cpp
@@ -41,6 +43,7 @@ add_library(clearance_core STATIC
   src/query/query.cpp
   src/query/distance.cpp
   src/query/membership/ray_parity.cpp
+  src/query/membership/shell_separator.cpp
   src/query/membership/contact_proof.cpp
   src/query/membership/depth.cpp)
 # The public API is include/clearance/ only; src/ and kernels/ are the layers' own

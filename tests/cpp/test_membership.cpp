@@ -3,10 +3,13 @@
 // (interference by a common inner point, containment, clear) on pairs whose class is
 // known by construction, none of them ever clear when they touch or overlap.
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepBuilderAPI_NurbsConvert.hxx>
 #include <BRepClass3d_SolidClassifier.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
+#include <ShapeUpgrade_UnifySameDomain.hxx>
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -138,8 +141,8 @@ TEST(ContactProof, InterferenceHasACommonInnerPoint) {
 }
 
 // Apart: a face inside the other is containment, either way round; otherwise clear.
-// Touching across a plane is contact, proven in the core; a pin fitted in its hole
-// has no such plane, and OCCT decides (contact) as before.
+// Touching across a plane is contact, proven in the core; so is a pin fitted in its
+// hole, which no plane separates (the shell separator, PinsInHolesByTheShell).
 TEST(ContactProof, ContainmentClearAndContact) {
   const TopoDS_Shape big = BRepPrimAPI_MakeBox(gp_Pnt(-10, -10, -10), 20, 20, 20).Shape();
   const TopoDS_Shape small = BRepPrimAPI_MakeBox(gp_Pnt(-1, -1, -1), 2, 2, 2).Shape();
@@ -160,7 +163,59 @@ TEST(ContactProof, ContainmentClearAndContact) {
   const TopoDS_Shape holed = BRepAlgoAPI_Cut(block, BRepPrimAPI_MakeCylinder(up, 2.5, 20).Shape()).Shape();
   const brep::Measurement pin = measured(BRepPrimAPI_MakeCylinder(up, 2.5, 20).Shape(), holed);
   EXPECT_EQ(pin.classification.status, ContactStatus::contact);
-  EXPECT_FALSE(pin.classification.by_core);
+  EXPECT_TRUE(pin.classification.by_core);
+}
+
+namespace {
+
+TopoDS_Shape fused(const TopoDS_Shape& a, const TopoDS_Shape& b) {
+  ShapeUpgrade_UnifySameDomain unify(BRepAlgoAPI_Fuse(a, b).Shape());
+  unify.Build();
+  return unify.Shape();
+}
+
+TopoDS_Shape nurbs(const TopoDS_Shape& s) { return BRepBuilderAPI_NurbsConvert(s).Shape(); }
+
+}  // namespace
+
+// A pin in its hole touches along a cylinder, where no plane keeps the two apart: the
+// shell separator (query/membership/shell_separator.h) proves the contact in the
+// core, for OCCT's cylinders and for the rational B-splines a STEP exporter writes
+// (recognized with their deviation, model/surface_fit.h): a pin through a block, a
+// bolt whose head rests on it, a nut on a long pin, a nut on a bolt's shank. A pin a
+// thousandth too thick, or off the hole's axis, interferes: never contact, never clear.
+TEST(ContactProof, PinsInHolesByTheShell) {
+  const TopoDS_Shape block = BRepPrimAPI_MakeBox(gp_Pnt(-5, -5, 0), 10, 10, 10).Shape();
+  auto cylinder = [](double r, double x, double z, double h) {
+    return BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(x, 0, z), gp_Dir(0, 0, 1)), r, h).Shape();
+  };
+  const TopoDS_Shape holed = BRepAlgoAPI_Cut(block, cylinder(2.5, 0, -2, 20)).Shape();
+  auto bolt = [&](double r, double x) { return fused(cylinder(r, x, -6, 16), cylinder(4, x, 10, 2)); };
+  const TopoDS_Shape nut = BRepAlgoAPI_Cut(cylinder(5, 0, -5, 3), cylinder(2.5, 0, -6, 5)).Shape();
+  for (bool converted : {false, true}) {
+    auto as = [&](const TopoDS_Shape& s) { return converted ? nurbs(s) : s; };
+    const struct {
+      const char* name;
+      TopoDS_Shape a, b;
+      bool touching;
+    } cases[] = {{"pin through a block", cylinder(2.5, 0, -2, 20), holed, true},
+                 {"bolt resting on the block", bolt(2.5, 0), holed, true},
+                 {"nut on a long pin", cylinder(2.5, 0, -8, 20), nut, true},
+                 {"nut on a bolt's shank", bolt(2.5, 0), nut, true},
+                 {"pin a thousandth thick", cylinder(2.501, 0, -2, 20), holed, false},
+                 {"pin off the axis", cylinder(2.5, 1e-3, -2, 20), holed, false},
+                 {"bolt a thousandth thick", bolt(2.501, 0), holed, false}};
+    for (const auto& c : cases) {
+      const std::string name = std::string(c.name) + (converted ? " (B-splines)" : "");
+      const brep::Measurement m = measured(as(c.a), as(c.b));
+      if (c.touching) {
+        EXPECT_EQ(m.classification.status, ContactStatus::contact) << name;
+        EXPECT_TRUE(m.classification.by_core) << name;
+      } else {
+        EXPECT_EQ(m.classification.status, ContactStatus::interference) << name;
+      }
+    }
+  }
 }
 
 // The translation depth, against depths worked out by hand: a stud pressed 5 and

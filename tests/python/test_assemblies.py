@@ -465,6 +465,9 @@ class AS1Imported(unittest.TestCase):
         data = json.loads(out)
         self.assertEqual(sum(1 for r in data["pairs"] if r["status"] == "contact"), 32)
         self.assertEqual(data["failed"], 0)
+        # Every verdict from the core (issue 30): bolts and the rod in their holes too, by
+        # the shell separator on the file's B-spline cylinders.
+        self.assertEqual({r["classified_by"] for r in data["pairs"]}, {"core"})
         # The file's 18 solids are instances of 5 products: each prepared once, placed per instance.
         named = clearance.read_named_parts(AS1)
         self.assertEqual((len(named), len({p.instance_of for p in named})), (18, 5))

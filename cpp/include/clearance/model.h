@@ -29,6 +29,9 @@ struct TrimLoop {
   // segment's ends; -1 otherwise. Empty when no segment is. A circle is (s, t, radius).
   std::vector<int> arc;
   std::vector<Vec3> circles;
+  // Per circle: how far its exact pcurve may lie from it (0 for OCCT's own circles; a
+  // proven bound for a rational B-spline recognized as one).
+  std::vector<double> circle_deviations;
 };
 
 // One use of an edge by a face: the edge as a curve on the face.
@@ -58,6 +61,9 @@ struct Analytic {
   double minor = 0;    // torus: the minor radius
   double angle = 0;    // cone: its half angle, in (0, pi/2)
   int nappe = 0;       // cone: +1 when the face lies where (q - apex) . axis > 0, -1 where < 0
+  // How far the face's NURBS may lie from this surface: 0 for OCCT's own forms (exact to
+  // the conversion's rounding); a proven bound for a form recognized in the NURBS.
+  double deviation = 0;
 };
 
 // A face of the shape, or an edge or vertex that no face uses, which stands
@@ -81,6 +87,10 @@ struct Face {
   bool approximated = false;
   double allowance = 0.0;
   Analytic analytic;            // the elementary surface it lies on exactly, if any
+  // Where `analytic` is none: a cylinder recognized in the NURBS itself (a STEP file's
+  // rational B-spline hole, model/surface_fit.h), within its `deviation`. Only bounds
+  // that carry that deviation read it (the shell separator's contact proof).
+  Analytic fit;
 };
 
 // The name FreeCAD shows for what a Face stands for: "FaceN", "EdgeN" or "VertexN".

@@ -54,6 +54,10 @@ std::vector<SpanBounds> knot_span_bounds(const NurbsSurface& s);
 // The same surface with each non-empty knot span cut into equal pieces (knot insertion).
 NurbsSurface split_spans(const NurbsSurface& s, int pieces_u, int pieces_v);
 
+// The same surface with every interior knot at full multiplicity (the degree): each
+// non-empty span's own net, poles k - degree .. k, is its Bezier patch.
+NurbsSurface bezier_form(const NurbsSurface& s);
+
 // Checks the structural invariants (sizes, knot order, finite numbers,
 // positive weights); returns an empty string or the first problem found.
 std::string validate(const NurbsSurface& s);

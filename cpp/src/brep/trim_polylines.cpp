@@ -3,6 +3,7 @@
 #include <BRepTools.hxx>
 #include <BRepTools_WireExplorer.hxx>
 #include <BRep_Tool.hxx>
+#include <Geom2d_BSplineCurve.hxx>
 #include <Geom2d_Circle.hxx>
 #include <Geom2d_Curve.hxx>
 #include <Geom2d_Line.hxx>
@@ -18,6 +19,7 @@
 
 #include "brep/chord_bound.h"
 #include "clearance/errors.h"
+#include "nurbs/radial_deviation.h"
 
 namespace clearance::brep {
 
@@ -52,23 +54,66 @@ struct Sampler {
   }
 };
 
-// The circle (s, t, radius) a pcurve lies on, where our parameters are the face's own
-// (an identity map keeps circles circles); false otherwise.
-bool pcurve_circle(Handle(Geom2d_Curve) curve, const ParamMap& map, Vec3& circle) {
-  if (!map.u.spans.empty() || !map.v.spans.empty()) return false;
-  while (curve->IsKind(STANDARD_TYPE(Geom2d_TrimmedCurve))) curve = Handle(Geom2d_TrimmedCurve)::DownCast(curve)->BasisCurve();
-  const Handle(Geom2d_Circle) c = Handle(Geom2d_Circle)::DownCast(curve);
-  if (c.IsNull()) return false;
-  circle = {c->Location().X(), c->Location().Y(), c->Radius()};
+// A rational B-spline pcurve that is a circle (a STEP file's drilled hole): a circle
+// through three of its points, then the proven bound of its distance from that
+// circle's centre (nurbs/radial_deviation.h), kept where it is within 1e-9 of the
+// radius; the bounds that use the arcs carry it.
+bool bspline_circle(Handle(Geom2d_BSplineCurve) b, Vec3& circle, double& deviation) {
+  if (!b->IsRational()) return false;
+  if (b->IsPeriodic()) {  // the same curve, its knots clamped
+    b = Handle(Geom2d_BSplineCurve)::DownCast(b->Copy());
+    b->SetNotPeriodic();
+  }
+  NurbsSurface s;
+  s.degree_u = b->Degree();
+  s.count_u = b->NbPoles();
+  s.count_v = 1;
+  s.knots_v = {0.0, 1.0};
+  s.rational = true;
+  const TColStd_Array1OfReal& knots = b->KnotSequence();
+  for (int i = knots.Lower(); i <= knots.Upper(); ++i) s.knots_u.push_back(knots(i));
+  if (int(s.knots_u.size()) != s.count_u + s.degree_u + 1) return false;
+  for (int i = 1; i <= s.count_u; ++i) {
+    const gp_Pnt2d p = b->Pole(i);
+    const double w = b->Weight(i);
+    s.poles.push_back({w * p.X(), w * p.Y(), 0.0, w});
+  }
+  const double t0 = b->FirstParameter(), t1 = b->LastParameter();
+  gp_Pnt2d q[3];
+  for (int k = 0; k < 3; ++k) q[k] = b->Value(t0 + (t1 - t0) * k / 3.0);
+  const double ax = q[1].X() - q[0].X(), ay = q[1].Y() - q[0].Y(), bx = q[2].X() - q[0].X(), by = q[2].Y() - q[0].Y();
+  const double d = 2 * (ax * by - ay * bx);
+  if (!(std::fabs(d) > 1e-12 * (ax * ax + ay * ay + bx * bx + by * by))) return false;
+  const double cx = (by * (ax * ax + ay * ay) - ay * (bx * bx + by * by)) / d;
+  const double cy = (ax * (bx * bx + by * by) - bx * (ax * ax + ay * ay)) / d;
+  const Vec3 centre{q[0].X() + cx, q[0].Y() + cy, 0.0};
+  const double radius = std::hypot(cx, cy);
+  deviation = radial_deviation(s, centre, {0, 0, 1}, radius);
+  if (!(deviation <= 1e-9 * radius)) return false;
+  circle = {centre.x, centre.y, radius};
   return true;
 }
 
+// The circle (s, t, radius) a pcurve lies on, where our parameters are the face's own
+// (an identity map keeps circles circles); false otherwise.
+bool pcurve_circle(Handle(Geom2d_Curve) curve, const ParamMap& map, Vec3& circle, double& deviation) {
+  if (!map.u.spans.empty() || !map.v.spans.empty()) return false;
+  while (curve->IsKind(STANDARD_TYPE(Geom2d_TrimmedCurve))) curve = Handle(Geom2d_TrimmedCurve)::DownCast(curve)->BasisCurve();
+  if (const Handle(Geom2d_Circle) c = Handle(Geom2d_Circle)::DownCast(curve)) {
+    circle = {c->Location().X(), c->Location().Y(), c->Radius()};
+    deviation = 0;
+    return true;
+  }
+  const Handle(Geom2d_BSplineCurve) b = Handle(Geom2d_BSplineCurve)::DownCast(curve);
+  return !b.IsNull() && bspline_circle(b, circle, deviation);
+}
+
 EdgeUse sample_edge(const TopoDS_Edge& edge, const TopoDS_Face& face, const ParamMap& map,
-                    double tolerance, int edge_id, bool& straight, bool& proven, bool& on_circle, Vec3& circle) {
+                    double tolerance, int edge_id, bool& straight, bool& proven, bool& on_circle, Vec3& circle, double& circle_deviation) {
   double first, last;
   const Handle(Geom2d_Curve) curve = BRep_Tool::CurveOnSurface(edge, face, first, last);
   if (curve.IsNull()) throw InputError("Edge" + std::to_string(edge_id) + " has no curve on the face (pcurve)");
-  on_circle = pcurve_circle(curve, map, circle);
+  on_circle = pcurve_circle(curve, map, circle, circle_deviation);
   EdgeUse e;
   e.edge_id = edge_id;
   e.seam = BRep_Tool::IsClosed(edge, face);
@@ -131,10 +176,11 @@ WirePieces sample_wire(const TopoDS_Wire& wire, const TopoDS_Face& face, const T
   for (const TopoDS_Edge& edge : wire_edges(wire, face)) {
     bool straight = false, proven = true, on_circle = false;
     Vec3 circle;
+    double circle_deviation = 0;
     EdgeUse e = sample_edge(edge, face, out.param_map, tolerance, edge_ids.FindIndex(edge), straight, proven,
-                            on_circle, circle);
+                            on_circle, circle, circle_deviation);
     pieces.arc.push_back(on_circle ? int(loop.circles.size()) : -1);
-    if (on_circle) loop.circles.push_back(circle);
+    if (on_circle) loop.circles.push_back(circle), loop.circle_deviations.push_back(circle_deviation);
     loop.proven = loop.proven && proven;
     // The edge's FORWARD vertex sits at its first parameter, the REVERSED one at its last.
     e.vertex_first = vertex_ids.FindIndex(TopExp::FirstVertex(edge, false));

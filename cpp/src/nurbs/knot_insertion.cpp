@@ -60,4 +60,22 @@ NurbsSurface split_spans(const NurbsSurface& s, int pieces_u, int pieces_v) {
   return out;
 }
 
+NurbsSurface bezier_form(const NurbsSurface& s) {
+  NurbsSurface out = s;
+  for (int dir = 0; dir < 2; ++dir) {
+    const int p = dir == 0 ? s.degree_u : s.degree_v;
+    // The interior knots are U[p + 1 .. count - 1]; k is a knot's first occurrence
+    // (insertion puts the new one after it).
+    for (int k = p + 1; p > 0;) {
+      const std::vector<double>& U = dir == 0 ? out.knots_u : out.knots_v;
+      if (k >= (dir == 0 ? out.count_u : out.count_v)) break;
+      int multiplicity = 0;
+      while (size_t(k + multiplicity) < U.size() && U[k + multiplicity] == U[k]) ++multiplicity;
+      if (multiplicity < p) insert(out, dir, U[k]);
+      else k += multiplicity;
+    }
+  }
+  return out;
+}
+
 }  // namespace clearance

@@ -10,6 +10,7 @@
 #include "clearance/errors.h"
 #include "compute/cpu/thread_pool.h"
 #include "compute/select.h"
+#include "model/surface_fit.h"
 #include "prepare/body_layout.h"
 #include "query/bounds/continuum.h"
 #include "trims/trim_clip.h"
@@ -154,6 +155,15 @@ void check_analytic(Body& body) {
   }
 }
 
+// The faces without one: a plane their NURBS is exactly (then checked as OCCT's are),
+// else a cylinder it lies on within a proven deviation (Face::fit).
+void recognize_surfaces(Model& model) {
+  for (Face& f : model.faces)
+    if (f.analytic.kind == Analytic::Kind::none && !f.approximated && !f.free_edge && !f.free_vertex &&
+        !fit_plane(f.surface, f.analytic))
+      fit_cylinder(f.surface, f.fit);
+}
+
 // The counts and memory of a prepared body.
 void summarize_body(Body& body) {
   Body::Parts& b = body.parts();
@@ -238,6 +248,7 @@ std::shared_ptr<Body> prepare(Model model, const PrepareOptions& options) {
     target *= 4;  // halves the cell size needed per direction
     extent *= 2;
   }
+  recognize_surfaces(model);
   b.model = std::move(model);
   for (const Face& f : b.model.faces) b.allowance = std::max(b.allowance, f.allowance);
   lay_out_body(b.model, plans, b.tables, b.hierarchy.faces);

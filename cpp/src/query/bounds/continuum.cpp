@@ -308,7 +308,7 @@ class RegionFloor {
 
   // The range of rho over the region's boundary, loop by loop; false as soon as it
   // holds the level (the bound is 0 then, whatever the other segments do).
-  bool scan_boundary() {
+  bool scan_boundary(bool stop_at_level = true) {
     for (const RegionLoop& loop : loops_) {
       const std::vector<Vec2>& points = *loop.points;
       inside_ += crossings(points, q_);
@@ -318,12 +318,21 @@ class RegionFloor {
         const Vec3 a = b;
         b = in_plane(points[(i + 1) % m]);
         const int arc = l && i < l->arc.size() ? l->arc[i] : -1;
-        if (arc >= 0 && conformal_) add_arc(l->circles[arc], a, b);
+        if (arc >= 0 && conformal_) add_arc(l->circles[arc], arc < int(l->circle_deviations.size()) ? l->circle_deviations[arc] : 0.0, a, b);
         else add_segment(l && i < l->exact.size() && l->exact[i], a, b);
-        if (spans_level()) return false;
+        if (stop_at_level && spans_level()) return false;
       }
     }
     return true;
+  }
+
+  // The range of rho over the region itself (after the whole boundary's scan): from 0
+  // where the centre lies inside, else from the boundary's least (no boundary comes
+  // nearer the centre, so neither does the region), to the boundary's greatest (rho is
+  // convex); grown by the drift allowed.
+  void rho_range(double& lo, double& hi) const {
+    lo = inside_ % 2 || rho_min_ <= stretch_ ? 0.0 : std::max(0.0, rho_min_ - slack_);
+    hi = rho_max_ + slack_;
   }
 
   // The floor from the range: the gap between the level and the function's values.
@@ -360,10 +369,10 @@ class RegionFloor {
     return norm(c_ - (a + f * e));
   }
 
-  // The exact curve is the short arc of a circle from a to b: the distance from c
-  // over it is least (greatest) towards (away from) c when the arc spans that
-  // direction, else at an end.
-  void add_arc(const Vec3& circle, const Vec3& a, const Vec3& b) {
+  // The exact curve is the short arc of a circle from a to b (within `deviation` of it,
+  // in (s, t)): the distance from c over it is least (greatest) towards (away from) c
+  // when the arc spans that direction, else at an end.
+  void add_arc(const Vec3& circle, double deviation, const Vec3& a, const Vec3& b) {
     const Vec3 centre = in_plane({circle.x, circle.y});
     const double radius = circle.z * std::sqrt(uu_), d = norm(c_ - centre);
     const Vec3 ea = a - centre, eb = b - centre;
@@ -372,8 +381,9 @@ class RegionFloor {
       return dot(cross(ea, x), n_) * side >= 0 && dot(cross(x, eb), n_) * side >= 0 && dot(x, ea + eb) > 0;
     };
     const double ends_min = std::min(norm(a - c_), norm(b - c_)), ends_max = std::max(norm(a - c_), norm(b - c_));
-    rho_min_ = std::min(rho_min_, d == 0 || spans(c_ - centre) ? std::fabs(d - radius) : ends_min);
-    rho_max_ = std::max(rho_max_, d == 0 || !spans(centre - c_) ? ends_max : d + radius);
+    const double off = deviation * std::sqrt(uu_);
+    rho_min_ = std::min(rho_min_, (d == 0 || spans(c_ - centre) ? std::fabs(d - radius) : ends_min) - off);
+    rho_max_ = std::max(rho_max_, (d == 0 || !spans(centre - c_) ? ends_max : d + radius) + off);
   }
 
   // A polyline segment, grown by the polylines' deviation unless its pcurve is straight
@@ -428,6 +438,22 @@ double region_floor(const Face& f, const compute::Motion& mf, const Analytic& ot
   }
   if (!region.scan_boundary()) return 0.0;
   return region.floor();
+}
+
+bool region_rho_range(const Face& f, const compute::Motion& mf, const Vec3& origin, const Vec3& axis, double scale,
+                      double magnitude, double& lo, double& hi) {
+  Analytic line;
+  line.kind = Kind::cylinder;
+  line.origin = origin;
+  line.axis = axis;
+  const compute::Motion identity{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+  if (!region_kinds(f, line)) return false;
+  RegionFloor region(f, mf, line, identity, scale, magnitude);
+  if (!region.affine_map() || !region.centre() || !region.centre_in_parameters()) return false;
+  region.collect_loops();
+  region.scan_boundary(false);
+  region.rho_range(lo, hi);
+  return true;
 }
 
 }  // namespace clearance

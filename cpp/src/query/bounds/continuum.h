@@ -79,4 +79,10 @@ bool nearest_on_surface(const Analytic& a, const compute::Motion& ma, const Vec3
 double region_floor(const Face& plane, const compute::Motion& mp, const Analytic& other, const compute::Motion& mo,
                     double scale, double magnitude, double needed = -INFINITY, bool* skipped = nullptr);
 
+// The same scan for a planar face whose normal is the unit `axis` (world frame): the
+// range [lo, hi] of the distance to the line through `origin` along it, over the
+// face's trimmed region, placed by mf. False where region_floor would not apply.
+bool region_rho_range(const Face& plane, const compute::Motion& mf, const Vec3& origin, const Vec3& axis, double scale,
+                      double magnitude, double& lo, double& hi);
+
 }  // namespace clearance

@@ -7,6 +7,8 @@
 #include "clearance/membership.h"
 #include "compute/motion.h"
 #include "prepare/body.h"
+#include "query/membership/outward_normal.h"
+#include "query/membership/shell_separator.h"
 #include "query/refinement/patch.h"
 #include "query/side.h"
 
@@ -20,19 +22,6 @@ constexpr int kDepths = 24;
 // Membership tests one search may spend: a pair that only touches (a pin in its hole)
 // pays this before OCCT decides it.
 constexpr int kMaxTests = 480;
-
-// The face's outward unit normal at st, placed; zero where the surface's is not defined.
-Vec3 outward_normal(const Body& b, const Witness& w) {
-  if (w.face < 0) return {0, 0, 0};
-  const Face& f = b.model().faces[w.face];
-  if (f.free_edge || f.free_vertex) return {0, 0, 0};
-  const SurfaceDerivatives d = evaluate_derivatives(f.surface, w.st.x, w.st.y);
-  Vec3 n = cross(d.du, d.dv);
-  const double len = norm(n);
-  if (!(len > 0)) return {0, 0, 0};
-  n = ((f.reversed ? -1.0 : 1.0) / len) * n;
-  return rotate(b.placement(), n);
-}
 
 bool in_box(const compute::Box& box, const Vec3& p) {
   return p.x >= box.lo[0] && p.x <= box.hi[0] && p.y >= box.lo[1] && p.y <= box.hi[1] && p.z >= box.lo[2] && p.z <= box.hi[2];
@@ -318,6 +307,8 @@ ContactProof decide_contact(const Body& a, bool solid_a, const Body& b, bool sol
   if (r.lower <= tol) {
     if (!(solid_a && solid_b && tol > 0)) return out;
     find_separating_plane(a, b, r, tol, out);  // cheap, and where it holds nothing interferes
+    if (out.status == ContactStatus::undetermined && separated_by_shell(a, b, tol, out.membership_tests))
+      out.status = ContactStatus::contact;  // a pin in its hole
     if (out.status == ContactStatus::undetermined) find_interference(a, b, r, tol, out);
     return out;
   }
