@@ -45,4 +45,9 @@ compute::Box placed_box(const compute::Motion& m, const Vec3& lo, const Vec3& hi
   return out;
 }
 
+// Whether a point lies in a (world) box, its faces included.
+inline bool box_contains(const compute::Box& box, const Vec3& p) {
+  return p.x >= box.lo[0] && p.x <= box.hi[0] && p.y >= box.lo[1] && p.y <= box.hi[1] && p.z >= box.lo[2] && p.z <= box.hi[2];
+}
+
 }  // namespace clearance

@@ -23,10 +23,6 @@ constexpr int kDepths = 24;
 // pays this before OCCT decides it.
 constexpr int kMaxTests = 480;
 
-bool in_box(const compute::Box& box, const Vec3& p) {
-  return p.x >= box.lo[0] && p.x <= box.hi[0] && p.y >= box.lo[1] && p.y <= box.hi[1] && p.z >= box.lo[2] && p.z <= box.hi[2];
-}
-
 // A certified lower bound of the distance from p to the body's surface above `floor`,
 // or a value <= floor when none is (a decision query: it stops once it knows).
 double distance_above(const Body& b, const Vec3& p, double floor) {
@@ -46,7 +42,7 @@ class Search {
   // proof. One ray screens each side first (most candidates of a pair that only touches
   // lie outside one of them); the proof itself takes two agreeing rays a side.
   bool try_point(const Vec3& p) {
-    if (!in_box(box_a_, p) || !in_box(box_b_, p) || out_.membership_tests >= kMaxTests) return false;
+    if (!box_contains(box_a_, p) || !box_contains(box_b_, p) || out_.membership_tests >= kMaxTests) return false;
     out_.membership_tests += 2;
     if (membership(a_, p, 3, 1) == Membership::outside || membership(b_, p, 3, 1) == Membership::outside) return false;
     out_.membership_tests += 2;
@@ -287,7 +283,7 @@ bool contains_a_face(const Body& outer, const Body& inner, ContactProof& out, bo
       undetermined = true;  // a face with no point of its own to test
       return false;
     }
-    if (!in_box(box, p)) continue;
+    if (!box_contains(box, p)) continue;
     ++out.membership_tests;
     const Membership m = membership(outer, p);
     if (m == Membership::inside) return true;

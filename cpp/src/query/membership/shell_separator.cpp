@@ -30,13 +30,6 @@ bool boxes_meet(const compute::Box& x, const compute::Box& y, double grow) {
   return true;
 }
 
-bool in_box(const compute::Box& box, const Vec3& p) {
-  const double c[3] = {p.x, p.y, p.z};
-  for (int k = 0; k < 3; ++k)
-    if (c[k] < box.lo[k] || c[k] > box.hi[k]) return false;
-  return true;
-}
-
 // A face on a cylinder, placed, with the side its solid lies on.
 struct Cylinder {
   int face = -1;
@@ -251,7 +244,7 @@ class Proof {
   bool any_outside(const Solid& s, bool held, const std::vector<Vec3>& points) {
     if (held) return true;  // every point is at a height beyond the solid's
     for (const Vec3& p : points)
-      if (!in_box(s.box, p)) return true;
+      if (!box_contains(s.box, p)) return true;
     for (size_t k = 0; k < points.size() && k < 2; ++k) {
       ++tests_;
       if (membership(*s.body, points[k]) == Membership::outside) return true;
