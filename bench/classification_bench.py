@@ -1,7 +1,7 @@
 """The classification in the core (issue 30), side by side with a baseline build and
 with the loop a user would write on OCCT alone, in one run:
 
-    /usr/bin/python3 bench/classification_bench.py [--baseline MODDIR] [--repeats 3]
+    /usr/bin/python3 bench/classification_bench.py [--baseline MODDIR [--baseline-is TEXT]] [--repeats 3]
 
 MODDIR is an installed addon (cmake --install BUILD --component addon --prefix MODDIR)
 of the build to compare with; without it only this build runs. "This build" is the
@@ -195,6 +195,8 @@ def median_of(rows, key, pick=lambda r: True):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--baseline", metavar="MODDIR", help="an installed addon of the build to compare with")
+    ap.add_argument("--baseline-is", default="the build before the core classified (OCCT's classifier and Boolean "
+                    "common for every verdict)", help="what the baseline build is, for the report")
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--out", default=os.path.join(ROOT, "docs", "benchmark", "classification"))
     ap.add_argument("--worker", help=argparse.SUPPRESS)
@@ -218,16 +220,15 @@ def main():
     with open(args.out + ".json", "w") as f:
         json.dump(results, f, indent=1)
     with open(args.out + ".md", "w") as f:
-        f.write(render(results, builds))
+        f.write(render(results, builds, args.baseline_is))
     print(f"wrote {args.out}.md and .json")
 
 
-def render(results, builds):
+def render(results, builds, baseline_is):
     lines = ["## Classification in the core (issue 30)", "",
              "Written by `bench/classification_bench.py`; machine: 2 cores, CPU backend. Each build ran in processes "
              "of its own, alternating, " + f"{len(results['this build']['as1_cli'])} times; medians. "
-             + ("*Baseline* is the build before the core classified (OCCT's classifier and Boolean common for every "
-                "verdict). " if "baseline" in builds else "")
+             + (f"*Baseline* is {baseline_is}. " if "baseline" in builds else "")
              + "*OCCT loop* is what a user would write: `distToShape` on each pair whose boxes touch, and a Boolean "
              "`common` where the distance reads 0.", ""]
     lines += ["### AS1 (`as1-tu-203.stp`, 18 solids) at minimum clearance 0, `clearance-check`", "",
