@@ -27,6 +27,7 @@ add_library(clearance_core STATIC
   src/prepare/leaf_disc.cpp
   src/prepare/face_tree.cpp
   src/prepare/voxel_occupancy.cpp
+  src/prepare/moved_boxes.cpp
   src/prepare/prepare.cpp
   # query/: what answers a query, stage by stage (docs/ARCHITECTURE.md)
   src/query/bounds/continuum.cpp

@@ -1,8 +1,8 @@
 // Enclosure, zero violations: dense samples of the exact surface (25 per cell)
 // lie inside their cell's leaf box and within K_dist of the cell's two
 // triangles, and, those inside the trims, inside the refit box after random rigid
-// motions (a boundary cell's refit box holds its pieces inside the trims, not the
-// whole cell); every sample lies in its cell's disc (prepare/leaf_disc.h), whose gap to a
+// motions, and inside the moved box after small turns off them (a boundary cell's
+// refit box holds its pieces inside the trims, not the whole cell); every sample lies in its cell's disc (prepare/leaf_disc.h), whose gap to a
 // random point after two of the motions is no more than the moved sample's distance to it; every
 // sample lies in an occupied voxel that lists its face. Over the
 // generated and bundled models, 1000 random NURBS faces, and ../shared/models when present.
@@ -24,6 +24,22 @@ constexpr double kLocal[5] = {0.0, 0.23, 0.5, 0.77, 1.0};
 // The cell's piecewise-linear interpolant at local (a, b): triangles (p00, p10, p11) and (p00, p11, p01).
 Vec3 interpolant(const Vec3& p00, const Vec3& p10, const Vec3& p01, const Vec3& p11, double a, double b) {
   return a >= b ? p00 + a * (p10 - p00) + b * (p11 - p10) : p00 + b * (p01 - p00) + a * (p11 - p01);
+}
+
+// The motion turned by `angle` about a fixed slanted axis, then shifted by `shift`.
+compute::Motion nudged(const compute::Motion& m, double angle, double shift) {
+  const Vec3 a = unit(Vec3{1, 2, 3});
+  const double c = std::cos(angle), s = std::sin(angle), C = 1 - c;
+  const double R[9] = {c + a.x * a.x * C,       a.x * a.y * C - a.z * s, a.x * a.z * C + a.y * s,
+                       a.y * a.x * C + a.z * s, c + a.y * a.y * C,       a.y * a.z * C - a.x * s,
+                       a.z * a.x * C - a.y * s, a.z * a.y * C + a.x * s, c + a.z * a.z * C};
+  compute::Motion out{};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) out[3 * i + j] += R[3 * i + k] * m[3 * k + j];
+    out[9 + i] = m[9 + i] + shift * (i + 1) / 3.0;
+  }
+  return out;
 }
 
 Counts check_body(Body& body, int motions, unsigned seed) {
@@ -79,8 +95,12 @@ Counts check_body(Body& body, int motions, unsigned seed) {
       }
   }
   std::mt19937 rng(seed);
-  for (int m = 0; m < motions; ++m) {
-    const compute::Motion motion = random_motion(rng, 2 * body.model().size);
+  compute::Motion refit{};
+  for (int m = 0; m < 3 * motions; ++m) {
+    // A random motion (refit), then two turns of 0.01 and 0.04 and a shift off it (the
+    // refit's boxes moved, prepare/moved_boxes.h).
+    const compute::Motion motion = m % 3 == 0 ? (refit = random_motion(rng, 2 * body.model().size))
+                                              : nudged(refit, m % 3 == 1 ? 0.01 : 0.04, 0.1 * body.model().size);
     set_placement(body, motion);
     const BodySide side(body);
     std::uniform_real_distribution<double> reach(-2 * body.model().size, 2 * body.model().size);
@@ -104,7 +124,7 @@ void expect_no_violations(const std::string& name, const Counts& n) {
   EXPECT_EQ(n.box, 0) << name << ": samples outside their leaf box";
   EXPECT_EQ(n.triangle, 0) << name << ": samples farther than K_dist from their cell's triangles";
   EXPECT_EQ(n.voxel, 0) << name << ": samples in a voxel that does not list their face";
-  EXPECT_EQ(n.moved, 0) << name << ": moved samples outside their refit box";
+  EXPECT_EQ(n.moved, 0) << name << ": moved samples outside their refit (or moved) box";
   EXPECT_EQ(n.disc, 0) << name << ": samples outside their cell's disc";
   EXPECT_EQ(n.disc_gap, 0) << name << ": disc gaps above a moved sample's distance";
 }

@@ -12,6 +12,7 @@
 #include "compute/select.h"
 #include "model/surface_fit.h"
 #include "prepare/body_layout.h"
+#include "prepare/moved_boxes.h"
 #include "query/bounds/continuum.h"
 #include "trims/trim_clip.h"
 #include "prepare/voxel_occupancy.h"
@@ -127,6 +128,8 @@ void run_device_stages(Body& body, std::shared_ptr<compute::Backend> backend) {
   clip_boundary_cells(body);
   b.resident = b.backend->make_resident(b.tables, b.grid.points, b.grid.classes, b.grid.k, b.grid.pieces);
   b.backend->refit(b.tables, *b.resident, b.placement, b.hierarchy.placed);
+  b.hierarchy.refit = b.hierarchy.placed;
+  b.hierarchy.refit_placement = b.placement;
   std::vector<int> roots;
   for (const FaceGrid& g : b.hierarchy.faces)
     if (!compute::box_is_empty(b.hierarchy.placed[g.level_offset.back()])) roots.push_back(g.level_offset.back());
@@ -181,7 +184,7 @@ void summarize_body(Body& body) {
   for (size_t v = 0; v + 1 < b.voxels.first.size(); ++v) s.occupied_voxels += b.voxels.first[v + 1] > b.voxels.first[v];
   const auto& t = b.tables;
   s.memory_bytes = bytes(b.grid.points) + bytes(b.grid.normals) + bytes(b.grid.classes) + bytes(b.grid.k) + bytes(b.hierarchy.discs) + bytes(b.hierarchy.nodes) +
-                   bytes(b.hierarchy.placed) + bytes(t.children) + bytes(t.knots) + bytes(t.poles) + bytes(t.lines) +
+                   bytes(b.hierarchy.placed) + bytes(b.hierarchy.refit) + bytes(t.children) + bytes(t.knots) + bytes(t.poles) + bytes(t.lines) +
                    bytes(t.segs) + bytes(t.span_bounds) + bytes(t.faces) + bytes(b.voxels.first) + bytes(b.voxels.faces) +
                    bytes(b.grid.pieces.first) + bytes(b.grid.pieces.points) + bytes(b.grid.pieces.grow) + bytes(b.grid.piece_ends_first) +
                    bytes(b.grid.piece_ends) + bytes(b.hierarchy.face_tree.children) + bytes(b.hierarchy.face_tree.root) + bytes(b.hierarchy.face_tree.boxes);
@@ -322,6 +325,13 @@ void set_placement(Body& placed_body, const std::array<double, 12>& motion) {
                      "and shearing would void the prepared bounds");
   // Boxes and placement change together: a failed refit leaves the body as it was.
   std::vector<compute::Box> placed;
+  if (!body.hierarchy.refit.empty() && near_placement(body.hierarchy.refit_placement, motion)) {
+    move_boxes(body.hierarchy.refit, body.hierarchy.refit_placement, motion, placed);
+    body.hierarchy.placed.swap(placed);
+    refit_face_tree(body.hierarchy.face_tree, body.hierarchy.placed);
+    body.placement = motion;
+    return;
+  }
   // A refit of fewer cells than this runs on the host whatever the body's device: its
   // boxes come back to the host for the traversal anyway, and a launch with that copy
   // costs more than the host's loop (PoCL: 1.2 ms against 0.3 ms for CrankArm's 30k
@@ -335,6 +345,8 @@ void set_placement(Body& placed_body, const std::array<double, 12>& motion) {
     compute::retry_on_cpu([&] { body.backend->refit(body.tables, *body.resident, motion, placed); },
                           [&](const std::string& why) { return fall_back_to_cpu(placed_body, why); });
   }
+  body.hierarchy.refit = placed;
+  body.hierarchy.refit_placement = motion;
   body.hierarchy.placed.swap(placed);
   refit_face_tree(body.hierarchy.face_tree, body.hierarchy.placed);
   body.placement = motion;
