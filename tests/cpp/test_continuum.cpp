@@ -8,6 +8,8 @@
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepPrimAPI_MakeTorus.hxx>
 #include <gtest/gtest.h>
 
 #include <random>
@@ -161,6 +163,63 @@ TEST(Continuum, AxialFloorsHoldOffCentre) {
   EXPECT_GE(floors, 60);
   EXPECT_GE(cones, 20);
   EXPECT_GE(tight, 15);
+}
+
+namespace {
+
+// The least distance of 4000 random sample pairs of two faces' whole surfaces, y placed by m.
+double sampled_distance(const Face& x, const Face& y, const compute::Motion& m, std::mt19937& rng) {
+  double d = INFINITY;
+  std::uniform_real_distribution<double> su(x.surface.u_min(), x.surface.u_max()), sv(x.surface.v_min(), x.surface.v_max());
+  std::uniform_real_distribution<double> tu(y.surface.u_min(), y.surface.u_max()), tv(y.surface.v_min(), y.surface.v_max());
+  for (int k = 0; k < 4000; ++k)
+    d = std::min(d, norm(evaluate(x.surface, su(rng), sv(rng)) - moved(m, evaluate(y.surface, tu(rng), tv(rng)))));
+  return d;
+}
+
+}  // namespace
+
+TEST(Continuum, SphereAndTorusFloorsHoldOnSamples) {
+  // A ball against a torus ring, a shaft and a box's faces, moved at random (rotations
+  // too): the sphere's floor (the other surface's distance from its centre, less its
+  // radius) is at or below the sampled distance. A shaft through the ring, off its axis
+  // by e: the axial floor is the tube's inner gap R - r - rs - e.
+  std::mt19937 rng(31);
+  const Model ball = brep::model_from_shape(BRepPrimAPI_MakeSphere(1.0).Shape());
+  const Model ring = brep::model_from_shape(BRepPrimAPI_MakeTorus(6.0, 1.5).Shape());
+  const Model shaft = brep::model_from_shape(BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -5), gp_Dir(0, 0, 1)), 2.0, 10).Shape());
+  const Model box = brep::model_from_shape(BRepPrimAPI_MakeBox(gp_Pnt(-3, -3, -3), 6, 6, 6).Shape());
+  int positive = 0;
+  for (int n = 0; n < 40; ++n) {
+    const compute::Motion m = random_motion(rng, 12);
+    for (const Model* other : {&ring, &shaft, &box, &ball})
+      for (const Face& y : other->faces) {
+        const double floor = sphere_floor(ball.faces[0].analytic, m, y.analytic, kIdentity);
+        ASSERT_LE(floor, sampled_distance(y, ball.faces[0], m, rng) + 1e-12) << element_name(y);
+        positive += floor > 0;
+      }
+  }
+  EXPECT_GE(positive, 40);
+  // The ball straight over the ring's tube: exact, the sampled distance only above it.
+  const compute::Motion over{1, 0, 0, 0, 1, 0, 0, 0, 1, 6, 0, 4};
+  const double exact = 4 - 1.5 - 1.0;
+  EXPECT_NEAR(sphere_floor(ball.faces[0].analytic, over, ring.faces[0].analytic, kIdentity), exact, 1e-10);
+  EXPECT_LT(sampled_distance(ring.faces[0], ball.faces[0], over, rng) - exact, 0.2);
+  int tight = 0;
+  for (int n = 0; n < 30; ++n) {
+    std::uniform_real_distribution<double> off(-1.2, 1.2), lift(-8, 8);
+    const Vec3 t{off(rng), off(rng), n < 15 ? 0.0 : lift(rng)};
+    const compute::Motion m{1, 0, 0, 0, 1, 0, 0, 0, 1, t.x, t.y, t.z};
+    for (const Face& y : shaft.faces) {
+      const double floor = axial_floor(ring.faces[0], kIdentity, y, m, 30, 10);
+      ASSERT_LE(floor, sampled_distance(ring.faces[0], y, m, rng) + 1e-12) << element_name(y);
+      if (y.analytic.kind == Analytic::Kind::cylinder) {
+        EXPECT_NEAR(floor, std::max(0.0, 6 - 1.5 - 2 - std::hypot(t.x, t.y)), 1e-9);
+        ++tight;
+      }
+    }
+  }
+  EXPECT_EQ(tight, 30);
 }
 
 TEST(Continuum, NetFloorsHoldOnSamples) {

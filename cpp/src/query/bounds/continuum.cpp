@@ -71,13 +71,24 @@ double continuum_floor(const Analytic& a0, const compute::Motion& ma, const Anal
 
 namespace {
 
-// The range of a cylinder's or cone's face's distance to its own axis: a cylinder's
-// radius; on a cone tan(angle) times the height above the apex, which is linear, so its
-// range over the face's control points (the surface lies in their hull) holds it.
+// The range of a cylinder's, cone's or torus' face's distance to its own axis: a
+// cylinder's radius; on a cone tan(angle) times the height above the apex, which is
+// linear, so its range over the face's control points (the surface lies in their hull)
+// holds it; a torus' tube's, at most its net's farthest (the distance is convex).
 bool radius_range(const Face& f, double& lo, double& hi) {
   const Analytic& a = f.analytic;
   if (a.kind == Kind::cylinder) {
     lo = hi = a.radius;
+    return true;
+  }
+  if (a.kind == Kind::torus) {  // its tube spans R - r .. R + r, a face of it no more than its net
+    lo = std::max(0.0, a.radius - a.minor), hi = a.radius + a.minor;
+    double net = 0;
+    for (const Vec4& q : f.surface.poles) {
+      if (!(q.w > 0)) return true;
+      net = std::max(net, to_line(Vec3{q.x / q.w, q.y / q.w, q.z / q.w}, a.origin, a.axis));
+    }
+    hi = std::min(hi, net);
     return true;
   }
   if (a.kind != Kind::cone || f.surface.poles.empty()) return false;
@@ -156,6 +167,12 @@ compute::SurfaceRecord surface_record(const Analytic& a0, const compute::Motion&
   r.kind = int(a.kind);
   r.nappe = a.nappe;
   return r;
+}
+
+double sphere_floor(const Analytic& a, const compute::Motion& ma, const Analytic& b, const compute::Motion& mb) {
+  if (a.kind != Kind::sphere || b.kind == Kind::none) return 0.0;
+  const Analytic s = placed(a, ma);
+  return std::max(0.0, point_floor(b, mb, s.origin) - s.radius) * (1 - 1e-12);
 }
 
 double point_floor(const Analytic& a, const compute::Motion& ma, const Vec3& p) {

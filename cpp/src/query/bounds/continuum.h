@@ -23,11 +23,20 @@ namespace clearance {
 double continuum_floor(const Analytic& a, const compute::Motion& ma, const Analytic& b, const compute::Motion& mb,
                        double scale, double magnitude);
 
-// For faces x and y on cylinders or cones whose axes are parallel, coaxial or e apart
-// (a pin off centre in its bore, and the bore's chamfer): the distance to y's axis is
-// 1-Lipschitz; over y it spans y's radii, over x at most e more or less than x's (a
-// cone's from its face's heights above the apex). The gap between those ranges bounds
-// the pair from below. 0 for other kinds, or axes not parallel.
+// For a face on a sphere (a, centre c, radius r) and one on any elementary surface b:
+// a point of b's face lies at least b's point floor at c from c (its distance to the
+// whole surface), so at least that less r from any point of the sphere. Exact where
+// b's point nearest c lies on its face and the sphere's face holds the point towards
+// it (a ball in a socket's fillet, a ball end over a shaft). 0 where b reaches within
+// r of c, or a is no sphere.
+double sphere_floor(const Analytic& a, const compute::Motion& ma, const Analytic& b, const compute::Motion& mb);
+
+// For faces x and y on cylinders, cones or tori whose axes are parallel, coaxial or e
+// apart (a pin off centre in its bore, the bore's chamfer, a shaft in a ring's fillet):
+// the distance to y's axis is 1-Lipschitz; over y it spans y's radii, over x at most e
+// more or less than x's (a cone's from its face's heights above the apex, a torus' its
+// tube's). The gap between those ranges bounds the pair from below. 0 for other kinds,
+// or axes not parallel.
 double axial_floor(const Face& x, const compute::Motion& mx, const Face& y, const compute::Motion& my, double scale,
                    double magnitude);
 

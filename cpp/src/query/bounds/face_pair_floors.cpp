@@ -51,6 +51,8 @@ double FacePairFloors::operator()(int fa, int fb, double needed) {
   bool skipped = false;
   const double elementary = surfaces_ ? std::max({continuum_floor(x.analytic, ma, y.analytic, mb, size_, magnitude_),
                                                    axial_floor(x, ma, y, mb, size_, magnitude_),
+                                                   sphere_floor(x.analytic, ma, y.analytic, mb),
+                                                   sphere_floor(y.analytic, mb, x.analytic, ma),
                                                    region_floor(x, ma, y.analytic, mb, size_, magnitude_, needed, &skipped),
                                                    region_floor(y, mb, x.analytic, ma, size_, magnitude_, needed, &skipped)})
                                        : 0.0;
