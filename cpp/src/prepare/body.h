@@ -47,7 +47,8 @@ struct BodyHierarchy {
   std::vector<compute::Box> nodes;  // body frame (leaves expanded by K_axis)
   std::vector<compute::Box> placed;  // after the placement (expanded by K_dist)
   // The boxes of the last refit, and its placement: a placement near it moves these
-  // (prepare/moved_boxes.h) instead of refitting the cells.
+  // (prepare/moved_boxes.h) instead of refitting the cells. Empty while `placed` holds
+  // them (no move since the refit): a refit copies nothing.
   std::vector<compute::Box> refit;
   compute::Motion refit_placement{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
   // A grid point inside the trims under each node (index into points), or -1:

@@ -128,7 +128,6 @@ void run_device_stages(Body& body, std::shared_ptr<compute::Backend> backend) {
   clip_boundary_cells(body);
   b.resident = b.backend->make_resident(b.tables, b.grid.points, b.grid.classes, b.grid.k, b.grid.pieces);
   b.backend->refit(b.tables, *b.resident, b.placement, b.hierarchy.placed);
-  b.hierarchy.refit = b.hierarchy.placed;
   b.hierarchy.refit_placement = b.placement;
   std::vector<int> roots;
   for (const FaceGrid& g : b.hierarchy.faces)
@@ -325,9 +324,12 @@ void set_placement(Body& placed_body, const std::array<double, 12>& motion) {
                      "and shearing would void the prepared bounds");
   // Boxes and placement change together: a failed refit leaves the body as it was.
   std::vector<compute::Box> placed;
-  if (!body.hierarchy.refit.empty() && near_placement(body.hierarchy.refit_placement, motion)) {
-    move_boxes(body.hierarchy.refit, body.hierarchy.refit_placement, motion, placed);
-    body.hierarchy.placed.swap(placed);
+  if (near_placement(body.hierarchy.refit_placement, motion)) {
+    // From the refit's boxes: `placed` itself until the first move, which keeps them aside.
+    BodyHierarchy& h = body.hierarchy;
+    move_boxes(h.refit.empty() ? h.placed : h.refit, h.refit_placement, motion, placed);
+    if (h.refit.empty()) h.refit.swap(h.placed);
+    h.placed.swap(placed);
     refit_face_tree(body.hierarchy.face_tree, body.hierarchy.placed);
     body.placement = motion;
     return;
@@ -345,7 +347,7 @@ void set_placement(Body& placed_body, const std::array<double, 12>& motion) {
     compute::retry_on_cpu([&] { body.backend->refit(body.tables, *body.resident, motion, placed); },
                           [&](const std::string& why) { return fall_back_to_cpu(placed_body, why); });
   }
-  body.hierarchy.refit = placed;
+  std::vector<compute::Box>().swap(body.hierarchy.refit);  // `placed` holds this refit's boxes
   body.hierarchy.refit_placement = motion;
   body.hierarchy.placed.swap(placed);
   refit_face_tree(body.hierarchy.face_tree, body.hierarchy.placed);
