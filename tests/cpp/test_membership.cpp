@@ -182,8 +182,9 @@ TopoDS_Shape nurbs(const TopoDS_Shape& s) { return BRepBuilderAPI_NurbsConvert(s
 // shell separator (query/membership/shell_separator.h) proves the contact in the
 // core, for OCCT's cylinders and for the rational B-splines a STEP exporter writes
 // (recognized with their deviation, model/surface_fit.h): a pin through a block, a
-// bolt whose head rests on it, a nut on a long pin, a nut on a bolt's shank. A pin a
-// thousandth too thick, or off the hole's axis, interferes: never contact, never clear.
+// bolt whose head rests on it, a nut on a long pin, a nut on a bolt's shank, a pin at
+// the bottom of a blind hole. A pin a thousandth too thick, off the hole's axis, or
+// pressed into the hole's bottom, interferes: never contact, never clear.
 TEST(ContactProof, PinsInHolesByTheShell) {
   const TopoDS_Shape block = BRepPrimAPI_MakeBox(gp_Pnt(-5, -5, 0), 10, 10, 10).Shape();
   auto cylinder = [](double r, double x, double z, double h) {
@@ -192,6 +193,7 @@ TEST(ContactProof, PinsInHolesByTheShell) {
   const TopoDS_Shape holed = BRepAlgoAPI_Cut(block, cylinder(2.5, 0, -2, 20)).Shape();
   auto bolt = [&](double r, double x) { return fused(cylinder(r, x, -6, 16), cylinder(4, x, 10, 2)); };
   const TopoDS_Shape nut = BRepAlgoAPI_Cut(cylinder(5, 0, -5, 3), cylinder(2.5, 0, -6, 5)).Shape();
+  const TopoDS_Shape blind = BRepAlgoAPI_Cut(block, cylinder(2.5, 0, 4, 10)).Shape();  // a hole's bottom at z 4
   for (bool converted : {false, true}) {
     auto as = [&](const TopoDS_Shape& s) { return converted ? nurbs(s) : s; };
     const struct {
@@ -202,6 +204,8 @@ TEST(ContactProof, PinsInHolesByTheShell) {
                  {"bolt resting on the block", bolt(2.5, 0), holed, true},
                  {"nut on a long pin", cylinder(2.5, 0, -8, 20), nut, true},
                  {"nut on a bolt's shank", bolt(2.5, 0), nut, true},
+                 {"pin at the bottom of a blind hole", cylinder(2.5, 0, 4, 10), blind, true},
+                 {"pin pressed 0.01 into a blind hole's bottom", cylinder(2.5, 0, 3.99, 10), blind, false},
                  {"pin a thousandth thick", cylinder(2.501, 0, -2, 20), holed, false},
                  {"pin off the axis", cylinder(2.5, 1e-3, -2, 20), holed, false},
                  {"bolt a thousandth thick", bolt(2.501, 0), holed, false}};

@@ -214,7 +214,11 @@ class Proof {
       : F_(F), R_(R), I_(I), O_(O), tol_(tol), tests_(tests) {}
 
   // W holds `held` whole (I or O), with a plane or without, as a tube or cut by a slab.
-  bool holds(const Solid& held, const Plane* plane, bool slab) {
+  // With a plane, g = min(rho - R, f) (I within the cylinder or beyond the plane: a head
+  // on a plate), or with `cup` g = max(rho - R, f) (I within the cylinder and beyond the
+  // plane: a pin at the bottom of a blind hole), f >= 0 on O's side of the plane.
+  bool holds(const Solid& held, const Plane* plane, bool slab, bool cup = false) {
+    auto pick = [cup](double x, double y) { return cup ? std::max(x, y) : std::min(x, y); };
     const double margin = 2 * tol_;
     Region W;
     W.rmax = held.rho_max + margin;
@@ -222,11 +226,13 @@ class Proof {
     if (slab) W.z0 = held.z_lo - margin, W.z1 = held.z_hi + margin;
     double eI = 0, eO = 0;
     for (const Range& r : I_.faces)
-      if (W.meets(r)) eI = std::max(eI, plane ? std::min(r.rho_hi - R_, plane->hi(r)) : r.rho_hi - R_);
+      if (W.meets(r)) eI = std::max(eI, plane ? pick(r.rho_hi - R_, plane->hi(r)) : r.rho_hi - R_);
     for (const Range& r : O_.faces)
-      if (W.meets(r)) eO = std::max(eO, plane ? std::max(R_ - r.rho_lo, -plane->lo(r)) : R_ - r.rho_lo);
+      if (W.meets(r)) eO = std::max(eO, plane ? -pick(r.rho_lo - R_, plane->lo(r)) : R_ - r.rho_lo);
     const double limit = (plane ? std::sqrt(2.0) : 2.0) * tol_ * (1 - 1e-9);
-    if (!(eI + eO <= limit) || !(W.rmax > R_ + eI) || !(R_ - eO > 0)) return false;
+    // R beyond the tolerance too: a ball near the axis (where rho turns back) then still
+    // reaches below -eO, down the plane (max) or at the axis (min).
+    if (!(eI + eO <= limit) || !(W.rmax > R_ + eI) || !(R_ - eO > 2 * tol_)) return false;
     if (!slab) return true;  // both regions unbounded: they reach outside either solid
     // Bounded regions: one point of each outside its solid. Heights beyond the held
     // solid's are outside it; others need the box, or a membership test.
@@ -302,7 +308,7 @@ bool separated_by_shell(const Body& a, const Body& b, double tol, int& membershi
         for (const Solid* held : {&I, &O}) {
           if (proof.holds(*held, nullptr, false) || proof.holds(*held, nullptr, true)) return true;
           for (const Plane& q : planes)
-            if (proof.holds(*held, &q, false)) return true;
+            if (proof.holds(*held, &q, false) || proof.holds(*held, &q, false, true)) return true;
         }
       }
     }
