@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/plane_geometry.h"
+
 namespace clearance::brep {
 
 namespace {
@@ -23,13 +25,6 @@ constexpr int kProbes = 32;
 constexpr double kProbeFactor = 2.0;
 // Relative rounding of the bounds' own arithmetic.
 constexpr double kRounding = 1e-12;
-
-double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-  double f = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
-  f = std::clamp(f, 0.0, 1.0);
-  return std::hypot(p.x - a.x - f * dx, p.y - a.y - f * dy);
-}
 
 Vec2 value(const Handle(Geom2d_Curve)& c, double t) {
   const gp_Pnt2d p = c->Value(t);

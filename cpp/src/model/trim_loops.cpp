@@ -3,6 +3,7 @@
 
 #include "clearance/trims.h"
 #include "model/even_odd.h"
+#include "model/plane_geometry.h"
 
 namespace clearance {
 
@@ -18,14 +19,6 @@ bool inside_trims(const Face& face, Vec2 p) {
   return inside;
 }
 
-namespace {
-double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-  double f = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
-  f = std::fmin(1.0, std::fmax(0.0, f));
-  return std::hypot(p.x - a.x - f * dx, p.y - a.y - f * dy);
-}
-}  // namespace
 
 bool on_exact_trim(const Face& face, Vec2 p, double eps) {
   for (const TrimLoop& loop : face.loops) {

@@ -5,12 +5,12 @@
 #include <initializer_list>
 
 #include "compute/kernel_types.h"
+#include "model/plane_geometry.h"
 
 namespace clearance {
 
 namespace {
 
-double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
 
 using Seg = TrimSegment;
 
@@ -37,27 +37,6 @@ bool on_segment(const Seg& g, Vec2 p) {
 bool in_triangle(const Vec2 t[3], Vec2 p) {
   const double a = cross(t[0], t[1], p), b = cross(t[1], t[2], p), c = cross(t[2], t[0], p);
   return (a >= 0 && b >= 0 && c >= 0) || (a <= 0 && b <= 0 && c <= 0);
-}
-
-// Convex hull (counter-clockwise) of the points p, sorted in place, into h.
-void hull(std::vector<Vec2>& p, std::vector<Vec2>& h) {
-  std::sort(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  p.erase(std::unique(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }), p.end());
-  if (p.size() < 3) {
-    h = p;
-    return;
-  }
-  h.resize(2 * p.size());
-  size_t k = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (size_t i = p.size() - 1, lo = k + 1; i-- > 0;) {
-    while (k >= lo && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  h.resize(k - 1);
 }
 
 void add_piece(TrimClip& out, std::initializer_list<Vec3> vertices) {
@@ -149,7 +128,7 @@ class TriangleClip {
       const Vec3 js = (m11 / det) * e1 - (m10 / det) * e2, jt = (-m01 / det) * e1 + (m00 / det) * e2;
       out.radius = std::max(out.radius, delta_ * std::sqrt(dot(js, js) + dot(jt, jt)) * (1 + 1e-9));
     }
-    hull(v, h);
+    convex_hull(v, h);
     for (const Vec2& c : h) out.points.push_back(L(c));  // an affine image of a convex polygon is one
     out.ends.push_back(int(out.points.size()));
   }

@@ -6,6 +6,7 @@
 
 #include "clearance/membership.h"
 #include "compute/motion.h"
+#include "model/plane_geometry.h"
 #include "query/bounds/continuum.h"
 #include "query/membership/outward_normal.h"
 #include "query/side.h"
@@ -76,35 +77,18 @@ struct Frame {
   Vec3 at(double z, double r, const Vec3& e) const { return o + z * u + r * e; }
 };
 
-double cross2(const Vec2& o, const Vec2& a, const Vec2& b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
-
-double segment_distance(const Vec2& a, const Vec2& b) {  // from (0, 0)
-  const double ex = b.x - a.x, ey = b.y - a.y, len2 = ex * ex + ey * ey;
-  const double t = len2 > 0 ? std::clamp(-(a.x * ex + a.y * ey) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(a.x + t * ex, a.y + t * ey);
-}
-
 // The distance from (0, 0) to the points' convex hull: 0 inside it.
 double hull_distance(std::vector<Vec2> p) {
-  std::sort(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  std::vector<Vec2> h(2 * p.size());
-  size_t k = 0;
-  for (size_t i = 0; i < p.size(); ++i) {  // Andrew's monotone chain
-    while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross2(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  h.resize(k > 1 ? k - 1 : k);
+  std::vector<Vec2> h;
+  convex_hull(p, h);
   if (h.empty()) return INFINITY;
-  double d = std::hypot(h[0].x, h[0].y);
+  const Vec2 origin{0, 0};
+  double d = segment_distance(origin, h[0], h[0]);
   bool inside = h.size() >= 3;
   for (size_t i = 0; i < h.size(); ++i) {
     const Vec2 &a = h[i], &b = h[(i + 1) % h.size()];
-    d = std::min(d, segment_distance(a, b));
-    inside = inside && cross2(a, b, {0, 0}) > 0;  // counter-clockwise: the origin left of every edge
+    d = std::min(d, segment_distance(origin, a, b));
+    inside = inside && cross(a, b, origin) > 0;  // counter-clockwise: the origin left of every edge
   }
   return inside ? 0.0 : d;
 }
