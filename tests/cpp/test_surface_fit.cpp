@@ -1,6 +1,7 @@
 // Surfaces recognized in NURBS data (model/surface_fit.h): the Bezier form keeps the
 // surface, the radial deviation bounds every sample's distance from the cylinder (and
-// is tight on exact forms), and the fits find cylinders and planes and nothing else.
+// is tight on exact forms), and the fits find cylinders, circles and planes and nothing
+// else.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -124,6 +125,21 @@ TEST(SurfaceFit, FindsCylindersAndPlanesAndNothingElse) {
   NurbsSurface twisted = plane;
   twisted.poles[3].z += 1e-6;
   EXPECT_FALSE(fit_plane(twisted, a));
+  // A circle in the plane as a curve (degree_v 0): the cylinder's section; dented, none.
+  NurbsSurface circle = cylinder({2, -1, 0}, {0, 0, 1}, 1.5, 1);
+  std::vector<Vec4> ring;
+  for (int i = 0; i < circle.count_u; ++i) ring.push_back(circle.pole(i, 0));
+  circle.degree_v = 0, circle.count_v = 1, circle.knots_v = {0, 1};
+  circle.poles = ring;
+  Vec3 c;
+  double deviation = 1;
+  ASSERT_TRUE(fit_circle(circle, c, deviation));
+  EXPECT_NEAR(c.x, 2, 1e-12);
+  EXPECT_NEAR(c.y, -1, 1e-12);
+  EXPECT_NEAR(c.z, 1.5, 1e-12);
+  EXPECT_LT(deviation, 1e-12);
+  circle.poles[3].y += 1e-6 * circle.poles[3].w;
+  EXPECT_FALSE(fit_circle(circle, c, deviation));
   NurbsSurface rational = plane;
   rational.poles[3] = {6, 4, 4, 2};
   rational.rational = true;

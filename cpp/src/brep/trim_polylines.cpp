@@ -19,7 +19,7 @@
 
 #include "brep/chord_bound.h"
 #include "clearance/errors.h"
-#include "nurbs/radial_deviation.h"
+#include "model/surface_fit.h"
 
 namespace clearance::brep {
 
@@ -54,10 +54,9 @@ struct Sampler {
   }
 };
 
-// A rational B-spline pcurve that is a circle (a STEP file's drilled hole): a circle
-// through three of its points, then the proven bound of its distance from that
-// circle's centre (nurbs/radial_deviation.h), kept where it is within 1e-9 of the
-// radius; the bounds that use the arcs carry it.
+// A rational B-spline pcurve that is a circle (a STEP file's drilled hole): the curve
+// as a NURBS of ours, recognized with its proven deviation (model/surface_fit.h),
+// which the bounds that use its arcs carry.
 bool bspline_circle(Handle(Geom2d_BSplineCurve) b, Vec3& circle, double& deviation) {
   if (!b->IsRational()) return false;
   if (b->IsPeriodic()) {  // the same curve, its knots clamped
@@ -78,20 +77,7 @@ bool bspline_circle(Handle(Geom2d_BSplineCurve) b, Vec3& circle, double& deviati
     const double w = b->Weight(i);
     s.poles.push_back({w * p.X(), w * p.Y(), 0.0, w});
   }
-  const double t0 = b->FirstParameter(), t1 = b->LastParameter();
-  gp_Pnt2d q[3];
-  for (int k = 0; k < 3; ++k) q[k] = b->Value(t0 + (t1 - t0) * k / 3.0);
-  const double ax = q[1].X() - q[0].X(), ay = q[1].Y() - q[0].Y(), bx = q[2].X() - q[0].X(), by = q[2].Y() - q[0].Y();
-  const double d = 2 * (ax * by - ay * bx);
-  if (!(std::fabs(d) > 1e-12 * (ax * ax + ay * ay + bx * bx + by * by))) return false;
-  const double cx = (by * (ax * ax + ay * ay) - ay * (bx * bx + by * by)) / d;
-  const double cy = (ax * (bx * bx + by * by) - bx * (ax * ax + ay * ay)) / d;
-  const Vec3 centre{q[0].X() + cx, q[0].Y() + cy, 0.0};
-  const double radius = std::hypot(cx, cy);
-  deviation = radial_deviation(s, centre, {0, 0, 1}, radius);
-  if (!(deviation <= 1e-9 * radius)) return false;
-  circle = {centre.x, centre.y, radius};
-  return true;
+  return fit_circle(s, circle, deviation);
 }
 
 // The circle (s, t, radius) a pcurve lies on, where our parameters are the face's own

@@ -11,7 +11,8 @@ namespace clearance {
 namespace {
 
 constexpr int kSamples = 5;            // per direction
-constexpr double kRelative = 1e-6;     // the deviation accepted, of the radius
+constexpr double kRelative = 1e-6;     // a cylinder's deviation accepted, of the radius
+constexpr double kCircleRelative = 1e-9;  // a trim circle's: its arcs stand for the pcurve
 
 // The centre of the circle through three points of a plane (zero where they are on a line).
 bool circumcentre(const Vec3& a, const Vec3& b, const Vec3& c, Vec3& out) {
@@ -68,6 +69,19 @@ bool fit_cylinder(const NurbsSurface& s, Analytic& out) {
   out.axis = axis;
   out.radius = radius;
   out.deviation = deviation;
+  return true;
+}
+
+bool fit_circle(const NurbsSurface& curve, Vec3& circle, double& deviation) {
+  if (curve.degree_v != 0 || curve.count_v != 1 || curve.count_u < 2) return false;
+  Vec3 q[3], centre;
+  for (int k = 0; k < 3; ++k)
+    q[k] = evaluate(curve, curve.u_min() + (curve.u_max() - curve.u_min()) * k / 3.0, curve.v_min());
+  if (!circumcentre(q[0], q[1], q[2], centre)) return false;
+  const double radius = norm(q[0] - centre);
+  deviation = radial_deviation(curve, centre, {0, 0, 1}, radius);
+  if (!(deviation <= kCircleRelative * radius)) return false;
+  circle = {centre.x, centre.y, radius};
   return true;
 }
 

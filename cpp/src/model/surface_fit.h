@@ -15,6 +15,11 @@ namespace clearance {
 // (a plane, a sphere, a freeform face).
 bool fit_cylinder(const NurbsSurface& s, Analytic& out);
 
+// A circle a curve in the plane (a NURBS of degree_v 0, one row of poles, z = 0) lies
+// on within `deviation`, at most 1e-9 of its radius: (s, t, radius), from three of its
+// points, with the proven bound. False for anything else (a line, an ellipse).
+bool fit_circle(const NurbsSurface& curve, Vec3& circle, double& deviation);
+
 // A polynomial bilinear patch whose net is a parallelogram (to rounding) is a plane
 // exactly, with an affine map: the plane through its first pole.
 bool fit_plane(const NurbsSurface& s, Analytic& out);
