@@ -108,12 +108,15 @@ bool radius_range(const Face& f, double& lo, double& hi) {
 
 double axial_floor(const Face& x, const compute::Motion& mx, const Face& y, const compute::Motion& my, double scale,
                    double magnitude) {
-  double xlo, xhi, ylo, yhi;
-  if (!radius_range(x, xlo, xhi) || !radius_range(y, ylo, yhi)) return 0.0;
+  // The kinds first: the ranges scan a cone's or torus' poles, for every face pair asked.
+  auto axial = [](Kind k) { return k == Kind::cylinder || k == Kind::cone || k == Kind::torus; };
+  if (!axial(x.analytic.kind) || !axial(y.analytic.kind)) return 0.0;
   const Analytic a = placed(x.analytic, mx), b = placed(y.analytic, my);
   double s;
   const double reach = scale + magnitude + norm(a.origin) + norm(b.origin);
   if (!(tilt(a.axis, b.axis, s) * reach <= 1e-9 * scale)) return 0.0;  // not parallel: e varies along them
+  double xlo, xhi, ylo, yhi;
+  if (!radius_range(x, xlo, xhi) || !radius_range(y, ylo, yhi)) return 0.0;
   // A point of x lies rho_x from x's axis, which lies e from y's: rho_y over x spans
   // [the least |e - rho_x|, xhi + e].
   const double e = to_line(a.origin, b.origin, b.axis);
