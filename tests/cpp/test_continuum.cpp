@@ -29,6 +29,17 @@ const compute::Motion kIdentity{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
 
 std::shared_ptr<Body> body(const TopoDS_Shape& s) { return prepare_on(brep::model_from_shape(s), "cpu"); }
 
+// The least distance of `samples` random sample pairs of two faces' whole surfaces, y
+// placed by m: at or above their distance, which the floors must not exceed.
+double sampled_distance(const Face& x, const Face& y, const compute::Motion& m, std::mt19937& rng, int samples = 4000) {
+  double d = INFINITY;
+  std::uniform_real_distribution<double> su(x.surface.u_min(), x.surface.u_max()), sv(x.surface.v_min(), x.surface.v_max());
+  std::uniform_real_distribution<double> tu(y.surface.u_min(), y.surface.u_max()), tv(y.surface.v_min(), y.surface.v_max());
+  for (int k = 0; k < samples; ++k)
+    d = std::min(d, norm(evaluate(x.surface, su(rng), sv(rng)) - moved(m, evaluate(y.surface, tu(rng), tv(rng)))));
+  return d;
+}
+
 }  // namespace
 
 // nearest_on_surface: the point it gives lies on the whole surface, at the surface's
@@ -82,12 +93,7 @@ TEST(Continuum, FloorsHoldOnSamplesAndAreRefusedOffAxis) {
                                       axial_floor(x, kIdentity, y, kIdentity, 30, 10));
         if (floor <= 0) continue;
         ++floors;
-        double sampled = INFINITY;
-        for (int k = 0; k < 2000; ++k) {
-          std::uniform_real_distribution<double> su(x.surface.u_min(), x.surface.u_max()), sv(x.surface.v_min(), x.surface.v_max());
-          std::uniform_real_distribution<double> tu(y.surface.u_min(), y.surface.u_max()), tv(y.surface.v_min(), y.surface.v_max());
-          sampled = std::min(sampled, norm(evaluate(x.surface, su(rng), sv(rng)) - evaluate(y.surface, tu(rng), tv(rng))));
-        }
+        const double sampled = sampled_distance(x, y, kIdentity, rng, 2000);
         EXPECT_LE(floor, sampled + 1e-12) << f.name << " " << element_name(x) << "/" << element_name(y);
       }
   }
@@ -147,11 +153,7 @@ TEST(Continuum, AxialFloorsHoldOffCentre) {
           if (floor <= 0) continue;
           ++floors;
           cones += x.analytic.kind == Analytic::Kind::cone || y.analytic.kind == Analytic::Kind::cone;
-          double sampled = INFINITY;
-          std::uniform_real_distribution<double> su(x.surface.u_min(), x.surface.u_max()), sv(x.surface.v_min(), x.surface.v_max());
-          std::uniform_real_distribution<double> tu(y.surface.u_min(), y.surface.u_max()), tv(y.surface.v_min(), y.surface.v_max());
-          for (int k = 0; k < 3000; ++k)
-            sampled = std::min(sampled, norm(evaluate(x.surface, su(rng), sv(rng)) - moved(m, evaluate(y.surface, tu(rng), tv(rng)))));
+          const double sampled = sampled_distance(x, y, m, rng, 3000);
           ASSERT_LE(floor, sampled + 1e-12) << element_name(x) << "/" << element_name(y) << " e " << e;
           if (&mover == &movers[0] && x.analytic.kind == Analytic::Kind::cylinder && y.analytic.kind == Analytic::Kind::cylinder &&
               e < 0.5) {
@@ -164,20 +166,6 @@ TEST(Continuum, AxialFloorsHoldOffCentre) {
   EXPECT_GE(cones, 20);
   EXPECT_GE(tight, 15);
 }
-
-namespace {
-
-// The least distance of 4000 random sample pairs of two faces' whole surfaces, y placed by m.
-double sampled_distance(const Face& x, const Face& y, const compute::Motion& m, std::mt19937& rng) {
-  double d = INFINITY;
-  std::uniform_real_distribution<double> su(x.surface.u_min(), x.surface.u_max()), sv(x.surface.v_min(), x.surface.v_max());
-  std::uniform_real_distribution<double> tu(y.surface.u_min(), y.surface.u_max()), tv(y.surface.v_min(), y.surface.v_max());
-  for (int k = 0; k < 4000; ++k)
-    d = std::min(d, norm(evaluate(x.surface, su(rng), sv(rng)) - moved(m, evaluate(y.surface, tu(rng), tv(rng)))));
-  return d;
-}
-
-}  // namespace
 
 TEST(Continuum, SphereAndTorusFloorsHoldOnSamples) {
   // A ball against a torus ring, a shaft and a box's faces, moved at random (rotations
@@ -238,11 +226,7 @@ TEST(Continuum, NetFloorsHoldOnSamples) {
       for (const Face& x : ma.faces)
         for (const Face& y : mb.faces) {
           const double floor = net_floor(x, placed_net(net_box(x), kIdentity), y, placed_net(net_box(y), m));
-          double sampled = INFINITY;
-          std::uniform_real_distribution<double> su(x.surface.u_min(), x.surface.u_max()), sv(x.surface.v_min(), x.surface.v_max());
-          std::uniform_real_distribution<double> tu(y.surface.u_min(), y.surface.u_max()), tv(y.surface.v_min(), y.surface.v_max());
-          for (int k = 0; k < 400; ++k)
-            sampled = std::min(sampled, norm(evaluate(x.surface, su(rng), sv(rng)) - moved(m, evaluate(y.surface, tu(rng), tv(rng)))));
+          const double sampled = sampled_distance(x, y, m, rng, 400);
           ASSERT_LE(floor, sampled + 1e-12) << element_name(x) << "/" << element_name(y);
           positive += floor > 0;
           ++checked;
