@@ -67,17 +67,24 @@ inline std::vector<std::pair<std::string, Model>> test_models(bool shared) {
   return out;
 }
 
+// The rotation by th about the unit axis a (Rodrigues), then the translation t.
+inline compute::Motion turn(const Vec3& a, double th, const Vec3& t) {
+  const double c = std::cos(th), s = std::sin(th), C = 1 - c;
+  return {c + a.x * a.x * C,       a.x * a.y * C - a.z * s, a.x * a.z * C + a.y * s,
+          a.y * a.x * C + a.z * s, c + a.y * a.y * C,       a.y * a.z * C - a.x * s,
+          a.z * a.x * C - a.y * s, a.z * a.y * C + a.x * s, c + a.z * a.z * C,
+          t.x,                     t.y,                     t.z};
+}
+
 // A random rigid motion: rotation about a random axis, translation within `reach`.
 inline compute::Motion random_motion(std::mt19937& rng, double reach) {
   std::normal_distribution<double> n(0, 1);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI), t(-reach, reach);
   Vec3 a{n(rng), n(rng), n(rng)};
   a = (1.0 / norm(a)) * a;
-  const double th = angle(rng), c = std::cos(th), s = std::sin(th), C = 1 - c;
-  return {c + a.x * a.x * C,       a.x * a.y * C - a.z * s, a.x * a.z * C + a.y * s,
-          a.y * a.x * C + a.z * s, c + a.y * a.y * C,       a.y * a.z * C - a.x * s,
-          a.z * a.x * C - a.y * s, a.z * a.y * C + a.x * s, c + a.z * a.z * C,
-          t(rng),                  t(rng),                  t(rng)};
+  const double th = angle(rng);
+  const double tx = t(rng), ty = t(rng), tz = t(rng);
+  return turn(a, th, {tx, ty, tz});
 }
 
 inline Vec3 moved(const compute::Motion& m, const Vec3& p) {

@@ -28,11 +28,7 @@ Vec3 interpolant(const Vec3& p00, const Vec3& p10, const Vec3& p01, const Vec3& 
 
 // The motion turned by `angle` about a fixed slanted axis, then shifted by `shift`.
 compute::Motion nudged(const compute::Motion& m, double angle, double shift) {
-  const Vec3 a = unit(Vec3{1, 2, 3});
-  const double c = std::cos(angle), s = std::sin(angle), C = 1 - c;
-  const double R[9] = {c + a.x * a.x * C,       a.x * a.y * C - a.z * s, a.x * a.z * C + a.y * s,
-                       a.y * a.x * C + a.z * s, c + a.y * a.y * C,       a.y * a.z * C - a.x * s,
-                       a.z * a.x * C - a.y * s, a.z * a.y * C + a.x * s, c + a.z * a.z * C};
+  const compute::Motion R = turn(unit(Vec3{1, 2, 3}), angle, {0, 0, 0});
   compute::Motion out{};
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j)
