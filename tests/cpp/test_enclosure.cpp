@@ -93,10 +93,10 @@ Counts check_body(Body& body, int motions, unsigned seed) {
   std::mt19937 rng(seed);
   compute::Motion refit{};
   for (int m = 0; m < 3 * motions; ++m) {
-    // A random motion (refit), then two turns of 0.01 and 0.04 and a shift off it (the
+    // A random motion (refit), then two turns of 0.004 and 0.009 and a shift off it (the
     // refit's boxes moved, prepare/moved_boxes.h).
     const compute::Motion motion = m % 3 == 0 ? (refit = random_motion(rng, 2 * body.model().size))
-                                              : nudged(refit, m % 3 == 1 ? 0.01 : 0.04, 0.1 * body.model().size);
+                                              : nudged(refit, m % 3 == 1 ? 0.004 : 0.009, 0.1 * body.model().size);
     set_placement(body, motion);
     const BodySide side(body);
     std::uniform_real_distribution<double> reach(-2 * body.model().size, 2 * body.model().size);

@@ -8,7 +8,9 @@ namespace clearance {
 
 namespace {
 
-constexpr double kNearTurn = 0.05;  // about 3 degrees: a box grows at most a twentieth of its other sides
+// About half a degree: a box grows at most a hundredth of its other sides. At 0.05 the
+// looser boxes cost the traversal more than the refit saved (CrankArm turned 0.03 a step).
+constexpr double kNearTurn = 0.01;
 
 // The relative motion x -> D x + e from `from` to `to`.
 void relative(const compute::Motion& from, const compute::Motion& to, double D[9], double e[3]) {
