@@ -175,6 +175,10 @@ class ConversionsTest(AdversarialTest):
         face = Part.Edge(h, -1.5, 1.5).extrude(V(0, 0, 10)).cut(Part.makeCylinder(1, 20, V(-5, 0, 5), V(1, 0, 0)))
         r, oracle, _ = self.check(V(2.5, 0, 5), face)
         self.assertAlmostEqual(r.upper, oracle, delta=r.tolerance + 1e-9)
+        # The point lies on the drill's axis: the minimum is all along the hole's rim, where
+        # the sweep runs about 2 per unit of its parameter. Trims within 1e-6 of the
+        # parameter box alone stray 1.5e-5 there, over the query's tolerance (1.4e-5).
+        self.assertTrue(r.tolerance_reached, r)
 
     def test_uneven_rational_weights(self):
         s = Part.BSplineSurface()

@@ -106,7 +106,7 @@ Face convert_face(const TopoDS_Face& f, int id, const TopTools_IndexedMapOfShape
   if (!face.approximated) face.analytic = analytic_of(f);
   const double diag = std::hypot(face.surface.u_max() - face.surface.u_min(),
                                  face.surface.v_max() - face.surface.v_min());
-  build_trims(f, edges, vertices, kTrimTolerance * diag, face);
+  build_trims(f, edges, vertices, {kTrimTolerance * diag, kTrimLength * size}, face);
   return face;
 }
 

@@ -19,6 +19,7 @@
 
 #include "brep/chord_bound.h"
 #include "clearance/errors.h"
+#include "clearance/nurbs.h"
 #include "model/surface_fit.h"
 
 namespace clearance::brep {
@@ -27,17 +28,56 @@ namespace {
 
 constexpr int kMaxDepth = 14;  // at most 2^14 segments per initial segment
 
+// |S_s| + |S_t| at most over a 5 x 5 grid of a face's surface, doubled, asked once
+// and only when a trim needs it: where a deviation times this meets the length
+// tolerance, the local speed need not be asked.
+class TopSpeed {
+ public:
+  explicit TopSpeed(const NurbsSurface& s) : s_(s) {}
+  double operator()() {
+    if (top_ >= 0) return top_;
+    top_ = 0;
+    for (int i = 0; i <= 4; ++i)
+      for (int j = 0; j <= 4; ++j) {
+        const SurfaceDerivatives d = evaluate_derivatives(s_, s_.u_min() + (s_.u_max() - s_.u_min()) * i / 4,
+                                                          s_.v_min() + (s_.v_max() - s_.v_min()) * j / 4);
+        top_ = std::max(top_, norm(d.du) + norm(d.dv));
+      }
+    top_ = std::isfinite(top_) ? 2 * top_ : INFINITY;
+    return top_;
+  }
+
+ private:
+  const NurbsSurface& s_;
+  double top_ = -1;
+};
+
 // Samples a pcurve in our (s, t): segments start at the ends and knots
 // (ChordBound::breaks) and halve while their proven deviation exceeds the tolerance.
 struct Sampler {
   const ParamMap& map;
   const ChordBound& bound;
-  double tolerance;
+  const NurbsSurface& surface;
+  TrimTolerance tolerance;
+  TopSpeed& top_speed;
+  // The surface's speed at the chord's middle, |S_s| + |S_t|: what a deviation in
+  // (s, t) there becomes in 3D, near enough to choose a split by (the bounds carry the
+  // proven deviation in (s, t), whatever this says).
+  double speed(Vec2 a, Vec2 b) const {
+    const Vec2 m = map.from_original({0.5 * (a.x + b.x), 0.5 * (a.y + b.y)});
+    const SurfaceDerivatives d = evaluate_derivatives(surface, std::clamp(m.x, surface.u_min(), surface.u_max()),
+                                                      std::clamp(m.y, surface.v_min(), surface.v_max()));
+    return norm(d.du) + norm(d.dv);
+  }
+  bool fine(double dev, Vec2 a, Vec2 b) const {
+    if (!(dev <= tolerance.st)) return false;
+    return dev == 0 || dev * top_speed() <= tolerance.length || dev * speed(a, b) <= tolerance.length;
+  }
   // Appends samples in (ta, tb]; a, b: the pcurve's points there, in (u, v).
   void refine(double ta, double tb, Vec2 a, Vec2 b, int depth, EdgeUse& e, bool& straight) const {
     bool line = false;
     const double dev = bound.st(ta, tb, a, b, map, &line);
-    if (!(dev <= tolerance) && depth < kMaxDepth) {
+    if (!fine(dev, a, b) && depth < kMaxDepth) {
       const double tm = 0.5 * (ta + tb);
       const Vec2 m = bound.at(tm);
       refine(ta, tm, a, m, depth + 1, e, straight);
@@ -94,11 +134,12 @@ bool pcurve_circle(Handle(Geom2d_Curve) curve, const ParamMap& map, Vec3& circle
   return !b.IsNull() && bspline_circle(b, circle, deviation);
 }
 
-EdgeUse sample_edge(const TopoDS_Edge& edge, const TopoDS_Face& face, const ParamMap& map,
-                    double tolerance, int edge_id, bool& straight, bool& proven, bool& on_circle, Vec3& circle, double& circle_deviation) {
+EdgeUse sample_edge(const TopoDS_Edge& edge, const TopoDS_Face& face, const Face& out,
+                    TrimTolerance tolerance, TopSpeed& top_speed, int edge_id, bool& straight, bool& proven, bool& on_circle, Vec3& circle, double& circle_deviation) {
   double first, last;
   const Handle(Geom2d_Curve) curve = BRep_Tool::CurveOnSurface(edge, face, first, last);
   if (curve.IsNull()) throw InputError("Edge" + std::to_string(edge_id) + " has no curve on the face (pcurve)");
+  const ParamMap& map = out.param_map;
   on_circle = pcurve_circle(curve, map, circle, circle_deviation);
   EdgeUse e;
   e.edge_id = edge_id;
@@ -106,7 +147,10 @@ EdgeUse sample_edge(const TopoDS_Edge& edge, const TopoDS_Face& face, const Para
   e.degenerate = BRep_Tool::Degenerated(edge);
   const ChordBound bound(curve, first, last);
   proven = bound.proven();
-  const Sampler sampler{map, bound, tolerance};
+  // A circle's arcs are exact where a plane's holes are decided (query/bounds/continuum.h):
+  // its polyline need not follow it closer than before (a plate with many holes stays as cheap).
+  if (on_circle) tolerance.length = INFINITY;
+  const Sampler sampler{map, bound, out.surface, tolerance, top_speed};
   // Lines need no more than their ends (two segments keep a midpoint for the polish's
   // snap); curves start from 16 segments, and at every knot.
   const bool line = curve->IsKind(STANDARD_TYPE(Geom2d_Line));
@@ -157,13 +201,14 @@ constexpr double kLoopDeviation = -1;
 // Samples the wire's edges into pieces (appending their EdgeUses to out.edges); the
 // loop takes their circles, whether all are proven, and their deviation.
 WirePieces sample_wire(const TopoDS_Wire& wire, const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge_ids,
-                       const TopTools_IndexedMapOfShape& vertex_ids, double tolerance, Face& out, TrimLoop& loop) {
+                       const TopTools_IndexedMapOfShape& vertex_ids, TrimTolerance tolerance, TopSpeed& top_speed,
+                       Face& out, TrimLoop& loop) {
   WirePieces pieces;
   for (const TopoDS_Edge& edge : wire_edges(wire, face)) {
     bool straight = false, proven = true, on_circle = false;
     Vec3 circle;
     double circle_deviation = 0;
-    EdgeUse e = sample_edge(edge, face, out.param_map, tolerance, edge_ids.FindIndex(edge), straight, proven,
+    EdgeUse e = sample_edge(edge, face, out, tolerance, top_speed, edge_ids.FindIndex(edge), straight, proven,
                             on_circle, circle, circle_deviation);
     pieces.arc.push_back(on_circle ? int(loop.circles.size()) : -1);
     if (on_circle) loop.circles.push_back(circle), loop.circle_deviations.push_back(circle_deviation);
@@ -247,13 +292,14 @@ void close_loop(TrimLoop& loop) {
 }  // namespace
 
 void build_trims(const TopoDS_Face& face, const TopTools_IndexedMapOfShape& edge_ids,
-                 const TopTools_IndexedMapOfShape& vertex_ids, double tolerance, Face& out) {
+                 const TopTools_IndexedMapOfShape& vertex_ids, TrimTolerance tolerance, Face& out) {
   const TopoDS_Wire outer = BRepTools::OuterWire(face);
+  TopSpeed top_speed(out.surface);
   for (TopExp_Explorer wx(face, TopAbs_WIRE); wx.More(); wx.Next()) {
     const TopoDS_Wire wire = TopoDS::Wire(wx.Current());
     TrimLoop loop;
     loop.outer = wire.IsSame(outer);
-    WirePieces pieces = sample_wire(wire, face, edge_ids, vertex_ids, tolerance, out, loop);
+    WirePieces pieces = sample_wire(wire, face, edge_ids, vertex_ids, tolerance, top_speed, out, loop);
     if (pieces.empty()) continue;
     chain_pieces(pieces, loop);
     close_loop(loop);
