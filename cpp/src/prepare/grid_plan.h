@@ -15,9 +15,11 @@ struct GridPlan {
 };
 
 // Cells never straddle a C0 knot (multiplicity >= degree), where the second
-// derivative bound does not hold across; between those knots the grid is
-// uniform, halved in the direction that dominates K until K <= target or the
-// face reaches max_cells. Cells are also kept under `max_extent` across (the
+// derivative bound does not hold across. Each column and row of the pieces the
+// bounds come per (second_derivative_bounds) has a width of its own, halved in the
+// direction that dominates K until K <= target under the bounds of the pieces the
+// cells cover, or the face reaches max_cells: a tensor grid, fine where the bounds
+// are large and coarse elsewhere. Cells are also kept under `max_extent` across (the
 // control polygon's length estimates it), so that flat faces, where K is 0,
 // still get leaves small enough to prune and to cull their trims.
 GridPlan plan_grid(const Face& face, double target, double max_extent, int min_cells, int max_cells);
