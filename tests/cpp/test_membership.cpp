@@ -97,6 +97,14 @@ TEST(Membership, FollowsThePlacementAndRefusesTheSurface) {
   EXPECT_EQ(membership(*s->body, {5, 10, 15}), Membership::inside);
   EXPECT_EQ(membership(*s->body, {15, 10, 15}), Membership::outside);
   EXPECT_EQ(membership(*s->body, {5, 10, 30}), Membership::undetermined);  // on its top face
+  // In the plane of a plate's top face, in its hole: every ray leaves the plane there.
+  const TopoDS_Shape plate = BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(20, 20, 5).Shape(),
+                                             BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(10, 10, -1), gp_Dir(0, 0, 1)), 3, 7).Shape())
+                                 .Shape();
+  const auto holed = prepared(plate);
+  EXPECT_EQ(membership(*holed->body, {10, 10, 5}), Membership::outside);
+  EXPECT_EQ(membership(*holed->body, {11, 9, 0}), Membership::outside);
+  EXPECT_EQ(membership(*holed->body, {2, 3, 5}), Membership::undetermined);  // on the top face
   EXPECT_EQ(membership(*s->body, {NAN, 0, 0}), Membership::undetermined);
   set_placement(*s->body, {0, -1, 0, 1, 0, 0, 0, 0, 1, 100, 0, 0});  // a quarter turn about z, then 100 along x
   EXPECT_EQ(membership(*s->body, {95, 5, 15}), Membership::inside);

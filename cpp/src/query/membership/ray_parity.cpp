@@ -156,8 +156,10 @@ class Counter {
     if (!(std::fabs(det) > 1e-9 * scale)) return false;  // along the plane: grazing
     const double a = dot(r, cross(v, nd)) / det, b = dot(u, cross(r, nd)) / det, l = dot(u, cross(v, r)) / det;
     const double reach = 1e-12 * (ray_.scale + norm(abs(p00)) + norm(u) + norm(v));
-    if (std::fabs(l) <= reach) return false;  // the point lies on the plane
-    if (l < 0) return true;                  // behind the point
+    // The point on the plane: the ray leaves it there (it does not run along it), so the
+    // face holds a crossing only if it holds the point, which is then on the boundary.
+    const bool on_plane = std::fabs(l) <= reach;
+    if (!on_plane && l < 0) return true;  // behind the point
     const double s0 = s.u_min(), s1 = s.u_max(), t0 = s.v_min(), t1 = s.v_max();
     const Vec2 st{s0 + a * (s1 - s0), t0 + b * (t1 - t0)};
     const double hair = 1e-9 * (std::fabs(s1 - s0) + std::fabs(t1 - t0)) + 1e-12 * (std::fabs(st.x) + std::fabs(st.y));
@@ -175,6 +177,7 @@ class Counter {
       if (near) return false;  // by an edge: which face holds the crossing is in doubt
       inside = trims.inside(st);
     }
+    if (on_plane) return !inside;  // off the face: no crossing; on it: in doubt
     if (inside) {
       const int w = dot(ray_.d, cross(u, v)) > 0 ? 1 : -1;  // S_s x S_t is along u x v
       sum_ += face.reversed ? -w : w;
