@@ -35,7 +35,7 @@ TopoDS_Shape moved(const TopoDS_Shape& s, double x, double y, double z) {
 }
 
 struct Tally {
-  int agree = 0, undetermined = 0, disagree = 0;
+  int agree = 0, undetermined = 0, disagree = 0, floor_dropped = 0;
 };
 
 // Random points in the shape's box, grown a fifth: those farther than 1e-3 of the size
@@ -57,6 +57,16 @@ Tally compare_with_occt(const brep::PreparedShape& s, int points, unsigned seed)
     if (distance(p, *s.body, q).decision != Decision::passes) continue;
     BRepClass3d_SolidClassifier c(s.shape, gp_Pnt(p.x, p.y, p.z), 1e-7);
     const Membership m = membership(*s.body, p);
+    // The vote taken in two steps (a screen, then the proof from its rays) is the same
+    // vote; with a floor below the point's distance it decides the same, or not at all.
+    MembershipVote steps(*s.body, p), floored(*s.body, p, margin);
+    steps.run(3, 1);
+    EXPECT_EQ(steps.run(6, 2), m);
+    const Membership f = floored.run(6, 2);
+    if (f != m) {
+      EXPECT_EQ(f, Membership::undetermined);
+      ++t.floor_dropped;
+    }
     if (m == Membership::undetermined) ++t.undetermined;
     else if ((m == Membership::inside) == (c.State() == TopAbs_IN)) ++t.agree;
     else {
@@ -83,6 +93,7 @@ TEST(Membership, AgreesWithOcctOnGeneratedAndBundledSolids) {
     all.agree += t.agree;
     all.undetermined += t.undetermined;
     all.disagree += t.disagree;
+    all.floor_dropped += t.floor_dropped;
   }
   std::printf("membership on %d solids: %d agree with OCCT, %d undetermined, %d differ\n", solids, all.agree,
               all.undetermined, all.disagree);
@@ -90,6 +101,7 @@ TEST(Membership, AgreesWithOcctOnGeneratedAndBundledSolids) {
   EXPECT_EQ(all.disagree, 0);
   EXPECT_GT(all.agree, 300);
   EXPECT_LE(all.undetermined * 50, all.agree) << "more than 2% undetermined";
+  EXPECT_LE(all.floor_dropped * 50, all.agree) << "the floor dropped more than 2%";
 }
 
 TEST(Membership, FollowsThePlacementAndRefusesTheSurface) {

@@ -24,6 +24,26 @@ enum class Membership { outside, inside, undetermined };
 // `agreeing`: how many rays must agree (1: a screening answer, not a proof).
 Membership membership(const Body& body, const Vec3& point, int max_rays = 6, int agreeing = 2);
 
+// The same vote, taken further in steps: a screening answer first (run(3, 1)), then
+// the proof (run(6, 2)) from the rays already cast, not from the first ray again.
+class MembershipVote {
+ public:
+  // `floor` > 0: no answer is wanted for a point that near the surface (the caller
+  // needs it farther): a ray may be dropped as soon as the point lies within the floor
+  // of a patch, instead of quartering it down to where it can tell.
+  MembershipVote(const Body& body, const Vec3& point, double floor = 0) : body_(body), point_(point), floor_(floor) {}
+  // Casts rays until `agreeing` of all cast so far agree, `max_rays` have been cast in
+  // all, or two disagree; the answer then (undetermined unless they agree).
+  Membership run(int max_rays, int agreeing);
+
+ private:
+  const Body& body_;
+  Vec3 point_;
+  double floor_;
+  int cast_ = 0, votes_ = 0, agreed_ = -1;
+  bool split_ = false;  // certified counts that differ: not a closed surface
+};
+
 // What the core decided of a pair, from its certified distance `r` (lower <= r.tolerance:
 // touching; otherwise apart). `status` is undetermined where the core has no proof.
 struct ContactProof {

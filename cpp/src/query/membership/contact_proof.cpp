@@ -44,9 +44,10 @@ class Search {
   bool try_point(const Vec3& p) {
     if (!box_contains(box_a_, p) || !box_contains(box_b_, p) || out_.membership_tests >= kMaxTests) return false;
     out_.membership_tests += 2;
-    if (membership(a_, p, 3, 1) == Membership::outside || membership(b_, p, 3, 1) == Membership::outside) return false;
+    MembershipVote va(a_, p, tol_), vb(b_, p, tol_);
+    if (va.run(3, 1) == Membership::outside || vb.run(3, 1) == Membership::outside) return false;
     out_.membership_tests += 2;
-    if (membership(a_, p) != Membership::inside || membership(b_, p) != Membership::inside) return false;
+    if (va.run(6, 2) != Membership::inside || vb.run(6, 2) != Membership::inside) return false;
     const double da = distance_above(a_, p, tol_);
     if (!(da > tol_)) return false;
     const double db = distance_above(b_, p, tol_);

@@ -96,7 +96,7 @@ bool winding(const Vec2 a[4], double margin, int& w) {
 
 class Counter {
  public:
-  Counter(const Body& b, const Ray& r) : body_(b), side_(b), ray_(r) {}
+  Counter(const Body& b, const Ray& r, double floor) : body_(b), side_(b), ray_(r), floor_(floor) {}
 
   // Adds the signed crossings of the ray with node n's surface inside the trims (exits
   // +1: along the face's outward normal); false when they cannot be decided.
@@ -229,6 +229,12 @@ class Counter {
       }
     }
     if (depth >= kMaxDepth || ++patches_ > kMaxPatches) return false;
+    // The point lies in a patch's box grown by its reach, and the box spans less than
+    // the floor: the point may lie that near the surface, where no answer is wanted.
+    const Vec3 e = hi - lo;
+    if (floor_ > 0 && norm(e) + 2 * reach <= floor_ && ray_.q.x >= lo.x - reach && ray_.q.x <= hi.x + reach &&
+        ray_.q.y >= lo.y - reach && ray_.q.y <= hi.y + reach && ray_.q.z >= lo.z - reach && ray_.q.z <= hi.z + reach)
+      return false;
     Patch quarter[4];
     const int n = split_patch(body_, p, quarter);
     for (int i = 0; i < n; ++i)
@@ -239,17 +245,18 @@ class Counter {
   const Body& body_;
   BodySide side_;
   Ray ray_;
+  double floor_;
   int sum_ = 0;
   long patches_ = 0;
 };
 
 // The ray's signed crossing count with the body's faces, or false.
-bool count_crossings(const Body& b, const Ray& r, int& sum) {
+bool count_crossings(const Body& b, const Ray& r, double floor, int& sum) {
   // A left-out element's crossings are unknown: a ray that may meet it is dropped.
   BodySide side(b);
   for (const compute::Box& box : side.left_out_boxes())
     if (ray_meets(r, box, 0)) return false;
-  Counter counter(b, r);
+  Counter counter(b, r, floor);
   for (int root : side.roots())
     if (!counter.node(root)) return false;
   sum = counter.sum();
@@ -258,17 +265,21 @@ bool count_crossings(const Body& b, const Ray& r, int& sum) {
 
 }  // namespace
 
-Membership membership(const Body& body, const Vec3& point, int max_rays, int agreeing) {
-  if (!(std::isfinite(point.x) && std::isfinite(point.y) && std::isfinite(point.z))) return Membership::undetermined;
-  int agreed = -1, votes = 0;
-  for (int k = 0; k < max_rays; ++k) {
+Membership MembershipVote::run(int max_rays, int agreeing) {
+  if (!(std::isfinite(point_.x) && std::isfinite(point_.y) && std::isfinite(point_.z))) return Membership::undetermined;
+  for (; !split_ && votes_ < agreeing && cast_ < max_rays; ++cast_) {
     int sum = 0;
-    if (!count_crossings(body, make_ray(point, ray_direction(k)), sum) || (sum != 0 && sum != 1)) continue;
-    if (agreed >= 0 && agreed != sum) return Membership::undetermined;  // certified counts that differ: not closed
-    agreed = sum;
-    if (++votes >= agreeing) return sum ? Membership::inside : Membership::outside;
+    if (!count_crossings(body_, make_ray(point_, ray_direction(cast_)), floor_, sum) || (sum != 0 && sum != 1)) continue;
+    if (agreed_ >= 0 && agreed_ != sum) split_ = true;
+    agreed_ = sum;
+    ++votes_;
   }
-  return Membership::undetermined;
+  if (split_ || votes_ < agreeing) return Membership::undetermined;
+  return agreed_ ? Membership::inside : Membership::outside;
+}
+
+Membership membership(const Body& body, const Vec3& point, int max_rays, int agreeing) {
+  return MembershipVote(body, point).run(max_rays, agreeing);
 }
 
 }  // namespace clearance
