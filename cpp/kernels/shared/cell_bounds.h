@@ -145,15 +145,19 @@ FN void refit_cell_at(GLOBAL const FaceTable* faces, int nfaces, GLOBAL const in
       finite[a] = 1;
       grow[a] = (double)kd + (double)piece_grow[c];
     }
+    /* Branch-free, so that it vectorizes: a NaN or infinity anywhere makes `bad` NaN
+     * (x - x is 0 only for finite x), and the comparisons keep lo and hi finite. */
+    double bad[3] = {0, 0, 0};
     for (int p = piece_first[c]; p < piece_first[c + 1]; ++p) {
       double x[3] = {piece_points[3 * p], piece_points[3 * p + 1], piece_points[3 * p + 2]};
       apply_motion(motion, x, q);
       for (int a = 0; a < 3; ++a) {
-        finite[a] = finite[a] && isfinite(q[a]);
-        lo[a] = fmin(lo[a], q[a]);
-        hi[a] = fmax(hi[a], q[a]);
+        bad[a] += q[a] - q[a];
+        lo[a] = q[a] < lo[a] ? q[a] : lo[a];
+        hi[a] = q[a] > hi[a] ? q[a] : hi[a];
       }
     }
+    for (int a = 0; a < 3; ++a) finite[a] = bad[a] == 0;
     nodes[f.node + li] = grown_box(lo, hi, finite, grow, f.eval_margin);
     return;
   }
