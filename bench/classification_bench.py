@@ -168,9 +168,69 @@ def worker_depth_overlap(moddir):
     return {"depth": depth, "overlap": overlap}
 
 
+def convergence_cases():
+    """Issue 30's convergence holes (item 4) and the lifted l-bracket: (name, a, b)."""
+    import FreeCAD
+    import Part
+    V = FreeCAD.Vector
+    solids = Part.read(AS1).Solids
+    bracket = solids[9].copy()
+    bracket.translate(V(0, 0, 7))
+    w = Part.BSplineSurface()
+    poles = [[V(i, j, 0.3 * ((i + j) % 3)) for j in range(4)] for i in range(4)]
+    weights = [[[0.05, 1, 20, 2][(i + 2 * j) % 4] for j in range(4)] for i in range(4)]
+    w.buildFromPolesMultsKnots(poles, [4, 4], [4, 4], [0, 1], [0, 1], False, False, 3, 3, weights)
+    h = Part.Hyperbola()
+    h.MajorRadius, h.MinorRadius = 3, 2
+    hyperbola = Part.Edge(h, -1.5, 1.5).extrude(V(0, 0, 10)).cut(Part.makeCylinder(1, 20, V(-5, 0, 5), V(1, 0, 0)))
+    bs = Part.BSplineSurface()
+    bs.buildFromPolesMultsKnots([[V(i, j, (1.5 if i == 2 else 0) + 0.2 * math.sin(j)) for j in range(4)] for i in range(5)],
+                                [4, 1, 4], [4, 4], [0, 1, 2], [0, 1], False, False, 3, 3)
+    offset = Part.OffsetSurface(bs, 0.5).toShape()
+    ob = offset.BoundBox
+    holed = []
+    for far in (V(1e4, 1e4, 0), V(1e6, -1e6, 3e5)):
+        f = Part.BSplineSurface()
+        f.buildFromPolesMultsKnots([[V(i, j, 0.6 * math.sin(i) * math.cos(j)) for j in range(4)] for i in range(4)],
+                                   [4, 4], [4, 4], [0, 1], [0, 1], False, False, 3, 3)
+        face = f.toShape().cut(Part.makeCylinder(0.5, 4, V(1.5, 1.5, -2))).Faces[0]
+        face.translate(far)
+        holed.append((far, face))
+    cases = [("AS1's l-bracket 7 above its plate", bracket, solids[10]),
+             ("rational B-spline, weights 0.05-20, against a point", V(1.5, 1.5, 2), w.toShape()),
+             ("rational B-spline, weights 0.05-20, against a ball", Part.makeSphere(0.4, V(1.5, 1.5, 2)), w.toShape()),
+             ("hyperbola extrusion with a hole, a point on the drill's axis", V(2.5, 0, 5), hyperbola),
+             ("hyperbola extrusion with a hole, against a ball", Part.makeSphere(0.5, V(2.2, 0.5, 7.5)), hyperbola),
+             ("offset B-spline (C2), against a point", V(ob.Center.x + 0.3, ob.Center.y, ob.ZMax + 0.25), offset),
+             ("offset B-spline (C2), against a ball", Part.makeSphere(0.4, V(ob.Center.x + 0.3, ob.Center.y, ob.ZMax + 0.5)), offset)]
+    for far, face in holed:
+        cases.append((f"holed B-spline {abs(far.x):.0e} from the origin, against a ball",
+                      Part.makeSphere(0.1, far + V(1.6, 1.4, 1.2)), face))
+    return cases
+
+
+def worker_convergence(moddir):
+    """Each case warm (both prepared), 5 calls with the GUI's 2 s limit: the median call and the interval."""
+    clearance = _import(moddir)
+    import FreeCAD
+    rows = []
+    for name, a, b in convergence_cases():
+        pa = a if isinstance(a, FreeCAD.Vector) else clearance.prepare(a)
+        pb = clearance.prepare(b)
+        clearance.distance(pa, pb, time_limit=2)  # warm
+        times = []
+        for _ in range(5):
+            t0 = time.perf_counter()
+            r = clearance.distance(pa, pb, time_limit=2)
+            times.append(time.perf_counter() - t0)
+        rows.append({"case": name, "seconds": statistics.median(times), "lower": r.lower, "upper": r.upper,
+                     "tolerance": r.tolerance, "met": bool(r.tolerance_reached), "stop": str(r.stop_reason)})
+    return {"rows": rows}
+
+
 WORKERS = {"as1_cli": worker_as1_cli, "as1_naive": worker_as1_naive, "as1_pairs": worker_as1_pairs,
            "crank_moving": lambda d: worker_moving(d, CRANK, 60), "as1_copy": lambda d: worker_moving(d, AS1, 12, whole=True),
-           "depth_overlap": worker_depth_overlap}
+           "depth_overlap": worker_depth_overlap, "convergence": worker_convergence}
 
 
 # --- the driver ---
@@ -217,6 +277,8 @@ def main():
         results["OCCT loop"]["as1_naive"].append(run_worker("as1_naive", INSTALLED))
         print(f"repeat {rep + 1}/{args.repeats} done", file=sys.stderr)
     results["this build"]["depth_overlap"] = run_worker("depth_overlap", INSTALLED)
+    for name, moddir in builds.items():
+        results[name]["convergence"] = run_worker("convergence", moddir)
     with open(args.out + ".json", "w") as f:
         json.dump(results, f, indent=1)
     with open(args.out + ".md", "w") as f:
@@ -263,6 +325,16 @@ def render(results, builds, baseline_is):
             n = len(rows) // len(results[name][case])
             lines.append(f"| {label} | {name} | {n} | {ms(statistics.median(r['seconds'] for r in rows))} | "
                          f"{ms(max(r['seconds'] for r in rows))} | {ms(statistics.median(r['core'] for r in rows))} |")
+    lines += ["", "### Convergence: each case to the default tolerance, warm, 2 s limit (target: met in 20 ms or less)", "",
+              "| case | run | certified [lower, upper] | width / tolerance | met | median call | <= 20 ms and met |",
+              "|---|---|---|---|---|---|---|"]
+    for k, row in enumerate(results["this build"]["convergence"]["rows"]):
+        for name in builds:
+            r = results[name]["convergence"]["rows"][k]
+            ok = r["met"] and r["seconds"] <= 0.02
+            lines.append(f"| {row['case']} | {name} | [{r['lower']:.9g}, {r['upper']:.9g}] | "
+                         f"{(r['upper'] - r['lower']) / r['tolerance']:.2f} | {'yes' if r['met'] else 'no: ' + r['stop']} | "
+                         f"{ms(r['seconds'])} | {'yes' if ok else 'no'} |")
     d = results["this build"]["depth_overlap"]
     lines += ["", "### Interference depth (translation depth, certified), this build", "",
               "| case | by hand | certified [lower, upper] | width / tolerance | holds | time |", "|---|---|---|---|---|---|"]
