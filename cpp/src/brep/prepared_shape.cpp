@@ -2,12 +2,14 @@
 
 #include <BRepCheck_Analyzer.hxx>
 #include <BRepTools.hxx>
+#include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopLoc_Location.hxx>
 #include <TopoDS.hxx>
 #include <algorithm>
 #include <cstdio>
+#include <future>
 #include <gp_Trsf.hxx>
 
 #include "brep/model_from_shape.h"
@@ -17,6 +19,16 @@ namespace clearance::brep {
 std::shared_ptr<PreparedShape> prepare_shape(const TopoDS_Shape& shape, const PrepareOptions& options) {
   auto p = std::make_shared<PreparedShape>();
   p->shape = shape;
+  // OCCT's validity check only reads the shape, as the conversion does: it runs beside
+  // it on a thread of its own (a quarter of AS1's preparation otherwise). A check that
+  // fails outright counts as invalid.
+  std::future<bool> valid = std::async(std::launch::async, [&shape] {
+    try {
+      return bool(BRepCheck_Analyzer(shape, false).IsValid());
+    } catch (const Standard_Failure&) {
+      return false;
+    }
+  });
   Model model = model_from_shape(shape);
   for (const ElementIssue& f : model.failed)
     p->warnings.push_back(f.element + " could not be converted and is left out (" + f.reason +
@@ -34,7 +46,7 @@ std::shared_ptr<PreparedShape> prepare_shape(const TopoDS_Shape& shape, const Pr
     if (std::any_of(f.loops.begin(), f.loops.end(), [](const TrimLoop& l) { return !l.proven; }))
       p->warnings.push_back(element_name(f) + " has a trim curve (an offset curve) whose distance from its polyline is "
                                               "measured on samples, not proven");
-  if (!BRepCheck_Analyzer(shape, false).IsValid())
+  if (!valid.get())
     p->warnings.push_back("the shape fails OCCT's validity check (BRepCheck); the distance is that of its faces as given");
   TopExp::MapShapes(shape, TopAbs_FACE, p->faces);
   TopExp::MapShapes(shape, TopAbs_EDGE, p->edges);
