@@ -1,8 +1,14 @@
 // Bad input gets a clear InputError, never a crash.
+#include <BRepPrimAPI_MakeBox.hxx>
 #include <BRep_Builder.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
+#include <TopoDS_Shell.hxx>
+#include <TopoDS_Solid.hxx>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <functional>
 #include <random>
@@ -10,6 +16,7 @@
 #include "brep/model_from_shape.h"
 #include "clearance/shape_io.h"
 #include "clearance/errors.h"
+#include "clearance/measure.h"
 #include "models.h"
 #include "prepare/body.h"
 
@@ -91,6 +98,29 @@ TEST(InputErrors, FreeElementMarksOnSurfacesThatMove) {
   m.faces[0].free_edge = 0;
   m.faces[0].free_vertex = 2;
   EXPECT_NE(message_of([&] { prepare(m); }).find("Vertex2: a free vertex's surface is not a point"), std::string::npos);
+}
+
+}  // namespace clearance::test
+
+namespace clearance::test {
+
+// A solid whose shell is one face of a box, open all round, fails OCCT's validity
+// check, which runs beside the conversion: the prepared shape says so; the box does not.
+TEST(InputErrors, InvalidShapeIsMeasuredWithAWarning) {
+  const TopoDS_Shape box = BRepPrimAPI_MakeBox(1, 2, 3).Shape();
+  BRep_Builder b;
+  TopoDS_Shell shell;
+  b.MakeShell(shell);
+  b.Add(shell, TopExp_Explorer(box, TopAbs_FACE).Current());
+  TopoDS_Solid open;
+  b.MakeSolid(open);
+  b.Add(open, shell);
+  auto says_invalid = [](const brep::PreparedShape& p) {
+    return std::any_of(p.warnings.begin(), p.warnings.end(),
+                       [](const std::string& w) { return w.find("validity check") != std::string::npos; });
+  };
+  EXPECT_TRUE(says_invalid(*brep::prepare_shape(open, {})));
+  EXPECT_FALSE(says_invalid(*brep::prepare_shape(box, {})));
 }
 
 }  // namespace clearance::test
