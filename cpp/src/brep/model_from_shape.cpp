@@ -21,6 +21,7 @@
 #include <cstdio>
 
 #include "brep/free_elements.h"
+#include "compute/cpu/parallel.h"
 #include "clearance/shape_io.h"
 #include "brep/surface_to_nurbs.h"
 #include "brep/trim_polylines.h"
@@ -151,22 +152,41 @@ Model convert_shape(const TopoDS_Shape& shape) {
   const double map_tolerance = kMapTolerance * scale + kMapRounding * magnitude;
 
   // Converts one element; one that fails is reported with its box and left out.
-  auto add = [&](const std::string& name, const TopoDS_Shape& element, auto&& convert) {
-    ElementIssue issue{name, ""};
+  auto attempt = [&](const std::string& name, const TopoDS_Shape& element, auto&& convert, Face& out, ElementIssue& issue) {
+    issue = {name, ""};
     try {
-      model.faces.push_back(convert());
-      return;
+      out = convert();
+      return true;
     } catch (const Standard_Failure& e) {
       issue.reason = std::string("OCCT: ") + e.DynamicType()->Name() + ": " + e.GetMessageString();
     } catch (const std::exception& e) {
       issue.reason = e.what();
     }
     element_box(element, issue);
-    model.failed.push_back(issue);
+    return false;
   };
-  for (int i = 1; i <= faces.Extent(); ++i)
-    add("Face" + std::to_string(i), faces(i),
-        [&] { return convert_face(TopoDS::Face(faces(i)), i, edges, vertices, scale, map_tolerance); });
+  auto add = [&](const std::string& name, const TopoDS_Shape& element, auto&& convert) {
+    Face f;
+    ElementIssue issue;
+    if (attempt(name, element, convert, f, issue)) model.faces.push_back(std::move(f));
+    else model.failed.push_back(issue);
+  };
+  // The faces side by side on the thread pool (each reads the shape and writes its own
+  // slot; OCCT's geometry is safe to read from several threads), kept in their order.
+  const int n = faces.Extent();
+  std::vector<Face> converted(n);
+  std::vector<ElementIssue> issues(n);
+  std::vector<uint8_t> ok(n, 0);
+  compute::parallel_for(n, [&](int k) {
+    const int i = k + 1;
+    ok[k] = attempt("Face" + std::to_string(i), faces(i),
+                    [&] { return convert_face(TopoDS::Face(faces(i)), i, edges, vertices, scale, map_tolerance); },
+                    converted[k], issues[k]);
+  }, 1);
+  for (int k = 0; k < n; ++k) {
+    if (ok[k]) model.faces.push_back(std::move(converted[k]));
+    else model.failed.push_back(std::move(issues[k]));
+  }
   for (int i : free_edges)
     add("Edge" + std::to_string(i), edges(i), [&] {
       Face f = free_edge_face(TopoDS::Edge(edges(i)), i, vertices, map_tolerance);
