@@ -225,6 +225,21 @@ TopoDS_Shape step_round_trip(const TopoDS_Shape& shape, const std::string& name)
   return back;
 }
 
+NurbsSurface uneven_weights_surface() {
+  NurbsSurface s;
+  s.degree_u = s.degree_v = 3;
+  s.count_u = s.count_v = 4;
+  s.knots_u = s.knots_v = {0, 0, 0, 0, 1, 1, 1, 1};
+  const double w[4] = {0.05, 1, 20, 2};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const double ww = w[(i + 2 * j) % 4];
+      s.poles.push_back({ww * i, ww * j, ww * 0.3 * ((i + j) % 3), ww});
+    }
+  s.rational = true;
+  return s;
+}
+
 NurbsSurface random_surface(std::mt19937& rng, int max_degree, bool rational) {
   std::uniform_int_distribution<int> deg(1, max_degree), extra(0, 4);
   std::uniform_real_distribution<double> coord(-10, 10), weight(0.1, 10), gap(0.2, 2.0);

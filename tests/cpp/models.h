@@ -30,4 +30,8 @@ std::vector<std::string> shared_model_files();    // ../shared/models, empty whe
 // multiplicities, weights in [0.1, 10] when rational.
 NurbsSurface random_surface(std::mt19937& rng, int max_degree, bool rational);
 
+// One bicubic rational span with weights 0.05 .. 20 (issue 30): one corner's parametric
+// curvature is a thousand times the rest's.
+NurbsSurface uneven_weights_surface();
+
 }  // namespace clearance::test

@@ -95,17 +95,7 @@ TEST(DerivativeBounds, SplitSpansKeepsTheSurface) {
 TEST(DerivativeBounds, PiecesTightenUnevenRationalBounds) {
   // Weights 0.05 .. 20 over one bicubic span: the span's own bound divides by the
   // smallest weight everywhere; the pieces' nets do far better.
-  NurbsSurface s;
-  s.degree_u = s.degree_v = 3;
-  s.count_u = s.count_v = 4;
-  s.knots_u = s.knots_v = {0, 0, 0, 0, 1, 1, 1, 1};
-  const double w[4] = {0.05, 1, 20, 2};
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) {
-      const double ww = w[(i + 2 * j) % 4];
-      s.poles.push_back({ww * i, ww * j, ww * 0.3 * ((i + j) % 3), ww});
-    }
-  s.rational = true;
+  const NurbsSurface s = uneven_weights_surface();
   const auto pieces = second_derivative_bounds(s);
   ASSERT_GT(pieces.size(), 1u);
   const SpanBounds whole = knot_span_bounds(s).front();

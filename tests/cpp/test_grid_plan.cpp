@@ -7,29 +7,12 @@
 #include <cmath>
 
 #include "clearance/nurbs.h"
+#include "models.h"
 #include "prepare/grid_plan.h"
 
 namespace clearance::test {
 
 namespace {
-
-// Weights 0.05 .. 20 over one bicubic span: one corner's parametric curvature is a
-// thousand times the rest's.
-Face uneven_weights() {
-  Face f;
-  NurbsSurface& s = f.surface;
-  s.degree_u = s.degree_v = 3;
-  s.count_u = s.count_v = 4;
-  s.knots_u = s.knots_v = {0, 0, 0, 0, 1, 1, 1, 1};
-  const double w[4] = {0.05, 1, 20, 2};
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) {
-      const double ww = w[(i + 2 * j) % 4];
-      s.poles.push_back({ww * i, ww * j, ww * 0.3 * ((i + j) % 3), ww});
-    }
-  s.rational = true;
-  return f;
-}
 
 // A biquadratic face with a crease: u knot 0.5 of multiplicity 2 (C0), a sharp bend there.
 Face creased() {
@@ -73,7 +56,8 @@ double uniform_cells(const GridPlan& plan, double target) {
 }  // namespace
 
 TEST(GridPlan, FineWhereThePiecesAskAndNowhereElse) {
-  const Face f = uneven_weights();
+  Face f;
+  f.surface = uneven_weights_surface();
   const double target = 0.2, cap = 1 << 22;
   const GridPlan plan = plan_grid(f, target, 0, 4, int(cap));
   const double cells = double(plan.us.size() - 1) * double(plan.vs.size() - 1);
