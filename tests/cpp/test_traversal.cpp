@@ -66,7 +66,14 @@ class IntervalTraversal : public PairTraversal {
       for (int u : a_.children(inner[i]))
         for (int v : b_.children(inner[i + 1])) out.insert(out.end(), {u, v});
   }
-  bool give_up(const std::vector<int>& next) override { return long(next.size() / 2) > max_pairs; }
+  // Every pair of the next level lies at least `floor` apart: the floor a traversal
+  // that gives up there keeps.
+  bool give_up(const std::vector<int>& next, double floor) override {
+    for (size_t i = 0; i < next.size(); i += 2) EXPECT_LE(floor, float(gap(a_, next[i], b_, next[i + 1])));
+    floors.push_back(floor);
+    return long(next.size() / 2) > max_pairs;
+  }
+  std::vector<double> floors;
 
  private:
   const IntervalTree &a_, &b_;
@@ -115,6 +122,8 @@ TEST(Traversal, StopsAndGivesUpWhereTheNodeTypeSays) {
   traverse(capped, {0, 0});
   EXPECT_EQ(capped.levels, 3);
   EXPECT_TRUE(capped.leaves.empty());
+  ASSERT_EQ(capped.floors.size(), 3u);
+  EXPECT_TRUE(std::is_sorted(capped.floors.begin(), capped.floors.end())) << "a deeper level's floor is no lower";
   IntervalTraversal all(a, b, 1e9);
   traverse(all, {0, 0});
   EXPECT_EQ(all.levels, 6);  // 32 leaves: 5 levels above them

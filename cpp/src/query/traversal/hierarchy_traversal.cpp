@@ -97,14 +97,14 @@ class HierarchyTraversal final : public PairTraversal {
 
   void children(const std::vector<int>& inner, std::vector<int>& out) override { tables_.children(inner, out); }
 
-  bool give_up(const std::vector<int>& next) override {
+  bool give_up(const std::vector<int>& next, double floor) override {
     const StopReason why = long(next.size() / 2) > q_.ctx.traversal_cap ? StopReason::traversal_pair_cap : q_.ctx.interrupted();
     if (why == StopReason::none) return false;
-    // Dropping the frontier would drop candidates: its box distances bound the result from below.
+    // Dropping the frontier would drop candidates: their parents' box distances bound the
+    // result from below (boxing a capped frontier of millions of pairs again cost as much
+    // as the level itself: the uneven-weights face against a ball).
     out_.stop = why;
-    std::vector<MinMax> mm;
-    tables_.box_pairs_minmax(next, mm);
-    for (const MinMax& x : mm) out_.floor = std::min(out_.floor, double(x.min));
+    out_.floor = std::min(out_.floor, floor);
     return true;
   }
 

@@ -1,5 +1,8 @@
 #include "query/traversal/traversal.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace clearance {
 
 void traverse(PairTraversal& t, std::vector<int> frontier) {
@@ -20,7 +23,9 @@ void traverse(PairTraversal& t, std::vector<int> frontier) {
     }
     if (inner.empty()) return;
     t.children(inner, next);
-    if (t.give_up(next)) return;
+    double floor = INFINITY;
+    for (const compute::MinMax& x : mm) floor = std::min(floor, double(x.min));
+    if (t.give_up(next, floor)) return;
     frontier.swap(next);
   }
 }
