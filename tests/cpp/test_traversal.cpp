@@ -68,7 +68,9 @@ class IntervalTraversal : public PairTraversal {
   }
   // Every pair of the next level lies at least `floor` apart: the floor a traversal
   // that gives up there keeps.
-  bool give_up(const std::vector<int>& next, double floor) override {
+  bool give_up(const std::vector<int>& next, const std::vector<compute::MinMax>& mm) override {
+    double floor = INFINITY;
+    for (const compute::MinMax& x : mm) floor = std::min(floor, double(x.min));
     for (size_t i = 0; i < next.size(); i += 2) EXPECT_LE(floor, float(gap(a_, next[i], b_, next[i + 1])));
     floors.push_back(floor);
     return long(next.size() / 2) > max_pairs;

@@ -40,7 +40,7 @@ class FaceBroadphase final : public PairTraversal {
   void children(const std::vector<int>& inner, std::vector<int>& out) override { tables_.children(inner, out); }
 
   // Never more pairs than every face with every face, the hierarchy's roots without it.
-  bool give_up(const std::vector<int>&, double) override { return false; }
+  bool give_up(const std::vector<int>&, const std::vector<compute::MinMax>&) override { return false; }
 
  private:
   Query& q_;

@@ -97,14 +97,14 @@ class HierarchyTraversal final : public PairTraversal {
 
   void children(const std::vector<int>& inner, std::vector<int>& out) override { tables_.children(inner, out); }
 
-  bool give_up(const std::vector<int>& next, double floor) override {
+  bool give_up(const std::vector<int>& next, const std::vector<MinMax>& mm) override {
     const StopReason why = long(next.size() / 2) > q_.ctx.traversal_cap ? StopReason::traversal_pair_cap : q_.ctx.interrupted();
     if (why == StopReason::none) return false;
     // Dropping the frontier would drop candidates: their parents' box distances bound the
     // result from below (boxing a capped frontier of millions of pairs again cost as much
     // as the level itself: the uneven-weights face against a ball).
     out_.stop = why;
-    out_.floor = std::min(out_.floor, floor);
+    for (const MinMax& x : mm) out_.floor = std::min(out_.floor, double(x.min));
     return true;
   }
 

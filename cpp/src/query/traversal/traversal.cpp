@@ -1,8 +1,5 @@
 #include "query/traversal/traversal.h"
 
-#include <algorithm>
-#include <cmath>
-
 namespace clearance {
 
 void traverse(PairTraversal& t, std::vector<int> frontier) {
@@ -23,9 +20,7 @@ void traverse(PairTraversal& t, std::vector<int> frontier) {
     }
     if (inner.empty()) return;
     t.children(inner, next);
-    double floor = INFINITY;
-    for (const compute::MinMax& x : mm) floor = std::min(floor, double(x.min));
-    if (t.give_up(next, floor)) return;
+    if (t.give_up(next, mm)) return;
     frontier.swap(next);
   }
 }

@@ -26,9 +26,9 @@ class PairTraversal {
   // The children pairs of inner pairs (a leaf is paired with the other's children), into `out`.
   virtual void children(const std::vector<int>& inner, std::vector<int>& out) = 0;
   // Before the next level: true gives up (a pair cap, the time limit), `next` unexplored.
-  // `floor`: the least box distance of this level's pairs, which bounds every pair of
-  // `next` from below (a node's box holds its children's).
-  virtual bool give_up(const std::vector<int>& next, double floor) = 0;
+  // `mm`: this level's box distances, whose least bounds every pair of `next` from below
+  // (a node's box holds its children's).
+  virtual bool give_up(const std::vector<int>& next, const std::vector<compute::MinMax>& mm) = 0;
 };
 
 // Runs t from the root pairs until no pair is left, or t stops or gives up.

@@ -134,7 +134,7 @@ class VoxelTraversal final : public PairTraversal {
         for (int v : cb) out.insert(out.end(), {u, v});
     }
   }
-  bool give_up(const std::vector<int>& next, double) override {  // too many to be worth it: no pruning
+  bool give_up(const std::vector<int>& next, const std::vector<compute::MinMax>&) override {  // too many to be worth it: no pruning
     return gave_up = long(next.size() / 2 + finest.size()) > max_pairs_;
   }
 
