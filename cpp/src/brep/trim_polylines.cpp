@@ -28,6 +28,13 @@ namespace {
 
 constexpr int kMaxDepth = 14;  // at most 2^14 segments per initial segment
 
+// |S_s| + |S_t| at (s, t), clamped into the surface's domain: what a deviation in (s, t)
+// there becomes in 3D, near enough to choose a split by.
+double speed_at(const NurbsSurface& s, double u, double v) {
+  const SurfaceDerivatives d = evaluate_derivatives(s, std::clamp(u, s.u_min(), s.u_max()), std::clamp(v, s.v_min(), s.v_max()));
+  return norm(d.du) + norm(d.dv);
+}
+
 // |S_s| + |S_t| at most over a 5 x 5 grid of a face's surface, doubled, asked once
 // and only when a trim needs it: where a deviation times this meets the length
 // tolerance, the local speed need not be asked.
@@ -38,11 +45,9 @@ class TopSpeed {
     if (top_ >= 0) return top_;
     top_ = 0;
     for (int i = 0; i <= 4; ++i)
-      for (int j = 0; j <= 4; ++j) {
-        const SurfaceDerivatives d = evaluate_derivatives(s_, s_.u_min() + (s_.u_max() - s_.u_min()) * i / 4,
-                                                          s_.v_min() + (s_.v_max() - s_.v_min()) * j / 4);
-        top_ = std::max(top_, norm(d.du) + norm(d.dv));
-      }
+      for (int j = 0; j <= 4; ++j)
+        top_ = std::max(top_, speed_at(s_, s_.u_min() + (s_.u_max() - s_.u_min()) * i / 4,
+                                       s_.v_min() + (s_.v_max() - s_.v_min()) * j / 4));
     top_ = std::isfinite(top_) ? 2 * top_ : INFINITY;
     return top_;
   }
@@ -60,18 +65,14 @@ struct Sampler {
   const NurbsSurface& surface;
   TrimTolerance tolerance;
   TopSpeed& top_speed;
-  // The surface's speed at the chord's middle, |S_s| + |S_t|: what a deviation in
-  // (s, t) there becomes in 3D, near enough to choose a split by (the bounds carry the
-  // proven deviation in (s, t), whatever this says).
-  double speed(Vec2 a, Vec2 b) const {
-    const Vec2 m = map.from_original({0.5 * (a.x + b.x), 0.5 * (a.y + b.y)});
-    const SurfaceDerivatives d = evaluate_derivatives(surface, std::clamp(m.x, surface.u_min(), surface.u_max()),
-                                                      std::clamp(m.y, surface.v_min(), surface.v_max()));
-    return norm(d.du) + norm(d.dv);
-  }
+  // Fine: within the (s, t) tolerance, and within the length tolerance at the surface's
+  // speed at the chord's middle (the bounds carry the proven deviation in (s, t),
+  // whatever the speed says).
   bool fine(double dev, Vec2 a, Vec2 b) const {
     if (!(dev <= tolerance.st)) return false;
-    return dev == 0 || dev * top_speed() <= tolerance.length || dev * speed(a, b) <= tolerance.length;
+    if (dev == 0 || dev * top_speed() <= tolerance.length) return true;
+    const Vec2 m = map.from_original({0.5 * (a.x + b.x), 0.5 * (a.y + b.y)});
+    return dev * speed_at(surface, m.x, m.y) <= tolerance.length;
   }
   // Appends samples in (ta, tb]; a, b: the pcurve's points there, in (u, v).
   void refine(double ta, double tb, Vec2 a, Vec2 b, int depth, EdgeUse& e, bool& straight) const {
