@@ -26,7 +26,8 @@ add_executable(clearance_tests
   test_broadphase.cpp
   test_membership.cpp
   test_surface_fit.cpp
-  test_grid_plan.cpp)
+  test_grid_plan.cpp
+  test_patch_split.cpp)
 target_link_libraries(clearance_tests PRIVATE clearance_internal GTest::gtest_main
   TKPrim TKBO TKFillet TKOffset TKBool)
 # Bundled models always; ../shared/models only when it sits beside the checkout.

@@ -29,6 +29,12 @@ inline std::vector<std::string> available_devices() {
   return out;
 }
 
+// A cell's or patch's piecewise-linear interpolant at local (a, b) in [0, 1]^2: its
+// triangles (p00, p10, p11) and (p00, p11, p01), which K bounds the surface's distance from.
+inline Vec3 interpolant(const Vec3& p00, const Vec3& p10, const Vec3& p01, const Vec3& p11, double a, double b) {
+  return a >= b ? p00 + a * (p10 - p00) + b * (p11 - p10) : p00 + b * (p01 - p00) + a * (p11 - p01);
+}
+
 inline std::shared_ptr<Body> prepare_on(const Model& m, const std::string& device, PrepareOptions o = {}) {
   o.device = device;
   return prepare(m, o);

@@ -21,11 +21,6 @@ struct Counts {
 
 constexpr double kLocal[5] = {0.0, 0.23, 0.5, 0.77, 1.0};
 
-// The cell's piecewise-linear interpolant at local (a, b): triangles (p00, p10, p11) and (p00, p11, p01).
-Vec3 interpolant(const Vec3& p00, const Vec3& p10, const Vec3& p01, const Vec3& p11, double a, double b) {
-  return a >= b ? p00 + a * (p10 - p00) + b * (p11 - p10) : p00 + b * (p01 - p00) + a * (p11 - p01);
-}
-
 // The motion turned by `angle` about a fixed slanted axis, then shifted by `shift`.
 compute::Motion nudged(const compute::Motion& m, double angle, double shift) {
   const compute::Motion R = turn(unit(Vec3{1, 2, 3}), angle, {0, 0, 0});

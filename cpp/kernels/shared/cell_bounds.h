@@ -19,23 +19,29 @@ FN int span_below(GLOBAL const double* b, int n, double x) {
   return lo;
 }
 
-/* K of cell [u0,u1] x [v0,v1] of face f: out[0..2] K_axis, out[3] K_dist; the M
- * bounds are the maxima over every span the open cell overlaps. */
-FN void cell_deviation(FaceTable f, GLOBAL const double* lines, GLOBAL const float* span_bounds,
-                       double u0, double u1, double v0, double v1, float* out) {
+/* The second-derivative bounds M of cell [u0,u1] x [v0,v1] of face f (span_bounds'
+ * layout): the maxima over every span the open cell overlaps. */
+FN void cell_span_bounds(FaceTable f, GLOBAL const double* lines, GLOBAL const float* span_bounds, double u0,
+                         double u1, double v0, double v1, float* M) {
   GLOBAL const double* bu = lines + f.span_lines_u;
   GLOBAL const double* bv = lines + f.span_lines_v;
   int a0 = span_below(bu, f.span_nu, u0), b0 = span_below(bv, f.span_nv, v0);
   int a1 = a0, b1 = b0;
   while (a1 + 1 < f.span_nu && bu[a1 + 1] < u1) ++a1;
   while (b1 + 1 < f.span_nv && bv[b1 + 1] < v1) ++b1;
-  float M[SPAN_STRIDE];
   for (int k = 0; k < SPAN_STRIDE; ++k) M[k] = 0.0f;
   for (int a = a0; a <= a1; ++a)
     for (int b = b0; b <= b1; ++b) {
       GLOBAL const float* s = span_bounds + SPAN_STRIDE * (f.spans + a * f.span_nv + b);
       for (int k = 0; k < SPAN_STRIDE; ++k) M[k] = fmax(M[k], s[k]);
     }
+}
+
+/* K of cell [u0,u1] x [v0,v1] of face f: out[0..2] K_axis, out[3] K_dist. */
+FN void cell_deviation(FaceTable f, GLOBAL const double* lines, GLOBAL const float* span_bounds,
+                       double u0, double u1, double v0, double v1, float* out) {
+  float M[SPAN_STRIDE];
+  cell_span_bounds(f, lines, span_bounds, u0, u1, v0, v1, M);
   double du = u1 - u0, dv = v1 - v0;
   /* eq. 4 with the cell's own sizes: K = (du^2 M1 + 2 du dv M2 + dv^2 M3) / 8 */
   for (int k = 0; k < 3; ++k)

@@ -40,8 +40,9 @@ class Side {
   virtual PlacedDisc leaf_disc(int n) const = 0;
   // False for the point: a patch of zero size, never quartered.
   virtual bool can_split() const = 0;
-  // The quarters of a patch (split_patch), in out; their number.
-  virtual int split(const Patch& p, Patch out[4]) const = 0;
+  // The quarters of a patch, or its halves across the direction its K comes from
+  // (split_patch, follow_deviation), in out; their number.
+  virtual int split(const Patch& p, Patch out[4], bool follow_deviation) const = 0;
   // Bit k set: corner k of the patch is on the face (inside or on an exact trim).
   // Computed once per patch.
   virtual int corners_on_face(Patch& p) const = 0;
@@ -87,7 +88,9 @@ class BodySide final : public Side {
   Patch leaf_patch(int n) const override;
   PlacedDisc leaf_disc(int n) const override;
   bool can_split() const override { return true; }
-  int split(const Patch& p, Patch out[4]) const override { return split_patch(b_, p, out); }
+  int split(const Patch& p, Patch out[4], bool follow_deviation) const override {
+    return split_patch(b_, p, out, follow_deviation);
+  }
   int corners_on_face(Patch& p) const override;
   double allowance() const override { return b_.allowance(); }
   std::vector<compute::Box> left_out_boxes() const override;
@@ -115,7 +118,7 @@ class PointSide final : public Side {
   Patch leaf_patch(int) const override;
   PlacedDisc leaf_disc(int) const override { return {point_, {1, 0, 0}, 0, 0, nullptr}; }
   bool can_split() const override { return false; }
-  int split(const Patch&, Patch[4]) const override { return 0; }
+  int split(const Patch&, Patch[4], bool) const override { return 0; }
   int corners_on_face(Patch& p) const override { return p.corners_on_face = 15; }
   double allowance() const override { return 0; }
   std::vector<compute::Box> left_out_boxes() const override { return {}; }

@@ -58,6 +58,9 @@ double patch_surface_floor(const Patch& p, const Analytic& s, const compute::Mot
 // The four quarters of a face patch, each with K / 4 (eq. 4: K scales with the
 // cell size squared); quarters culled by the trims are left out. A free edge's
 // patch is halved along s only, a free vertex's is returned as it is.
-int split_patch(const Body& body, const Patch& p, Patch out[4]);
+// follow_deviation: a patch whose K comes mostly from one direction (an extrusion's
+// profile) is halved across it only, each half with its own K (the refinement's
+// split; the membership proofs, which need patches small every way, quarter).
+int split_patch(const Body& body, const Patch& p, Patch out[4], bool follow_deviation = false);
 
 }  // namespace clearance

@@ -215,13 +215,16 @@ StageProof Refinement::run(double floor, StopReason stop) {
   return {lower_, stop};
 }
 
-// Quarters the larger patch of every open pair, each patch at most once per round.
-// Where a surface deviation K makes most of the pair's gap to `upper`, quartering its
-// patch is what tightens the bound (K / 4); splitting the other side would only
-// multiply the pairs. Otherwise the larger patch goes.
+// Splits the larger patch of every open pair, each patch at most once per round.
+// Where a surface deviation K makes most of the pair's gap to `upper`, splitting its
+// patch is what tightens the bound, and it is split the way that lowers K most per
+// piece (split_patch, follow_deviation: an extrusion across its profile only);
+// splitting the other side would only multiply the pairs. Otherwise the larger patch
+// is quartered: its size is what keeps the bound low (a trim's clip, a box), and a
+// patch halved one way only would stay as long as it was.
 void Refinement::split(const std::vector<int>& open) {
   struct Split {
-    bool side_a;
+    bool side_a, follow_deviation;
     int patch, first = 0, n = -1;  // n < 0: not split (the time limit came first)
     Patch q[4];
   };
@@ -231,14 +234,15 @@ void Refinement::split(const std::vector<int>& open) {
   for (size_t n = 0; n < open.size(); ++n) {
     const Pair& p = pairs_[open[n]];
     const double ka = pa_[p.a].k, kb = pb_[p.b].k;
-    const bool side_a = q_.ctx.A.can_split() && (!q_.ctx.B.can_split() || (std::max(ka, kb) >= 0.5 * (upper - p.lower)
-                                                                     ? ka >= kb
-                                                                     : extent(pa_[p.a]) >= extent(pb_[p.b])));
+    const bool by_k = std::max(ka, kb) >= 0.5 * (upper - p.lower);
+    const bool side_a = q_.ctx.A.can_split() &&
+                        (!q_.ctx.B.can_split() || (by_k ? ka >= kb : extent(pa_[p.a]) >= extent(pb_[p.b])));
     int& at = side_a ? split_of_a[p.a] : split_of_b[p.b];
     if (at < 0) {
       at = int(splits.size());
-      splits.push_back({side_a, side_a ? p.a : p.b});
+      splits.push_back({side_a, by_k, side_a ? p.a : p.b});
     }
+    splits[at].follow_deviation = splits[at].follow_deviation && by_k;  // any pair that needs it smaller: quarters
     split_of[n] = at;
   }
   std::atomic<bool> late{false};
@@ -246,7 +250,7 @@ void Refinement::split(const std::vector<int>& open) {
     if (late || q_.ctx.out_of_time()) { late = true; return; }  // the rest stay as they are: their bounds hold
     for (int k = begin; k < end; ++k) {
       Split& x = splits[k];
-      x.n = x.side_a ? q_.ctx.A.split(pa_[x.patch], x.q) : q_.ctx.B.split(pb_[x.patch], x.q);
+      x.n = (x.side_a ? q_.ctx.A : q_.ctx.B).split(x.side_a ? pa_[x.patch] : pb_[x.patch], x.q, x.follow_deviation);
     }
   });
   for (Split& x : splits) {
