@@ -5,7 +5,8 @@ from typing import NamedTuple
 from .core import DeviceError, InputError, _core
 from .options import PrepareOptions
 from .result import Result
-from .shapes import as_point, motion_placement, placed_input, placement_motion, resolve, to_source
+from .shapes import (PlacedInput, _is_document_object, as_point, motion_placement, placed_input, placement_motion,
+                     resolve, to_source)
 
 __all__ = ["Body", "DeviceError", "InputError", "NamedPart", "Result", "Shape", "describe", "devices", "distance",
            "prepare", "prepared", "read", "read_named_parts", "read_parts", "version"]
@@ -113,11 +114,17 @@ def prepared(obj, device=None, key=None, memory_budget_mb=None):
     or the same path) asked for with the same device, key and budget is prepared
     once, so moving a part costs a refit only. `key` tells apart uses that must not
     share a body (the two inputs of one query, two parts of one shape)."""
+    return _prepared(obj, device, key, memory_budget_mb)
+
+
+def _prepared(obj, device, key, memory_budget_mb, matrix=None):
+    """prepared(); matrix: obj's own placement where the caller knows it (a local
+    shape's identity), which then is not read (see _cached)."""
     if isinstance(obj, _core.Body):
         return obj
     kind, value = resolve(obj)
     key = (device, key, memory_budget_mb)
-    body = _cached(kind, value, key)
+    body = _cached(kind, value, key, matrix)
     if body is not None:
         return body
     body = _prepare(kind, value, PrepareOptions(device=device, memory_budget_mb=memory_budget_mb))
@@ -126,17 +133,19 @@ def prepared(obj, device=None, key=None, memory_budget_mb=None):
     if kind == "shape":  # a handle of its own (same OCCT shape): the caller may move its Part.Shape in place
         import Part
         value = Part.Shape(value)
-    _CACHE.append((value, None if kind == "file" else value.Placement.toMatrix(), key, body))
+    if kind != "file" and matrix is None:
+        matrix = value.Placement.toMatrix()
+    _CACHE.append((value, matrix, key, body))
     return body
 
 
-def _cached(kind, value, key):
+def _cached(kind, value, key, matrix=None):
     """The cached body of a path, or of a shape: the same OCCT shape (isPartner) in the same
     orientation and placement. FreeCAD makes a new location each time a placement is set, so
     OCCT's isEqual fails for shapes placed alike and the placements' numbers tell. They are
-    read once, and only where a cached shape could match: the getter keeps about 80 bytes
-    each time (FreeCAD 0.20 and 1.0), and a part dragged asks on every move."""
-    matrix = None
+    read once, and only where a cached shape could match, unless the caller gave them
+    (`matrix`): the getter keeps about 80 bytes each time (FreeCAD 0.20 and 1.0), and a part
+    dragged asks on every move."""
     for source, placed_at, k, body in _CACHE:
         if k != key or (kind == "file") != isinstance(source, str):
             continue
@@ -154,11 +163,12 @@ def _cached(kind, value, key):
 
 
 def _local(obj, placement):
-    """(what to prepare, its placement): a document object as its local shape, placed
+    """(what to prepare, its placement): a document object (or what it measures, a
+    PlacedInput, as a Clearance object resolves its inputs) as its local shape, placed
     globally (and by `placement` on top), so that moving it costs a refit only."""
-    if not (hasattr(obj, "TypeId") and hasattr(obj, "Document")):
+    if not (_is_document_object(obj) or isinstance(obj, PlacedInput)):
         return obj, placement
-    found = placed_input(obj)
+    found = obj if isinstance(obj, PlacedInput) else placed_input(obj)
     if found.point is not None:
         return found.point, None
     if placement is None:
@@ -166,6 +176,17 @@ def _local(obj, placement):
     if isinstance(placement, (list, tuple)):
         placement = motion_placement(placement)
     return found.shape, placement.multiply(found.placement)
+
+
+def _body(obj, placement, device, key, memory_budget_mb):
+    """(prepared body, its placement) for obj as a query takes it (_local, then prepared):
+    a document object's local shape has the identity placement, which is not read."""
+    value, placement = _local(obj, placement)
+    matrix = None
+    if _is_document_object(obj) or isinstance(obj, PlacedInput):  # FreeCAD is there: the headless check has none
+        import FreeCAD
+        matrix = FreeCAD.Matrix()
+    return _prepared(value, device, key, memory_budget_mb, matrix), placement
 
 
 def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, placement2=None, device=None,
@@ -209,12 +230,11 @@ def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, pla
         raise TypeError("clearance.distance: at least one of a, b must be a shape")
     if pa is not None or pb is not None:
         point, other, placement = (pa, b, placement2) if pa is not None else (pb, a, placement1)
-        other, placement = _local(other, placement)
-        body = prepared(other, device, "b", memory_budget_mb)
+        body, placement = _body(other, placement, device, "b", memory_budget_mb)
         body.set_placement(placement_motion(placement))
         return Result(_core.distance_point(point, body, request), swap=pa is None)
-    (a, placement1), (b, placement2) = _local(a, placement1), _local(b, placement2)
-    ba, bb = prepared(a, device, "a", memory_budget_mb), prepared(b, device, "b", memory_budget_mb)
+    ba, placement1 = _body(a, placement1, device, "a", memory_budget_mb)
+    bb, placement2 = _body(b, placement2, device, "b", memory_budget_mb)
     if ba is bb:
         raise ValueError("clearance.distance: a and b are the same prepared body; prepare the second one separately")
     ba.set_placement(placement_motion(placement1))

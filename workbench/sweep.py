@@ -86,15 +86,15 @@ def sweep(moving, fixed, motion, minimum_clearance=None, tolerance=None, relativ
     certified above the minimum clearance all along stops there (stop_reason
     "decided", the minimum known only to be above it); a failing one is still
     measured to the tolerance. Returns a SweepResult."""
-    from .api import _local, as_point, distance, prepared
+    from .api import _body, as_point, distance
     from .shapes import placement_motion
     if not isinstance(motion, Motion):
         raise TypeError("clearance.sweep: motion must be a clearance.Motion (Motion.rotation, .translation, ...)")
     began = time.perf_counter()
     if as_point(moving) is not None or as_point(fixed) is not None:
         raise TypeError("clearance.sweep: both parts must be shapes, not points")
-    (a, base_a), (b, base_b) = _local(moving, placement1), _local(fixed, placement2)
-    body_a, body_b = prepared(a, device, "a", memory_budget_mb), prepared(b, device, "b", memory_budget_mb)
+    body_a, base_a = _body(moving, placement1, device, "a", memory_budget_mb)
+    body_b, base_b = _body(fixed, placement2, device, "b", memory_budget_mb)
     base_a, base_b = tuple(placement_motion(base_a)), placement_motion(base_b)
     local = body_a.local_box
     if local is None:

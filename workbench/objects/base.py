@@ -12,6 +12,14 @@ ANALYSIS_GROUP = "Clearance::Analysis"  # the analysis group: objects.analysis_g
 SWEEP = "Clearance::Sweep"  # a Clearance sweep: objects.sweep.ClearanceSweep
 
 
+def read_property(obj, name):
+    """Property `name` of obj. FreeCAD's attribute getters keep about 80 bytes each time
+    they return a Quantity, Vector or Placement (0.20 and 1.0; getPropertyByName does
+    not): a Clearance object recomputed while a part is dragged reads its inputs
+    thousands of times."""
+    return obj.getPropertyByName(name)
+
+
 def type_of(obj):
     """The Type of obj's proxy (CLEARANCE, ANALYSIS_GROUP, SWEEP), None for any other object."""
     return getattr(getattr(obj, "Proxy", None), "Type", None)

@@ -21,7 +21,7 @@ import Part
 
 from .. import settings
 from ..document import chain_of, element_shape
-from .base import CLEARANCE, Proxy
+from .base import CLEARANCE, Proxy, read_property
 
 QT_TRANSLATE_NOOP = Qt.QT_TRANSLATE_NOOP  # marks strings for translation; FreeCAD translates at display
 
@@ -202,7 +202,8 @@ class ClearancePair(Proxy):
                 fp.setEditorMode(name, 1)  # read-only in the property editor
 
     def _side(self, link, point=None):
-        """(value, placement) for api.distance: a local shape or a point."""
+        """(value, placement) for api.distance: what the input measures (a PlacedInput: its
+        local shape, placed) or a point."""
         from ..shapes import placed_input  # needs the compiled library: only when a pair is measured
         obj, subs = _link(link)
         if obj is None:
@@ -212,7 +213,7 @@ class ClearancePair(Proxy):
         found = placed_input(obj, subs)
         if found.point is not None:
             return found.point, None
-        return found.shape, found.placement
+        return found, None
 
     def onChanged(self, fp, prop):
         if prop in ("Object1", "Object2") and "Chain" in fp.PropertiesList:
@@ -227,14 +228,15 @@ class ClearancePair(Proxy):
             self.follow_chain(fp)
         try:
             from .. import api  # the compiled library: only when a pair is measured
-            a, pa = self._side(fp.Object1, fp.QueryPoint)
+            a, pa = self._side(fp.Object1, read_property(fp, "QueryPoint"))
             b, pb = self._side(fp.Object2)
             # A part dragged or driven by a joint moves a little between recomputes: the
             # query starts from the last one's witnesses when the inputs are the same.
             inputs = tuple((o.Document.Name, o.Name, tuple(subs)) if o else None
                            for o, subs in (_link(fp.Object1), _link(fp.Object2)))
             last = getattr(self, "_last", None)
-            r = api.distance(a, b, tolerance=fp.Tolerance.Value if fp.Tolerance.Value > 0 else None,
+            tolerance = read_property(fp, "Tolerance").Value
+            r = api.distance(a, b, tolerance=tolerance if tolerance > 0 else None,
                              relative_tolerance=settings.relative_tolerance(), placement1=pa, placement2=pb,
                              device=settings.device(), time_limit=fp.TimeLimit if fp.TimeLimit > 0 else None,
                              memory_budget_mb=settings.memory_budget_mb() or None,
@@ -270,7 +272,7 @@ class ClearancePair(Proxy):
         for w in r.warnings:
             FreeCAD.Console.PrintWarning(f"Clearance: {fp.Label}: {w}\n")
         from .. import verdict  # the compiled library's rule: only with a result to judge
-        fp.Passes = verdict.passes(r.status, r.lower, fp.MinimumClearance.Value, r.upper, r.tolerance,
+        fp.Passes = verdict.passes(r.status, r.lower, read_property(fp, "MinimumClearance").Value, r.upper, r.tolerance,
                                    getattr(fp, "Fastener", False))
         fp.Status = r.status
         fp.UpdateTime = 1000.0 * seconds
