@@ -329,8 +329,8 @@ def main(results, compute_txt, out_dir):
         md += ["## Compute layer (clearance_bench)", "", "```", compute.strip(), "```", ""]
     # Runs of their own (clearance_query_bench --unseen with bench/unseen_report.py,
     # bench/classification_bench.py against a baseline build, bench/motion_bench.py,
-    # tools/trixie.sh bench on both targets): kept as they were written.
-    for name in ("unseen.md", "classification.md", "motion.md", "targets.md"):
+    # bench/python_bench.py, tools/trixie.sh bench on both targets): kept as they were written.
+    for name in ("unseen.md", "classification.md", "motion.md", "python.md", "targets.md"):
         if os.path.exists(os.path.join(out_dir, name)):
             with open(os.path.join(out_dir, name)) as f:
                 md += [f.read().rstrip(), ""]
