@@ -242,6 +242,30 @@ TEST(ContactProof, PinsInHolesByTheShell) {
   }
 }
 
+// A pin pressed sideways into a bore a little wider than itself overlaps it in a
+// crescent a few hundredths deep and some millimetres wide along the bore: every
+// straight line from where the two cylinders cross leaves it at once. The core finds
+// its inside on the faces themselves (the pin's point deepest behind the bore's face):
+// interference, proven with a common inner point, not left to OCCT. So for their
+// B-spline forms.
+TEST(ContactProof, ACrescentOfAPinPressedIntoItsBore) {
+  const TopoDS_Shape block = BRepPrimAPI_MakeBox(gp_Pnt(-5, -5, 0), 10, 10, 10).Shape();
+  auto cylinder = [](double r, double x, double z, double h) {
+    return BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(x, 0, z), gp_Dir(0, 0, 1)), r, h).Shape();
+  };
+  const TopoDS_Shape bored = BRepAlgoAPI_Cut(block, cylinder(2.52, 0, -2, 20)).Shape();
+  for (bool converted : {false, true})
+    for (double off : {0.03, 0.05, 0.1}) {
+      const std::string name = "pin " + std::to_string(off) + " off the bore's axis" + (converted ? " (B-splines)" : "");
+      const TopoDS_Shape pin = cylinder(2.5, off, -2, 20);
+      const brep::Measurement m = converted ? measured(nurbs(pin), nurbs(bored)) : measured(pin, bored);
+      EXPECT_EQ(m.classification.status, ContactStatus::interference) << name;
+      EXPECT_TRUE(m.classification.by_core) << name;
+      const Vec3 p = m.classification.inner_point;
+      EXPECT_TRUE(inside_shape(pin, p) && inside_shape(bored, p)) << name << " (" << p.x << ", " << p.y << ", " << p.z << ")";
+    }
+}
+
 // The translation depth, against depths worked out by hand: a stud pressed 5 and
 // 0.001 into a plate comes free 5 and 0.001 up (the direction the boxes part
 // soonest); a cube sunk to its centre in a plate tilted 30 degrees comes free lifted

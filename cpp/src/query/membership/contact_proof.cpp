@@ -3,6 +3,7 @@
 // face's point inside the other.
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "clearance/membership.h"
 #include "compute/motion.h"
@@ -11,6 +12,7 @@
 #include "query/membership/shell_separator.h"
 #include "query/refinement/patch.h"
 #include "query/side.h"
+#include "query/witness/newton.h"
 
 namespace clearance {
 
@@ -89,6 +91,124 @@ Vec3 deepest(const Body& x, const Vec3& n, const Vec3& at) {
   return best;
 }
 
+// Leaves of a face looked at for the point deepest behind the other body: the cheap
+// look first takes every stride-th of them, then every one near the best; faces of
+// each body near the witness looked at.
+constexpr int kBehindLooks = 64;
+constexpr int kBehindFaces = 4;
+// The overlaps looked for so are thin: feet farther than this part of the search's
+// radius are another face's (or the face's own far side), whose side says nothing.
+constexpr double kThin = 0.1;
+
+// The faces of x whose boxes come within `radius` of p, nearest first, at most `most`.
+std::vector<int> faces_near(const Body& x, const Vec3& p, double radius, int most) {
+  std::vector<std::pair<double, int>> near;
+  for (size_t fi = 0; fi < x.model().faces.size(); ++fi) {
+    const compute::Box& box = x.hierarchy().placed[x.hierarchy().faces[fi].level_offset.back()];
+    if (compute::box_is_empty(box)) continue;
+    double g2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double g = std::max({0.0, double(box.lo[k]) - (&p.x)[k], (&p.x)[k] - double(box.hi[k])});
+      g2 += g * g;
+    }
+    if (std::sqrt(g2) <= radius) near.push_back({g2, int(fi)});
+  }
+  std::sort(near.begin(), near.end());
+  std::vector<int> out;
+  for (size_t i = 0; i < near.size() && int(i) < most; ++i) out.push_back(near[i].second);
+  return out;
+}
+
+// Where Newton starts on one of y's faces: its real point nearest the witness.
+struct FootStart {
+  int face;
+  Vec2 st;
+  Vec3 point;
+};
+
+std::vector<FootStart> foot_starts(const Body& y, const std::vector<int>& faces, const Vec3& at) {
+  BodySide side(y);
+  std::vector<FootStart> out;
+  for (int fi : faces) {
+    const compute::FaceTable& f = y.tables().faces[fi];
+    FootStart s{fi, {}, {}};
+    double nearest = INFINITY;
+    for (int n = 0; n < f.nu * f.nv; ++n) {
+      Vec3 p;
+      int face;
+      Vec2 st;
+      if (side.rep(f.node + n, p, face, st) && norm(p - at) < nearest) nearest = norm(p - at), s.st = st, s.point = p;
+    }
+    if (nearest < INFINITY) out.push_back(s);
+  }
+  return out;
+}
+
+// How far p lies behind y's surface near the witness: against y's outward normal at p's
+// foot point (Newton's) on the nearest of y's faces where the foot lies beneath p and
+// inside the face's trims (not at the end of its domain, nor on the surface beyond the
+// face), within `within` of p; <= 0 in front of it, or where no foot is.
+double behind(const Body& y, const std::vector<FootStart>& starts, const Vec3& p, double within) {
+  double nearest = within, out = 0;
+  for (const FootStart& s : starts) {
+    PolishPoint at{nullptr, -1, {}, p}, foot{&y, s.face, s.st, s.point};
+    polish_pair(at, foot);
+    Witness w;
+    w.face = s.face;
+    w.st = foot.st;
+    const Vec3 off = p - foot.point;
+    const double d = norm(off), along = dot(off, outward_normal(y, w));
+    const bool on_face = !y.tables().faces[s.face].has_trims || y.trims().index[s.face].inside(foot.st);
+    if (d < nearest && on_face && d <= 1.001 * std::fabs(along)) nearest = d, out = -along;
+  }
+  return out;
+}
+
+// A thin overlap of curved faces (a pin pressed a few hundredths into its bore: a
+// crescent a hundredth deep and millimetres wide) lies off every straight line from the
+// witnesses, where the faces cross: the line's chord leaves the crescent. Its inside is
+// found on the faces themselves: the real point of x's faces near the witness that lies
+// deepest behind y's (behind()); from there, part of that depth into x lies inside
+// both. Only a candidate: Search::try_point proves it or not.
+bool behind_the_other_body(Search& search, const Body& x, const Witness& wx, const Body& y, const Witness& wy,
+                           double radius) {
+  if (wx.face < 0 || wy.face < 0) return false;
+  BodySide side(x);
+  const std::vector<int> mine = faces_near(x, wx.point, radius, kBehindFaces);
+  const std::vector<FootStart> theirs = foot_starts(y, faces_near(y, wy.point, radius, kBehindFaces), wy.point);
+  Vec3 best_p;
+  Witness best_w;
+  double best = 0;
+  for (int fi : mine) {
+    const compute::FaceTable& f = x.tables().faces[fi];
+    const int leaves = f.nu * f.nv, stride = std::max(1, leaves / kBehindLooks);
+    int best_n = -1;
+    auto look = [&](int n) {
+      Vec3 p;
+      int face;
+      Vec2 st;
+      if (!side.rep(f.node + n, p, face, st) || !(norm(p - wx.point) <= radius)) return;
+      const double d = behind(y, theirs, p, kThin * radius);
+      if (d > best) best = d, best_p = p, best_w.face = fi, best_w.st = st, best_n = n;
+    };
+    for (int n = 0; n < leaves; n += stride) look(n);
+    Vec3 centre, next;  // every leaf within twice the cheap look's spacing of the best
+    const int other = best_n + stride < leaves ? best_n + stride : best_n - stride;
+    if (best_n < 0 || stride == 1 || other < 0 || !side.rep_point(f.node + best_n, centre) ||
+        !side.rep_point(f.node + other, next))
+      continue;
+    const double near = 2 * norm(next - centre);
+    for (int n = 0; n < leaves; ++n)
+      if (Vec3 p; n % stride && side.rep_point(f.node + n, p) && norm(p - centre) <= near) look(n);
+  }
+  if (!(best > 0)) return false;
+  const Vec3 inward = -1.0 * outward_normal(x, best_w);
+  if (!(norm(inward) > 0.5)) return false;
+  for (double part : {0.5, 0.75, 0.25})
+    if (search.try_point(best_p + (part * best) * inward)) return true;
+  return false;
+}
+
 // Touching solids: a common inner point, searched for from the witnesses along the
 // inward normals of both faces there, along their bisector (the way into both where
 // the surfaces cross) tilted either way off the line where they cross (a witness on
@@ -115,7 +235,9 @@ void find_interference(const Body& a, const Body& b, const DistanceResult& r, do
   // point of each body deepest beyond the other's tangent plane, towards its own centre.
   const Vec3 pa = deepest(a, nb, r.w2.point), pb = deepest(b, na, r.w1.point);
   if (search.along(pa, unit(centre_of(ba) - pa), reach)) return;
-  search.along(pb, unit(centre_of(bb) - pb), reach);
+  if (search.along(pb, unit(centre_of(bb) - pb), reach)) return;
+  if (behind_the_other_body(search, a, r.w1, b, r.w2, reach)) return;
+  behind_the_other_body(search, b, r.w2, a, r.w1, reach);
 }
 
 // An upper bound of n . x over the body's faces, and so over the solid they bound (it
