@@ -26,23 +26,30 @@ namespace {
 constexpr int kRationalPieces = 4, kPolynomialPieces = 2;
 constexpr double kMaxPieces = 4096;
 
-using Net = std::vector<std::vector<Vec4>>;  // local window [i][j]
+// A local window of control points, [i][j] at v[i * nj + j]: flat, so that a span's
+// nets cost one allocation each, not one per row (the preparation made millions).
+struct Net {
+  int ni = 0, nj = 0;
+  std::vector<Vec4> v;
+  Net() = default;
+  Net(int i, int j) : ni(i), nj(j), v(size_t(i) * size_t(j)) {}
+  Vec4& at(int i, int j) { return v[size_t(i) * nj + j]; }
+  const Vec4& at(int i, int j) const { return v[size_t(i) * nj + j]; }
+};
 
 // One derivative step of a local net along u (dir 0) or v (dir 1):
 // Q'_i = (deg - d + 1) (Q_{i+1} - Q_i) / (U[g + deg + 1] - U[g + d]), g the global index.
-Net differentiate(const Net& Q, int dir, const std::vector<double>& U, int degree, int first,
-                  int order) {
-  const int ni = int(Q.size()), nj = int(Q[0].size());
-  const int n = dir == 0 ? ni - 1 : nj - 1;
-  Net R(dir == 0 ? n : ni, std::vector<Vec4>(dir == 0 ? nj : n));
+Net differentiate(const Net& Q, int dir, const std::vector<double>& U, int degree, int first, int order) {
+  const int n = dir == 0 ? Q.ni - 1 : Q.nj - 1;
+  Net R(dir == 0 ? n : Q.ni, dir == 0 ? Q.nj : n);
   for (int a = 0; a < n; ++a) {
     const int g = first + a;
     const double span = U[g + degree + 1] - U[g + order];
     const double f = span > 0 ? (degree - order + 1) / span : 0.0;  // empty span: basis is zero
-    for (int b = 0; b < (dir == 0 ? nj : ni); ++b) {
-      const Vec4& q1 = dir == 0 ? Q[a + 1][b] : Q[b][a + 1];
-      const Vec4& q0 = dir == 0 ? Q[a][b] : Q[b][a];
-      Vec4& r = dir == 0 ? R[a][b] : R[b][a];
+    for (int b = 0; b < (dir == 0 ? Q.nj : Q.ni); ++b) {
+      const Vec4& q1 = dir == 0 ? Q.at(a + 1, b) : Q.at(b, a + 1);
+      const Vec4& q0 = dir == 0 ? Q.at(a, b) : Q.at(b, a);
+      Vec4& r = dir == 0 ? R.at(a, b) : R.at(b, a);
       r = {f * (q1.x - q0.x), f * (q1.y - q0.y), f * (q1.z - q0.z), f * (q1.w - q0.w)};
     }
   }
@@ -57,23 +64,12 @@ struct NetBound {
 
 NetBound bound(const Net& Q) {
   NetBound b;
-  for (const auto& row : Q)
-    for (const Vec4& q : row) {
-      b.axis = max(b.axis, abs(q.xyz()));
-      b.norm = std::max(b.norm, norm(q.xyz()));
-      b.w = std::max(b.w, std::fabs(q.w));
-    }
+  for (const Vec4& q : Q.v) {
+    b.axis = max(b.axis, abs(q.xyz()));
+    b.norm = std::max(b.norm, norm(q.xyz()));
+    b.w = std::max(b.w, std::fabs(q.w));
+  }
   return b;
-}
-
-// Net of the d_u-th u-derivative and d_v-th v-derivative; empty bound when a
-// derivative order exceeds the degree (the derivative vanishes).
-NetBound derivative_bound(const Net& W, const NurbsSurface& s, int fu, int fv, int du, int dv) {
-  if (du > s.degree_u || dv > s.degree_v) return {};
-  Net Q = W;
-  for (int d = 1; d <= du; ++d) Q = differentiate(Q, 0, s.knots_u, s.degree_u, fu, d);
-  for (int d = 1; d <= dv; ++d) Q = differentiate(Q, 1, s.knots_v, s.degree_v, fv, d);
-  return bound(Q);
 }
 
 int spans(const std::vector<double>& knots, int degree, int count) {
@@ -100,24 +96,27 @@ std::vector<SpanBounds> knot_span_bounds(const NurbsSurface& s) {
 
       // The span's window of control points, shifted so that S is relative to c.
       const int fu = k - p, fv = l - q;
-      Net W(p + 1, std::vector<Vec4>(q + 1));
+      Net W(p + 1, q + 1);
       double wmin = INFINITY;
       Vec3 s_axis;
       double s_norm = 0;
       for (int i = 0; i <= p; ++i)
         for (int j = 0; j <= q; ++j) {
           const Vec4& P = s.pole(fu + i, fv + j);
-          W[i][j] = {P.x - P.w * c.x, P.y - P.w * c.y, P.z - P.w * c.z, P.w};
-          const Vec3 rel = (1.0 / P.w) * W[i][j].xyz();  // S - c is a convex combination of these
+          W.at(i, j) = {P.x - P.w * c.x, P.y - P.w * c.y, P.z - P.w * c.z, P.w};
+          const Vec3 rel = (1.0 / P.w) * W.at(i, j).xyz();  // S - c is a convex combination of these
           s_axis = max(s_axis, abs(rel));
           s_norm = std::max(s_norm, norm(rel));
           wmin = std::min(wmin, P.w);
         }
-      const NetBound Pu = derivative_bound(W, s, fu, fv, 1, 0);
-      const NetBound Pv = derivative_bound(W, s, fu, fv, 0, 1);
-      const NetBound Puu = derivative_bound(W, s, fu, fv, 2, 0);
-      const NetBound Puv = derivative_bound(W, s, fu, fv, 1, 1);
-      const NetBound Pvv = derivative_bound(W, s, fu, fv, 0, 2);
+      // The derivative nets, each from the one before it (a derivative of an order above
+      // the degree vanishes: an empty bound).
+      const Net Wu = p >= 1 ? differentiate(W, 0, s.knots_u, p, fu, 1) : Net();
+      const Net Wv = q >= 1 ? differentiate(W, 1, s.knots_v, q, fv, 1) : Net();
+      const NetBound Pu = bound(Wu), Pv = bound(Wv);
+      const NetBound Puu = p >= 2 ? bound(differentiate(Wu, 0, s.knots_u, p, fu, 2)) : NetBound{};
+      const NetBound Puv = p >= 1 && q >= 1 ? bound(differentiate(Wu, 1, s.knots_v, q, fv, 1)) : NetBound{};
+      const NetBound Pvv = q >= 2 ? bound(differentiate(Wv, 1, s.knots_v, q, fv, 2)) : NetBound{};
 
       const double iw = 1.0 / wmin;
       // First derivatives, then second, in both norms (same formula, other magnitudes).
