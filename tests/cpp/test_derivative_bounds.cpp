@@ -59,7 +59,7 @@ TEST(DerivativeBounds, ExactForAQuadraticPolynomial) {
     for (int j = 0; j < 3; ++j) s.poles.push_back({i / 2.0, j / 2.0, z[i][j], 1.0});
   // Each piece of the span (second_derivative_bounds cuts spans) bounds them exactly.
   const auto bounds = second_derivative_bounds(s);
-  ASSERT_EQ(bounds.size(), 4u);
+  ASSERT_EQ(bounds.size(), 16u);  // four pieces along each direction
   for (const SpanBounds& b : bounds) {
     EXPECT_NEAR(b.axis_uu.z, 2.0, 1e-12);
     EXPECT_NEAR(b.axis_uv.z, 3.0, 1e-12);
@@ -69,6 +69,36 @@ TEST(DerivativeBounds, ExactForAQuadraticPolynomial) {
   }
   const SurfaceDerivatives d = evaluate_derivatives(s, 0.3, 0.6);
   EXPECT_NEAR(d.p.z, 0.09 + 0.54 - 0.36, 1e-12);
+}
+
+// A ruled face from a straight edge (v = 0) to a parabola (v = 1): S_uu = 4 v along z.
+// The straight direction is cut too, and the piece at the straight edge bounds S_uu by
+// its own largest v (a line of minima along that edge meets the tolerance without its
+// patches' K taking the parabola's curvature). An extrusion of the parabola has the
+// same S_uu on every line across v: that direction is not cut.
+TEST(DerivativeBounds, ARuledFaceIsCutAcrossItsStraightDirection) {
+  auto ruled = [](bool extrusion) {
+    NurbsSurface s;
+    s.degree_u = 2;
+    s.degree_v = 1;
+    s.count_u = 3;
+    s.count_v = 2;
+    s.knots_u = {0, 0, 0, 1, 1, 1};
+    s.knots_v = {0, 0, 1, 1};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 2; ++j) s.poles.push_back({i / 2.0, double(j), (extrusion || j == 1) && i == 1 ? 1.0 : 0.0, 1.0});
+    return s;
+  };
+  int checked = 0;
+  const NurbsSurface face = ruled(false), extruded = ruled(true);
+  const auto cut = second_derivative_bounds(face), kept = second_derivative_bounds(extruded);
+  ASSERT_EQ(cut.size(), 16u);
+  ASSERT_EQ(kept.size(), 4u);
+  for (const SpanBounds& b : cut) EXPECT_NEAR(b.norm_uu, 4 * b.v1, 1e-12) << "v in [" << b.v0 << ", " << b.v1 << "]";
+  for (const SpanBounds& b : kept) EXPECT_NEAR(b.norm_uu, 4.0, 1e-12);
+  check_bounds(face, cut, 12, checked);
+  check_bounds(extruded, kept, 12, checked);
+  EXPECT_GT(checked, 3000);
 }
 
 TEST(DerivativeBounds, RejectNonPositiveWeights) {

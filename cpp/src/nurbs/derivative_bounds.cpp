@@ -23,7 +23,7 @@ namespace {
 
 // Pieces per knot span and direction, and the most pieces per face (memory: 48
 // bytes of table each).
-constexpr int kRationalPieces = 4, kPolynomialPieces = 2;
+constexpr int kRationalPieces = 4, kPolynomialPieces = 4;
 constexpr double kMaxPieces = 4096;
 
 // A local window of control points, [i][j] at v[i * nj + j]: flat, so that a span's
@@ -70,6 +70,27 @@ NetBound bound(const Net& Q) {
     b.w = std::max(b.w, std::fabs(q.w));
   }
   return b;
+}
+
+// Is s, along direction dir (0: u), a translation of one curve: every row of poles
+// across dir the first one moved by the same step, at the same weights? Then its
+// derivatives along the other direction are the same on every line across dir.
+bool extruded(const NurbsSurface& s, int dir) {
+  const int n = dir == 0 ? s.count_u : s.count_v, m = dir == 0 ? s.count_v : s.count_u;
+  auto at = [&](int i, int j) { return dir == 0 ? s.pole(i, j) : s.pole(j, i); };  // i along dir
+  double scale = 0;
+  for (const Vec4& q : s.poles) scale = std::max(scale, std::fabs(q.x) + std::fabs(q.y) + std::fabs(q.z));
+  const double eps = 1e-12 * (scale + 1);
+  for (int i = 1; i < n; ++i) {
+    const Vec4 a0 = at(i - 1, 0), b0 = at(i, 0);
+    const Vec3 step = (1 / b0.w) * b0.xyz() - (1 / a0.w) * a0.xyz();
+    for (int j = 0; j < m; ++j) {
+      const Vec4 a = at(i - 1, j), b = at(i, j);
+      const Vec3 d = (1 / b.w) * b.xyz() - (1 / a.w) * a.xyz();
+      if (a.w != b.w || !(norm(d - step) <= eps)) return false;
+    }
+  }
+  return true;
 }
 
 int spans(const std::vector<double>& knots, int degree, int count) {
@@ -138,12 +159,20 @@ std::vector<SpanBounds> knot_span_bounds(const NurbsSurface& s) {
 
 std::vector<SpanBounds> second_derivative_bounds(const NurbsSurface& s) {
   const std::vector<SpanBounds> coarse = knot_span_bounds(s);  // also checks the weights
-  // Pieces per span: a rational net bounds its quotient loosely (the smallest weight
-  // divides everything), and cutting the span brings each piece's weights together.
+  // Pieces per span: a piece's net bounds its own second derivatives, which change
+  // along a span (a refined patch near a line of minima takes its piece's, not the
+  // span's largest); a rational net bounds its quotient loosely besides (the smallest
+  // weight divides everything), and cutting the span brings each piece's weights
+  // together.
   const int su = spans(s.knots_u, s.degree_u, s.count_u), sv = spans(s.knots_v, s.degree_v, s.count_v);
   int pieces = s.rational ? kRationalPieces : kPolynomialPieces;
   while (pieces > 1 && double(su) * sv * pieces * pieces > kMaxPieces) --pieces;
-  const int pu = s.degree_u > 1 ? pieces : 1, pv = s.degree_v > 1 ? pieces : 1;  // degree 1: straight, nothing to gain
+  // A direction of degree 1 is straight along itself; the second derivatives along the
+  // other direction do not change across it where the face is an extrusion (a
+  // cylinder), and are not cut there. Where they do (a ruled face's S_ss grows from its
+  // straight edge to its curved one) it is cut too: a piece at the straight edge bounds
+  // them small, where a line of minima may run along it (U_Joint_2 beside its copy).
+  const int pu = s.degree_u > 1 || !extruded(s, 0) ? pieces : 1, pv = s.degree_v > 1 || !extruded(s, 1) ? pieces : 1;
   if (pu * pv == 1) return coarse;
   std::vector<SpanBounds> fine = knot_span_bounds(split_spans(s, pu, pv));
   // Both bounds hold on a piece: keep the smaller of each.
