@@ -187,6 +187,11 @@ class ConversionsTest(AdversarialTest):
         s.buildFromPolesMultsKnots(poles, [4, 4], [4, 4], [0, 1], [0, 1], False, False, 3, 3, weights)
         r, _, _ = self.check(V(1.5, 1.5, 2), s.toShape())
         self.assertTrue(r.tolerance_reached, r)
+        # Against a ball the four pieces a span left K so loose that nothing pruned: the
+        # traversal went to its pair cap with [0, 1.24]. The pieces grow with the weights'
+        # spread (nurbs/derivative_bounds.cpp).
+        r, _, _ = self.check(Part.makeSphere(0.4, V(1.5, 1.5, 2)), s.toShape())
+        self.assertTrue(r.tolerance_reached, r)
 
     def test_crease_at_a_c0_knot(self):
         poles = [[V(i, j, (1.5 if i == 3 else 0) + 0.2 * math.sin(j)) for j in range(4)] for i in range(7)]

@@ -21,9 +21,9 @@ namespace clearance {
 
 namespace {
 
-// Pieces per knot span and direction, and the most pieces per face (memory: 48
-// bytes of table each).
-constexpr int kRationalPieces = 4, kPolynomialPieces = 4;
+// Pieces per knot span and direction, the most for a rational span whose weights
+// spread widely, and the most pieces per face (memory: 48 bytes of table each).
+constexpr int kRationalPieces = 4, kPolynomialPieces = 4, kMostRationalPieces = 32;
 constexpr double kMaxPieces = 4096;
 
 // A local window of control points, [i][j] at v[i * nj + j]: flat, so that a span's
@@ -91,6 +91,19 @@ bool extruded(const NurbsSurface& s, int dir) {
     }
   }
   return true;
+}
+
+// Pieces for a rational surface: the quotient's bound divides by a span's smallest
+// weight, and the shorter a piece the closer its weights lie together; four more per
+// doubling of the weights' spread beyond two (a patch with weights from 0.05 to 20 kept
+// K hundreds of times the surface's with four, and its queries went to the pair cap;
+// OCCT's conics spread theirs by sqrt 2 at most).
+int rational_pieces(const NurbsSurface& s) {
+  double lo = INFINITY, hi = 0;
+  for (const Vec4& q : s.poles) lo = std::min(lo, q.w), hi = std::max(hi, q.w);
+  const double spread = hi / lo;
+  if (!(spread > 2)) return kRationalPieces;
+  return std::min(kMostRationalPieces, kRationalPieces * int(std::ceil(std::log2(spread))));
 }
 
 int spans(const std::vector<double>& knots, int degree, int count) {
@@ -165,7 +178,7 @@ std::vector<SpanBounds> second_derivative_bounds(const NurbsSurface& s) {
   // weight divides everything), and cutting the span brings each piece's weights
   // together.
   const int su = spans(s.knots_u, s.degree_u, s.count_u), sv = spans(s.knots_v, s.degree_v, s.count_v);
-  int pieces = s.rational ? kRationalPieces : kPolynomialPieces;
+  int pieces = s.rational ? rational_pieces(s) : kPolynomialPieces;
   while (pieces > 1 && double(su) * sv * pieces * pieces > kMaxPieces) --pieces;
   // A direction of degree 1 is straight along itself; the second derivatives along the
   // other direction do not change across it where the face is an extrusion (a
