@@ -210,10 +210,14 @@ bool behind_the_other_body(Search& search, const Body& x, const Witness& wx, con
 }
 
 // Touching solids: a common inner point, searched for from the witnesses along the
-// inward normals of both faces there, along their bisector (the way into both where
-// the surfaces cross) tilted either way off the line where they cross (a witness on
-// an edge of the overlap would otherwise step along a face), and towards the centre
-// of the two bodies' common box (a copy on itself, where every normal runs along a face).
+// bisector of the faces' inward normals there (the way into both where the surfaces
+// cross); then on the faces themselves (a thin overlap of curved faces, which straight
+// lines miss: behind_the_other_body, tried this early because the lines below then cost
+// a hundred and more membership tests before it; CrankArm's turned copies halved their
+// tests); then along the bisector tilted either way off the line where they cross (a
+// witness on an edge of the overlap would otherwise step along a face), the inward
+// normals, and towards the centre of the two bodies' common box (a copy on itself,
+// where every normal runs along a face).
 void find_interference(const Body& a, const Body& b, const DistanceResult& r, double tol, ContactProof& out) {
   Search search(a, b, tol, out);
   const Vec3 na = outward_normal(a, r.w1), nb = outward_normal(b, r.w2);
@@ -227,7 +231,10 @@ void find_interference(const Body& a, const Body& b, const DistanceResult& r, do
   compute::Box common = ba;
   for (int k = 0; k < 3; ++k) common.lo[k] = std::max(ba.lo[k], bb.lo[k]), common.hi[k] = std::min(ba.hi[k], bb.hi[k]);
   const Vec3 centre = centre_of(common);
-  const Vec3 ways[] = {bisector, unit(bisector + 0.5 * across), unit(bisector - 0.5 * across), -1.0 * na, -1.0 * nb};
+  if (search.along(from, bisector, reach)) return;
+  if (behind_the_other_body(search, a, r.w1, b, r.w2, reach)) return;
+  if (behind_the_other_body(search, b, r.w2, a, r.w1, reach)) return;
+  const Vec3 ways[] = {unit(bisector + 0.5 * across), unit(bisector - 0.5 * across), -1.0 * na, -1.0 * nb};
   for (const Vec3& v : ways)
     if (search.along(from, v, reach)) return;
   if (search.along(from, unit(centre - from), norm(centre - from))) return;
@@ -235,9 +242,7 @@ void find_interference(const Body& a, const Body& b, const DistanceResult& r, do
   // point of each body deepest beyond the other's tangent plane, towards its own centre.
   const Vec3 pa = deepest(a, nb, r.w2.point), pb = deepest(b, na, r.w1.point);
   if (search.along(pa, unit(centre_of(ba) - pa), reach)) return;
-  if (search.along(pb, unit(centre_of(bb) - pb), reach)) return;
-  if (behind_the_other_body(search, a, r.w1, b, r.w2, reach)) return;
-  behind_the_other_body(search, b, r.w2, a, r.w1, reach);
+  search.along(pb, unit(centre_of(bb) - pb), reach);
 }
 
 // An upper bound of n . x over the body's faces, and so over the solid they bound (it
