@@ -94,11 +94,33 @@ Vec3 deepest(const Body& x, const Vec3& n, const Vec3& at) {
 // Leaves of a face looked at for the point deepest behind the other body: the cheap
 // look first takes every stride-th of them, then every one near the best; faces of
 // each body near the witness looked at.
-constexpr int kBehindLooks = 64;
+constexpr int kBehindLooks = 32;
 constexpr int kBehindFaces = 4;
+// Newton's steps per foot: it starts beside the last one.
+constexpr int kFootIterations = 30;
 // The overlaps looked for so are thin: feet farther than this part of the search's
 // radius are another face's (or the face's own far side), whose side says nothing.
 constexpr double kThin = 0.1;
+
+// Where Newton starts on one of y's faces: its real point nearest the witness, then the
+// last foot found on it (the candidates come in the order of their leaves: the next
+// foot lies near). With the face's box: a point farther from it than a foot may lie
+// needs no Newton.
+struct FootStart {
+  int face;
+  Vec2 st;
+  Vec3 point;
+  compute::Box box;
+};
+
+double box_gap(const compute::Box& b, const Vec3& p) {
+  double g2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double g = std::max({0.0, double(b.lo[k]) - (&p.x)[k], (&p.x)[k] - double(b.hi[k])});
+    g2 += g * g;
+  }
+  return std::sqrt(g2);
+}
 
 // The faces of x whose boxes come within `radius` of p, nearest first, at most `most`.
 std::vector<int> faces_near(const Body& x, const Vec3& p, double radius, int most) {
@@ -106,12 +128,8 @@ std::vector<int> faces_near(const Body& x, const Vec3& p, double radius, int mos
   for (size_t fi = 0; fi < x.model().faces.size(); ++fi) {
     const compute::Box& box = x.hierarchy().placed[x.hierarchy().faces[fi].level_offset.back()];
     if (compute::box_is_empty(box)) continue;
-    double g2 = 0;
-    for (int k = 0; k < 3; ++k) {
-      const double g = std::max({0.0, double(box.lo[k]) - (&p.x)[k], (&p.x)[k] - double(box.hi[k])});
-      g2 += g * g;
-    }
-    if (std::sqrt(g2) <= radius) near.push_back({g2, int(fi)});
+    const double g = box_gap(box, p);
+    if (g <= radius) near.push_back({g, int(fi)});
   }
   std::sort(near.begin(), near.end());
   std::vector<int> out;
@@ -119,19 +137,12 @@ std::vector<int> faces_near(const Body& x, const Vec3& p, double radius, int mos
   return out;
 }
 
-// Where Newton starts on one of y's faces: its real point nearest the witness.
-struct FootStart {
-  int face;
-  Vec2 st;
-  Vec3 point;
-};
-
 std::vector<FootStart> foot_starts(const Body& y, const std::vector<int>& faces, const Vec3& at) {
   BodySide side(y);
   std::vector<FootStart> out;
   for (int fi : faces) {
     const compute::FaceTable& f = y.tables().faces[fi];
-    FootStart s{fi, {}, {}};
+    FootStart s{fi, {}, {}, y.hierarchy().placed[y.hierarchy().faces[fi].level_offset.back()]};
     double nearest = INFINITY;
     for (int n = 0; n < f.nu * f.nv; ++n) {
       Vec3 p;
@@ -148,18 +159,22 @@ std::vector<FootStart> foot_starts(const Body& y, const std::vector<int>& faces,
 // foot point (Newton's) on the nearest of y's faces where the foot lies beneath p and
 // inside the face's trims (not at the end of its domain, nor on the surface beyond the
 // face), within `within` of p; <= 0 in front of it, or where no foot is.
-double behind(const Body& y, const std::vector<FootStart>& starts, const Vec3& p, double within) {
+double behind(const Body& y, std::vector<FootStart>& starts, const Vec3& p, double within) {
   double nearest = within, out = 0;
-  for (const FootStart& s : starts) {
+  for (FootStart& s : starts) {
+    if (!(box_gap(s.box, p) <= nearest)) continue;
     PolishPoint at{nullptr, -1, {}, p}, foot{&y, s.face, s.st, s.point};
-    polish_pair(at, foot);
+    polish_pair(at, foot, kFootIterations);
     Witness w;
     w.face = s.face;
     w.st = foot.st;
     const Vec3 off = p - foot.point;
     const double d = norm(off), along = dot(off, outward_normal(y, w));
     const bool on_face = !y.tables().faces[s.face].has_trims || y.trims().index[s.face].inside(foot.st);
-    if (d < nearest && on_face && d <= 1.001 * std::fabs(along)) nearest = d, out = -along;
+    if (on_face && d <= 1.001 * std::fabs(along)) {
+      s.st = foot.st, s.point = foot.point;
+      if (d < nearest) nearest = d, out = -along;
+    }
   }
   return out;
 }
@@ -175,7 +190,7 @@ bool behind_the_other_body(Search& search, const Body& x, const Witness& wx, con
   if (wx.face < 0 || wy.face < 0) return false;
   BodySide side(x);
   const std::vector<int> mine = faces_near(x, wx.point, radius, kBehindFaces);
-  const std::vector<FootStart> theirs = foot_starts(y, faces_near(y, wy.point, radius, kBehindFaces), wy.point);
+  std::vector<FootStart> theirs = foot_starts(y, faces_near(y, wy.point, radius, kBehindFaces), wy.point);
   Vec3 best_p;
   Witness best_w;
   double best = 0;
