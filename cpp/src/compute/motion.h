@@ -45,6 +45,23 @@ compute::Box placed_box(const compute::Motion& m, const Vec3& lo, const Vec3& hi
   return out;
 }
 
+// The gap between two (world) boxes, 0 where they meet or a coordinate is not finite: a
+// lower bound of the distance between what they hold.
+inline double box_gap(const compute::Box& a, const compute::Box& b) {
+  double g2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double g = std::max({0.0, double(a.lo[k]) - double(b.hi[k]), double(b.lo[k]) - double(a.hi[k])});
+    g2 += g * g;
+  }
+  return std::isfinite(g2) ? std::sqrt(g2) : 0.0;
+}
+
+// The box of a point, rounded outward to floats.
+inline compute::Box point_box(const Vec3& p) {
+  return {{compute::round_down(p.x), compute::round_down(p.y), compute::round_down(p.z)},
+          {compute::round_up(p.x), compute::round_up(p.y), compute::round_up(p.z)}};
+}
+
 // Whether a point lies in a (world) box, its faces included.
 inline bool box_contains(const compute::Box& box, const Vec3& p) {
   return p.x >= box.lo[0] && p.x <= box.hi[0] && p.y >= box.lo[1] && p.y <= box.hi[1] && p.z >= box.lo[2] && p.z <= box.hi[2];

@@ -18,6 +18,7 @@
 
 #include "clearance/distance.h"
 #include "clearance/errors.h"
+#include "compute/motion.h"
 #include "compute/select.h"
 #include "prepare/body.h"
 #include "query/traversal/hierarchy_traversal.h"
@@ -56,15 +57,6 @@ const char* describe(StopReason reason) {
 namespace {
 
 using compute::Box;
-
-double box_gap(const Box& a, const Box& b) {
-  double g2 = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double g = std::max({0.0, double(a.lo[k]) - double(b.hi[k]), double(b.lo[k]) - double(a.hi[k])});
-    g2 += g * g;
-  }
-  return std::isfinite(g2) ? std::sqrt(g2) : 0.0;
-}
 
 // A lower bound of the distance between what one side's model left out (faces that
 // could not be converted) and anything of the other side: their boxes' gap.

@@ -96,11 +96,20 @@ Vec3 deepest(const Body& x, const Vec3& n, const Vec3& at) {
 // each body near the witness looked at.
 constexpr int kBehindLooks = 32;
 constexpr int kBehindFaces = 4;
-// Newton's steps per foot: it starts beside the last one.
-constexpr int kFootIterations = 30;
 // The overlaps looked for so are thin: feet farther than this part of the search's
 // radius are another face's (or the face's own far side), whose side says nothing.
 constexpr double kThin = 0.1;
+
+// The faces' roots of x whose boxes come within `radius` of p, nearest first, at most `most`.
+std::vector<int> roots_near(const BodySide& x, const Vec3& p, double radius, int most) {
+  std::vector<std::pair<double, int>> near;
+  for (int root : x.roots())
+    if (const double g = box_gap(x.boxes()[root], point_box(p)); g <= radius) near.push_back({g, root});
+  std::sort(near.begin(), near.end());
+  std::vector<int> out;
+  for (size_t i = 0; i < near.size() && int(i) < most; ++i) out.push_back(near[i].second);
+  return out;
+}
 
 // Where Newton starts on one of y's faces: its real point nearest the witness, then the
 // last foot found on it (the candidates come in the order of their leaves: the next
@@ -113,42 +122,18 @@ struct FootStart {
   compute::Box box;
 };
 
-double box_gap(const compute::Box& b, const Vec3& p) {
-  double g2 = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double g = std::max({0.0, double(b.lo[k]) - (&p.x)[k], (&p.x)[k] - double(b.hi[k])});
-    g2 += g * g;
-  }
-  return std::sqrt(g2);
-}
-
-// The faces of x whose boxes come within `radius` of p, nearest first, at most `most`.
-std::vector<int> faces_near(const Body& x, const Vec3& p, double radius, int most) {
-  std::vector<std::pair<double, int>> near;
-  for (size_t fi = 0; fi < x.model().faces.size(); ++fi) {
-    const compute::Box& box = x.hierarchy().placed[x.hierarchy().faces[fi].level_offset.back()];
-    if (compute::box_is_empty(box)) continue;
-    const double g = box_gap(box, p);
-    if (g <= radius) near.push_back({g, int(fi)});
-  }
-  std::sort(near.begin(), near.end());
-  std::vector<int> out;
-  for (size_t i = 0; i < near.size() && int(i) < most; ++i) out.push_back(near[i].second);
-  return out;
-}
-
-std::vector<FootStart> foot_starts(const Body& y, const std::vector<int>& faces, const Vec3& at) {
-  BodySide side(y);
+std::vector<FootStart> foot_starts(const BodySide& y, const std::vector<int>& roots, const Vec3& at) {
   std::vector<FootStart> out;
-  for (int fi : faces) {
-    const compute::FaceTable& f = y.tables().faces[fi];
-    FootStart s{fi, {}, {}, y.hierarchy().placed[y.hierarchy().faces[fi].level_offset.back()]};
+  for (int root : roots) {
+    const int fi = y.face_of_node(root);
+    const compute::FaceTable& f = y.body()->tables().faces[fi];
+    FootStart s{fi, {}, {}, y.boxes()[root]};
     double nearest = INFINITY;
     for (int n = 0; n < f.nu * f.nv; ++n) {
       Vec3 p;
       int face;
       Vec2 st;
-      if (side.rep(f.node + n, p, face, st) && norm(p - at) < nearest) nearest = norm(p - at), s.st = st, s.point = p;
+      if (y.rep(f.node + n, p, face, st) && norm(p - at) < nearest) nearest = norm(p - at), s.st = st, s.point = p;
     }
     if (nearest < INFINITY) out.push_back(s);
   }
@@ -162,9 +147,9 @@ std::vector<FootStart> foot_starts(const Body& y, const std::vector<int>& faces,
 double behind(const Body& y, std::vector<FootStart>& starts, const Vec3& p, double within) {
   double nearest = within, out = 0;
   for (FootStart& s : starts) {
-    if (!(box_gap(s.box, p) <= nearest)) continue;
+    if (!(box_gap(s.box, point_box(p)) <= nearest)) continue;
     PolishPoint at{nullptr, -1, {}, p}, foot{&y, s.face, s.st, s.point};
-    polish_pair(at, foot, kFootIterations);
+    polish_pair(at, foot);
     Witness w;
     w.face = s.face;
     w.st = foot.st;
@@ -188,13 +173,13 @@ double behind(const Body& y, std::vector<FootStart>& starts, const Vec3& p, doub
 bool behind_the_other_body(Search& search, const Body& x, const Witness& wx, const Body& y, const Witness& wy,
                            double radius) {
   if (wx.face < 0 || wy.face < 0) return false;
-  BodySide side(x);
-  const std::vector<int> mine = faces_near(x, wx.point, radius, kBehindFaces);
-  std::vector<FootStart> theirs = foot_starts(y, faces_near(y, wy.point, radius, kBehindFaces), wy.point);
+  const BodySide side(x), other_side(y);
+  std::vector<FootStart> theirs = foot_starts(other_side, roots_near(other_side, wy.point, radius, kBehindFaces), wy.point);
   Vec3 best_p;
   Witness best_w;
   double best = 0;
-  for (int fi : mine) {
+  for (int root : roots_near(side, wx.point, radius, kBehindFaces)) {
+    const int fi = side.face_of_node(root);
     const compute::FaceTable& f = x.tables().faces[fi];
     const int leaves = f.nu * f.nv, stride = std::max(1, leaves / kBehindLooks);
     int best_n = -1;
