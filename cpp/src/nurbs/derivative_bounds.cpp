@@ -23,7 +23,7 @@ namespace {
 
 // Pieces per knot span and direction, the most for a rational span whose weights
 // spread widely, and the most pieces per face (memory: 48 bytes of table each).
-constexpr int kRationalPieces = 4, kPolynomialPieces = 4, kMostRationalPieces = 32;
+constexpr int kPieces = 4, kMostRationalPieces = 32;
 constexpr double kMaxPieces = 4096;
 
 // A local window of control points, [i][j] at v[i * nj + j]: flat, so that a span's
@@ -102,8 +102,8 @@ int rational_pieces(const NurbsSurface& s) {
   double lo = INFINITY, hi = 0;
   for (const Vec4& q : s.poles) lo = std::min(lo, q.w), hi = std::max(hi, q.w);
   const double spread = hi / lo;
-  if (!(spread > 2)) return kRationalPieces;
-  return std::min(kMostRationalPieces, kRationalPieces * int(std::ceil(std::log2(spread))));
+  if (!(spread > 2)) return kPieces;
+  return std::min(kMostRationalPieces, kPieces * int(std::ceil(std::log2(spread))));
 }
 
 int spans(const std::vector<double>& knots, int degree, int count) {
@@ -176,16 +176,16 @@ std::vector<SpanBounds> second_derivative_bounds(const NurbsSurface& s) {
   // along a span (a refined patch near a line of minima takes its piece's, not the
   // span's largest); a rational net bounds its quotient loosely besides (the smallest
   // weight divides everything), and cutting the span brings each piece's weights
-  // together.
+  // together. A direction of degree 1 is straight along itself; the second derivatives
+  // along the other direction do not change across it where the face is an extrusion
+  // (a cylinder), and are not cut there. Where they do (a ruled face's S_ss grows from
+  // its straight edge to its curved one) it is cut too: a piece at the straight edge
+  // bounds them small, where a line of minima may run along it (U_Joint_2 beside its copy).
   const int su = spans(s.knots_u, s.degree_u, s.count_u), sv = spans(s.knots_v, s.degree_v, s.count_v);
-  int pieces = s.rational ? rational_pieces(s) : kPolynomialPieces;
-  while (pieces > 1 && double(su) * sv * pieces * pieces > kMaxPieces) --pieces;
-  // A direction of degree 1 is straight along itself; the second derivatives along the
-  // other direction do not change across it where the face is an extrusion (a
-  // cylinder), and are not cut there. Where they do (a ruled face's S_ss grows from its
-  // straight edge to its curved one) it is cut too: a piece at the straight edge bounds
-  // them small, where a line of minima may run along it (U_Joint_2 beside its copy).
-  const int pu = s.degree_u > 1 || !extruded(s, 0) ? pieces : 1, pv = s.degree_v > 1 || !extruded(s, 1) ? pieces : 1;
+  const bool cut_u = s.degree_u > 1 || !extruded(s, 0), cut_v = s.degree_v > 1 || !extruded(s, 1);
+  int pieces = s.rational ? rational_pieces(s) : kPieces;
+  while (pieces > 1 && double(su) * sv * (cut_u ? pieces : 1) * (cut_v ? pieces : 1) > kMaxPieces) --pieces;
+  const int pu = cut_u ? pieces : 1, pv = cut_v ? pieces : 1;
   if (pu * pv == 1) return coarse;
   std::vector<SpanBounds> fine = knot_span_bounds(split_spans(s, pu, pv));
   // Both bounds hold on a piece: keep the smaller of each.
