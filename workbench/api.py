@@ -162,31 +162,25 @@ def _cached(kind, value, key, matrix=None):
     return None
 
 
-def _local(obj, placement):
-    """(what to prepare, its placement): a document object (or what it measures, a
-    PlacedInput, as a Clearance object resolves its inputs) as its local shape, placed
-    globally (and by `placement` on top), so that moving it costs a refit only."""
+def _body(obj, placement, device, key, memory_budget_mb):
+    """(prepared body, its placement) for obj as a query takes it. A document object (or
+    what it measures, a PlacedInput, as a Clearance object resolves its inputs) is prepared
+    as its local shape, placed globally (and by `placement` on top), so that moving it
+    costs a refit only; that shape's own placement is the identity, and is not read back
+    (see _cached)."""
     if not (_is_document_object(obj) or isinstance(obj, PlacedInput)):
-        return obj, placement
+        return _prepared(obj, device, key, memory_budget_mb), placement
+    import FreeCAD  # a document's object: FreeCAD is there (the headless check has none)
     found = obj if isinstance(obj, PlacedInput) else placed_input(obj)
     if found.point is not None:
-        return found.point, None
+        return _prepared(found.point, device, key, memory_budget_mb), None
     if placement is None:
-        return found.shape, found.placement
-    if isinstance(placement, (list, tuple)):
-        placement = motion_placement(placement)
-    return found.shape, placement.multiply(found.placement)
-
-
-def _body(obj, placement, device, key, memory_budget_mb):
-    """(prepared body, its placement) for obj as a query takes it (_local, then prepared):
-    a document object's local shape has the identity placement, which is not read."""
-    value, placement = _local(obj, placement)
-    matrix = None
-    if _is_document_object(obj) or isinstance(obj, PlacedInput):  # FreeCAD is there: the headless check has none
-        import FreeCAD
-        matrix = FreeCAD.Matrix()
-    return _prepared(value, device, key, memory_budget_mb, matrix), placement
+        placement = found.placement
+    else:
+        if isinstance(placement, (list, tuple)):
+            placement = motion_placement(placement)
+        placement = placement.multiply(found.placement)
+    return _prepared(found.shape, device, key, memory_budget_mb, FreeCAD.Matrix()), placement
 
 
 def distance(a, b, tolerance=None, relative_tolerance=1e-6, placement1=None, placement2=None, device=None,
